@@ -1,0 +1,61 @@
+"""Known errors: each names what is wrong so a person can fix it."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+class PhotoTheoError(Exception):
+    """Base of all errors the program expects and explains."""
+
+
+class AngleError(PhotoTheoError, ValueError):
+    """A text that is not an angle; the message quotes the text."""
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One invalid cell or row of a field book."""
+
+    station: str  # "L" or "R" ("" for the whole book)
+    row: int  # 0-based row in that station's table (-1: not a row)
+    point: str
+    column: str
+    text: str
+    message: str
+
+    def __str__(self) -> str:
+        where = []
+        if self.station:
+            where.append(f"station {self.station}")
+        if self.row >= 0:
+            where.append(f"row {self.row + 1}")
+        if self.point:
+            where.append(f"point {self.point!r}")
+        if self.column:
+            where.append(f"column {self.column!r}")
+        return f"{', '.join(where)}: {self.message}"
+
+
+class FieldBookError(PhotoTheoError):
+    """A field book that cannot be used; ``problems`` lists every invalid cell at once."""
+
+    def __init__(self, message: str, problems: list[Problem] | None = None, source: str = ""):
+        self.problems = list(problems or [])
+        self.source = source
+        super().__init__(message)
+
+    def one_line(self) -> str:
+        head = f"{self.source}: " if self.source else ""
+        if self.problems:
+            more = f" (and {len(self.problems) - 1} more)" if len(self.problems) > 1 else ""
+            return f"{head}{self.problems[0]}{more}"
+        return f"{head}{self}"
+
+
+class GeometryError(PhotoTheoError):
+    """Degenerate geometry: a point behind the camera, a singular normal matrix, too few points."""
+
+    def __init__(self, message: str, point: str = ""):
+        self.point = point
+        super().__init__(message)

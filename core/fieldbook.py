@@ -1,0 +1,259 @@
+"""The field book: what the surveyor typed, and the numbers the solver gets from it.
+
+A ``FieldBook`` keeps every cell exactly as typed (text), so that nothing typed is ever lost — not
+in the window, not in a project file. ``FieldBook.observations()`` turns the text into numbers and
+returns *every* problem at once, each naming station, row, point and column; rows with a problem
+are left out of the solution, never silently changed.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from .angles import UNITS, parse_angle, zenith_to_elevation
+from .errors import AngleError, FieldBookError, Problem
+
+STATIONS = ("L", "R")
+STATION_NAMES = {"L": "left", "R": "right"}
+#: Columns of one station's table. ``lam``/``beta`` are angles, ``x``/``z`` image coordinates (mm).
+COLUMNS = ("point", "lam", "beta", "x", "z", "use")
+TEXT_COLUMNS = ("point", "lam", "beta", "x", "z")
+MODELS = ("general", "convergent", "uniform")
+FRAMES = ("azimuth", "base")
+VERTICALS = ("elevation", "zenith")
+
+_NUMBER = re.compile(r"^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$")
+_TRUE = {"", "1", "true", "yes", "y", "+", "x", "да", "д", "used", "use"}
+_FALSE = {"0", "false", "no", "n", "-", "нет", "н", "off", "unused"}
+
+
+@dataclass
+class Settings:
+    """How to read and solve a field book (one dict of defaults: ``Settings()``)."""
+
+    model: str = "general"
+    frame: str = "azimuth"
+    base_azimuth: float = 90.0  # degrees, direction angle of the base from L to R
+    angle_unit: str = "dms"  # how bare numbers are shown / read: deg, dms (= degrees), gon
+    vertical: str = "elevation"  # vertical angles typed as elevation β or zenith distance Z
+    sigma_xz_um: float = 10.0  # a-priori σ of image coordinates, µm
+    sigma_dir_arcsec: float = 3.0  # a-priori σ of theodolite directions, ″
+    weighted: bool = False  # propagate the direction σ into weights (SPEC §7)
+    plate: str = "13x18"
+
+    def validate(self) -> list[str]:
+        errors = []
+        if self.model not in MODELS:
+            errors.append(f"model must be one of {MODELS}, not {self.model!r}")
+        if self.frame not in FRAMES:
+            errors.append(f"frame must be one of {FRAMES}, not {self.frame!r}")
+        if self.angle_unit not in UNITS:
+            errors.append(f"angle unit must be one of {UNITS}, not {self.angle_unit!r}")
+        if self.vertical not in VERTICALS:
+            errors.append(f"vertical must be one of {VERTICALS}, not {self.vertical!r}")
+        if not (isinstance(self.sigma_xz_um, (int, float)) and self.sigma_xz_um > 0):
+            errors.append(f"sigma of image coordinates must be > 0 µm, not {self.sigma_xz_um!r}")
+        if not (isinstance(self.sigma_dir_arcsec, (int, float)) and self.sigma_dir_arcsec >= 0):
+            errors.append(f"sigma of directions must be >= 0″, not {self.sigma_dir_arcsec!r}")
+        if not math.isfinite(float(self.base_azimuth)):
+            errors.append("base azimuth must be a finite angle")
+        return errors
+
+
+@dataclass
+class Observations:
+    """Numeric observations of one station, only the rows without problems."""
+
+    station: str
+    point: np.ndarray  # object array of names
+    lam: np.ndarray  # degrees
+    beta: np.ndarray  # degrees (elevation)
+    x: np.ndarray  # mm
+    z: np.ndarray  # mm
+    use: np.ndarray  # bool
+    f: float  # focal length, mm
+    rows: np.ndarray = field(default=None)  # row index in the typed table
+
+    def __post_init__(self):
+        n = len(self.point)
+        if self.rows is None:
+            self.rows = np.arange(n)
+        for name in ("lam", "beta", "x", "z"):
+            setattr(self, name, np.asarray(getattr(self, name), dtype=float))
+        self.use = np.asarray(self.use, dtype=bool)
+        self.point = np.asarray(self.point, dtype=object)
+
+    def __len__(self) -> int:
+        return len(self.point)
+
+
+def empty_table(n: int = 0) -> pd.DataFrame:
+    data = {c: pd.Series([""] * n, dtype=object) for c in TEXT_COLUMNS}
+    data["use"] = pd.Series([True] * n, dtype=bool)
+    return pd.DataFrame(data)
+
+
+def parse_number(text) -> float:
+    """A length as typed: decimal point or comma; raises ValueError quoting the text."""
+    if isinstance(text, bool):
+        raise ValueError(f"{text!r} is not a number")
+    if isinstance(text, (int, float)):
+        value = float(text)
+    else:
+        t = str(text).strip().replace("\u2212", "-").replace(",", ".").replace(" ", "")
+        if not t:
+            raise ValueError("empty")
+        if not _NUMBER.match(t):
+            raise ValueError(f"{text!r} is not a number")
+        value = float(t)
+    if not math.isfinite(value):
+        raise ValueError(f"{text!r} is not a finite number")
+    return value
+
+
+def parse_use(text) -> bool:
+    if isinstance(text, (bool, np.bool_)):
+        return bool(text)
+    if isinstance(text, (int, float)) and not (isinstance(text, float) and math.isnan(text)):
+        return bool(text)
+    t = "" if text is None or (isinstance(text, float) and math.isnan(text)) else str(text)
+    t = t.strip().lower()
+    if t in _TRUE:
+        return True
+    if t in _FALSE:
+        return False
+    raise ValueError(f"{text!r} is not yes/no")
+
+
+def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
+    """The value of one typed cell; raises ValueError/AngleError with a message for the person."""
+    if column == "point":
+        name = "" if text is None else str(text).strip()
+        if not name:
+            raise ValueError("the point has no name")
+        return name
+    if column == "lam":
+        return parse_angle(text, settings.angle_unit)
+    if column == "beta":
+        value = parse_angle(text, settings.angle_unit)
+        if settings.vertical == "zenith":
+            value = zenith_to_elevation(value)
+        if not -90.0 < value < 90.0:
+            raise ValueError(f"vertical angle {text!r} is not between −90° and +90°")
+        return value
+    if column in ("x", "z"):
+        return parse_number(text)
+    if column == "use":
+        return parse_use(text)
+    raise KeyError(column)
+
+
+def _blank(value) -> bool:
+    return value is None or (isinstance(value, float) and math.isnan(value)) or str(value).strip() == ""
+
+
+@dataclass
+class FieldBook:
+    """Typed tables per base end, focal lengths, settings and the project's description."""
+
+    stations: dict[str, pd.DataFrame] = field(default_factory=dict)
+    focal: dict[str, float] = field(default_factory=dict)
+    settings: Settings = field(default_factory=Settings)
+    meta: dict[str, str] = field(default_factory=dict)  # name, operator, date, camera, notes
+
+    def copy(self) -> FieldBook:
+        return FieldBook(
+            {k: v.copy() for k, v in self.stations.items()},
+            dict(self.focal),
+            Settings(**asdict(self.settings)),
+            dict(self.meta),
+        )
+
+    def observations(self) -> tuple[dict[str, Observations], list[Problem]]:
+        """Numbers for the solver, and every problem found (rows with problems are left out)."""
+        problems: list[Problem] = [Problem("", -1, "", "settings", "", m)
+                                   for m in self.settings.validate()]
+        result: dict[str, Observations] = {}
+        for st in STATIONS:
+            if st not in self.stations:
+                continue
+            obs, probs = _station_observations(st, self.stations[st], self.focal.get(st),
+                                               self.settings)
+            problems.extend(probs)
+            if obs is not None:
+                result[st] = obs
+        return result, problems
+
+    def checked_observations(self, source: str = "") -> dict[str, Observations]:
+        """Observations, or ``FieldBookError`` listing every problem (the command line's way)."""
+        obs, problems = self.observations()
+        if problems:
+            raise FieldBookError(str(problems[0]), problems, source)
+        if not obs:
+            raise FieldBookError("the field book has no station with points", [], source)
+        return obs
+
+
+def _station_observations(st, table, f, settings):
+    problems = []
+    label = {"lam": "λ", "beta": "β"}
+    focal_ok = isinstance(f, (int, float)) and not isinstance(f, bool) and math.isfinite(f) and f > 0
+    if not focal_ok:
+        problems.append(Problem(st, -1, "", f"focal_{st}", str(f),
+                                "the focal length must be a positive number of mm"))
+    cols = {c: table[c].tolist() if c in table else [""] * len(table) for c in COLUMNS}
+    if "use" not in table:
+        cols["use"] = [True] * len(table)
+    keep = {c: [] for c in COLUMNS}
+    rows = []
+    seen: dict[str, int] = {}
+    for i in range(len(table)):
+        texts = {c: cols[c][i] for c in COLUMNS}
+        if all(_blank(texts[c]) for c in TEXT_COLUMNS):
+            continue  # an empty row is not a mistake
+        point = "" if _blank(texts["point"]) else str(texts["point"]).strip()
+        values, bad = {}, False
+        for c in COLUMNS:
+            try:
+                values[c] = parse_cell(c, texts[c], settings)
+            except (ValueError, AngleError) as exc:
+                bad = True
+                text = "" if _blank(texts[c]) else str(texts[c])
+                msg = str(exc) if text else f"{label.get(c, c)} is empty"
+                problems.append(Problem(st, i, point, c, text, msg))
+        if point and point in seen:
+            bad = True
+            problems.append(Problem(st, i, point, "point", point,
+                                    f"point {point!r} is already in row {seen[point] + 1}"))
+        elif point:
+            seen[point] = i
+        if bad:
+            continue
+        rows.append(i)
+        for c in COLUMNS:
+            keep[c].append(values[c])
+    if not focal_ok or not rows:
+        return None, problems
+    obs = Observations(st, keep["point"], keep["lam"], keep["beta"], keep["x"], keep["z"],
+                       keep["use"], float(f), np.asarray(rows, dtype=int))
+    return obs, problems
+
+
+def table_from_values(point, lam, beta, x, z, use=None, angle_fmt=None) -> pd.DataFrame:
+    """A typed table from numbers (for synthetic books and imports): angles as text."""
+    fmt = angle_fmt or (lambda a: f"{a:.8f}")
+    n = len(point)
+    use = [True] * n if use is None else [bool(u) for u in use]
+    return pd.DataFrame({
+        "point": pd.Series([str(p) for p in point], dtype=object),
+        "lam": pd.Series([fmt(a) for a in lam], dtype=object),
+        "beta": pd.Series([fmt(a) for a in beta], dtype=object),
+        "x": pd.Series([f"{v:.4f}" for v in x], dtype=object),
+        "z": pd.Series([f"{v:.4f}" for v in z], dtype=object),
+        "use": pd.Series(use, dtype=bool),
+    })

@@ -1,0 +1,123 @@
+"""Direction cosines (1), theoretical image coordinates and the exact partial derivatives (3).
+
+Conventions are those of SPEC §2: object frame X east, Y north, Z up; the object direction to a
+point is ``d = (sin λ, cos λ, tan β)``; the camera rows are ``M = R_y(κ)·R_x(ω)·R_z(α)``.
+All angles here are radians, lengths millimetres; every function is vectorised over points.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def rotation(alpha: float, omega: float, kappa: float) -> np.ndarray:
+    """Rows (a1 b1 c1), (a2 b2 c2), (a3 b3 c3) of (1): x axis, optical axis, z axis."""
+    sa, ca = np.sin(alpha), np.cos(alpha)
+    so, co = np.sin(omega), np.cos(omega)
+    sk, ck = np.sin(kappa), np.cos(kappa)
+    return np.array([
+        [ca * ck - sa * so * sk, -sa * ck - ca * so * sk, co * sk],
+        [sa * co, ca * co, so],
+        [-ca * sk - sa * so * ck, sa * sk - ca * so * ck, co * ck],
+    ])
+
+
+def angles_from_matrix(m: np.ndarray) -> tuple[float, float, float]:
+    """α, ω, κ (radians) back from the matrix: ω = asin c2, α = atan2(a2, b2), κ = atan2(c1, c3)."""
+    omega = float(np.arcsin(np.clip(m[1, 2], -1.0, 1.0)))
+    alpha = float(np.arctan2(m[1, 0], m[1, 1]))
+    kappa = float(np.arctan2(m[0, 2], m[2, 2]))
+    return alpha, omega, kappa
+
+
+def directions(lam: np.ndarray, beta: np.ndarray) -> np.ndarray:
+    """Object directions d = (sin λ, cos λ, tan β), shape (n, 3)."""
+    return np.column_stack([np.sin(lam), np.cos(lam), np.tan(beta)])
+
+
+def project(theta, lam, beta, f):
+    """Theoretical coordinates (1): x° = f N1/Y*, z° = f N3/Y*, with Y* = N2.
+
+    Returns ``x0, z0, ystar``; the caller decides what Y* ≤ 0 (behind the camera) means.
+    """
+    m = rotation(*theta)
+    n = directions(lam, beta) @ m.T
+    ystar = n[:, 1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return f * n[:, 0] / ystar, f * n[:, 2] / ystar, ystar
+
+
+def jacobian(theta, lam, beta, f, x0, z0, ystar):
+    """∂(x°, z°)/∂(α, ω, κ) by (3) with the misprints corrected (SPEC §4, §6).
+
+    ``x0, z0`` are the *computed* coordinates, which makes the derivatives exact. Returns
+    ``jx, jz`` of shape (n, 3), columns α, ω, κ.
+    """
+    alpha, omega, kappa = theta
+    (a1, b1, _c1), (a2, b2, c2), (a3, b3, _c3) = rotation(alpha, omega, kappa)
+    sl, cl = np.sin(lam), np.cos(lam)
+    tb = np.tan(beta)
+    d2 = b2 * sl - a2 * cl
+    dx_da = (f * (b1 * sl - a1 * cl) - x0 * d2) / ystar
+    dz_da = (f * (b3 * sl - a3 * cl) - z0 * d2) / ystar
+    g = (c2 * np.cos(lam - alpha) - np.cos(omega) * tb) / ystar
+    dx_dw = x0 * g - f * np.sin(kappa)
+    dz_dw = z0 * g - f * np.cos(kappa)
+    jx = np.column_stack([dx_da, dx_dw, z0])
+    jz = np.column_stack([dz_da, dz_dw, -x0])
+    return jx, jz
+
+
+def jacobian_observations(theta, lam, beta, f, x0, z0, ystar):
+    """∂(x°, z°)/∂(λ, β): how a theodolite error moves the theoretical point (for weights)."""
+    m = rotation(*theta)
+    dl = np.column_stack([np.cos(lam), -np.sin(lam), np.zeros_like(lam)]) @ m.T
+    sec2 = 1.0 / np.cos(beta) ** 2
+    dx_dl = (f * dl[:, 0] - x0 * dl[:, 1]) / ystar
+    dz_dl = (f * dl[:, 2] - z0 * dl[:, 1]) / ystar
+    dx_db = (f * m[0, 2] - x0 * m[1, 2]) * sec2 / ystar
+    dz_db = (f * m[2, 2] - z0 * m[1, 2]) * sec2 / ystar
+    return dx_dl, dx_db, dz_dl, dz_db
+
+
+# --- The simplified cases (4)-(7), with the misprints of (4)-(6) corrected -----------------------
+
+def convergent_project(alpha, lam, beta, f):
+    """(4) with ω = κ = 0: x° = f tg(λ − α), z° = f tg β sec(λ − α)."""
+    u = lam - alpha
+    c = np.cos(u)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return f * np.tan(u), f * np.tan(beta) / c, c
+
+
+def convergent_jacobian(alpha, lam, f, x0, z0):
+    """(5): ∂x/∂α = −f sec²(λ − α), ∂z/∂α = −x z / f."""
+    return -f / np.cos(lam - alpha) ** 2, -x0 * z0 / f
+
+
+def quick_dalpha(alpha, lam, f, x, z, x0, z0):
+    """(6): the correction of the skew angle one point alone suggests, from x and from z.
+
+    dα = (x° − x) cos²(λ − α) / f, and dα = f (z° − z) / (x z) (NaN where x z ≈ 0).
+    """
+    from_x = (x0 - x) * np.cos(lam - alpha) ** 2 / f
+    xz = x * z
+    with np.errstate(divide="ignore", invalid="ignore"):
+        from_z = np.where(np.abs(xz) > 1e-9, f * (z0 - z) / xz, np.nan)
+    return from_x, from_z
+
+
+def convergent_parallax(lam_l, alpha_l, lam_r, alpha_r, f):
+    """(4): p° = f sin(λL − λR − αL + αR) / (cos(λL − αL) cos(λR − αR)), equal focal lengths."""
+    return f * np.sin(lam_l - lam_r - alpha_l + alpha_r) / (
+        np.cos(lam_l - alpha_l) * np.cos(lam_r - alpha_r))
+
+
+def base_normal_parallax(lam_l, lam_r, f):
+    """(7): p° = f sin γ / (cos λL cos λR), γ = λL − λR, angles counted from the base normal."""
+    return f * np.sin(lam_l - lam_r) / (np.cos(lam_l) * np.cos(lam_r))
+
+
+def to_base_frame(lam_deg, base_azimuth_deg):
+    """λ_base = λ − (θ_B − 90°): directions counted from the normal to the base (SPEC §5)."""
+    return lam_deg - (base_azimuth_deg - 90.0)
