@@ -154,7 +154,9 @@ def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
 
 
 def _blank(value) -> bool:
-    return value is None or (isinstance(value, float) and math.isnan(value)) or str(value).strip() == ""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return True
+    return str(value).strip() == ""
 
 
 @dataclass
@@ -176,8 +178,7 @@ class FieldBook:
 
     def observations(self) -> tuple[dict[str, Observations], list[Problem]]:
         """Numbers for the solver, and every problem found (rows with problems are left out)."""
-        problems: list[Problem] = [Problem("", -1, "", "settings", "", m)
-                                   for m in self.settings.validate()]
+        problems = [Problem("", -1, "", "settings", "", m) for m in self.settings.validate()]
         result: dict[str, Observations] = {}
         for st in STATIONS:
             if st not in self.stations:
@@ -202,7 +203,8 @@ class FieldBook:
 def _station_observations(st, table, f, settings):
     problems = []
     label = {"lam": "λ", "beta": "β"}
-    focal_ok = isinstance(f, (int, float)) and not isinstance(f, bool) and math.isfinite(f) and f > 0
+    focal_ok = (isinstance(f, (int, float)) and not isinstance(f, bool)
+                and math.isfinite(f) and f > 0)
     if not focal_ok:
         problems.append(Problem(st, -1, "", f"focal_{st}", str(f),
                                 "the focal length must be a positive number of mm"))

@@ -248,7 +248,7 @@ def _results(images, model, frame, theta, blocks, a, r, cond, status, it, sigma_
     message = (f"converged in {it} iterations" if status == CONVERGED
                else f"did not converge in {it} iterations")
     out, offset = {}, 0
-    for img, (_a, _r, x0u, z0u, _sx, _sz) in zip(images, blocks):
+    for img, (_a, _r, x0u, z0u, _sx, _sz) in zip(images, blocks, strict=True):
         m = int(img.use.sum())
         rx, rz = red[offset:offset + m], red[offset + m:offset + 2 * m]
         wx, wz = w_all[offset:offset + m], w_all[offset + m:offset + 2 * m]

@@ -1,0 +1,1 @@
+"""PhotoTheo application: the Qt window, plots, reports and the command line."""

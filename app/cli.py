@@ -1,0 +1,193 @@
+"""The command line (SPEC §8): ``phototheo solve`` and ``phototheo gui``.
+
+Exit codes: 0 solved, 1 a solution did not converge, 2 bad input (one line on stderr naming the
+file, point and column), 3 an unexpected internal error (one line, no traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from core import __version__
+from core.angles import UNITS, parse_angle
+from core.errors import AngleError, PhotoTheoError
+from core.fieldbook import FRAMES, MODELS, VERTICALS
+
+EXIT_OK, EXIT_NOT_CONVERGED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+class UsageError(Exception):
+    pass
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, not argparse's usage block
+        raise UsageError(message)
+
+
+def _positive(text: str) -> float:
+    try:
+        value = float(text.replace(",", "."))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of mm") from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"{text!r} must be positive")
+    return value
+
+
+def _angle(text: str) -> float:
+    try:
+        return parse_angle(text, "deg")
+    except AngleError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="phototheo", description="Angular exterior orientation of phototheodolite "
+                "images from measured control directions.")
+    p.add_argument("--version", action="version", version=f"phototheo {__version__}")
+    sub = p.add_subparsers(dest="command")
+    s = sub.add_parser("solve", help="solve field books and print the orientation")
+    s.add_argument("files", nargs="+", metavar="FILE",
+                   help="project file or field book (.csv, .xlsx)")
+    s.add_argument("--model", choices=MODELS)
+    s.add_argument("--frame", choices=FRAMES)
+    s.add_argument("--base-azimuth", type=_angle, metavar="ANGLE",
+                   help="direction angle of the base from L to R (for --frame base)")
+    s.add_argument("--focal", type=_positive, metavar="MM")
+    s.add_argument("--focal-left", type=_positive, metavar="MM")
+    s.add_argument("--focal-right", type=_positive, metavar="MM")
+    s.add_argument("--angles", choices=UNITS, help="how bare numbers are read and angles shown")
+    s.add_argument("--vertical", choices=VERTICALS, help="vertical angles as elevation or zenith")
+    s.add_argument("--sigma-xz", type=_positive, metavar="UM", help="a-priori σ of x, z (µm)")
+    s.add_argument("--sigma-dir", type=float, metavar="ARCSEC", help="a-priori σ of directions (″)")
+    s.add_argument("--weighted", action="store_true", help="weights from the a-priori σ (SPEC §7)")
+    s.add_argument("--json", action="store_true", help="print one JSON object (array for several)")
+    s.add_argument("--report", metavar="OUT", help="write an orientation report (.pdf or .html)")
+    s.add_argument("--xlsx", metavar="OUT", help="write the tables to an .xlsx workbook")
+    s.add_argument("--lang", choices=("en", "ru"), default="en", help="language of the report")
+    g = sub.add_parser("gui", help="open the window")
+    g.add_argument("file", nargs="?", metavar="FILE")
+    g.add_argument("--screenshot", metavar="OUT.png", help="save the solved window and exit")
+    g.add_argument("--lang", choices=("en", "ru"))
+    return p
+
+
+def _apply_options(fb, args) -> None:
+    st = fb.settings
+    for opt, attr in (("model", "model"), ("frame", "frame"), ("angles", "angle_unit"),
+                      ("vertical", "vertical"), ("base_azimuth", "base_azimuth"),
+                      ("sigma_xz", "sigma_xz_um"), ("sigma_dir", "sigma_dir_arcsec")):
+        value = getattr(args, opt)
+        if value is not None:
+            setattr(st, attr, value)
+    if args.weighted:
+        st.weighted = True
+    if args.focal is not None and (args.focal_left or args.focal_right):
+        raise UsageError("give either --focal or --focal-left/--focal-right, not both")
+    for station, value in (("L", args.focal_left), ("R", args.focal_right)):
+        if value is not None:
+            fb.focal[station] = value
+    if args.focal is not None:
+        fb.focal = {s: args.focal for s in fb.stations}
+    if args.frame == "base" and args.base_azimuth is None and fb.settings.frame != "base":
+        raise UsageError("--frame base needs --base-azimuth ANGLE")
+
+
+def _out_path(template: str, src: Path, many: bool) -> Path:
+    out = Path(template)
+    return out.with_name(f"{out.stem}_{src.stem}{out.suffix}") if many else out
+
+
+def _solve_one(path: Path, args, many: bool):
+    from core import io
+    from core.errors import FieldBookError
+    from core.solver import BEHIND, CONVERGED, SINGULAR, solve
+
+    fb = io.load(path)
+    _apply_options(fb, args)
+    obs = fb.checked_observations(str(path))
+    sol = solve(obs, fb.settings)
+    for r in sol.images.values():
+        if r.status < 0 or r.status in (BEHIND, SINGULAR):
+            raise FieldBookError(f"image {r.station}: {r.message}", source=str(path))
+    code = EXIT_OK if all(r.status == CONVERGED for r in sol.images.values()) \
+        else EXIT_NOT_CONVERGED
+    if args.report or args.xlsx:
+        from app.report import export
+        for out in (args.report, args.xlsx):
+            if out:
+                export(_out_path(out, path, many), fb, sol, lang=args.lang)
+    return fb, sol, code
+
+
+def _cmd_solve(args) -> int:
+    from app.textsummary import summary
+    from core.serialize import solution_to_dict
+
+    if args.report and Path(args.report).suffix.lower() not in (".pdf", ".html", ".htm"):
+        raise UsageError(f"--report {args.report}: the report is .pdf or .html")
+    if args.xlsx and Path(args.xlsx).suffix.lower() != ".xlsx":
+        raise UsageError(f"--xlsx {args.xlsx}: the workbook must end in .xlsx")
+    many = len(args.files) > 1
+    results, worst, texts = [], EXIT_OK, []
+    for name in args.files:
+        path = Path(name)
+        try:
+            fb, sol, code = _solve_one(path, args, many)
+        except PhotoTheoError as exc:
+            one = exc.one_line() if hasattr(exc, "one_line") else f"{path}: {exc}"
+            print(f"phototheo: {one}", file=sys.stderr)
+            worst = max(worst, EXIT_BAD_INPUT)
+            continue
+        if code == EXIT_NOT_CONVERGED:
+            bad = [r for r in sol.images.values() if not r.success]
+            print(f"phototheo: {path}: image {bad[0].station}: {bad[0].message}", file=sys.stderr)
+        worst = max(worst, code)
+        results.append(solution_to_dict(sol, str(path)) if args.json else None)
+        texts.append(summary(fb, sol, str(path)))
+    if args.json:
+        data = results if many else (results[0] if results else None)
+        if data is not None:
+            print(json.dumps(data, ensure_ascii=False, indent=1, allow_nan=False))
+    else:
+        print("\n\n".join(texts))
+    return worst
+
+
+def _cmd_gui(args) -> int:
+    from app.gui import run
+
+    return run(args.file, args.screenshot, args.lang)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        if args.command is None:
+            args = parser.parse_args(["gui", *argv])
+        if args.command == "solve":
+            return _cmd_solve(args)
+        return _cmd_gui(args)
+    except UsageError as exc:
+        print(f"phototheo: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except PhotoTheoError as exc:
+        print(f"phototheo: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return EXIT_OK
+    except Exception as exc:  # noqa: BLE001 — the promise is: never a traceback
+        print(f"phototheo: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())

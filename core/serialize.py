@@ -1,0 +1,56 @@
+"""The solution as the JSON object of SPEC §8 (keys may be added, never renamed)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def _num(v):
+    if v is None:
+        return None
+    v = float(v)
+    return v if math.isfinite(v) else None
+
+
+def image_to_dict(r) -> dict:
+    pts = []
+    for row in r.points.to_dict("records"):
+        pts.append({"point": str(row["point"]), "x": _num(row["x"]), "z": _num(row["z"]),
+                    "x0": _num(row["x0"]), "z0": _num(row["z0"]),
+                    "v_x": _num(row["v_x"]), "v_z": _num(row["v_z"]),
+                    "r_x": _num(row["r_x"]), "r_z": _num(row["r_z"]),
+                    "w_x": _num(row["w_x"]), "w_z": _num(row["w_z"]),
+                    "outlier": bool(row["outlier"]), "used": bool(row["used"])})
+    chi2 = None
+    if r.chi2 is not None:
+        chi2 = {"statistic": r.chi2.statistic, "dof": r.chi2.dof, "lower": r.chi2.lower,
+                "upper": r.chi2.upper, "level": r.chi2.level, "passed": r.chi2.passed}
+    corr = np.asarray(r.corr, dtype=float)
+    return {
+        "alpha_deg": _num(r.alpha_deg), "omega_deg": _num(r.omega_deg),
+        "kappa_deg": _num(r.kappa_deg),
+        "sigma_arcsec": {k: _num(v) for k, v in r.sigma_arcsec.items()} or
+        {"alpha": None, "omega": None, "kappa": None},
+        "sigma0_mm": _num(r.sigma0_mm), "sigma_apriori_mm": _num(r.sigma_apriori_mm),
+        "dof": int(r.dof), "iterations": int(r.iterations), "converged": bool(r.converged),
+        "status": int(r.status), "message": r.message, "focal_mm": _num(r.f),
+        "condition": _num(r.cond), "chi2_test": chi2,
+        "correlation": [[_num(v) for v in row] for row in corr] if corr.size else None,
+        "points": pts,
+    }
+
+
+def solution_to_dict(sol, source: str = "") -> dict:
+    out = {"model": sol.model, "frame": sol.frame}
+    if source:
+        out["file"] = source
+    if sol.frame == "base":
+        out["base_azimuth_deg"] = _num(sol.base_azimuth)
+    out["images"] = {st: image_to_dict(r) for st, r in sol.images.items()}
+    out["parallax"] = [{"point": str(row["point"]), "p": _num(row["p"]), "p0": _num(row["p0"]),
+                        "v_p": _num(row["v_p"]), "used": bool(row["used"])}
+                       for row in sol.parallax.to_dict("records")]
+    out["skipped"] = [str(p) for p in sol.skipped]
+    return out

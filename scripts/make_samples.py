@@ -1,0 +1,58 @@
+"""Write the bundled example field books from a known truth (kept beside them for the tests).
+
+Run: ``python scripts/make_samples.py``. Seeds are fixed, so the files only change when this
+script does. Zeiss Photheo 19/1318: f = 190 mm, 13×18 cm plates; image noise 5 µm, theodolite 3″.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from core import io
+from core.synth import synthetic_pair
+
+OUT = Path(__file__).resolve().parent.parent / "resources" / "samples"
+
+SAMPLES = [
+    # name, model, seed, points, base (m), base azimuth (°), focal lengths, description
+    ("general_pair", "general", 11, 12, 64.0, 73.5, (190.12, 189.87),
+     "Quarry face, base 1: general case, small tilt and swing"),
+    ("convergent_pair", "convergent", 12, 10, 48.0, 118.25, (190.0, 190.0),
+     "Dam wall, convergent axes, horizontal"),
+    ("uniform_pair", "uniform", 13, 9, 85.0, 301.0, (190.0, 190.0),
+     "Landslide slope, both axes deviated by one skew angle"),
+]
+
+
+def main() -> None:
+    OUT.mkdir(parents=True, exist_ok=True)
+    for name, model, seed, n, base, az, focal, title in SAMPLES:
+        fb, truth = synthetic_pair(seed, n, model, f=focal, base=base, base_azimuth=az)
+        fb.meta.update({"name": title, "operator": "I. I. Ivanov", "date": "2026-06-15"})
+        io.write_csv(fb, OUT / f"{name}.csv")
+        (OUT / f"{name}.truth.json").write_text(json.dumps(truth, indent=1) + "\n")
+        if name == "general_pair":
+            io.save_project(fb, OUT / f"example{io.PROJECT_SUFFIX}")
+            write_russian_excel_csv(fb, OUT / "general_pair_ru.csv")
+        print(f"wrote {name}: {n} points, model {model}")
+
+
+def write_russian_excel_csv(fb, path: Path) -> None:
+    """The same book as Russian Excel saves it: cp1251, ';' separators, decimal commas."""
+    table = io.wide_table(fb)
+    for c in table.columns:
+        if c[0] in "xz":
+            table[c] = table[c].str.replace(".", ",", regex=False)
+    lines = [f"# focal_{s}: {str(f).replace('.', ',')}" for s, f in fb.focal.items()]
+    lines += [f"# model: {fb.settings.model}",
+              f"# sigma_xz_um: {str(fb.settings.sigma_xz_um).replace('.', ',')}",
+              f"# sigma_dir_arcsec: {str(fb.settings.sigma_dir_arcsec).replace('.', ',')}"]
+    lines += [f"# name: {fb.meta['name']} (русская таблица)", "# operator: И. И. Иванов"]
+    lines.append(";".join(table.columns))
+    lines += [";".join(map(str, row)) for row in table.itertuples(index=False)]
+    path.write_bytes(("\r\n".join(lines) + "\r\n").encode("cp1251"))
+
+
+if __name__ == "__main__":
+    main()
