@@ -1,0 +1,361 @@
+"""Plots of a solution, drawn on a given matplotlib ``Figure``.
+
+The window, the report and the tests share these functions, so none of them touches pyplot (no
+global state, safe in a worker thread and headless): each one clears the figure and draws on it.
+
+Scatters that stand for points are pickable (``picker=5``) and carry ``point_names`` (list[str])
+and ``station`` ("L", "R" or None) as attributes, so the window can do
+``event.artist.point_names[event.ind[0]]`` in its ``pick_event`` handler. ``selected`` is a
+``(station, point)`` tuple to ring. Images that failed show their message instead of data.
+"""
+
+from __future__ import annotations
+
+import math
+import textwrap
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch, Rectangle
+
+from core.angles import format_dms
+
+PLATE_X, PLATE_Z = 90.0, 65.0  # half sizes of a 13×18 cm plate, mm
+MU = 1000.0  # µm per mm
+
+COLOR_USED = "#1f5fa8"
+COLOR_OUTLIER = "#d62728"
+COLOR_EXCLUDED = "#9a9a9a"
+COLOR_SELECTED = "#ff9900"
+
+STRINGS = {
+    "en": {
+        "L": "left image", "R": "right image",
+        "vectors": "Residual vectors, {image}", "exag": "vectors ×{factor}",
+        "plate_x": "x, mm", "plate_z": "z, mm",
+        "per_point": "Residuals v_x, v_z per point, {image}", "resid_um": "residual, µm",
+        "point": "point", "band": "±3σ₀", "v_x": "v_x", "v_z": "v_z",
+        "angles": "Exterior orientation α, ω, κ with σ, {image}",
+        "deviation": "deviation from the estimate, ″", "fixed": "fixed by the model",
+        "parallax": "Longitudinal parallax residuals v_p = p° − p", "v_p_um": "v_p, µm",
+        "no_parallax": "no points on both images", "no_images": "no images",
+        "used": "used", "excluded": "excluded", "outlier": "outlier",
+        "sigma": "±σ", "sigma3": "±3σ",
+    },
+    "ru": {
+        "L": "левый снимок", "R": "правый снимок",
+        "vectors": "Векторы поправок, {image}", "exag": "векторы ×{factor}",
+        "plate_x": "x, мм", "plate_z": "z, мм",
+        "per_point": "Поправки v_x, v_z по точкам, {image}", "resid_um": "поправка, мкм",
+        "point": "точка", "band": "±3σ₀", "v_x": "v_x", "v_z": "v_z",
+        "angles": "Элементы внешнего ориентирования α, ω, κ с σ, {image}",
+        "deviation": "отклонение от оценки, ″", "fixed": "фиксирован моделью",
+        "parallax": "Поправки продольного параллакса v_p = p° − p", "v_p_um": "v_p, мкм",
+        "no_parallax": "нет точек на обоих снимках", "no_images": "нет снимков",
+        "used": "используется", "excluded": "исключена", "outlier": "грубая ошибка",
+        "sigma": "±σ", "sigma3": "±3σ",
+    },
+}
+
+
+def tr(key: str, lang: str = "en", **kw) -> str:
+    """The label ``key`` in ``lang`` (English for an unknown language)."""
+    table = STRINGS.get(lang, STRINGS["en"])
+    text = table.get(key, STRINGS["en"].get(key, key))
+    return text.format(**kw) if kw else text
+
+
+def _stations(solution) -> list[str]:
+    return [s for s in ("L", "R") if s in solution.images]
+
+
+def _nice(value: float) -> float:
+    """1, 2 or 5 × 10^k nearest below ``value`` (a factor or a bar length people can read)."""
+    if not (value > 0 and math.isfinite(value)):
+        return 1.0
+    exp = math.floor(math.log10(value))
+    base = value / 10 ** exp
+    step = 5 if base >= 5 else 2 if base >= 2 else 1
+    return step * 10.0 ** exp
+
+
+def _fmt_factor(factor: float) -> str:
+    return f"{factor:.0f}" if factor >= 1 else f"{factor:g}"
+
+
+def _failed(ax, result) -> None:
+    """The image's message in place of the data, so a failure is read, not hidden."""
+    text = "\n".join(textwrap.wrap(result.message or "failed", 42)) or "?"
+    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes,
+            color=COLOR_OUTLIER, fontsize=10, wrap=True)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
+def _message(fig, text: str):
+    ax = fig.add_subplot(1, 1, 1)
+    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, color="#555555")
+    ax.set_axis_off()
+    return [ax]
+
+
+def _kinds(points) -> np.ndarray:
+    """'used', 'outlier' or 'excluded' per row of a points table."""
+    used = points["used"].to_numpy(bool)
+    out = points["outlier"].to_numpy(bool)
+    return np.where(~used, "excluded", np.where(out, "outlier", "used"))
+
+
+_STYLE = {
+    "used": dict(s=22, c=COLOR_USED, zorder=3),
+    "outlier": dict(s=60, c=COLOR_OUTLIER, zorder=4),
+    "excluded": dict(s=26, facecolors="none", edgecolors=COLOR_EXCLUDED, linewidths=1.2, zorder=2),
+}
+
+
+def _scatter_points(ax, x, y, names, station, kinds, marker="o", label_prefix=None, lang="en"):
+    """One pickable scatter per kind, each carrying its own ``point_names``; returns them."""
+    artists = []
+    for kind in ("used", "outlier", "excluded"):
+        sel = kinds == kind
+        ok = sel & np.isfinite(x) & np.isfinite(y)
+        if not ok.any():
+            continue
+        label = tr(kind, lang) if label_prefix is None else f"{label_prefix} ({tr(kind, lang)})"
+        sc = ax.scatter(x[ok], y[ok], marker=marker, picker=5, label=label, **_STYLE[kind])
+        sc.point_names = [str(n) for n in np.asarray(names)[ok]]
+        sc.station = station
+        artists.append(sc)
+    return artists
+
+
+def _ring(ax, x, y, names, station, selected) -> None:
+    if not selected or selected[0] != station:
+        return
+    hit = [i for i, n in enumerate(names) if str(n) == str(selected[1])]
+    if hit and math.isfinite(x[hit[0]]) and math.isfinite(y[hit[0]]):
+        ax.scatter([x[hit[0]]], [y[hit[0]]], s=240, facecolors="none",
+                   edgecolors=COLOR_SELECTED, linewidths=2.2, zorder=5)
+
+
+def auto_exaggeration(solution) -> float:
+    """Scale so that the largest residual vector of used points is ~10% of the plate width."""
+    longest = 0.0
+    for r in solution.images.values():
+        if not r.success or r.points.empty:
+            continue
+        p = r.points[r.points["used"]]
+        length = np.hypot(p["v_x"].to_numpy(float), p["v_z"].to_numpy(float))
+        length = length[np.isfinite(length)]
+        if length.size:
+            longest = max(longest, float(length.max()))
+    if longest <= 0:
+        return 1.0
+    return _nice(0.1 * 2 * PLATE_X / longest)
+
+
+def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exaggeration=None):
+    """One axes per image: plate frame, points, residual vectors (v_x, v_z) exaggerated."""
+    fig.clear()
+    stations = _stations(solution)
+    if not stations:
+        return _message(fig, tr("no_images", lang))
+    factor = exaggeration or auto_exaggeration(solution)
+    axes = list(fig.subplots(1, len(stations), squeeze=False)[0])
+    for ax, st in zip(axes, stations, strict=False):
+        r = solution.images[st]
+        ax.set_title(tr("vectors", lang, image=tr(st, lang)) + "\n"
+                     + tr("exag", lang, factor=_fmt_factor(factor)), fontsize=9)
+        if not r.success:
+            _failed(ax, r)
+            continue
+        p = r.points
+        x, z = p["x"].to_numpy(float), p["z"].to_numpy(float)
+        vx, vz = p["v_x"].to_numpy(float), p["v_z"].to_numpy(float)
+        names = p["point"].astype(str).tolist()
+        kinds = _kinds(p)
+        # The plate, or the points' extent if they fall outside it (a wrong plate or a typo).
+        finite = np.isfinite(x) & np.isfinite(z)
+        hx = max(PLATE_X, float(np.abs(x[finite]).max(initial=0)) * 1.05)
+        hz = max(PLATE_Z, float(np.abs(z[finite]).max(initial=0)) * 1.05)
+        ax.add_patch(Rectangle((-PLATE_X, -PLATE_Z), 2 * PLATE_X, 2 * PLATE_Z, facecolor="#f6f6ef",
+                               edgecolor="#444444", linewidth=1.0, zorder=0))
+        ax.axhline(0, color="#cccccc", linewidth=0.6, zorder=0)
+        ax.axvline(0, color="#cccccc", linewidth=0.6, zorder=0)
+        for kind, color in (("used", COLOR_USED), ("outlier", COLOR_OUTLIER),
+                            ("excluded", COLOR_EXCLUDED)):
+            sel = (kinds == kind) & finite & np.isfinite(vx) & np.isfinite(vz)
+            if sel.any():
+                ax.quiver(x[sel], z[sel], vx[sel] * factor, vz[sel] * factor, angles="xy",
+                          scale_units="xy", scale=1, color=color, width=0.004, zorder=3)
+        _scatter_points(ax, x, z, names, st, kinds, lang=lang)
+        small = len(names) > 40  # keep labels legible on a busy plate
+        for xi, zi, name in zip(x, z, names, strict=True):
+            if math.isfinite(xi) and math.isfinite(zi):
+                ax.annotate(name, (xi, zi), xytext=(3, 3), textcoords="offset points",
+                            fontsize=5 if small else 7, color="#333333")
+        _ring(ax, x, z, names, st, selected)
+        _scale_bar(ax, factor, hx, hz)
+        ax.set_xlim(-hx * 1.04, hx * 1.04)
+        ax.set_ylim(-hz * 1.04, hz * 1.04)
+        ax.set_aspect("equal")
+        ax.set_xlabel(tr("plate_x", lang), fontsize=8)
+        ax.set_ylabel(tr("plate_z", lang), fontsize=8)
+        ax.tick_params(labelsize=7)
+    return axes
+
+
+def _scale_bar(ax, factor, hx, hz) -> None:
+    """A bar of a round number of µm at the bottom left, in the exaggerated scale."""
+    length_um = _nice(0.2 * hx / factor * MU)
+    length = length_um / MU * factor
+    x0, z0 = -hx * 0.95, -hz * 0.92
+    ax.plot([x0, x0 + length], [z0, z0], color="black", linewidth=2.5, solid_capstyle="butt")
+    ax.text(x0 + length / 2, z0 + hz * 0.03, f"{length_um:g} µm", ha="center", va="bottom",
+            fontsize=7)
+
+
+def _point_axis(ax, names, lang) -> None:
+    n = len(names)
+    step = max(1, math.ceil(n / 40))  # at most ~40 names under the axis
+    ax.set_xticks(range(0, n, step))
+    ax.set_xticklabels(names[::step], rotation=90 if n > 12 else 0, fontsize=6 if n > 40 else 7)
+    ax.set_xlim(-0.7, n - 0.3)
+    ax.set_xlabel(tr("point", lang), fontsize=8)
+
+
+def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
+    """v_x and v_z (µm) per point for each image, with the ±3σ0 band; outliers red."""
+    fig.clear()
+    stations = _stations(solution)
+    if not stations:
+        return _message(fig, tr("no_images", lang))
+    axes = list(fig.subplots(len(stations), 1, squeeze=False)[:, 0])
+    for ax, st in zip(axes, stations, strict=False):
+        r = solution.images[st]
+        ax.set_title(tr("per_point", lang, image=tr(st, lang)), fontsize=9)
+        if not r.success:
+            _failed(ax, r)
+            continue
+        p = r.points
+        names = p["point"].astype(str).tolist()
+        kinds = _kinds(p)
+        idx = np.arange(len(names), dtype=float)
+        band = 3 * r.sigma0_mm * MU
+        if math.isfinite(band):
+            ax.axhspan(-band, band, color="#2ca02c", alpha=0.12, label=tr("band", lang))
+        ax.axhline(0, color="#888888", linewidth=0.7)
+        vx, vz = p["v_x"].to_numpy(float) * MU, p["v_z"].to_numpy(float) * MU
+        ax.vlines(idx - 0.12, 0, vx, color="#bbbbbb", linewidth=0.8)
+        ax.vlines(idx + 0.12, 0, vz, color="#bbbbbb", linewidth=0.8)
+        _scatter_points(ax, idx - 0.12, vx, names, st, kinds, "o", tr("v_x", lang), lang)
+        _scatter_points(ax, idx + 0.12, vz, names, st, kinds, "s", tr("v_z", lang), lang)
+        if selected and selected[0] == st and str(selected[1]) in names:
+            i = names.index(str(selected[1]))  # both markers of the point: a column, not a ring
+            ax.axvspan(i - 0.4, i + 0.4, color=COLOR_SELECTED, alpha=0.25, zorder=0)
+        _point_axis(ax, names, lang)
+        ax.set_ylabel(tr("resid_um", lang), fontsize=8)
+        ax.tick_params(axis="y", labelsize=7)
+        ax.legend(handles=_legend_handles(lang, math.isfinite(band)), fontsize=6,
+                  loc="upper right", ncol=5, framealpha=0.8)
+    return axes
+
+
+def _legend_handles(lang, band):
+    """One entry per meaning (v_x, v_z, outlier, excluded, band), not per scatter."""
+    def mark(marker, markersize=5, **kw):
+        return Line2D([], [], linestyle="none", marker=marker, markersize=markersize, **kw)
+    handles = [mark("o", color=COLOR_USED, label=tr("v_x", lang)),
+               mark("s", color=COLOR_USED, label=tr("v_z", lang)),
+               mark("o", color=COLOR_OUTLIER, markersize=7, label=tr("outlier", lang)),
+               mark("o", markerfacecolor="none", markeredgecolor=COLOR_EXCLUDED,
+                    label=tr("excluded", lang))]
+    if band:
+        handles.append(Patch(color="#2ca02c", alpha=0.12, label=tr("band", lang)))
+    return handles
+
+
+def draw_angles(fig: Figure, solution, lang="en"):
+    """α, ω, κ of each image with ±σ and ±3σ bars around their own values.
+
+    The angles of L and R differ by tens of degrees while σ is seconds, so a common value axis
+    would hide σ entirely: each angle is its own row, the value is written in DMS, the bars are in
+    arc-seconds from the estimate, with the same x range for both images so σ compares.
+    """
+    fig.clear()
+    stations = _stations(solution)
+    if not stations:
+        return _message(fig, tr("no_images", lang))
+    axes = list(fig.subplots(1, len(stations), squeeze=False, sharex=True)[0])
+    widest = max((3 * s for r in solution.images.values() if r.success
+                  for s in r.sigma_arcsec.values() if s is not None and math.isfinite(s)),
+                 default=1.0)
+    for ax, st in zip(axes, stations, strict=False):
+        r = solution.images[st]
+        ax.set_title(tr("angles", lang, image=tr(st, lang)), fontsize=9)
+        if not r.success:
+            _failed(ax, r)
+            continue
+        rows = [("α", r.alpha_deg, r.sigma_arcsec.get("alpha")),
+                ("ω", r.omega_deg, r.sigma_arcsec.get("omega")),
+                ("κ", r.kappa_deg, r.sigma_arcsec.get("kappa"))]
+        labels = []
+        for i, (sym, value, sigma) in enumerate(rows):
+            y = len(rows) - 1 - i
+            labels.append(f"{sym} = {format_dms(value)}")
+            if sigma is None or not math.isfinite(sigma):
+                ax.scatter([0], [y], marker="o", s=30, facecolors="none",
+                           edgecolors=COLOR_EXCLUDED)
+                ax.text(widest * 0.05, y + 0.12, tr("fixed", lang), fontsize=7,
+                        color=COLOR_EXCLUDED)
+                continue
+            ax.errorbar([0], [y], xerr=[[3 * sigma], [3 * sigma]], fmt="none",
+                        ecolor="#9ecae1", elinewidth=6, capsize=0)
+            ax.errorbar([0], [y], xerr=[[sigma], [sigma]], fmt="o", color=COLOR_USED,
+                        ecolor=COLOR_USED, elinewidth=2, capsize=4, markersize=5)
+            ax.text(0, y + 0.18, f"σ = {sigma:.2f}″", ha="center", va="bottom", fontsize=7)
+        ax.set_yticks(range(len(rows) - 1, -1, -1))
+        ax.set_yticklabels(labels, fontsize=8)
+        ax.set_ylim(-0.6, len(rows) - 0.4)
+        ax.set_xlim(-widest * 1.15, widest * 1.15)
+        ax.axvline(0, color="#cccccc", linewidth=0.7, zorder=0)
+        ax.set_xlabel(tr("deviation", lang), fontsize=8)
+        ax.tick_params(axis="x", labelsize=7)
+    return axes
+
+
+def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
+    """v_p = p° − p per point on both images (µm); points not used on both are hollow."""
+    fig.clear()
+    ax = fig.add_subplot(1, 1, 1)
+    ax.set_title(tr("parallax", lang), fontsize=9)
+    par = solution.parallax
+    if par is None or par.empty:
+        ax.text(0.5, 0.5, tr("no_parallax", lang), ha="center", va="center",
+                transform=ax.transAxes, color="#555555")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        return [ax]
+    failed = [r for r in solution.images.values() if not r.success]
+    if failed:
+        _failed(ax, failed[0])
+        return [ax]
+    names = par["point"].astype(str).tolist()
+    vp = par["v_p"].to_numpy(float) * MU
+    used = par["used"].to_numpy(bool)
+    flagged = set()  # a point that is an outlier on either image is suspect in its parallax too
+    for r in solution.images.values():
+        flagged.update(r.outliers)
+    out = np.array([n in flagged for n in names], dtype=bool)
+    kinds = np.where(~used, "excluded", np.where(out, "outlier", "used"))
+    idx = np.arange(len(names), dtype=float)
+    ax.axhline(0, color="#888888", linewidth=0.7)
+    ax.vlines(idx, 0, vp, color="#bbbbbb", linewidth=0.8)
+    _scatter_points(ax, idx, vp, names, None, kinds, lang=lang)
+    if selected:
+        _ring(ax, idx, vp, names, None, (None, selected[1]))
+    _point_axis(ax, names, lang)
+    ax.set_ylabel(tr("v_p_um", lang), fontsize=8)
+    ax.tick_params(axis="y", labelsize=7)
+    return [ax]
