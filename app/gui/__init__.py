@@ -1,0 +1,59 @@
+"""The desktop window. ``run()`` is the command line's entry; Qt is imported only inside it, so
+``import app.gui`` stays light for the command-line tools."""
+
+from __future__ import annotations
+
+SCREENSHOT_SIZE = (1440, 900)
+
+
+def run(file: str | None = None, screenshot: str | None = None, lang: str | None = None) -> int:
+    """Open the window on ``file`` (or the bundled example); with ``screenshot`` save a picture
+    of the solved window there and return 0 without entering the event loop."""
+    import sys
+    from pathlib import Path
+
+    from PySide6.QtCore import QStandardPaths
+    from PySide6.QtWidgets import QApplication
+
+    from app import i18n
+    from app.model import Document, example_fieldbook
+
+    from .errors import ExceptHook
+    from .main_window import MainWindow
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    app.setOrganizationName("PhotoTheo")
+    app.setApplicationName("PhotoTheo")
+    recovery = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation)
+    document = Document(example_fieldbook(), None, recovery_dir=Path(recovery))
+    window = MainWindow(document)
+    language = lang or window.language or i18n.system_language()
+    window.set_language(language)
+    hook = ExceptHook(lambda: window)
+    if file:
+        if not window.open_file(file) and screenshot:
+            return 2
+    if screenshot:
+        return save_screenshot(window, screenshot)
+    hook.install()
+    window.show()
+    window.offer_recovery()
+    try:
+        return app.exec()
+    finally:
+        hook.uninstall()
+
+
+def save_screenshot(window, path: str) -> int:
+    from PySide6.QtWidgets import QApplication
+
+    window.resize(*SCREENSHOT_SIZE)
+    window.show()
+    window.solve_now()
+    QApplication.processEvents()
+    window.plots.redraw_all_now()
+    QApplication.processEvents()
+    ok = window.grab().save(str(path))
+    window.document.modified = False  # nothing was typed: closing must not ask
+    window.close()
+    return 0 if ok else 1

@@ -1,0 +1,106 @@
+"""Menus and the toolbar of the main window (built once, texts set by ``retranslate_actions``)."""
+
+from __future__ import annotations
+
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
+from PySide6.QtWidgets import QMessageBox, QStyle
+
+from app.i18n import LANGUAGES
+
+SP = QStyle.StandardPixmap
+
+
+def _action(window, key, slot, shortcut=None, icon=None):
+    action = QAction(window)
+    action.setObjectName(key)
+    if shortcut is not None:
+        action.setShortcut(shortcut)
+    if icon is not None:
+        action.setIcon(window.style().standardIcon(icon))
+    action.triggered.connect(lambda _checked=False: slot())
+    return action
+
+
+def build_actions(window) -> dict:
+    K = QKeySequence.StandardKey
+    a = {
+        "new": _action(window, "new", window.new_file, K.New, SP.SP_FileIcon),
+        "open": _action(window, "open", window.open_file, K.Open, SP.SP_DialogOpenButton),
+        "save": _action(window, "save", window.save, K.Save, SP.SP_DialogSaveButton),
+        "save_as": _action(window, "save_as", window.save_as, K.SaveAs),
+        "import": _action(window, "import", window.import_file),
+        "quit": _action(window, "quit", window.close, K.Quit),
+        "insert_row": _action(window, "insert_row", window.insert_row, "Ctrl+Ins"),
+        "delete_rows": _action(window, "delete_rows", window.delete_rows, "Ctrl+Del"),
+        "solve": _action(window, "solve", window.runner.start, "F5", SP.SP_BrowserReload),
+        "about": _action(window, "about", lambda: about(window)),
+    }
+    undo = window.undo_stack.createUndoAction(window)
+    undo.setShortcut(K.Undo)
+    undo.setIcon(window.style().standardIcon(SP.SP_ArrowBack))
+    redo = window.undo_stack.createRedoAction(window)
+    redo.setShortcut(K.Redo)
+    redo.setIcon(window.style().standardIcon(SP.SP_ArrowForward))
+    a["undo"], a["redo"] = undo, redo
+
+    bar = window.menuBar()
+    window.menus = {key: bar.addMenu("") for key in ("file", "edit", "solve", "language", "help")}
+    m = window.menus
+    for key in ("new", "open", "save", "save_as", "import"):
+        m["file"].addAction(a[key])
+    window.recent_menu = m["file"].addMenu("")
+    m["file"].addSeparator()
+    m["file"].addAction(a["quit"])
+    for key in ("undo", "redo", "insert_row", "delete_rows"):
+        m["edit"].addAction(a[key])
+    m["solve"].addAction(a["solve"])
+    group = QActionGroup(window)
+    group.setExclusive(True)
+    window.language_actions = {}
+    for lang, name in LANGUAGES.items():
+        act = QAction(name, window, checkable=True)
+        act.setChecked(lang == window.language)
+        act.triggered.connect(lambda _c=False, lg=lang: window.set_language(lg))
+        group.addAction(act)
+        m["language"].addAction(act)
+        window.language_actions[lang] = act
+    m["help"].addAction(a["about"])
+
+    tb = window.addToolBar("main")
+    tb.setObjectName("main_toolbar")
+    for key in ("new", "open", "save", None, "undo", "redo", None, "solve"):
+        if key is None:
+            tb.addSeparator()
+        else:
+            tb.addAction(a[key])
+    window.toolbar = tb
+    return a
+
+
+def retranslate_actions(window) -> None:
+    tr = window.tr
+    texts = {
+        "new": tr("&New"), "open": tr("&Open…"), "save": tr("&Save"),
+        "save_as": tr("Save &As…"), "import": tr("&Import CSV/XLSX…"), "quit": tr("&Quit"),
+        "insert_row": tr("&Insert row"), "delete_rows": tr("&Delete rows"),
+        "solve": tr("&Solve now"), "about": tr("&About PhotoTheo"),
+    }
+    for key, text in texts.items():
+        window.actions[key].setText(text)
+    menus = {"file": tr("&File"), "edit": tr("&Edit"), "solve": tr("&Solution"),
+             "language": tr("&Language"), "help": tr("&Help")}
+    for key, text in menus.items():
+        window.menus[key].setTitle(text)
+    window.recent_menu.setTitle(tr("Recent &files"))
+    window.toolbar.setWindowTitle(tr("Main toolbar"))
+    for lang, act in window.language_actions.items():
+        act.setChecked(lang == window.language)
+
+
+def about(window) -> None:
+    from core import __version__
+
+    QMessageBox.about(window, window.tr("About PhotoTheo"), window.tr(
+        "<b>PhotoTheo %1</b><p>Angular elements of exterior orientation (α, ω, κ) of "
+        "phototheodolite images from measured control directions, by iterative least squares "
+        "(after E. I. Smirnov, 1987).</p>").replace("%1", __version__))

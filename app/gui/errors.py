@@ -1,0 +1,67 @@
+"""Errors the person sees: known ones as a titled message, unexpected ones with the traceback."""
+
+from __future__ import annotations
+
+import sys
+import traceback
+
+from PySide6.QtCore import QCoreApplication
+from PySide6.QtWidgets import QMessageBox
+
+from core.errors import FieldBookError, PhotoTheoError
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("errors", text)
+
+
+def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
+    """A PhotoTheoError as a warning box titled by what failed."""
+    text = exc.one_line() if isinstance(exc, FieldBookError) else str(exc)
+    box = QMessageBox(QMessageBox.Icon.Warning, title or _tr("PhotoTheo"), text,
+                      QMessageBox.StandardButton.Ok, parent)
+    problems = getattr(exc, "problems", None)
+    if problems:
+        box.setDetailedText("\n".join(str(p) for p in problems[:200]))
+    box.exec()
+
+
+def unexpected_error(parent, text: str) -> None:
+    box = QMessageBox(QMessageBox.Icon.Critical, _tr("Unexpected error"),
+                      _tr("Something went wrong inside PhotoTheo. Your data is kept; you can go "
+                          "on working and save. Please report the details below."),
+                      QMessageBox.StandardButton.Ok, parent)
+    box.setDetailedText(text)
+    box.exec()
+
+
+class ExceptHook:
+    """sys.excepthook while the window lives: a dialog instead of a dead program."""
+
+    def __init__(self, parent_getter):
+        self.parent_getter = parent_getter
+        self.previous = sys.excepthook
+        self.showing = False
+        self.seen: list[str] = []  # for tests and for the log
+
+    def install(self) -> None:
+        sys.excepthook = self
+
+    def uninstall(self) -> None:
+        if sys.excepthook is self:
+            sys.excepthook = self.previous
+
+    def __call__(self, etype, value, tb):
+        text = "".join(traceback.format_exception(etype, value, tb))
+        self.seen.append(text)
+        sys.stderr.write(text)
+        if self.showing:
+            return  # an error inside the error dialog must not recurse
+        self.showing = True
+        try:
+            if isinstance(value, PhotoTheoError):
+                known_error(self.parent_getter(), value)
+            else:
+                unexpected_error(self.parent_getter(), text)
+        finally:
+            self.showing = False

@@ -1,0 +1,285 @@
+"""One station's field book as a spreadsheet: the model over the typed table and its view."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt, Signal
+from PySide6.QtGui import QColor, QKeySequence
+from PySide6.QtWidgets import QAbstractItemView, QApplication, QHeaderView, QTableView
+
+from app.model import SetCells
+from core.errors import AngleError
+from core.fieldbook import COLUMNS, TEXT_COLUMNS, parse_cell, parse_use
+
+ROOT = QModelIndex()  # the parent of every cell of a flat table
+INVALID = QColor(255, 205, 205)
+SKIPPED = QColor(235, 235, 235)
+OUTLIER = QColor(255, 235, 160)
+
+
+def _blank(value) -> bool:
+    return value is None or str(value).strip() == ""
+
+
+class FieldBookTableModel(QAbstractTableModel):
+    """The typed cells of station ``station``: shown and edited as text, never converted.
+
+    Edits do not change the table directly: they go to ``editor`` (the window's undo stack) as
+    ``SetCells`` commands, so every change can be undone. Without an editor they apply at once.
+    """
+
+    def __init__(self, document, station: str, parent=None):
+        super().__init__(parent)
+        self.document = document
+        self.station = station
+        self.editor = None  # callable(command) -> None
+        self.problems: dict[tuple[int, str], str] = {}  # from the last solution (duplicates)
+        self.outliers: set[str] = set()
+        self.headers = {"point": self.tr("Point"), "lam": "λ", "beta": "β",
+                        "x": self.tr("x (mm)"), "z": self.tr("z (mm)"), "use": self.tr("Use")}
+
+    @property
+    def table(self):
+        return self.document.fieldbook.stations[self.station]
+
+    def retranslate(self) -> None:
+        self.headers.update(point=self.tr("Point"), x=self.tr("x (mm)"), z=self.tr("z (mm)"),
+                            use=self.tr("Use"))
+        self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, len(COLUMNS) - 1)
+
+    # -- the Qt model contract ----------------------------------------------------------------
+
+    def rowCount(self, parent=ROOT):
+        return 0 if parent.isValid() else len(self.table)
+
+    def columnCount(self, parent=ROOT):
+        return 0 if parent.isValid() else len(COLUMNS)
+
+    def headerData(self, section, orientation, role=Qt.ItemDataRole.DisplayRole):
+        if role != Qt.ItemDataRole.DisplayRole:
+            return None
+        if orientation == Qt.Orientation.Horizontal:
+            return self.headers[COLUMNS[section]] if 0 <= section < len(COLUMNS) else None
+        return str(section + 1)
+
+    def flags(self, index):
+        if not index.isValid():
+            return Qt.ItemFlag.NoItemFlags
+        base = Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
+        if COLUMNS[index.column()] == "use":
+            return base | Qt.ItemFlag.ItemIsUserCheckable
+        return base | Qt.ItemFlag.ItemIsEditable
+
+    def data(self, index, role=Qt.ItemDataRole.DisplayRole):
+        if not index.isValid():
+            return None
+        row, col = index.row(), COLUMNS[index.column()]
+        if not (0 <= row < len(self.table)):
+            return None
+        value = self.table.iat[row, index.column()]
+        if col == "use":
+            if role == Qt.ItemDataRole.CheckStateRole:
+                return Qt.CheckState.Checked if value else Qt.CheckState.Unchecked
+            if role == Qt.ItemDataRole.ToolTipRole:
+                return self.tr("Use this point in the solution")
+            return None
+        if role in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole):
+            return "" if value is None else str(value)
+        if role == Qt.ItemDataRole.BackgroundRole:
+            if self.cell_problem(row, col):
+                return INVALID
+            if not self.table.iat[row, COLUMNS.index("use")]:
+                return SKIPPED
+            if col == "point" and str(value).strip() in self.outliers:
+                return OUTLIER
+            return None
+        if role == Qt.ItemDataRole.ToolTipRole:
+            return self.cell_problem(row, col)
+        return None
+
+    def setData(self, index, value, role=Qt.ItemDataRole.EditRole):
+        if not index.isValid():
+            return False
+        row, col = index.row(), COLUMNS[index.column()]
+        if col == "use":
+            if role != Qt.ItemDataRole.CheckStateRole:
+                return False
+            new = Qt.CheckState(value) == Qt.CheckState.Checked
+        elif role == Qt.ItemDataRole.EditRole:
+            new = "" if value is None else str(value)
+        else:
+            return False
+        old = self.table.iat[row, index.column()]
+        if old == new:
+            return False
+        self.submit_command(SetCells(self.station, [(row, col, old, new)]))
+        return True
+
+    # -- helpers for the window ------------------------------------------------------------
+
+    def submit_command(self, command) -> None:
+        if self.editor is not None:
+            self.editor(command)
+        else:
+            self.run(command)
+
+    def run(self, command, undo: bool = False) -> None:
+        """Apply a command to the document with the signals views need."""
+        from app.model import InsertRows, RemoveRows
+
+        inserting = isinstance(command, InsertRows) != undo
+        if isinstance(command, (InsertRows, RemoveRows)):
+            if inserting:
+                self.beginInsertRows(QModelIndex(), command.row, command.row + command.count - 1)
+            else:
+                self.beginRemoveRows(QModelIndex(), command.row, command.row + command.count - 1)
+            self.document.apply(command, undo)
+            (self.endInsertRows if inserting else self.endRemoveRows)()
+            return
+        self.document.apply(command, undo)
+        rows = [c[0] for c in command.changes]
+        cols = [COLUMNS.index(c[1]) for c in command.changes]
+        if rows:
+            self.dataChanged.emit(self.index(min(rows), 0), self.index(max(rows), max(cols)))
+
+    def reset(self) -> None:
+        self.beginResetModel()
+        self.problems = {}
+        self.outliers = set()
+        self.endResetModel()
+
+    def set_findings(self, problems: dict, outliers: set[str]) -> None:
+        self.problems, self.outliers = problems, outliers
+        if len(self.table):
+            self.dataChanged.emit(self.index(0, 0), self.index(len(self.table) - 1, 0),
+                                  [Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ToolTipRole])
+
+    def cell_problem(self, row: int, col: str) -> str | None:
+        """Why the cell cannot be used, or None; a wholly empty row is not a mistake."""
+        table = self.table
+        value = table.iat[row, COLUMNS.index(col)]
+        if _blank(value) and all(_blank(table.iat[row, i]) for i in range(len(TEXT_COLUMNS))):
+            return None
+        try:
+            parse_cell(col, value, self.document.fieldbook.settings)
+        except (ValueError, AngleError) as exc:
+            return str(exc) if not _blank(value) else self.tr("this cell is empty")
+        return self.problems.get((row, col))
+
+    def row_of_point(self, point: str) -> int:
+        names = self.table["point"].astype(str).str.strip()
+        hits = names.index[names == point]
+        return int(hits[0]) if len(hits) else -1
+
+    def paste_changes(self, top: int, left: int, text: str):
+        """(SetCells, rows to append) for a block of tab-separated text pasted at (top, left)."""
+        lines = text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+        if lines and lines[-1] == "":
+            lines.pop()
+        block = [line.split("\t") for line in lines]
+        n_rows = len(self.table)
+        extra = max(0, top + len(block) - n_rows)
+        changes = []
+        for i, cells in enumerate(block):
+            for j, cell in enumerate(cells):
+                c = left + j
+                if c >= len(COLUMNS):
+                    break
+                col = COLUMNS[c]
+                row = top + i
+                old = self.table.iat[row, c] if row < n_rows else ("" if col != "use" else True)
+                if col == "use":
+                    try:
+                        new = parse_use(cell)
+                    except ValueError:
+                        continue  # a bool column cannot keep junk text; the old value stays
+                else:
+                    new = cell.strip()
+                if new != old:
+                    changes.append((row, col, old, new))
+        return SetCells(self.station, changes), extra
+
+
+class FieldBookView(QTableView):
+    """A QTableView that behaves like a spreadsheet: Enter moves down, paste fills a block."""
+
+    paste_requested = Signal(int, int, str)  # top, left, text
+    clear_requested = Signal(list)  # [(row, col)]
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
+        self.setEditTriggers(QAbstractItemView.EditTrigger.AllEditTriggers
+                             & ~QAbstractItemView.EditTrigger.CurrentChanged)
+        self.setAlternatingRowColors(False)
+        header = self.horizontalHeader()
+        header.setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
+        header.setStretchLastSection(True)
+        self.verticalHeader().setDefaultSectionSize(22)
+
+    def set_column_widths(self) -> None:
+        for c, w in enumerate((56, 108, 96, 76, 76, 40)):
+            self.setColumnWidth(c, w)
+
+    def keyPressEvent(self, event):
+        if event.matches(QKeySequence.StandardKey.Paste):
+            self.paste_clipboard()
+            return
+        if event.matches(QKeySequence.StandardKey.Copy):
+            self.copy_selection()
+            return
+        if event.key() in (Qt.Key.Key_Delete, Qt.Key.Key_Backspace) and \
+                self.state() != QAbstractItemView.State.EditingState:
+            cells = [(i.row(), i.column()) for i in self.selectedIndexes()]
+            if cells:
+                self.clear_requested.emit(cells)
+            return
+        if event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter) and \
+                self.state() != QAbstractItemView.State.EditingState:
+            cur = self.currentIndex()
+            nxt = self.model().index(cur.row() + 1, cur.column())
+            if nxt.isValid():
+                self.setCurrentIndex(nxt)
+            return
+        super().keyPressEvent(event)
+
+    def closeEditor(self, editor, hint):
+        # Enter while typing commits and moves down, as in a spreadsheet.
+        from PySide6.QtWidgets import QAbstractItemDelegate
+        if hint == QAbstractItemDelegate.EndEditHint.SubmitModelCache:
+            super().closeEditor(editor, QAbstractItemDelegate.EndEditHint.NoHint)
+            cur = self.currentIndex()
+            nxt = self.model().index(cur.row() + 1, cur.column())
+            if nxt.isValid():
+                self.setCurrentIndex(nxt)
+            return
+        super().closeEditor(editor, hint)
+
+    def paste_clipboard(self) -> None:
+        text = QApplication.clipboard().text()
+        if not text:
+            return
+        cur = self.currentIndex()
+        sel = self.selectedIndexes()
+        top = min((i.row() for i in sel), default=max(cur.row(), 0))
+        left = min((i.column() for i in sel), default=max(cur.column(), 0))
+        self.paste_requested.emit(top, left, text)
+
+    def copy_selection(self) -> None:
+        sel = self.selectedIndexes()
+        if not sel:
+            return
+        rows = sorted({i.row() for i in sel})
+        cols = sorted({i.column() for i in sel})
+        model = self.model()
+        lines = []
+        for r in rows:
+            cells = []
+            for c in cols:
+                idx = model.index(r, c)
+                if COLUMNS[c] == "use":
+                    checked = model.data(idx, Qt.ItemDataRole.CheckStateRole)
+                    cells.append("1" if checked == Qt.CheckState.Checked else "0")
+                else:
+                    cells.append(model.data(idx) or "")
+            lines.append("\t".join(cells))
+        QApplication.clipboard().setText("\n".join(lines))

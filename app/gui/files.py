@@ -1,0 +1,234 @@
+"""Files of the main window: open, save atomically, import, recent files, autosave, recovery.
+
+Questions to the person go through ``ask_save`` and ``ask_recover`` (attributes holding callables)
+so tests can answer them without a modal dialog.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from PySide6.QtCore import QByteArray, QSaveFile, QTimer
+from PySide6.QtWidgets import QFileDialog, QMessageBox
+
+from app.model import DEFAULTS, PROJECT_SUFFIX, normalised
+from core.errors import PhotoTheoError
+from core.fieldbook import FieldBook, Settings, empty_table
+
+from .errors import known_error
+
+NEW_ROWS = 20
+
+
+def write_atomic(path: str | os.PathLike, text: str) -> None:
+    """All or nothing: QSaveFile writes a temporary file and renames it over ``path``."""
+    f = QSaveFile(str(path))
+    if not f.open(QSaveFile.OpenModeFlag.WriteOnly):
+        raise PhotoTheoError(f"{path}: cannot write ({f.errorString()})")
+    f.write(QByteArray(text.encode("utf-8")))
+    if not f.commit():
+        raise PhotoTheoError(f"{path}: saving failed ({f.errorString()})")
+
+
+class FileActions:
+    """Mixed into MainWindow; uses ``self.document``, ``self.settings``, ``self.load_document``."""
+
+    def setup_files(self) -> None:
+        self.ask_save = self._ask_save
+        self.ask_recover = self._ask_recover
+        self.autosave_timer = QTimer(self)
+        seconds = int(self.settings.value("autosave_seconds", DEFAULTS["autosave_seconds"]))
+        self.autosave_timer.setInterval(max(1, seconds) * 1000)
+        self.autosave_timer.timeout.connect(self.autosave)
+        self.autosave_timer.start()
+        self.update_recent_menu()
+
+    # -- questions (replaceable in tests) ---------------------------------------------------
+
+    def _ask_save(self) -> str:
+        B = QMessageBox.StandardButton
+        answer = QMessageBox.question(
+            self, self.tr("Unsaved changes"),
+            self.tr("The field book has changes that are not saved. Save them?"),
+            B.Save | B.Discard | B.Cancel, B.Save)
+        return {B.Save: "save", B.Discard: "discard"}.get(answer, "cancel")
+
+    def _ask_recover(self) -> bool:
+        B = QMessageBox.StandardButton
+        return QMessageBox.question(
+            self, self.tr("Recover unsaved work"),
+            self.tr("PhotoTheo was not closed properly last time. Restore the field book as it "
+                    "was then?"), B.Yes | B.No, B.Yes) == B.Yes
+
+    def maybe_save(self) -> bool:
+        """True when it is safe to drop the current field book."""
+        if not self.document.modified:
+            return True
+        answer = self.ask_save()
+        if answer == "save":
+            return self.save()
+        return answer == "discard"
+
+    # -- files ------------------------------------------------------------------------------
+
+    def _folder(self) -> str:
+        return str(self.settings.value("last_folder", DEFAULTS["last_folder"]) or Path.home())
+
+    def new_file(self) -> None:
+        if not self.maybe_save():
+            return
+        unit = str(self.settings.value("angle_unit", DEFAULTS["angle_unit"]))
+        fb = FieldBook({st: empty_table(NEW_ROWS) for st in ("L", "R")}, {"L": 190.0, "R": 190.0},
+                       Settings(angle_unit=unit), {"name": ""})
+        self.document.replace(fb, None)
+        self.load_document()
+
+    def open_file(self, path: str | None = None) -> bool:
+        if path is None:
+            if not self.maybe_save():
+                return False
+            path, _f = QFileDialog.getOpenFileName(
+                self, self.tr("Open"), self._folder(),
+                self.tr("PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;"
+                        "All files (*)"))
+            if not path:
+                return False
+        from core import io
+
+        try:
+            fb = io.load(path)
+        except PhotoTheoError as exc:
+            known_error(self, exc, self.tr("Cannot open the file"))
+            return False
+        except OSError as exc:
+            known_error(self, PhotoTheoError(f"{path}: {exc.strerror or exc}"),
+                        self.tr("Cannot open the file"))
+            return False
+        is_project = Path(path).suffix.lower() == PROJECT_SUFFIX
+        self.document.replace(fb, path if is_project else None)
+        if not is_project:
+            self.document.modified = True  # an import is not saved as a project yet
+        self.settings.setValue("last_folder", str(Path(path).parent))
+        self.add_recent(path)
+        self.load_document()
+        return True
+
+    def import_file(self) -> bool:
+        if not self.maybe_save():
+            return False
+        path, _f = QFileDialog.getOpenFileName(
+            self, self.tr("Import a field book"), self._folder(),
+            self.tr("Field books (*.csv *.xlsx);;All files (*)"))
+        return self.open_file(path) if path else False
+
+    def save(self) -> bool:
+        if not self.document.path:
+            return self.save_as()
+        return self.save_to(self.document.path)
+
+    def save_as(self, path: str | None = None) -> bool:
+        if path is None:
+            start = str(Path(self._folder()) / (self.document.title.rsplit(".", 1)[0]
+                                                 + PROJECT_SUFFIX))
+            path, _f = QFileDialog.getSaveFileName(
+                self, self.tr("Save project"), start,
+                self.tr("PhotoTheo projects (*.phototheo)"))
+            if not path:
+                return False
+        if not path.lower().endswith(PROJECT_SUFFIX):
+            path += PROJECT_SUFFIX
+        return self.save_to(path)
+
+    def save_to(self, path: str) -> bool:
+        try:
+            write_atomic(path, self.document.project_text())
+        except PhotoTheoError as exc:
+            known_error(self, exc, self.tr("Cannot save"))
+            return False
+        self.document.saved(path)
+        self.undo_stack.setClean()
+        self.settings.setValue("last_folder", str(Path(path).parent))
+        self.add_recent(path)
+        self.update_title()
+        self.status.setText(self.tr("Saved %1").replace("%1", path))
+        return True
+
+    # -- recent files -----------------------------------------------------------------------
+
+    def recent_files(self) -> list[str]:
+        value = self.settings.value("recent_files", [])
+        if isinstance(value, str):
+            value = [value]
+        return [str(v) for v in (value or [])]
+
+    def add_recent(self, path: str) -> None:
+        path = str(Path(path).resolve())
+        files = [path] + [p for p in self.recent_files() if p != path]
+        self.settings.setValue("recent_files", files[: DEFAULTS["recent_max"]])
+        self.update_recent_menu()
+
+    def update_recent_menu(self) -> None:
+        menu = self.recent_menu
+        menu.clear()
+        files = self.recent_files()
+        for path in files:
+            menu.addAction(path, lambda p=path: self.maybe_save() and self.open_file(p))
+        menu.setEnabled(bool(files))
+
+    # -- autosave and recovery --------------------------------------------------------------
+
+    def autosave(self) -> bool:
+        """Write the recovery copy if there is something unsaved; never bothers the person."""
+        if not self.document.modified:
+            return False
+        try:
+            self.document.recovery_dir.mkdir(parents=True, exist_ok=True)
+            project, info = self.document.recovery_payload()
+            write_atomic(self.document.recovery_path, project)
+            write_atomic(self.document.recovery_dir / "recovery.json", info)
+        except (OSError, PhotoTheoError) as exc:
+            self.status.setText(self.tr("Autosave failed: %1").replace("%1", str(exc)))
+            return False
+        return True
+
+    def offer_recovery(self) -> bool:
+        """At start: if a crashed session left a copy, ask, and restore it; True if restored."""
+        if not self.document.recovery_available():
+            return False
+        if not self.ask_recover():
+            self.document.discard_recovery()
+            return False
+        try:
+            self.document.restore_recovery()
+        except PhotoTheoError as exc:
+            known_error(self, exc, self.tr("Cannot recover"))
+            return False
+        self.document.fieldbook = normalised(self.document.fieldbook)
+        self.load_document()
+        self.document.modified = True
+        self.update_title()
+        return True
+
+    # -- closing ----------------------------------------------------------------------------
+
+    def restore_window(self) -> None:
+        geometry = self.settings.value("geometry")
+        if geometry is not None:
+            self.restoreGeometry(geometry)
+        state = self.settings.value("window_state")
+        if state is not None:
+            self.restoreState(state)
+
+    def closeEvent(self, event):
+        if not self.maybe_save():
+            event.ignore()
+            return
+        self.settings.setValue("geometry", self.saveGeometry())
+        self.settings.setValue("window_state", self.saveState())
+        self.settings.setValue("angle_unit", self.document.fieldbook.settings.angle_unit)
+        self.autosave_timer.stop()
+        self.runner.timer.stop()
+        self.runner.wait(5000)
+        self.document.discard_recovery()
+        event.accept()

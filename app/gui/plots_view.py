@@ -1,0 +1,103 @@
+"""The plots of ``app.plots`` in tabs, each on its own canvas with a navigation toolbar."""
+
+from __future__ import annotations
+
+from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg, NavigationToolbar2QT
+from matplotlib.figure import Figure
+from PySide6.QtCore import Signal
+from PySide6.QtWidgets import QTabWidget, QVBoxLayout, QWidget
+
+from app import plots
+
+# (key, drawing function, takes ``selected``)
+PLOTS = (
+    ("vectors", plots.draw_residual_vectors, True),
+    ("per_point", plots.draw_residuals_per_point, True),
+    ("angles", plots.draw_angles, False),
+    ("parallax", plots.draw_parallax, True),
+)
+
+
+class PlotPage(QWidget):
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.figure = Figure(figsize=(6, 4), layout="constrained")
+        self.canvas = FigureCanvasQTAgg(self.figure)
+        self.toolbar = NavigationToolbar2QT(self.canvas, self)
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.toolbar)
+        layout.addWidget(self.canvas, 1)
+        self.dirty = True
+
+
+class PlotsView(QTabWidget):
+    """Draws only the visible tab; the others are redrawn when they are shown (edits stay fast)."""
+
+    point_picked = Signal(object, str)  # station ("L"/"R"/None), point
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.solution = None
+        self.selected = None
+        self.lang = "en"
+        self.pages = {}
+        for key, _draw, _sel in PLOTS:
+            page = PlotPage(self)
+            page.canvas.mpl_connect("pick_event", self._picked)
+            self.pages[key] = page
+            self.addTab(page, key)
+        self.currentChanged.connect(lambda _i: self.redraw_current())
+        self.retranslate()
+
+    def retranslate(self) -> None:
+        titles = {"vectors": self.tr("Residual vectors"), "per_point": self.tr("v per point"),
+                  "angles": self.tr("Angles α, ω, κ"), "parallax": self.tr("Parallax")}
+        for i, (key, _d, _s) in enumerate(PLOTS):
+            self.setTabText(i, titles[key])
+
+    def set_solution(self, solution, lang: str | None = None) -> None:
+        self.solution = solution
+        if lang:
+            self.lang = lang
+        for page in self.pages.values():
+            page.dirty = True
+        self.redraw_current()
+
+    def set_selected(self, selected) -> None:
+        if selected == self.selected:
+            return
+        self.selected = selected
+        for key, _d, takes in PLOTS:
+            if takes:
+                self.pages[key].dirty = True
+        self.redraw_current()
+
+    def redraw_current(self) -> None:
+        index = self.currentIndex()
+        if index >= 0:
+            self.redraw(PLOTS[index][0])
+
+    def redraw(self, key: str, force: bool = False) -> None:
+        page = self.pages[key]
+        if self.solution is None or not (page.dirty or force):
+            return
+        _key, draw, takes = next(p for p in PLOTS if p[0] == key)
+        if takes:
+            draw(page.figure, self.solution, selected=self.selected, lang=self.lang)
+        else:
+            draw(page.figure, self.solution, lang=self.lang)
+        page.canvas.draw_idle()
+        page.dirty = False
+
+    def redraw_all_now(self) -> None:
+        """Every tab drawn at once (for screenshots)."""
+        for key, _d, _s in PLOTS:
+            self.redraw(key, force=True)
+            self.pages[key].canvas.draw()
+
+    def _picked(self, event) -> None:
+        names = getattr(event.artist, "point_names", None)
+        if not names or not len(event.ind):
+            return
+        self.point_picked.emit(getattr(event.artist, "station", None), str(names[event.ind[0]]))

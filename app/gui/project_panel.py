@@ -1,0 +1,166 @@
+"""The project's description, camera and how to read and solve the field book."""
+
+from __future__ import annotations
+
+import math
+
+from PySide6.QtCore import Signal
+from PySide6.QtWidgets import (
+    QCheckBox,
+    QComboBox,
+    QDoubleSpinBox,
+    QFormLayout,
+    QLineEdit,
+    QWidget,
+)
+
+from app.model import project_value
+from core.angles import format_angle, parse_angle
+from core.errors import AngleError
+
+PLATES = ("13x18", "18x24", "9x12", "6x9")
+
+
+class ProjectPanel(QWidget):
+    """Every widget edits one project key ('settings.model', 'focal.L', 'meta.name', ...).
+
+    A change is announced as ``changed(key, old, new)`` so the window can push it on the undo
+    stack; ``load(fb)`` shows a field book without announcing anything.
+    """
+
+    changed = Signal(str, object, object)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.fieldbook = None
+        self._loading = False
+        self.form = QFormLayout(self)
+        self.form.setContentsMargins(4, 4, 4, 4)
+        self.widgets: dict[str, QWidget] = {}
+        for key in ("meta.name", "meta.operator", "meta.date", "meta.camera"):
+            self._line(key)
+        for st in ("L", "R"):
+            box = QDoubleSpinBox()
+            box.setRange(1.0, 2000.0)
+            box.setDecimals(3)
+            box.setSuffix(" mm")
+            box.valueChanged.connect(lambda v, k=f"focal.{st}": self._emit(k, float(v)))
+            self._add(f"focal.{st}", box)
+        self._combo("settings.plate", PLATES, editable=True)
+        self._combo("settings.angle_unit", ("dms", "deg", "gon"))
+        self._combo("settings.vertical", ("elevation", "zenith"))
+        self._combo("settings.frame", ("azimuth", "base"))
+        self._line("settings.base_azimuth")
+        self._combo("settings.model", ("general", "convergent", "uniform"))
+        for key, top, suffix in (("settings.sigma_xz_um", 1000.0, " µm"),
+                                 ("settings.sigma_dir_arcsec", 600.0, " ″")):
+            box = QDoubleSpinBox()
+            box.setRange(0.0 if "dir" in key else 0.01, top)
+            box.setDecimals(2)
+            box.setSuffix(suffix)
+            box.valueChanged.connect(lambda v, k=key: self._emit(k, float(v)))
+            self._add(key, box)
+        check = QCheckBox()
+        check.toggled.connect(lambda on: self._emit("settings.weighted", bool(on)))
+        self._add("settings.weighted", check)
+        self.retranslate()
+
+    def _add(self, key, widget):
+        self.widgets[key] = widget
+        self.form.addRow(key, widget)
+
+    def _line(self, key):
+        edit = QLineEdit()
+        edit.editingFinished.connect(lambda k=key, e=edit: self._line_done(k, e.text()))
+        self._add(key, edit)
+
+    def _combo(self, key, values, editable=False):
+        box = QComboBox()
+        box.setEditable(editable)
+        for v in values:
+            box.addItem(v, v)
+        box.currentIndexChanged.connect(
+            lambda _i, k=key, b=box: self._emit(k, b.currentData() or b.currentText()))
+        if editable:
+            box.lineEdit().editingFinished.connect(
+                lambda k=key, b=box: self._emit(k, b.currentText()))
+        self._add(key, box)
+
+    def retranslate(self) -> None:
+        labels = {
+            "meta.name": self.tr("Project"), "meta.operator": self.tr("Operator"),
+            "meta.date": self.tr("Date"), "meta.camera": self.tr("Camera"),
+            "focal.L": self.tr("Focal length, left"), "focal.R": self.tr("Focal length, right"),
+            "settings.plate": self.tr("Plate format"), "settings.angle_unit": self.tr("Angle unit"),
+            "settings.vertical": self.tr("Vertical angles"), "settings.frame": self.tr("Frame"),
+            "settings.base_azimuth": self.tr("Base azimuth"), "settings.model": self.tr("Model"),
+            "settings.sigma_xz_um": self.tr("σ of x, z"),
+            "settings.sigma_dir_arcsec": self.tr("σ of directions"),
+            "settings.weighted": self.tr("Weighting"),
+        }
+        items = {
+            "settings.angle_unit": {"dms": self.tr("DMS"), "deg": self.tr("degrees"),
+                                    "gon": self.tr("gon")},
+            "settings.vertical": {"elevation": self.tr("elevation β"),
+                                  "zenith": self.tr("zenith distance Z")},
+            "settings.frame": {"azimuth": self.tr("azimuth"), "base": self.tr("base")},
+            "settings.model": {"general": self.tr("general (α, ω, κ)"),
+                               "convergent": self.tr("convergent (α)"),
+                               "uniform": self.tr("uniformly deviated (one α)")},
+        }
+        for key, text in labels.items():
+            label = self.form.labelForField(self.widgets[key])
+            if label is not None:
+                label.setText(text)
+        for key, names in items.items():
+            box = self.widgets[key]
+            for i in range(box.count()):
+                box.setItemText(i, names.get(box.itemData(i), box.itemData(i)))
+        self.widgets["settings.weighted"].setText(self.tr("propagate direction σ"))
+
+    def load(self, fb) -> None:
+        self.fieldbook = fb
+        self._loading = True
+        try:
+            for key, widget in self.widgets.items():
+                value = project_value(fb, key)
+                if isinstance(widget, QLineEdit):
+                    if key == "settings.base_azimuth":
+                        value = format_angle(float(value), "dms")
+                    widget.setText(str(value))
+                elif isinstance(widget, QDoubleSpinBox):
+                    ok = isinstance(value, (int, float)) and math.isfinite(value)
+                    widget.setValue(float(value) if ok else widget.minimum())
+                elif isinstance(widget, QCheckBox):
+                    widget.setChecked(bool(value))
+                elif isinstance(widget, QComboBox):
+                    i = widget.findData(value)
+                    if i < 0:
+                        widget.addItem(str(value), str(value))
+                        i = widget.count() - 1
+                    widget.setCurrentIndex(i)
+            self.widgets["settings.base_azimuth"].setEnabled(fb.settings.frame == "base")
+        finally:
+            self._loading = False
+
+    def _line_done(self, key, text):
+        if key == "settings.base_azimuth":
+            edit = self.widgets[key]
+            try:
+                value = parse_angle(text, "deg")
+            except (AngleError, ValueError) as exc:
+                edit.setStyleSheet("background: #ffcdcd")
+                edit.setToolTip(str(exc))
+                return
+            edit.setStyleSheet("")
+            edit.setToolTip("")
+            self._emit(key, value)
+            return
+        self._emit(key, text.strip())
+
+    def _emit(self, key, value):
+        if self._loading or self.fieldbook is None:
+            return
+        old = project_value(self.fieldbook, key)
+        if old != value:
+            self.changed.emit(key, old, value)

@@ -1,0 +1,237 @@
+"""Results of a solution: angles with σ per image, the per-point and the parallax tables."""
+
+from __future__ import annotations
+
+import html
+import math
+
+import numpy as np
+import pandas as pd
+from PySide6.QtCore import QAbstractTableModel, QModelIndex, QSortFilterProxyModel, Qt, Signal
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QHBoxLayout,
+    QLabel,
+    QSplitter,
+    QTableView,
+    QVBoxLayout,
+    QWidget,
+)
+
+from core.angles import format_angle
+
+from .fieldbook_table import OUTLIER, SKIPPED
+
+SORT_ROLE = Qt.ItemDataRole.UserRole
+ROOT = QModelIndex()
+
+
+class FrameTableModel(QAbstractTableModel):
+    """A read-only DataFrame; ``columns`` are (key, header, decimals or None for text)."""
+
+    def __init__(self, columns, parent=None):
+        super().__init__(parent)
+        self.columns = list(columns)
+        self.frame = pd.DataFrame({c[0]: [] for c in self.columns})
+
+    def set_frame(self, frame: pd.DataFrame) -> None:
+        self.beginResetModel()
+        self.frame = frame.reset_index(drop=True)
+        self.endResetModel()
+
+    def set_headers(self, headers: dict) -> None:
+        self.columns = [(k, headers.get(k, h), d) for k, h, d in self.columns]
+        self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, len(self.columns) - 1)
+
+    def rowCount(self, parent=ROOT):
+        return 0 if parent.isValid() else len(self.frame)
+
+    def columnCount(self, parent=ROOT):
+        return 0 if parent.isValid() else len(self.columns)
+
+    def headerData(self, section, orientation, role=Qt.ItemDataRole.DisplayRole):
+        if role != Qt.ItemDataRole.DisplayRole:
+            return None
+        if orientation == Qt.Orientation.Horizontal:
+            return self.columns[section][1] if 0 <= section < len(self.columns) else None
+        return str(section + 1)
+
+    def data(self, index, role=Qt.ItemDataRole.DisplayRole):
+        if not index.isValid() or not (0 <= index.row() < len(self.frame)):
+            return None
+        key, _h, decimals = self.columns[index.column()]
+        row = self.frame.iloc[index.row()]
+        value = row.get(key)
+        if isinstance(value, np.bool_):
+            value = bool(value)
+        if role == SORT_ROLE:
+            if isinstance(value, (bool, int, float, np.number)):
+                return float(value) if not (isinstance(value, float) and math.isnan(value)) \
+                    else -math.inf
+            return str(value)
+        if role == Qt.ItemDataRole.DisplayRole:
+            if isinstance(value, bool) or decimals is None:
+                return ("✔" if value else "") if isinstance(value, bool) else str(value)
+            try:
+                v = float(value)
+            except (TypeError, ValueError):
+                return str(value)
+            return "—" if math.isnan(v) else f"{v:.{decimals}f}"
+        if role == Qt.ItemDataRole.TextAlignmentRole and decimals is not None:
+            return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        if role == Qt.ItemDataRole.BackgroundRole:
+            if bool(row.get("outlier", False)):
+                return OUTLIER
+            if "used" in row and not bool(row["used"]):
+                return SKIPPED
+        return None
+
+
+POINT_COLUMNS = [("station", "Image", None), ("point", "Point", None), ("used", "Used", None),
+                 ("x0", "x°", 4), ("z0", "z°", 4), ("v_x_um", "v_x µm", 1), ("v_z_um", "v_z µm", 1),
+                 ("w_x", "w_x", 2), ("w_z", "w_z", 2), ("outlier", "Outlier", None)]
+PARALLAX_COLUMNS = [("point", "Point", None), ("p", "p", 4), ("p0", "p°", 4),
+                    ("v_p_um", "v_p µm", 1), ("used", "Used", None)]
+
+
+def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
+    proxy = QSortFilterProxyModel()
+    proxy.setSourceModel(model)
+    proxy.setSortRole(SORT_ROLE)
+    view = QTableView()
+    view.setModel(proxy)
+    view.horizontalHeader().setSortIndicator(-1, Qt.SortOrder.AscendingOrder)
+    view.setSortingEnabled(True)
+    view.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+    view.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
+    view.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+    view.verticalHeader().setVisible(False)
+    view.verticalHeader().setDefaultSectionSize(20)
+    view.horizontalHeader().setStretchLastSection(True)
+    return view, proxy
+
+
+class ResultsView(QWidget):
+    """Summary of both images above, the point table and the parallax table below."""
+
+    point_selected = Signal(object, str)  # station, point
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.unit = "dms"
+        self.solution = None
+        self.summary = {st: QLabel() for st in ("L", "R")}
+        top = QHBoxLayout()
+        for label in self.summary.values():
+            label.setTextFormat(Qt.TextFormat.RichText)
+            label.setAlignment(Qt.AlignmentFlag.AlignTop | Qt.AlignmentFlag.AlignLeft)
+            label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+            label.setWordWrap(True)
+            top.addWidget(label, 1)
+        self.skipped = QLabel()
+        self.skipped.setWordWrap(True)
+        self.skipped.setStyleSheet("color: #a00000")
+        self.points_model = FrameTableModel(POINT_COLUMNS, self)
+        self.points_view, self.points_proxy = _sorted_view(self.points_model)
+        self.parallax_model = FrameTableModel(PARALLAX_COLUMNS, self)
+        self.parallax_view, self.parallax_proxy = _sorted_view(self.parallax_model)
+        split = QSplitter(Qt.Orientation.Horizontal)
+        split.addWidget(self.points_view)
+        split.addWidget(self.parallax_view)
+        split.setSizes([640, 300])
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(2, 2, 2, 2)
+        layout.addLayout(top)
+        layout.addWidget(self.skipped)
+        layout.addWidget(split, 1)
+        self.points_view.selectionModel().selectionChanged.connect(self._row_selected)
+        self.retranslate()
+
+    def retranslate(self) -> None:
+        self.points_model.set_headers({"station": self.tr("Image"), "point": self.tr("Point"),
+                                       "used": self.tr("Used"), "outlier": self.tr("Outlier")})
+        self.parallax_model.set_headers({"point": self.tr("Point"), "used": self.tr("Used")})
+        if self.solution is not None:
+            self.set_solution(self.solution, self.unit)
+
+    def set_solution(self, solution, unit: str) -> None:
+        self.solution, self.unit = solution, unit
+        frames = []
+        for st in ("L", "R"):
+            r = solution.images.get(st)
+            self.summary[st].setText(self._summary_html(st, r))
+            if r is not None and not r.points.empty:
+                p = r.points.copy()
+                p.insert(0, "station", st)
+                p["v_x_um"], p["v_z_um"] = p["v_x"] * 1000, p["v_z"] * 1000
+                frames.append(p)
+        self.points_model.set_frame(pd.concat(frames, ignore_index=True) if frames
+                                    else pd.DataFrame({c[0]: [] for c in POINT_COLUMNS}))
+        par = solution.parallax.copy()
+        par["v_p_um"] = par["v_p"] * 1000 if len(par) else []
+        self.parallax_model.set_frame(par)
+        skipped = [p for p in solution.skipped if p.row >= 0]
+        if skipped:
+            rows = sorted({(p.station, p.row + 1) for p in skipped})
+            listed = ", ".join(f"{s}{r}" for s, r in rows[:20]) + (" …" if len(rows) > 20 else "")
+            self.skipped.setText(self.tr("Rows skipped (invalid cells): %1").replace("%1", listed))
+        else:
+            other = [str(p) for p in solution.skipped]
+            self.skipped.setText("; ".join(other))
+        for view in (self.points_view, self.parallax_view):
+            view.resizeColumnsToContents()
+
+    def _summary_html(self, st, r) -> str:
+        name = self.tr("Left image") if st == "L" else self.tr("Right image")
+        if r is None:
+            return f"<b>{name}</b>: {self.tr('no points')}"
+        if not r.success:
+            return (f"<b>{name}</b>: <span style='color:#b00000'>"
+                    f"{html.escape(r.message or str(r.status))}</span>")
+
+        def angle(sym, value, key):
+            s = r.sigma_arcsec.get(key)
+            sig = self.tr("fixed") if s is None else f"± {s:.1f}″"
+            return (f"<tr><td>{sym}</td><td align=right><b>{format_angle(value, self.unit)}</b>"
+                    f"</td><td>{sig}</td></tr>")
+
+        chi = r.chi2
+        if chi is None:
+            verdict = self.tr("no redundancy")
+        else:
+            text = {"accepted": self.tr("accepted"), "sigma0 too small": self.tr("σ0 too small"),
+                    "sigma0 too large": self.tr("σ0 too large")}.get(chi.verdict, chi.verdict)
+            color = "#006000" if chi.passed else "#b00000"
+            verdict = f"<span style='color:{color}'>{text}</span>"
+        outliers = ", ".join(r.outliers) or "—"
+        return (f"<b>{name}</b> ({self.tr('converged')}, {r.iterations} {self.tr('iterations')})"
+                f"<table cellspacing=2>{angle('α', r.alpha_deg, 'alpha')}"
+                f"{angle('ω', r.omega_deg, 'omega')}{angle('κ', r.kappa_deg, 'kappa')}</table>"
+                f"σ0 = {r.sigma0_mm * 1000:.1f} µm, {self.tr('dof')} = {r.dof}; "
+                f"χ² {self.tr('test')}: {verdict}<br>{self.tr('Outliers')}: {outliers}")
+
+    def select_point(self, station, point) -> None:
+        """Highlight the row of (station, point) without echoing a selection signal back."""
+        frame = self.points_model.frame
+        if frame.empty:
+            return
+        hit = frame.index[(frame["point"].astype(str) == point)
+                          & ((frame["station"] == station) if station else True)]
+        if not len(hit):
+            return
+        src = self.points_model.index(int(hit[0]), 0)
+        idx = self.points_proxy.mapFromSource(src)
+        self.points_view.blockSignals(True)
+        self.points_view.selectionModel().blockSignals(True)
+        self.points_view.selectRow(idx.row())
+        self.points_view.scrollTo(idx)
+        self.points_view.selectionModel().blockSignals(False)
+        self.points_view.blockSignals(False)
+
+    def _row_selected(self, *_):
+        rows = self.points_view.selectionModel().selectedRows()
+        if not rows:
+            return
+        src = self.points_proxy.mapToSource(rows[0])
+        row = self.points_model.frame.iloc[src.row()]
+        self.point_selected.emit(row["station"], str(row["point"]))

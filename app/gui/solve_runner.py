@@ -1,0 +1,96 @@
+"""Solving off the GUI thread, debounced, with stale results thrown away."""
+
+from __future__ import annotations
+
+import time
+import traceback
+
+from PySide6.QtCore import QObject, QRunnable, QThreadPool, QTimer, Signal
+
+from core.solver import solve_fieldbook
+
+
+class _Signals(QObject):
+    done = Signal(int, object, float)  # generation, Solution, seconds
+    failed = Signal(int, str)  # generation, traceback
+
+
+class _Job(QRunnable):
+    def __init__(self, generation, fieldbook, signals):
+        super().__init__()
+        self.generation = generation
+        self.fieldbook = fieldbook
+        self.signals = signals
+
+    def run(self):
+        t0 = time.perf_counter()
+        try:
+            solution = solve_fieldbook(self.fieldbook)
+        except Exception:  # noqa: BLE001 - reported to the window, which keeps working
+            self.signals.failed.emit(self.generation, traceback.format_exc())
+            return
+        self.signals.done.emit(self.generation, solution, time.perf_counter() - t0)
+
+
+class SolveRunner(QObject):
+    """``schedule()`` after every edit; ``solved`` comes with the newest solution only.
+
+    Each request takes a copy of the field book on the GUI thread, so the worker never sees a
+    table that is being edited; a generation counter drops results overtaken by newer edits.
+    """
+
+    solved = Signal(object, float)  # Solution, seconds
+    failed = Signal(str)
+    busy = Signal(bool)
+
+    def __init__(self, get_fieldbook, delay_ms: int = 150, parent=None):
+        super().__init__(parent)
+        self.get_fieldbook = get_fieldbook
+        self.generation = 0
+        self.running = 0
+        self.pool = QThreadPool(self)
+        self.pool.setMaxThreadCount(1)
+        self.signals = _Signals()
+        self.signals.done.connect(self._done)
+        self.signals.failed.connect(self._failed)
+        self.timer = QTimer(self)
+        self.timer.setSingleShot(True)
+        self.timer.setInterval(delay_ms)
+        self.timer.timeout.connect(self.start)
+
+    def schedule(self) -> None:
+        self.generation += 1  # results of earlier requests are stale from now on
+        self.timer.start()
+
+    def start(self) -> None:
+        self.timer.stop()
+        self.generation += 1
+        self.running += 1
+        self.busy.emit(True)
+        self.pool.start(_Job(self.generation, self.get_fieldbook().copy(), self.signals))
+
+    def solve_now(self):
+        """Solve on this thread (screenshots, tests, small books) and publish the result."""
+        self.timer.stop()
+        self.generation += 1
+        t0 = time.perf_counter()
+        solution = solve_fieldbook(self.get_fieldbook())
+        self.solved.emit(solution, time.perf_counter() - t0)
+        return solution
+
+    def wait(self, msecs: int = 30000) -> bool:
+        return self.pool.waitForDone(msecs)
+
+    def _finish(self, generation) -> bool:
+        self.running -= 1
+        if self.running == 0:
+            self.busy.emit(False)
+        return generation == self.generation
+
+    def _done(self, generation, solution, seconds):
+        if self._finish(generation):
+            self.solved.emit(solution, seconds)
+
+    def _failed(self, generation, text):
+        if self._finish(generation):
+            self.failed.emit(text)

@@ -1,0 +1,44 @@
+"""Languages of the window: our Qt Linguist catalogue plus Qt's own (``qtbase_ru``).
+
+Switching at run time removes the old translators and installs the new ones; Qt then sends a
+LanguageChange event to every widget, and the window retranslates its texts.
+"""
+
+from __future__ import annotations
+
+from importlib.resources import files
+
+from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
+
+LANGUAGES = {"en": "English", "ru": "Русский"}
+
+_installed: list[QTranslator] = []
+
+
+def translations_dir() -> str:
+    return str(files("resources.translations"))
+
+
+def system_language() -> str:
+    name = QLocale.system().name()[:2]
+    return name if name in LANGUAGES else "en"
+
+
+def set_language(lang: str) -> str:
+    """Install the translators of ``lang`` ('en' removes them); returns the language in force."""
+    app = QCoreApplication.instance()
+    lang = lang if lang in LANGUAGES else "en"
+    for tr in _installed:
+        app.removeTranslator(tr)
+    _installed.clear()
+    if lang == "en":
+        return lang
+    ours = QTranslator(app)
+    if ours.load(f"phototheo_{lang}", translations_dir()):
+        app.installTranslator(ours)
+        _installed.append(ours)
+    qt = QTranslator(app)
+    if qt.load(f"qtbase_{lang}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
+        app.installTranslator(qt)
+        _installed.append(qt)
+    return lang

@@ -1,0 +1,288 @@
+"""The document the window edits: a field book, where it lives, whether it is saved.
+
+Pure Python (no Qt), so the undo commands and the recovery logic can be tested without a window;
+the Qt side only wraps these objects (MNELAB / Orange3 style).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from core.angles import format_dms
+from core.fieldbook import STATIONS, TEXT_COLUMNS, FieldBook, Settings, empty_table
+
+#: The one place for defaults of what the window remembers (QSettings keys).
+DEFAULTS = {
+    "angle_unit": "dms",
+    "language": "en",
+    "last_folder": "",
+    "recent_files": [],
+    "recent_max": 8,
+    "autosave_seconds": 30,
+    "debounce_ms": 150,
+}
+
+RECOVERY_NAME = "recovery.phototheo"
+RECOVERY_INFO = "recovery.json"
+PROJECT_SUFFIX = ".phototheo"
+
+
+# -- undo commands: small objects that change a FieldBook and change it back -----------------
+
+
+@dataclass
+class SetCells:
+    """Typed cells of one station: ``changes`` are (row, column, old, new)."""
+
+    station: str
+    changes: list[tuple[int, str, object, object]]
+
+    def do(self, fb: FieldBook) -> None:
+        self._put(fb, 3)
+
+    def undo(self, fb: FieldBook) -> None:
+        self._put(fb, 2)
+
+    def _put(self, fb, which):
+        table = fb.stations[self.station]
+        cols = {c: table.columns.get_loc(c) for c in table.columns}
+        for change in self.changes:
+            row, col = change[0], change[1]
+            table.iat[row, cols[col]] = change[which]
+
+
+@dataclass
+class InsertRows:
+    """Blank rows (or given ones) inserted before ``row``."""
+
+    station: str
+    row: int
+    count: int
+    rows: pd.DataFrame | None = None
+
+    def do(self, fb: FieldBook) -> None:
+        table = fb.stations[self.station]
+        new = self.rows if self.rows is not None else empty_table(self.count)
+        fb.stations[self.station] = pd.concat(
+            [table.iloc[: self.row], new, table.iloc[self.row:]], ignore_index=True)
+
+    def undo(self, fb: FieldBook) -> None:
+        table = fb.stations[self.station]
+        fb.stations[self.station] = table.drop(
+            index=range(self.row, self.row + self.count)).reset_index(drop=True)
+
+
+@dataclass
+class RemoveRows:
+    """``count`` rows from ``row``; keeps them to put them back."""
+
+    station: str
+    row: int
+    count: int
+    removed: pd.DataFrame | None = None
+
+    def do(self, fb: FieldBook) -> None:
+        table = fb.stations[self.station]
+        self.removed = table.iloc[self.row: self.row + self.count].copy()
+        fb.stations[self.station] = table.drop(
+            index=range(self.row, self.row + self.count)).reset_index(drop=True)
+
+    def undo(self, fb: FieldBook) -> None:
+        InsertRows(self.station, self.row, self.count, self.removed).do(fb)
+
+
+@dataclass
+class SetProject:
+    """One project value: ``key`` is 'settings.<name>', 'focal.<station>' or 'meta.<name>'."""
+
+    key: str
+    old: object
+    new: object
+
+    def do(self, fb: FieldBook) -> None:
+        set_project_value(fb, self.key, self.new)
+
+    def undo(self, fb: FieldBook) -> None:
+        set_project_value(fb, self.key, self.old)
+
+
+def project_value(fb: FieldBook, key: str):
+    kind, name = key.split(".", 1)
+    if kind == "settings":
+        return getattr(fb.settings, name)
+    if kind == "focal":
+        return fb.focal.get(name, math.nan)
+    return fb.meta.get(name, "")
+
+
+def set_project_value(fb: FieldBook, key: str, value) -> None:
+    kind, name = key.split(".", 1)
+    if kind == "settings":
+        setattr(fb.settings, name, value)
+    elif kind == "focal":
+        fb.focal[name] = value
+    else:
+        fb.meta[name] = value
+
+
+# -- the document -------------------------------------------------------------------------
+
+
+def normalised(fb: FieldBook) -> FieldBook:
+    """Both stations present, with every column, so the window always has two tables."""
+    fb = fb.copy()
+    for st in STATIONS:
+        table = fb.stations.get(st)
+        if table is None:
+            table = empty_table(0)
+        table = table.reset_index(drop=True)
+        for c in TEXT_COLUMNS:
+            if c not in table:
+                table[c] = ""
+            table[c] = table[c].astype(object).where(table[c].notna(), "")
+        table["use"] = table["use"].astype(bool) if "use" in table else True
+        fb.stations[st] = table[[*TEXT_COLUMNS, "use"]].copy()
+    known = [f for f in fb.focal.values() if isinstance(f, (int, float))]
+    for st in STATIONS:
+        if st not in fb.focal and known:
+            fb.focal[st] = known[0]  # an empty second table must not become a problem
+    return fb
+
+
+def builtin_example(n: int = 12, seed: int = 7) -> FieldBook:
+    """A small exact pair, used when the bundled sample files are not installed."""
+    from core import geometry as g
+
+    rng = np.random.default_rng(seed)
+    f = 193.8
+    lam = np.radians(rng.uniform(-22, 22, n))
+    beta = np.radians(rng.uniform(-8, 12, n))
+    dist = rng.uniform(80, 400, n)
+    pts = np.column_stack([np.sin(lam), np.cos(lam), np.tan(beta)]) * dist[:, None]
+    stations = {}
+    for st, base, theta in (("L", 0.0, (0.03, 0.004, -0.002)), ("R", 25.0, (-0.04, -0.003, 0.003))):
+        rel = pts - np.array([base, 0.0, 0.0])
+        lam_s = np.arctan2(rel[:, 0], rel[:, 1])
+        beta_s = np.arctan2(rel[:, 2], np.hypot(rel[:, 0], rel[:, 1]))
+        x0, z0, _ = g.project(theta, lam_s, beta_s, f)
+        noise = rng.normal(0, 0.010, (2, n))
+        table = empty_table(n)
+        table["point"] = [str(i + 1) for i in range(n)]
+        table["lam"] = [format_dms(float(np.degrees(a)) % 360, 1) for a in lam_s]
+        table["beta"] = [format_dms(float(np.degrees(b)), 1) for b in beta_s]
+        table["x"] = [f"{v:.3f}" for v in x0 + noise[0]]
+        table["z"] = [f"{v:.3f}" for v in z0 + noise[1]]
+        stations[st] = table
+    meta = {"name": "Example pair", "operator": "", "date": "", "camera": "Photheo 19/1318"}
+    return FieldBook(stations, {"L": f, "R": f}, Settings(), meta)
+
+
+def example_fieldbook() -> FieldBook:
+    """The bundled example project, or the built-in one."""
+    try:
+        from importlib.resources import files
+
+        from core import io
+
+        sample = files("resources.samples") / "example.phototheo"
+        if sample.is_file():
+            return io.project_from_json(sample.read_text(encoding="utf-8"), str(sample))
+    except (ImportError, AttributeError, OSError):
+        pass
+    return builtin_example()
+
+
+def default_recovery_dir() -> Path:
+    return Path(os.environ.get("PHOTOTHEO_RECOVERY_DIR", Path.home() / ".local/share/PhotoTheo"))
+
+
+@dataclass
+class Document:
+    """A field book being edited. ``recovery_dir`` is injectable so tests never touch $HOME."""
+
+    fieldbook: FieldBook = field(default_factory=lambda: normalised(FieldBook()))
+    path: str | None = None
+    modified: bool = False
+    recovery_dir: Path = field(default_factory=default_recovery_dir)
+
+    def __post_init__(self):
+        self.fieldbook = normalised(self.fieldbook)
+        self.recovery_dir = Path(self.recovery_dir)
+
+    @property
+    def title(self) -> str:
+        return Path(self.path).name if self.path else self.fieldbook.meta.get("name") or "untitled"
+
+    def replace(self, fb: FieldBook, path: str | None) -> None:
+        self.fieldbook = normalised(fb)
+        self.path = path
+        self.modified = False
+
+    def apply(self, command, undo: bool = False) -> None:
+        (command.undo if undo else command.do)(self.fieldbook)
+        self.modified = True
+
+    # -- files: the text is made here, the atomic write is the caller's (QSaveFile) ------------
+
+    def project_text(self) -> str:
+        from core import io
+
+        return io.project_to_json(self.fieldbook)
+
+    def saved(self, path: str) -> None:
+        self.path = path
+        self.modified = False
+        self.discard_recovery()
+
+    # -- recovery after a crash ------------------------------------------------------------
+
+    @property
+    def recovery_path(self) -> Path:
+        return self.recovery_dir / RECOVERY_NAME
+
+    def recovery_info(self) -> dict:
+        try:
+            return json.loads((self.recovery_dir / RECOVERY_INFO).read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return {}
+
+    def recovery_payload(self) -> tuple[str, str]:
+        """(project text, info text) to write into the recovery folder."""
+        info = {"path": self.path, "time": time.time(), "pid": os.getpid()}
+        return self.project_text(), json.dumps(info)
+
+    def recovery_available(self) -> bool:
+        """A recovery copy left behind that is newer than the file it belongs to."""
+        if not self.recovery_path.is_file():
+            return False
+        info = self.recovery_info()
+        if info.get("pid") == os.getpid():
+            return False  # our own autosave of this session, not a crash
+        src = info.get("path")
+        if src and os.path.exists(src):
+            return self.recovery_path.stat().st_mtime > os.path.getmtime(src)
+        return True
+
+    def restore_recovery(self) -> None:
+        from core import io
+
+        text = self.recovery_path.read_text(encoding="utf-8")
+        fb = io.project_from_json(text, str(self.recovery_path))
+        self.fieldbook = normalised(fb)
+        self.path = self.recovery_info().get("path")
+        self.modified = True
+
+    def discard_recovery(self) -> None:
+        for name in (RECOVERY_NAME, RECOVERY_INFO):
+            try:
+                (self.recovery_dir / name).unlink()
+            except OSError:
+                pass
