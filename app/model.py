@@ -264,8 +264,6 @@ class Document:
         if not self.recovery_path.is_file():
             return False
         info = self.recovery_info()
-        if info.get("pid") == os.getpid():
-            return False  # our own autosave of this session, not a crash
         src = info.get("path")
         if src and os.path.exists(src):
             return self.recovery_path.stat().st_mtime > os.path.getmtime(src)

@@ -41,7 +41,7 @@ class MainWindow(FileActions, QMainWindow):
         self.solve_seconds = 0.0
         self.selected = None
         self.undo_stack = QUndoStack(self)
-        self.undo_stack.cleanChanged.connect(lambda _c: self.update_title())
+        self.undo_stack.cleanChanged.connect(self._clean_changed)
 
         self.table_models: dict[str, FieldBookTableModel] = {}
         self.table_views: dict[str, FieldBookView] = {}
@@ -133,6 +133,11 @@ class MainWindow(FileActions, QMainWindow):
         self.results.retranslate()
         self.update_title()
 
+    def _clean_changed(self, clean: bool) -> None:
+        # Undoing back to the saved state makes the document unmodified again.
+        self.document.modified = not clean
+        self.update_title()
+
     def update_title(self) -> None:
         star = " *" if self.document.modified else ""
         self.setWindowTitle(f"{self.document.title}{star} — PhotoTheo")
@@ -141,7 +146,9 @@ class MainWindow(FileActions, QMainWindow):
 
     def load_document(self) -> None:
         """Show the document's field book afresh (after New, Open, recovery)."""
+        modified = self.document.modified
         self.undo_stack.clear()
+        self.document.modified = modified
         for model in self.table_models.values():
             model.reset()
         self.project_panel.load(self.document.fieldbook)

@@ -1,0 +1,138 @@
+"""Editing the field book: typing, pasting, rows, undo/redo and Use all change the solution."""
+
+from __future__ import annotations
+
+import math
+
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QApplication, QLineEdit
+
+
+def alpha(window, st="L"):
+    return window.solution.images[st].alpha_deg
+
+
+def test_typing_a_dms_value_changes_the_solution(window, qtbot):
+    before = alpha(window)
+    view, model = window.table_views["L"], window.table_models["L"]
+    window.show()
+    qtbot.waitExposed(window)
+    view.setFocus()
+    view.setCurrentIndex(model.index(0, 1))
+    qtbot.keyClick(view, Qt.Key.Key_F2)
+    editor = view.viewport().findChild(QLineEdit)
+    assert editor is not None
+    editor.selectAll()
+    qtbot.keyClicks(editor, "331°01'00\"")
+    qtbot.keyClick(editor, Qt.Key.Key_Return)
+    # the delegate commits through a queued call
+    qtbot.waitUntil(lambda: view.state() == view.State.NoState, timeout=2000)
+    assert model.table.iat[0, 1] == "331°01'00\""
+    assert view.currentIndex().row() == 1  # Enter moves down, as in a spreadsheet
+    with qtbot.waitSignal(window.runner.solved, timeout=5000):
+        pass  # the debounced solve, off the GUI thread
+    assert window.solution.images["L"].success
+    assert abs(alpha(window) - before) > 1e-4
+    assert window.document.modified and window.windowTitle().split(" — ")[0].endswith("*")
+
+
+def test_paste_a_block_with_decimal_commas_is_one_undo_step(window):
+    model = window.table_models["R"]
+    n = len(model.table)
+    rows_before = model.table.copy()
+    block = "A1\t350°10'00\"\t1 30 00\t12,5\t-3,25\r\nA2\t351.5\t-2,25\t-20,125\t8,5\r\n"
+    window.paste("R", n - 1, 0, block)  # the last row and one past it
+    assert len(model.table) == n + 1
+    assert model.table.iloc[n - 1].tolist()[:5] == ["A1", "350°10'00\"", "1 30 00", "12,5",
+                                                     "-3,25"]
+    assert model.table.iat[n, 0] == "A2" and model.table.iat[n, 3] == "-20,125"
+    solution = window.solve_now()
+    assert not solution.skipped  # commas and DMS all parse
+    assert "A2" in set(solution.images["R"].points["point"])
+    window.undo_stack.undo()
+    assert model.table.equals(rows_before)
+    window.undo_stack.redo()
+    assert model.table.iat[n, 0] == "A2"
+
+
+def test_view_paste_from_clipboard(window):
+    view, model = window.table_views["L"], window.table_models["L"]
+    QApplication.clipboard().setText("7,125\t-1,5\n8,25\t2,75")
+    view.setCurrentIndex(model.index(0, 3))
+    view.paste_clipboard()
+    assert model.table.iloc[0:2, 3:5].values.tolist() == [["7,125", "-1,5"], ["8,25", "2,75"]]
+    view.selectionModel().clearSelection()
+    view.setCurrentIndex(model.index(0, 3))
+    view.selectRow(0)
+    view.copy_selection()
+    assert QApplication.clipboard().text().split("\t")[3:5] == ["7,125", "-1,5"]
+
+
+def test_undo_redo_of_a_typed_cell(window):
+    model = window.table_models["L"]
+    old = model.table.iat[1, 3]
+    before = alpha(window)
+    model.setData(model.index(1, 3), "0,5")
+    window.solve_now()
+    changed = alpha(window)
+    assert changed != before
+    window.undo_stack.undo()
+    assert model.table.iat[1, 3] == old
+    assert math.isclose(window.solve_now().images["L"].alpha_deg, before, abs_tol=1e-12)
+    window.undo_stack.redo()
+    assert model.table.iat[1, 3] == "0,5"
+    assert math.isclose(window.solve_now().images["L"].alpha_deg, changed, abs_tol=1e-12)
+
+
+def test_toggling_use_changes_the_solution(window):
+    model = window.table_models["L"]
+    before = window.solution.images["L"]
+    model.setData(model.index(0, 5), Qt.CheckState.Unchecked.value,
+                  Qt.ItemDataRole.CheckStateRole)
+    assert not model.table.iat[0, 5]
+    after = window.solve_now().images["L"]
+    assert after.dof == before.dof - 2
+    assert after.alpha_deg != before.alpha_deg
+    assert not bool(after.points["used"].iloc[0])
+
+
+def test_insert_and_delete_rows_with_undo(window):
+    view, model = window.table_views["L"], window.table_models["L"]
+    n = len(model.table)
+    first = model.table.iat[0, 0]
+    view.setFocus()
+    view.setCurrentIndex(model.index(0, 0))
+    window.insert_row()
+    assert len(model.table) == n + 1 and model.table.iat[0, 0] == ""
+    assert window.solve_now().images["L"].success  # a blank row is not a mistake
+    view.selectRow(1)
+    window.delete_rows()
+    assert len(model.table) == n and model.table.iat[1, 0] != first
+    window.undo_stack.undo()
+    window.undo_stack.undo()
+    assert len(model.table) == n and model.table.iat[0, 0] == first
+
+
+def test_project_settings_are_undoable_and_resolve(window):
+    panel = window.project_panel
+    box = panel.widgets["settings.model"]
+    box.setCurrentIndex(box.findData("convergent"))
+    assert window.document.fieldbook.settings.model == "convergent"
+    solution = window.solve_now()
+    assert solution.model == "convergent" and solution.images["L"].sigma_arcsec["omega"] is None
+    window.undo_stack.undo()
+    assert window.document.fieldbook.settings.model == "general"
+    assert box.currentData() == "general"
+
+
+def test_clicking_a_plot_point_selects_its_row(window):
+    window.select_point("R", window.table_models["R"].table.iat[3, 0])
+    assert window.table_views["R"].currentIndex().row() == 3
+    assert window.results.points_view.selectionModel().selectedRows()
+    assert window.selected[0] == "R"
+
+
+def test_selecting_a_row_highlights_the_point(window, qtbot):
+    model = window.table_models["L"]
+    window.table_views["L"].setCurrentIndex(model.index(4, 1))
+    assert window.plots.selected == ("L", model.table.iat[4, 0])
