@@ -77,6 +77,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _apply_options(fb, args) -> None:
+    if args.frame == "base" and args.base_azimuth is None and "base_azimuth" not in fb.stated:
+        raise UsageError("--frame base needs --base-azimuth ANGLE (the file does not give it)")
     st = fb.settings
     for opt, attr in (("model", "model"), ("frame", "frame"), ("angles", "angle_unit"),
                       ("vertical", "vertical"), ("base_azimuth", "base_azimuth"),
@@ -93,8 +95,6 @@ def _apply_options(fb, args) -> None:
             fb.focal[station] = value
     if args.focal is not None:
         fb.focal = {s: args.focal for s in fb.stations}
-    if args.frame == "base" and args.base_azimuth is None and fb.settings.frame != "base":
-        raise UsageError("--frame base needs --base-azimuth ANGLE")
 
 
 def _out_path(template: str, src: Path, many: bool) -> Path:

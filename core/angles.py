@@ -30,6 +30,7 @@ _SEPARATED = re.compile(rf"^([+-]?)(\d+)([ \-:])(\d+(?:\.\d*)?)(?:\3({_NUM}))?$"
 def _normalise(text: str) -> str:
     t = text.strip().replace("\u2212", "-").replace("\u2013", "-").replace("\xa0", " ")
     t = re.sub(r"\s+", " ", t)
+    t = re.sub(r"^([+-]) ", r"\1", t)
     # A decimal comma: Russian field books write 12,5.
     return t.replace(",", ".")
 
@@ -74,8 +75,8 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
         raise AngleError("empty angle")
     if m := _PLAIN.match(t):
         sign, num, exp = m.groups()
-        value = float(num) * (10.0 ** int(exp) if exp else 1.0)
-        if not math.isfinite(value) or (exp and abs(int(exp)) > 300):
+        value = float(f"{num}e{exp}" if exp else num)
+        if not math.isfinite(value):
             raise AngleError(f"{text!r} is not a finite angle")
         value = -value if sign == "-" else value
         return value * GON if unit == "gon" else value

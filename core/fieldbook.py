@@ -92,6 +92,11 @@ class Observations:
         return len(self.point)
 
 
+def text_column(values) -> pd.Series:
+    """Typed text as an object column: pandas 3 would infer ``str`` and refuse other values."""
+    return pd.Series(list(values), dtype=object)
+
+
 def empty_table(n: int = 0) -> pd.DataFrame:
     data = {c: pd.Series([""] * n, dtype=object) for c in TEXT_COLUMNS}
     data["use"] = pd.Series([True] * n, dtype=bool)
@@ -167,6 +172,8 @@ class FieldBook:
     focal: dict[str, float] = field(default_factory=dict)
     settings: Settings = field(default_factory=Settings)
     meta: dict[str, str] = field(default_factory=dict)  # name, operator, date, camera, notes
+    #: settings the file itself stated (the others are defaults): the CLI refuses to guess those
+    stated: set[str] = field(default_factory=set)
 
     def copy(self) -> FieldBook:
         return FieldBook(
@@ -174,6 +181,7 @@ class FieldBook:
             dict(self.focal),
             Settings(**asdict(self.settings)),
             dict(self.meta),
+            set(self.stated),
         )
 
     def observations(self) -> tuple[dict[str, Observations], list[Problem]]:

@@ -20,7 +20,15 @@ from pathlib import Path
 import pandas as pd
 
 from .errors import FieldBookError
-from .fieldbook import STATIONS, TEXT_COLUMNS, FieldBook, Settings, empty_table, parse_use
+from .fieldbook import (
+    STATIONS,
+    TEXT_COLUMNS,
+    FieldBook,
+    Settings,
+    empty_table,
+    parse_use,
+    text_column,
+)
 
 PROJECT_FORMAT = "phototheo-project"
 PROJECT_VERSION = 1
@@ -70,9 +78,9 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
             names = ", ".join(f"{m if m != 'lam' else 'lambda'}_{st}" for m in missing)
             raise FieldBookError(f"station {st} has no column {names}", source=source)
         t = empty_table(len(raw))
-        t["point"] = [_cell_text(v).strip() for v in raw[point_cols[0]]]
+        t["point"] = text_column(_cell_text(v).strip() for v in raw[point_cols[0]])
         for c in TEXT_COLUMNS[1:]:
-            t[c] = [_cell_text(v) for v in raw[cols[c]]]
+            t[c] = text_column(_cell_text(v) for v in raw[cols[c]])
         if "use" in cols:
             try:
                 t["use"] = [parse_use(v) for v in raw[cols["use"]]]
@@ -99,6 +107,7 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str):
             elif k in ("focal_l", "focal_r"):
                 fb.focal[k[-1].upper()] = float(str(value).replace(",", "."))
             elif k in _SETTING_KEYS:
+                fb.stated.add(k)
                 cur = getattr(fb.settings, k)
                 if isinstance(cur, bool):
                     setattr(fb.settings, k, parse_use(value))
@@ -217,13 +226,14 @@ def project_from_json(text: str, source: str = "") -> FieldBook:
                 raise ValueError(f"unknown station {st!r}")
             t = empty_table(len(rows))
             for c in TEXT_COLUMNS:
-                t[c] = [_cell_text(r.get(c, "")) for r in rows]
+                t[c] = text_column(_cell_text(r.get(c, "")) for r in rows)
             t["use"] = [bool(r.get("use", True)) for r in rows]
             stations[st] = t
         focal = {k: float(v) for k, v in doc.get("focal", {}).items()}
     except (TypeError, ValueError, AttributeError) as exc:
         raise FieldBookError(f"broken project file: {exc}", source=source) from None
-    return FieldBook(stations, focal, settings, {k: str(v) for k, v in doc.get("meta", {}).items()})
+    meta = {k: str(v) for k, v in doc.get("meta", {}).items()}
+    return FieldBook(stations, focal, settings, meta, set(known))
 
 
 def read_project(path) -> FieldBook:

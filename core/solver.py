@@ -10,6 +10,7 @@ the wrong kind raise ``ValueError`` naming the argument.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -157,7 +158,9 @@ def _start(images, model):
         cam = np.column_stack([img.x[u], np.full(u.sum(), img.f), img.z[u]])
         obj /= np.linalg.norm(obj, axis=1)[:, None]
         cam /= np.linalg.norm(cam, axis=1)[:, None]
-        rot, _ = Rotation.align_vectors(cam, obj)  # Wahba: cam ≈ M · obj
+        with warnings.catch_warnings():  # nearly parallel directions: the normal matrix says so
+            warnings.simplefilter("ignore", UserWarning)
+            rot, _ = Rotation.align_vectors(cam, obj)  # Wahba: cam ≈ M · obj
         return np.array(g.angles_from_matrix(rot.as_matrix()))
     # ω = κ = 0: each point says α = λ − atan(x/f); take their circular mean.
     a = np.concatenate([img.lam[img.use] - np.arctan2(img.x[img.use], img.f) for img in images])

@@ -1,0 +1,136 @@
+"""The command-line contract of SPEC §8: JSON shape, exit codes, one-line errors."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from app.cli import main
+from core import io
+from core.synth import synthetic_pair
+
+ROOT = Path(__file__).resolve().parent.parent
+SAMPLES = ROOT / "resources" / "samples"
+SAMPLE_NAMES = ["general_pair", "convergent_pair", "uniform_pair"]
+
+
+def run(*args):
+    return subprocess.run([sys.executable, "-m", "app", *map(str, args)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.parametrize("name", SAMPLE_NAMES)
+def test_each_sample_json_matches_the_contract_and_the_truth(name):
+    out = run("solve", SAMPLES / f"{name}.csv", "--json")
+    assert out.returncode == 0, out.stderr
+    doc = json.loads(out.stdout)
+    truth = json.loads((SAMPLES / f"{name}.truth.json").read_text())
+    assert doc["model"] == truth["model"] and doc["frame"] == "azimuth"
+    assert set(doc["images"]) == {"L", "R"}
+    for st, img in doc["images"].items():
+        for key in ("alpha_deg", "omega_deg", "kappa_deg", "sigma_arcsec", "sigma0_mm", "dof",
+                    "iterations", "converged", "points"):
+            assert key in img
+        assert set(img["sigma_arcsec"]) == {"alpha", "omega", "kappa"}
+        assert img["converged"] is True
+        err = abs((img["alpha_deg"] - truth["images"][st]["alpha_deg"] + 180) % 360 - 180)
+        assert err * 3600 < 4 * img["sigma_arcsec"]["alpha"]
+        p = img["points"][0]
+        assert {"point", "x0", "z0", "v_x", "v_z", "w_x", "w_z", "outlier", "used"} <= set(p)
+    assert {"point", "p", "p0", "v_p"} <= set(doc["parallax"][0])
+    assert len(doc["parallax"]) == len(doc["images"]["L"]["points"])
+
+
+def test_project_file_and_text_summary():
+    out = run("solve", SAMPLES / "example.phototheo")
+    assert out.returncode == 0
+    assert "α =" in out.stdout and "″" in out.stdout and "outliers" in out.stdout
+
+
+def test_several_files_give_an_array():
+    out = run("solve", SAMPLES / "general_pair.csv", SAMPLES / "uniform_pair.csv", "--json")
+    assert out.returncode == 0
+    doc = json.loads(out.stdout)
+    assert isinstance(doc, list) and [d["model"] for d in doc] == ["general", "uniform"]
+
+
+def test_options_override_the_file():
+    out = run("solve", SAMPLES / "general_pair.csv", "--json", "--model", "convergent",
+              "--focal", "190")
+    doc = json.loads(out.stdout)
+    assert doc["model"] == "convergent"
+    assert doc["images"]["L"]["omega_deg"] == 0.0 and doc["images"]["L"]["focal_mm"] == 190.0
+    out = run("solve", SAMPLES / "general_pair.csv", "--json", "--frame", "base",
+              "--base-azimuth", "73°30'00\"")
+    doc = json.loads(out.stdout)
+    assert doc["frame"] == "base" and -180 < doc["images"]["L"]["alpha_deg"] <= 180
+
+
+def _one_line_error(out, *needles):
+    assert out.returncode == 2, (out.stdout, out.stderr)
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1, out.stderr
+    assert "Traceback" not in out.stderr
+    for n in needles:
+        assert n in lines[0], lines[0]
+
+
+def test_bad_cell_names_file_point_and_column(tmp_path):
+    fb, _ = synthetic_pair(1, 6)
+    fb.stations["R"].loc[3, "beta"] = "1°75'"
+    path = tmp_path / "book.csv"
+    io.write_csv(fb, path)
+    _one_line_error(run("solve", path), str(path), "point '4'", "'beta'", "1°75'")
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["solve", "missing.csv"], "no such file"),
+    (["solve", "x.csv", "--model", "affine"], "invalid choice"),
+    (["solve", "x.csv", "--focal", "-3"], "must be positive"),
+    (["solve", "x.csv", "--base-azimuth", "12°99'"], "minutes"),
+    (["solve", "x.csv", "--report", "out.docx"], ".pdf or .html"),
+    (["frobnicate"], "invalid choice"),
+])
+def test_usage_errors_are_one_line(args, needle):
+    _one_line_error(run(*args), needle)
+
+
+def test_frame_base_needs_azimuth(tmp_path):
+    p = tmp_path / "plain.csv"
+    p.write_text("point,lambda_L,beta_L,x_L,z_L\nA,10,1,0.5,3\nB,20,2,33,6\nC,15,-1,16,-3\n")
+    _one_line_error(run("solve", p, "--frame", "base"), "--base-azimuth")
+    # the sample states its base azimuth in its header, so the base frame needs nothing more
+    assert run("solve", SAMPLES / "general_pair.csv", "--frame", "base").returncode == 0
+
+
+def test_geometry_errors_are_bad_input(tmp_path):
+    p = tmp_path / "behind.csv"
+    p.write_text("point,lambda_L,beta_L,x_L,z_L\nA,10,1,0.5,3\nB,200,2,33,6\nC,15,-1,16,-3\n")
+    _one_line_error(run("solve", p), str(p), "'B'", "behind")
+    p.write_text("point,lambda_L,beta_L,x_L,z_L\nA,10,1,0.5,3\n")
+    _one_line_error(run("solve", p), "at least 2")
+
+
+def test_not_converging_exits_1(monkeypatch, capsys):
+    import core.solver as solver
+
+    monkeypatch.setattr(solver, "MAX_ITER", 0)
+    monkeypatch.setattr(solver.solve, "__defaults__", ((), 0))
+    code = main(["solve", str(SAMPLES / "general_pair.csv"), "--json"])
+    assert code == 1
+    err = capsys.readouterr().err
+    assert "did not converge" in err and len(err.strip().splitlines()) == 1
+
+
+def test_internal_errors_never_show_a_traceback(monkeypatch, capsys):
+    import core.io
+
+    def boom(path):
+        raise RuntimeError("boom")
+
+    monkeypatch.setattr(core.io, "load", boom)
+    assert main(["solve", "whatever.csv"]) == 3
+    err = capsys.readouterr().err
+    assert "internal error" in err and "Traceback" not in err
