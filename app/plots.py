@@ -41,7 +41,7 @@ STRINGS = {
         "parallax": "Longitudinal parallax residuals v_p = p° − p", "v_p_um": "v_p, µm",
         "no_parallax": "no points on both images", "no_images": "no images",
         "used": "used", "excluded": "excluded", "outlier": "outlier",
-        "sigma": "±σ", "sigma3": "±3σ",
+        "sigma": "±σ", "sigma3": "±3σ", "um": "µm",
     },
     "ru": {
         "L": "левый снимок", "R": "правый снимок",
@@ -54,7 +54,7 @@ STRINGS = {
         "parallax": "Поправки продольного параллакса v_p = p° − p", "v_p_um": "v_p, мкм",
         "no_parallax": "нет точек на обоих снимках", "no_images": "нет снимков",
         "used": "используется", "excluded": "исключена", "outlier": "грубая ошибка",
-        "sigma": "±σ", "sigma3": "±3σ",
+        "sigma": "±σ", "sigma3": "±3σ", "um": "мкм",
     },
 }
 
@@ -196,7 +196,7 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
                 ax.annotate(name, (xi, zi), xytext=(3, 3), textcoords="offset points",
                             fontsize=5 if small else 7, color="#333333")
         _ring(ax, x, z, names, st, selected)
-        _scale_bar(ax, factor, hx, hz)
+        _scale_bar(ax, factor, hx, hz, tr("um", lang))
         ax.set_xlim(-hx * 1.04, hx * 1.04)
         ax.set_ylim(-hz * 1.04, hz * 1.04)
         ax.set_aspect("equal")
@@ -206,13 +206,13 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
     return axes
 
 
-def _scale_bar(ax, factor, hx, hz) -> None:
+def _scale_bar(ax, factor, hx, hz, unit) -> None:
     """A bar of a round number of µm at the bottom left, in the exaggerated scale."""
     length_um = _nice(0.2 * hx / factor * MU)
     length = length_um / MU * factor
     x0, z0 = -hx * 0.95, -hz * 0.92
     ax.plot([x0, x0 + length], [z0, z0], color="black", linewidth=2.5, solid_capstyle="butt")
-    ax.text(x0 + length / 2, z0 + hz * 0.03, f"{length_um:g} µm", ha="center", va="bottom",
+    ax.text(x0 + length / 2, z0 + hz * 0.03, f"{length_um:g} {unit}", ha="center", va="bottom",
             fontsize=7)
 
 

@@ -1,0 +1,54 @@
+"""The orientation report: PDF (through Qt), self-contained HTML, and an XLSX workbook.
+
+``export(path, fieldbook, solution, lang)`` is what the window (File → Export report…) and the
+command line (``--report``, ``--xlsx``) call; the format follows the file's suffix.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from core.errors import PhotoTheoError
+
+FORMATS = {".pdf": "pdf", ".html": "html", ".htm": "html", ".xlsx": "xlsx"}
+
+
+def _ensure_qt_app() -> None:
+    """A PDF needs a QGuiApplication (fonts, painter); the command line has none and no display."""
+    from PySide6.QtCore import QCoreApplication
+    from PySide6.QtGui import QGuiApplication
+
+    if QCoreApplication.instance() is None:
+        # Kept on the module so it lives as long as the process; offscreen: no display needed.
+        global _APP
+        _APP = QGuiApplication(["phototheo", "-platform", "offscreen"])
+
+
+def export(path: str | os.PathLike, fieldbook, solution, lang: str = "en") -> None:
+    """Write the report of ``solution`` (of ``fieldbook``) to ``path``: .pdf, .html/.htm, .xlsx."""
+    suffix = Path(os.fspath(path)).suffix.lower()
+    fmt = FORMATS.get(suffix)
+    if fmt is None:
+        raise PhotoTheoError(f"{os.fspath(path)}: unknown report format {suffix or '(none)'!r}; "
+                             "use .pdf, .html or .xlsx")
+    from . import content
+
+    rep = content.build(fieldbook, solution, lang, figures=fmt != "xlsx")
+    try:
+        if fmt == "pdf":
+            _ensure_qt_app()
+            from . import pdf
+
+            pdf.write(path, rep)
+        elif fmt == "html":
+            from . import html
+
+            html.write(path, rep)
+        else:
+            from . import xlsx
+
+            xlsx.write(path, rep)
+    except OSError as exc:
+        raise PhotoTheoError(f"{os.fspath(path)}: cannot write the report ({exc.strerror or exc})"
+                             ) from exc
