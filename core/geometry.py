@@ -7,14 +7,16 @@ All angles here are radians, lengths millimetres; every function is vectorised o
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
 def rotation(alpha: float, omega: float, kappa: float) -> np.ndarray:
     """Rows (a1 b1 c1), (a2 b2 c2), (a3 b3 c3) of (1): x axis, optical axis, z axis."""
-    sa, ca = np.sin(alpha), np.cos(alpha)
-    so, co = np.sin(omega), np.cos(omega)
-    sk, ck = np.sin(kappa), np.cos(kappa)
+    sa, ca = math.sin(alpha), math.cos(alpha)
+    so, co = math.sin(omega), math.cos(omega)
+    sk, ck = math.sin(kappa), math.cos(kappa)
     return np.array([
         [ca * ck - sa * so * sk, -sa * ck - ca * so * sk, co * sk],
         [sa * co, ca * co, so],
@@ -24,9 +26,9 @@ def rotation(alpha: float, omega: float, kappa: float) -> np.ndarray:
 
 def angles_from_matrix(m: np.ndarray) -> tuple[float, float, float]:
     """α, ω, κ (radians) back from the matrix: ω = asin c2, α = atan2(a2, b2), κ = atan2(c1, c3)."""
-    omega = float(np.arcsin(np.clip(m[1, 2], -1.0, 1.0)))
-    alpha = float(np.arctan2(m[1, 0], m[1, 1]))
-    kappa = float(np.arctan2(m[0, 2], m[2, 2]))
+    omega = math.asin(min(1.0, max(-1.0, float(m[1, 2]))))
+    alpha = math.atan2(m[1, 0], m[1, 1])
+    kappa = math.atan2(m[0, 2], m[2, 2])
     return alpha, omega, kappa
 
 
@@ -40,11 +42,51 @@ def project(theta, lam, beta, f):
 
     Returns ``x0, z0, ystar``; the caller decides what Y* ≤ 0 (behind the camera) means.
     """
-    m = rotation(*theta)
-    n = directions(lam, beta) @ m.T
+    n = directions(lam, beta) @ rotation(*theta).T
     ystar = n[:, 1]
     with np.errstate(divide="ignore", invalid="ignore"):
         return f * n[:, 0] / ystar, f * n[:, 2] / ystar, ystar
+
+
+def rotation_derivatives(alpha: float, omega: float, kappa: float) -> np.ndarray:
+    """M and its derivatives by α and ω stacked as nine rows: r1 r2 r3, ∂r/∂α, ∂r/∂ω.
+
+    ∂r_i/∂α = (b_i, −a_i, 0); ∂M/∂κ needs no rows of its own: it gives ∂x/∂κ = z, ∂z/∂κ = −x.
+    """
+    sa, ca = math.sin(alpha), math.cos(alpha)
+    so, co = math.sin(omega), math.cos(omega)
+    sk, ck = math.sin(kappa), math.cos(kappa)
+    a1, b1, c1 = ca * ck - sa * so * sk, -sa * ck - ca * so * sk, co * sk
+    a2, b2, c2 = sa * co, ca * co, so
+    a3, b3, c3 = -ca * sk - sa * so * ck, sa * sk - ca * so * ck, co * ck
+    return np.array([
+        [a1, b1, c1], [a2, b2, c2], [a3, b3, c3],
+        [b1, -a1, 0.0], [b2, -a2, 0.0], [b3, -a3, 0.0],
+        [-sa * co * sk, -ca * co * sk, -so * sk], [-sa * so, -ca * so, co],
+        [-sa * co * ck, -ca * co * ck, -so * ck],
+    ])
+
+
+def project_design(theta, d: np.ndarray, f):
+    """x°, z°, Y* and the (2n, 3) design (rows x of all points, then z) in one pass.
+
+    ``d`` are the object directions (sin λ, cos λ, tg β). Each derivative is the quotient rule
+    of (1), ∂x/∂θ = (f ∂N1 − x ∂N2)/Y*, which expands to the paper's (3) as corrected (the test
+    suite holds the two equal); computed this way it costs one matrix product per iteration.
+    """
+    p = d @ rotation_derivatives(*theta).T
+    ystar = p[:, 1]
+    x0 = f * p[:, 0] / ystar  # Y* = 0 gives inf: callers check Y*
+    z0 = f * p[:, 2] / ystar
+    n = len(ystar)
+    a = np.empty((2 * n, 3))
+    a[:n, 0] = (f * p[:, 3] - x0 * p[:, 4]) / ystar
+    a[n:, 0] = (f * p[:, 5] - z0 * p[:, 4]) / ystar
+    a[:n, 1] = (f * p[:, 6] - x0 * p[:, 7]) / ystar
+    a[n:, 1] = (f * p[:, 8] - z0 * p[:, 7]) / ystar
+    a[:n, 2] = z0
+    a[n:, 2] = -x0
+    return x0, z0, ystar, a
 
 
 def jacobian(theta, lam, beta, f, x0, z0, ystar):
@@ -55,17 +97,14 @@ def jacobian(theta, lam, beta, f, x0, z0, ystar):
     """
     alpha, omega, kappa = theta
     (a1, b1, _c1), (a2, b2, c2), (a3, b3, _c3) = rotation(alpha, omega, kappa)
-    sl, cl = np.sin(lam), np.cos(lam)
-    tb = np.tan(beta)
+    sl, cl, tb = np.sin(lam), np.cos(lam), np.tan(beta)
     d2 = b2 * sl - a2 * cl
     dx_da = (f * (b1 * sl - a1 * cl) - x0 * d2) / ystar
     dz_da = (f * (b3 * sl - a3 * cl) - z0 * d2) / ystar
-    g = (c2 * np.cos(lam - alpha) - np.cos(omega) * tb) / ystar
-    dx_dw = x0 * g - f * np.sin(kappa)
-    dz_dw = z0 * g - f * np.cos(kappa)
-    jx = np.column_stack([dx_da, dx_dw, z0])
-    jz = np.column_stack([dz_da, dz_dw, -x0])
-    return jx, jz
+    g = (c2 * np.cos(lam - alpha) - math.cos(omega) * tb) / ystar
+    dx_dw = x0 * g - f * math.sin(kappa)  # the paper prints − f sin α
+    dz_dw = z0 * g - f * math.cos(kappa)  # the paper prints − f cos α
+    return np.column_stack([dx_da, dx_dw, z0]), np.column_stack([dz_da, dz_dw, -x0])
 
 
 def jacobian_observations(theta, lam, beta, f, x0, z0, ystar):

@@ -1,34 +1,38 @@
-"""Angular exterior orientation α, ω, κ by iterative least squares, [vv] = min (SPEC §7).
+"""Angular exterior orientation α, ω, κ of the images of a field book (SPEC §7).
 
-``solve(observations, settings)`` orients every image of a field book; ``solve_image`` is the same
-for one image given as arrays. Both return result objects (``success``, ``status``, ``message``)
-rather than raising for geometry that cannot be solved: a point behind the camera, directions that
-are nearly all the same, too few points or no convergence are results a person reads. Arguments of
-the wrong kind raise ``ValueError`` naming the argument.
+``solve(observations, settings)`` orients every image; ``solve_image`` is the same for one image
+given as arrays. Both return result objects (``success``, ``status``, ``message``) rather than
+raising for geometry that cannot be solved: a point behind the camera, directions that are nearly
+all the same, too few points or no convergence are results a person reads. Arguments of the
+wrong kind raise ``ValueError`` naming the argument. The iteration itself is ``core.adjust``.
 """
 
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import pandas as pd
-from scipy.spatial.transform import Rotation
 
+from . import adjust as k
 from . import geometry as g
 from . import stats
+from .adjust import (  # noqa: F401 — the status codes are part of this module's API
+    BEHIND,
+    CONVERGED,
+    MAX_ITER,
+    NOT_CONVERGED,
+    NOT_FINITE,
+    SINGULAR,
+    TOL,
+    TOO_FEW,
+)
 from .angles import wrap180, wrap360
 from .fieldbook import MODELS, STATIONS, Observations, Settings
 
 RHO = 180.0 / math.pi * 3600.0  # arc-seconds per radian
-TOL = 1e-10  # rad: stop when every correction is below this (SPEC §7)
-MAX_ITER = 50
-COND_LIMIT = 1e10  # of the normal matrix: beyond it the directions do not fix the angles
-
-CONVERGED, NOT_CONVERGED = 1, 0
-TOO_FEW, SINGULAR, BEHIND, NOT_FINITE = -1, -2, -3, -4
 STATUS_TEXT = {
     CONVERGED: "converged",
     NOT_CONVERGED: "did not converge",
@@ -37,8 +41,8 @@ STATUS_TEXT = {
     BEHIND: "point behind the camera",
     NOT_FINITE: "numbers are not finite",
 }
-MIN_POINTS = {"general": 2, "convergent": 1, "uniform": 1}
-FREE = {"general": ("alpha", "omega", "kappa"), "convergent": ("alpha",), "uniform": ("alpha",)}
+POINT_COLUMNS = ("point", "used", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z",
+                 "outlier")
 
 
 @dataclass
@@ -62,8 +66,8 @@ class ImageResult:
     iterations: int = 0
     cond: float = math.nan
     chi2: stats.ChiSquareTest | None = None
-    points: pd.DataFrame = field(default_factory=pd.DataFrame)
     bad_point: str = ""  # the point a failure is about, if any
+    columns: dict = field(default_factory=dict, repr=False)  # per point arrays, see ``points``
 
     @property
     def success(self) -> bool:
@@ -73,11 +77,16 @@ class ImageResult:
     def converged(self) -> bool:
         return self.status == CONVERGED
 
+    @cached_property
+    def points(self) -> pd.DataFrame:
+        """Per point: point, used, x, z, x0, z0, v_x, v_z, r_x, r_z, w_x, w_z, outlier
+        (+ dalpha_x_arcsec, dalpha_z_arcsec, the quick corrections (6), in simplified models)."""
+        return pd.DataFrame(self.columns)
+
     @property
     def outliers(self) -> list[str]:
-        if self.points.empty:
-            return []
-        return [str(p) for p in self.points.loc[self.points["outlier"], "point"]]
+        c = self.columns
+        return [str(p) for p, o in zip(c["point"], c["outlier"], strict=True) if o]
 
 
 @dataclass
@@ -88,7 +97,6 @@ class Solution:
     frame: str
     base_azimuth: float
     images: dict[str, ImageResult]
-    parallax: pd.DataFrame
     skipped: list = field(default_factory=list)  # Problems of rows left out
 
     @property
@@ -99,207 +107,88 @@ class Solution:
     def status(self) -> int:
         return min((r.status for r in self.images.values()), default=TOO_FEW)
 
+    @cached_property
+    def parallax(self) -> pd.DataFrame:
+        """p = x_L − x_R, p° = x°_L − x°_R, v_p = p° − p for the points on both images."""
+        if not all(s in self.images for s in STATIONS):
+            return pd.DataFrame({c: [] for c in ("point", "p", "p0", "v_p", "used")})
+        left = self.images["L"].points.set_index("point")
+        right = self.images["R"].points.set_index("point")
+        common = [p for p in left.index if p in right.index]
+        lt, rt = left.loc[common], right.loc[common]
+        p = lt["x"].to_numpy() - rt["x"].to_numpy()
+        p0 = lt["x0"].to_numpy() - rt["x0"].to_numpy()
+        return pd.DataFrame({"point": common, "p": p, "p0": p0, "v_p": p0 - p,
+                             "used": lt["used"].to_numpy() & rt["used"].to_numpy()})
 
-@dataclass
-class _Image:
-    """One image's numbers in radians, in the frame of the solution."""
 
-    station: str
-    point: np.ndarray
-    lam: np.ndarray
-    beta: np.ndarray
-    x: np.ndarray
-    z: np.ndarray
-    use: np.ndarray
-    f: float
-
-
-def _prepare(obs: Observations, frame: str, base_azimuth: float) -> _Image:
+def _block(obs: Observations, frame: str, base_azimuth: float) -> k.Block:
     lam = obs.lam if frame == "azimuth" else g.to_base_frame(obs.lam, base_azimuth)
-    return _Image(obs.station, obs.point, np.radians(lam), np.radians(obs.beta),
-                  obs.x, obs.z, obs.use.copy(), obs.f)
+    return k.Block(obs.station, obs.point, np.radians(lam), np.radians(obs.beta), obs.x, obs.z,
+                   obs.use.copy(), obs.f)
 
 
-def _full(theta, model):
-    return tuple(theta) if model == "general" else (theta[0], 0.0, 0.0)
+def _columns(b: k.Block, model, angles=None, x0u=None, z0u=None, red=None, w=None):
+    n, u = len(b.point), b.use
+    nan = np.full(n, np.nan)
+    cols = {"point": b.point.astype(str), "used": u.copy(), "x": b.x, "z": b.z,
+            "x0": nan.copy(), "z0": nan.copy()}
+    for key in ("r_x", "r_z", "w_x", "w_z"):
+        cols[key] = nan.copy()
+    if angles is not None:
+        cols["x0"][u], cols["z0"][u] = x0u, z0u
+        m = int(u.sum())
+        cols["r_x"][u], cols["r_z"][u] = red[:m], red[m:]
+        cols["w_x"][u], cols["w_z"][u] = w[:m], w[m:]
+        if (~u).any():  # excluded points: where the solution puts them, to show what they'd say
+            ex = k.Block(b.station, b.point, b.lam, b.beta, b.x, b.z, ~u, b.f)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                x0, z0, ystar, _ = k.evaluate(ex, angles, model)
+            cols["x0"][~u] = np.where(ystar > 0, x0, np.nan)
+            cols["z0"][~u] = np.where(ystar > 0, z0, np.nan)
+    cols["v_x"], cols["v_z"] = cols["x0"] - b.x, cols["z0"] - b.z
+    worst = np.fmax(np.abs(cols["w_x"]), np.abs(cols["w_z"]))
+    cols["outlier"] = np.nan_to_num(worst, nan=0.0) > stats.OUTLIER_W
+    if model != "general":
+        a = angles[0] if angles is not None else math.nan
+        dx, dz = g.quick_dalpha(a, b.lam, b.f, b.x, b.z, cols["x0"], cols["z0"])
+        cols["dalpha_x_arcsec"], cols["dalpha_z_arcsec"] = dx * RHO, dz * RHO
+    return cols
 
 
-def _evaluate(img: _Image, angles, model, sel):
-    """x°, z°, Y* and the design rows of the selected points, in the model's own formulas."""
-    lam, beta = img.lam[sel], img.beta[sel]
-    if model == "general":
-        x0, z0, ystar = g.project(angles, lam, beta, img.f)
-        jx, jz = g.jacobian(angles, lam, beta, img.f, x0, z0, ystar)
-    else:  # ω = κ = 0: the convergent formulas (4), (5)
-        x0, z0, ystar = g.convergent_project(angles[0], lam, beta, img.f)
-        dx, dz = g.convergent_jacobian(angles[0], lam, img.f, x0, z0)
-        jx, jz = dx[:, None], dz[:, None]
-    return x0, z0, ystar, jx, jz
-
-
-def _scales(img, angles, sel, x0, z0, ystar, sigma_xz, sigma_dir):
-    """Whitening factors σ_ref/σ_i of x and z: the direction σ propagated through ∂x°/∂λ, ∂x°/∂β."""
-    if sigma_dir is None:
-        ones = np.ones(int(np.count_nonzero(sel)))
-        return ones, ones
-    dx_dl, dx_db, dz_dl, dz_db = g.jacobian_observations(
-        angles, img.lam[sel], img.beta[sel], img.f, x0, z0, ystar)
-    sx = np.sqrt(sigma_xz ** 2 + sigma_dir ** 2 * (dx_dl ** 2 + dx_db ** 2))
-    sz = np.sqrt(sigma_xz ** 2 + sigma_dir ** 2 * (dz_dl ** 2 + dz_db ** 2))
-    return sigma_xz / sx, sigma_xz / sz
-
-
-def _start(images, model):
-    """Closed-form start without approximate values (SPEC §7)."""
-    if model == "general":
-        img = images[0]
-        u = img.use
-        obj = g.directions(img.lam[u], img.beta[u])
-        cam = np.column_stack([img.x[u], np.full(u.sum(), img.f), img.z[u]])
-        obj /= np.linalg.norm(obj, axis=1)[:, None]
-        cam /= np.linalg.norm(cam, axis=1)[:, None]
-        with warnings.catch_warnings():  # nearly parallel directions: the normal matrix says so
-            warnings.simplefilter("ignore", UserWarning)
-            rot, _ = Rotation.align_vectors(cam, obj)  # Wahba: cam ≈ M · obj
-        return np.array(g.angles_from_matrix(rot.as_matrix()))
-    # ω = κ = 0: each point says α = λ − atan(x/f); take their circular mean.
-    a = np.concatenate([img.lam[img.use] - np.arctan2(img.x[img.use], img.f) for img in images])
-    return np.array([math.atan2(np.sin(a).mean(), np.cos(a).mean())])
-
-
-def _fail(images, model, frame, status, message, sigma_xz, point="", iterations=0):
-    return {img.station: ImageResult(img.station, model, frame, status, message, img.f,
-                                     sigma_apriori_mm=sigma_xz, iterations=iterations,
-                                     bad_point=point, points=_empty_points(img))
-            for img in images}
-
-
-def _empty_points(img):
-    nan = np.full(len(img.point), np.nan)
-    return pd.DataFrame({"point": img.point.astype(str), "used": img.use, "x": img.x, "z": img.z,
-                         "x0": nan, "z0": nan, "v_x": nan, "v_z": nan, "r_x": nan, "r_z": nan,
-                         "w_x": nan, "w_z": nan, "outlier": np.zeros(len(img.point), bool)})
-
-
-def _adjust(images, model, frame, sigma_xz, sigma_dir, max_iter=MAX_ITER):
-    """Gauss–Newton on the image residuals of all ``images`` with one parameter vector."""
-    used = sum(int(img.use.sum()) for img in images)
-    if used < MIN_POINTS[model]:
-        return _fail(images, model, frame, TOO_FEW,
-                     f"the {model} model needs at least {MIN_POINTS[model]} used points, "
-                     f"this image has {used}", sigma_xz)
-    for img in images:
-        for arr, name in ((img.lam, "λ"), (img.beta, "β"), (img.x, "x"), (img.z, "z")):
-            bad = ~np.isfinite(arr)
-            if bad.any():
-                pt = str(img.point[np.argmax(bad)])
-                return _fail(images, model, frame, NOT_FINITE,
-                             f"point {pt!r}: {name} is not a finite number", sigma_xz, pt)
-    theta = _start(images, model)
-    status, it, dtheta = NOT_CONVERGED, 0, np.array([np.inf])
-    while True:
-        blocks = []
-        for img in images:
-            angles = _full(theta, model)
-            x0, z0, ystar, jx, jz = _evaluate(img, angles, model, img.use)
-            behind = ~(ystar > 0)
-            if behind.any():
-                pt = str(img.point[img.use][np.argmax(behind)])
-                return _fail(images, model, frame, BEHIND,
-                             f"point {pt!r} lies behind camera {img.station} (Y* ≤ 0): "
-                             f"check its λ, β and x, z", sigma_xz, pt, it)
-            sx, sz = _scales(img, angles, img.use, x0, z0, ystar, sigma_xz, sigma_dir)
-            a = np.vstack([jx * sx[:, None], jz * sz[:, None]])
-            r = np.concatenate([(x0 - img.x[img.use]) * sx, (z0 - img.z[img.use]) * sz])
-            blocks.append((a, r, x0, z0, sx, sz))
-        a = np.vstack([b[0] for b in blocks])
-        r = np.concatenate([b[1] for b in blocks])
-        n = a.T @ a
-        cond = float(np.linalg.cond(n))
-        if not math.isfinite(cond) or cond > COND_LIMIT:
-            return _fail(images, model, frame, SINGULAR,
-                         "the normal matrix is singular (condition "
-                         f"{cond:.3g}): the control directions are nearly all the same",
-                         sigma_xz, "", it)
-        if abs(dtheta).max() < TOL or it >= max_iter:
-            status = CONVERGED if abs(dtheta).max() < TOL else NOT_CONVERGED
-            break
-        dtheta = np.linalg.solve(n, -(a.T @ r))
-        if not np.all(np.isfinite(dtheta)):
-            return _fail(images, model, frame, NOT_CONVERGED,
-                         "the iteration diverged", sigma_xz, "", it)
-        theta = theta + dtheta
-        it += 1
-    return _results(images, model, frame, theta, blocks, a, r, cond, status, it, sigma_xz)
-
-
-def _results(images, model, frame, theta, blocks, a, r, cond, status, it, sigma_xz):
+def _results(blocks, model, frame, fit: k.Fit, sigma_xz) -> dict[str, ImageResult]:
+    if fit.theta is None:  # failed before a solution existed
+        return {b.station: ImageResult(b.station, model, frame, fit.status, fit.message, b.f,
+                                       sigma_apriori_mm=sigma_xz, iterations=fit.iterations,
+                                       bad_point=fit.bad_point, columns=_columns(b, model))
+                for b in blocks}
+    a, r = fit.design, fit.resid
     q, red, _ = stats.cofactors(a)
     dof = a.shape[0] - a.shape[1]
     vtpv = float(r @ r)
     sigma0 = math.sqrt(vtpv / dof) if dof > 0 else math.nan
     test = stats.chi_square_test(vtpv / sigma_xz ** 2, dof)
     w_all = stats.standardized(r, sigma_xz, red)
-    names = FREE[model]
-    sig = {k: None for k in ("alpha", "omega", "kappa")}
-    for i, k in enumerate(names):
-        sig[k] = float(sigma0 * math.sqrt(q[i, i]) * RHO) if dof > 0 else math.nan
+    sig = dict.fromkeys(("alpha", "omega", "kappa"))
+    for i, name in enumerate(k.FREE[model]):
+        sig[name] = float(sigma0 * math.sqrt(q[i, i]) * RHO) if dof > 0 else math.nan
     corr = stats.correlation(q)
-    angles = _full(theta, model)
+    angles = k.full_angles(fit.theta, model)
     alpha = math.degrees(angles[0])
     alpha = float(wrap360(alpha) if frame == "azimuth" else wrap180(alpha))
-    message = (f"converged in {it} iterations" if status == CONVERGED
-               else f"did not converge in {it} iterations")
     out, offset = {}, 0
-    for img, (_a, _r, x0u, z0u, _sx, _sz) in zip(images, blocks, strict=True):
-        m = int(img.use.sum())
-        rx, rz = red[offset:offset + m], red[offset + m:offset + 2 * m]
-        wx, wz = w_all[offset:offset + m], w_all[offset + m:offset + 2 * m]
-        offset += 2 * m
-        pts = _point_table(img, angles, model, x0u, z0u, rx, rz, wx, wz)
-        out[img.station] = ImageResult(
-            img.station, model, frame, status, message, img.f,
+    for b, (x0u, z0u) in zip(blocks, fit.computed, strict=True):
+        m2 = 2 * len(b.x_u)
+        cols = _columns(b, model, angles, x0u, z0u, red[offset:offset + m2],
+                        w_all[offset:offset + m2])
+        offset += m2
+        out[b.station] = ImageResult(
+            b.station, model, frame, fit.status, fit.message, b.f,
             alpha_deg=alpha, omega_deg=float(wrap180(math.degrees(angles[1]))),
             kappa_deg=float(wrap180(math.degrees(angles[2]))), sigma_arcsec=dict(sig),
-            corr=corr, sigma0_mm=sigma0, sigma_apriori_mm=sigma_xz, dof=dof, iterations=it,
-            cond=cond, chi2=test, points=pts)
+            corr=corr, sigma0_mm=sigma0, sigma_apriori_mm=sigma_xz, dof=dof,
+            iterations=fit.iterations, cond=fit.cond, chi2=test, columns=cols)
     return out
-
-
-def _point_table(img, angles, model, x0u, z0u, rx, rz, wx, wz):
-    t = _empty_points(img)
-    u = img.use
-    t.loc[u, "x0"], t.loc[u, "z0"] = x0u, z0u
-    t.loc[u, "r_x"], t.loc[u, "r_z"] = rx, rz
-    t.loc[u, "w_x"], t.loc[u, "w_z"] = wx, wz
-    if (~u).any():  # excluded points: where the solution puts them, to show what they would say
-        x0, z0, ystar, _, _ = _evaluate(img, angles, model, ~u)
-        x0 = np.where(ystar > 0, x0, np.nan)
-        z0 = np.where(ystar > 0, z0, np.nan)
-        t.loc[~u, "x0"], t.loc[~u, "z0"] = x0, z0
-    t["v_x"] = t["x0"] - t["x"]
-    t["v_z"] = t["z0"] - t["z"]
-    w = np.fmax(np.abs(t["w_x"].to_numpy()), np.abs(t["w_z"].to_numpy()))
-    t["outlier"] = np.nan_to_num(w, nan=0.0) > stats.OUTLIER_W
-    if model != "general":
-        dx, dz = g.quick_dalpha(angles[0], img.lam, img.f, img.x, img.z,
-                                t["x0"].to_numpy(), t["z0"].to_numpy())
-        t["dalpha_x_arcsec"], t["dalpha_z_arcsec"] = dx * RHO, dz * RHO
-    return t
-
-
-def _parallax(obs: dict[str, Observations], images: dict[str, ImageResult]) -> pd.DataFrame:
-    cols = ["point", "p", "p0", "v_p", "used"]
-    if not all(s in images for s in STATIONS):
-        return pd.DataFrame({c: [] for c in cols})
-    left = images["L"].points.set_index("point")
-    right = images["R"].points.set_index("point")
-    common = [p for p in left.index if p in right.index]
-    lt, rt = left.loc[common], right.loc[common]
-    p = lt["x"].to_numpy() - rt["x"].to_numpy()
-    p0 = lt["x0"].to_numpy() - rt["x0"].to_numpy()
-    return pd.DataFrame({"point": common, "p": p, "p0": p0, "v_p": p0 - p,
-                         "used": lt["used"].to_numpy() & rt["used"].to_numpy()})
 
 
 def solve(observations: dict[str, Observations], settings: Settings | None = None,
@@ -315,17 +204,14 @@ def solve(observations: dict[str, Observations], settings: Settings | None = Non
     sigma_xz = settings.sigma_xz_um / 1000.0
     sigma_dir = (settings.sigma_dir_arcsec / RHO if settings.weighted
                  and settings.sigma_dir_arcsec > 0 else None)
-    images = [_prepare(observations[s], settings.frame, settings.base_azimuth)
+    blocks = [_block(observations[s], settings.frame, settings.base_azimuth)
               for s in STATIONS if s in observations]
+    groups = [blocks] if settings.model == "uniform" else [[b] for b in blocks]
     results: dict[str, ImageResult] = {}
-    if settings.model == "uniform":
-        results = _adjust(images, "uniform", settings.frame, sigma_xz, sigma_dir, max_iter)
-    else:
-        for img in images:
-            results.update(_adjust([img], settings.model, settings.frame, sigma_xz, sigma_dir,
-                                   max_iter))
-    return Solution(settings.model, settings.frame, settings.base_azimuth, results,
-                    _parallax(observations, results), list(skipped))
+    for group in groups:
+        fit = k.adjust(group, settings.model, sigma_xz, sigma_dir, max_iter)
+        results.update(_results(group, settings.model, settings.frame, fit, sigma_xz))
+    return Solution(settings.model, settings.frame, settings.base_azimuth, results, list(skipped))
 
 
 def solve_fieldbook(fb) -> Solution:
@@ -361,4 +247,4 @@ def solve_image(lam, beta, x, z, f, *, model="general", use=None, points=None,
     return solve({"L": obs}, settings, max_iter=max_iter).images["L"]
 
 
-assert set(MODELS) == set(MIN_POINTS)
+assert set(MODELS) == set(k.MIN_POINTS)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy import stats as _st
@@ -31,12 +32,16 @@ class ChiSquareTest:
         return "sigma0 too small" if self.statistic < self.lower else "sigma0 too large"
 
 
+@lru_cache(maxsize=256)
+def _chi2_bounds(dof: int, level: float) -> tuple[float, float]:
+    return float(_st.chi2.ppf(level / 2, dof)), float(_st.chi2.ppf(1 - level / 2, dof))
+
+
 def chi_square_test(vtpv_unit: float, dof: int, level: float = 0.05) -> ChiSquareTest | None:
     """``vtpv_unit`` is vᵀPv already divided by the a-priori variance of unit weight."""
     if dof <= 0:
         return None
-    return ChiSquareTest(float(vtpv_unit), int(dof), float(_st.chi2.ppf(level / 2, dof)),
-                         float(_st.chi2.ppf(1 - level / 2, dof)), level)
+    return ChiSquareTest(float(vtpv_unit), int(dof), *_chi2_bounds(int(dof), level), level)
 
 
 def cofactors(a: np.ndarray):

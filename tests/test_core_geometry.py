@@ -65,6 +65,17 @@ def test_analytic_jacobian_matches_finite_differences(seed):
 
 
 @pytest.mark.parametrize("seed", range(10))
+def test_kernel_design_equals_the_papers_formulas(seed):
+    theta, lam, beta = _scene(seed)
+    x0, z0, y = g.project(theta, lam, beta, F)
+    jx, jz = g.jacobian(theta, lam, beta, F, x0, z0, y)
+    kx, kz, ky, a = g.project_design(theta, g.directions(lam, beta), F)
+    assert np.allclose(kx, x0, atol=1e-12) and np.allclose(kz, z0, atol=1e-12)
+    assert np.allclose(ky, y, atol=1e-15)
+    assert np.allclose(a, np.vstack([jx, jz]), atol=1e-10)
+
+
+@pytest.mark.parametrize("seed", range(10))
 def test_observation_jacobian_matches_finite_differences(seed):
     theta, lam, beta = _scene(seed)
     h = 1e-6

@@ -1,0 +1,173 @@
+"""The numeric kernel: Gauss–Newton on image residuals, [vv] = min (SPEC §7).
+
+Kept apart from ``solver`` (which turns a fit into result objects and tables) so that the loop
+stays small, allocation-light and easy to check against the paper's equations (2), (3).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import geometry as g
+
+TOL = 1e-10  # rad: stop when every correction is below this (SPEC §7)
+MAX_ITER = 50
+COND_LIMIT = 1e10  # of the normal matrix: beyond it the directions do not fix the angles
+
+CONVERGED, NOT_CONVERGED = 1, 0
+TOO_FEW, SINGULAR, BEHIND, NOT_FINITE = -1, -2, -3, -4
+MIN_POINTS = {"general": 2, "convergent": 1, "uniform": 1}
+FREE = {"general": ("alpha", "omega", "kappa"), "convergent": ("alpha",), "uniform": ("alpha",)}
+
+
+@dataclass
+class Block:
+    """One image of an adjustment: all its rows, radians, in the frame of the solution."""
+
+    station: str
+    point: np.ndarray
+    lam: np.ndarray
+    beta: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    use: np.ndarray
+    f: float
+    d: np.ndarray = field(init=False)  # object directions (sin λ, cos λ, tg β), used rows
+
+    def __post_init__(self):
+        u = self.use
+        self.d = g.directions(self.lam[u], self.beta[u])
+        self.lam_u, self.beta_u = self.lam[u], self.beta[u]
+        self.x_u, self.z_u = self.x[u], self.z[u]
+
+
+@dataclass
+class Fit:
+    """What the iteration ended with; ``design``/``resid`` are whitened, at the final angles."""
+
+    status: int
+    message: str
+    theta: np.ndarray | None = None
+    iterations: int = 0
+    cond: float = math.nan
+    bad_point: str = ""
+    design: np.ndarray | None = None
+    resid: np.ndarray | None = None
+    computed: list = field(default_factory=list)  # per block (x0, z0) of the used rows
+
+
+def full_angles(theta, model):
+    return (theta[0], theta[1], theta[2]) if model == "general" else (theta[0], 0.0, 0.0)
+
+
+def evaluate(b: Block, angles, model):
+    """x°, z°, Y* and the (2n, u) design of the used points, in the model's own formulas."""
+    if model == "general":
+        x0, z0, ystar, a = g.project_design(angles, b.d, b.f)
+    else:  # ω = κ = 0: the convergent formulas (4), (5)
+        x0, z0, ystar = g.convergent_project(angles[0], b.lam_u, b.beta_u, b.f)
+        dx, dz = g.convergent_jacobian(angles[0], b.lam_u, b.f, x0, z0)
+        a = np.concatenate([dx, dz])[:, None]
+    return x0, z0, ystar, a
+
+
+def scales(b: Block, angles, x0, z0, ystar, sigma_xz, sigma_dir):
+    """Whitening σ_ref/σ_i of x and z: the direction σ propagated through ∂x°/∂λ, ∂x°/∂β."""
+    dx_dl, dx_db, dz_dl, dz_db = g.jacobian_observations(angles, b.lam_u, b.beta_u, b.f,
+                                                         x0, z0, ystar)
+    sx = np.sqrt(sigma_xz ** 2 + sigma_dir ** 2 * (dx_dl ** 2 + dx_db ** 2))
+    sz = np.sqrt(sigma_xz ** 2 + sigma_dir ** 2 * (dz_dl ** 2 + dz_db ** 2))
+    return sigma_xz / sx, sigma_xz / sz
+
+
+def start(blocks, model):
+    """Closed-form start without approximate values (SPEC §7)."""
+    if model == "general":
+        b = blocks[0]
+        obj = b.d.copy()
+        cam = np.column_stack([b.x_u, np.full(len(b.x_u), b.f), b.z_u])
+        obj /= np.sqrt((obj * obj).sum(1))[:, None]
+        cam /= np.sqrt((cam * cam).sum(1))[:, None]
+        # Wahba's problem by SVD (Kabsch): the rotation M with cam ≈ M · obj.
+        u, _, vt = np.linalg.svd(cam.T @ obj)
+        d = 1.0 if np.linalg.det(u @ vt) > 0 else -1.0
+        return np.array(g.angles_from_matrix(u @ np.diag([1.0, 1.0, d]) @ vt))
+    # ω = κ = 0: each point says α = λ − atan(x/f); take their circular mean.
+    a = np.concatenate([b.lam_u - np.arctan2(b.x_u, b.f) for b in blocks])
+    return np.array([math.atan2(np.sin(a).mean(), np.cos(a).mean())])
+
+
+def _check(blocks, model) -> Fit | None:
+    used = sum(len(b.x_u) for b in blocks)
+    if used < MIN_POINTS[model]:
+        return Fit(TOO_FEW, f"the {model} model needs at least {MIN_POINTS[model]} used points, "
+                            f"this image has {used}")
+    for b in blocks:
+        for arr, name in ((b.lam_u, "λ"), (b.beta_u, "β"), (b.x_u, "x"), (b.z_u, "z")):
+            bad = ~np.isfinite(arr)
+            if bad.any():
+                pt = str(b.point[b.use][np.argmax(bad)])
+                return Fit(NOT_FINITE, f"point {pt!r}: {name} is not a finite number",
+                           bad_point=pt)
+    return None
+
+
+def _condition(n) -> float:
+    ev = np.linalg.eigvalsh(n)
+    return float(ev[-1] / ev[0]) if ev[0] > 0 else math.inf
+
+
+def adjust(blocks, model, sigma_xz, sigma_dir=None, max_iter=MAX_ITER) -> Fit:
+    """Gauss–Newton for one parameter vector shared by ``blocks`` (one image, or two for the
+    uniformly deviated case). Unweighted unless ``sigma_dir`` (rad) is given."""
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        return _adjust(blocks, model, sigma_xz, sigma_dir, max_iter)
+
+
+def _adjust(blocks, model, sigma_xz, sigma_dir, max_iter) -> Fit:
+    failed = _check(blocks, model)
+    if failed:
+        return failed
+    theta = start(blocks, model)
+    it, step = 0, math.inf
+    while True:
+        angles = full_angles(theta, model)
+        rows, res, comp = [], [], []
+        for b in blocks:
+            x0, z0, ystar, ab = evaluate(b, angles, model)
+            if not (ystar > 0).all():
+                pt = str(b.point[b.use][np.argmax(~(ystar > 0))])
+                return Fit(BEHIND, f"point {pt!r} lies behind camera {b.station} (Y* ≤ 0): "
+                                   f"check its λ, β and x, z", iterations=it, bad_point=pt)
+            rb = np.concatenate([x0 - b.x_u, z0 - b.z_u])
+            if sigma_dir is not None:
+                s = np.concatenate(scales(b, angles, x0, z0, ystar, sigma_xz, sigma_dir))
+                ab, rb = ab * s[:, None], rb * s
+            rows.append(ab)
+            res.append(rb)
+            comp.append((x0, z0))
+        a = np.concatenate(rows) if len(rows) > 1 else rows[0]
+        r = np.concatenate(res) if len(res) > 1 else res[0]
+        n = a.T @ a
+        done = step < TOL or it >= max_iter
+        if it == 0 or done:  # at the start and at the solution: is the geometry determined?
+            cond = _condition(n)
+            if not math.isfinite(cond) or cond > COND_LIMIT:
+                return Fit(SINGULAR, f"the normal matrix is singular (condition {cond:.3g}): "
+                                     "the control directions are nearly all the same",
+                           iterations=it)
+        if done:
+            break
+        dtheta = np.linalg.solve(n, -(a.T @ r))  # (2): v = A dθ + (x° − x), [vv] = min
+        if not np.isfinite(dtheta).all():
+            return Fit(NOT_CONVERGED, "the iteration diverged", iterations=it)
+        theta = theta + dtheta
+        step = float(np.abs(dtheta).max())
+        it += 1
+    ok = step < TOL
+    return Fit(CONVERGED if ok else NOT_CONVERGED,
+               f"{'converged' if ok else 'did not converge'} in {it} iterations",
+               theta, it, cond, design=a, resid=r, computed=comp)
