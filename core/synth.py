@@ -98,7 +98,10 @@ def synthetic_pair(seed=0, n=12, model="general", f=(190.0, 190.0), base=60.0, b
         x_n = x + rng.normal(0, sigma_xz_um / 1000.0, n)
         z_n = z + rng.normal(0, sigma_xz_um / 1000.0, n)
         stations[s] = table_from_values(names, lam_n, beta_n, x_n, z_n, angle_fmt=fmt)
-    settings = Settings(model=model, base_azimuth=theta_b, sigma_xz_um=max(sigma_xz_um, 1.0),
+    # The a-priori σ of an image coordinate, as the unweighted adjustment sees it: the plate's own
+    # noise and the theodolite's, carried onto the plate by f (about f·σ_dir near the centre).
+    seen = math.hypot(sigma_xz_um, np.mean(list(fl.values())) * sigma_dir_arcsec / RHO * 1000)
+    settings = Settings(model=model, base_azimuth=theta_b, sigma_xz_um=round(max(seen, 1.0), 1),
                         sigma_dir_arcsec=sigma_dir_arcsec)
     fb = FieldBook(stations, fl, settings,
                    {"name": f"Synthetic {model} pair (seed {seed})", "operator": "synthetic",

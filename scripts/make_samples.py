@@ -35,7 +35,20 @@ def main() -> None:
         if name == "general_pair":
             io.save_project(fb, OUT / f"example{io.PROJECT_SUFFIX}")
             write_russian_excel_csv(fb, OUT / "general_pair_ru.csv")
+            write_blunder(fb, truth)
         print(f"wrote {name}: {n} points, model {model}")
+
+
+def write_blunder(fb, truth) -> None:
+    """The general pair with one misread plate coordinate, for finding blunders in the plots."""
+    fb = fb.copy()
+    t = fb.stations["L"]
+    row = 6  # point 7: one digit misread on the comparator, 0.09 mm
+    t.loc[row, "x"] = f"{float(t.loc[row, 'x']) + 0.090:.4f}"
+    fb.meta["name"] = "Quarry face, base 1, with a misread x on point 7 of the left plate"
+    io.write_csv(fb, OUT / "blunder_pair.csv")
+    truth = dict(truth, blunder={"station": "L", "point": "7", "column": "x", "error_mm": 0.09})
+    (OUT / "blunder_pair.truth.json").write_text(json.dumps(truth, indent=1) + "\n")
 
 
 def write_russian_excel_csv(fb, path: Path) -> None:

@@ -43,6 +43,15 @@ def test_each_sample_json_matches_the_contract_and_the_truth(name):
     assert len(doc["parallax"]) == len(doc["images"]["L"]["points"])
 
 
+def test_the_blunder_sample_flags_its_blunder():
+    out = run("solve", SAMPLES / "blunder_pair.csv", "--json")
+    doc = json.loads(out.stdout)
+    left = {p["point"]: p for p in doc["images"]["L"]["points"]}
+    worst = max(left.values(), key=lambda p: max(abs(p["w_x"]), abs(p["w_z"])))
+    assert worst["point"] == "7" and worst["outlier"]
+    assert not any(p["outlier"] for p in doc["images"]["R"]["points"])
+
+
 def test_project_file_and_text_summary():
     out = run("solve", SAMPLES / "example.phototheo")
     assert out.returncode == 0
