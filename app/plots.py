@@ -36,7 +36,7 @@ STRINGS = {
         "plate_x": "x, mm", "plate_z": "z, mm",
         "per_point": "Residuals v_x, v_z per point, {image}", "resid_um": "residual, µm",
         "point": "point", "band": "±3σ₀", "v_x": "v_x", "v_z": "v_z",
-        "angles": "Exterior orientation α, ω, κ with σ, {image}",
+        "angles": "Exterior orientation α, ω, κ with ±σ and ±3σ",
         "deviation": "deviation from the estimate, ″", "fixed": "fixed by the model",
         "parallax": "Longitudinal parallax residuals v_p = p° − p", "v_p_um": "v_p, µm",
         "no_parallax": "no points on both images", "no_images": "no images",
@@ -49,7 +49,7 @@ STRINGS = {
         "plate_x": "x, мм", "plate_z": "z, мм",
         "per_point": "Поправки v_x, v_z по точкам, {image}", "resid_um": "поправка, мкм",
         "point": "точка", "band": "±3σ₀", "v_x": "v_x", "v_z": "v_z",
-        "angles": "Элементы внешнего ориентирования α, ω, κ с σ, {image}",
+        "angles": "Элементы внешнего ориентирования α, ω, κ с ±σ и ±3σ",
         "deviation": "отклонение от оценки, ″", "fixed": "фиксирован моделью",
         "parallax": "Поправки продольного параллакса v_p = p° − p", "v_p_um": "v_p, мкм",
         "no_parallax": "нет точек на обоих снимках", "no_images": "нет снимков",
@@ -288,12 +288,13 @@ def draw_angles(fig: Figure, solution, lang="en"):
     if not stations:
         return _message(fig, tr("no_images", lang))
     axes = list(fig.subplots(1, len(stations), squeeze=False, sharex=True)[0])
+    fig.suptitle(tr("angles", lang), fontsize=9)  # one title: per-image ones would not fit
     widest = max((3 * s for r in solution.images.values() if r.success
                   for s in r.sigma_arcsec.values() if s is not None and math.isfinite(s)),
                  default=1.0)
     for ax, st in zip(axes, stations, strict=False):
         r = solution.images[st]
-        ax.set_title(tr("angles", lang, image=tr(st, lang)), fontsize=9)
+        ax.set_title(tr(st, lang), fontsize=9)
         if not r.success:
             _failed(ax, r)
             continue

@@ -191,7 +191,8 @@ def test_russian_labels(solution):
     axes = plots.draw_residuals_per_point(fig, solution, lang="ru")
     assert "Поправки" in axes[0].get_title()
     axes = plots.draw_angles(fig, solution, lang="ru")
-    assert "внешнего ориентирования" in axes[0].get_title()
+    assert "внешнего ориентирования" in fig.get_suptitle()
+    assert axes[0].get_title() == "левый снимок"
     axes = plots.draw_parallax(fig, solution, lang="ru")
     assert "продольного параллакса" in axes[0].get_title()
     assert plots.tr("L", "xx") == "left image"

@@ -29,7 +29,7 @@ FIG_SIZE = (7.2, 3.9)  # inches: the text width of an A4 page with 15 mm margins
 MARGINS = {
     "draw_residual_vectors": dict(left=0.07, right=0.99, top=0.86, bottom=0.12, wspace=0.18),
     "draw_residuals_per_point": dict(left=0.08, right=0.99, top=0.93, bottom=0.1, hspace=0.55),
-    "draw_angles": dict(left=0.16, right=0.99, top=0.88, bottom=0.12, wspace=0.45),
+    "draw_angles": dict(left=0.16, right=0.99, top=0.86, bottom=0.12, wspace=0.45),
     "draw_parallax": dict(left=0.08, right=0.99, top=0.92, bottom=0.12),
 }
 
@@ -138,7 +138,7 @@ def _header(fb, solution, s) -> KeyValues:
     if solution.frame == "base":
         rows.append((s["base_azimuth"], format_dms(solution.base_azimuth), solution.base_azimuth))
     rows += [(s["units"], s["units_text"].format(unit=s[f"unit_{st.angle_unit}"]), None),
-             (s["sigma_apriori"], f"{st.sigma_xz_um:g} µm, {st.sigma_dir_arcsec:g}″", None),
+             (s["sigma_apriori"], f"{st.sigma_xz_um:g} {s['um']}, {st.sigma_dir_arcsec:g}″", None),
              (s["version"], f"PhotoTheo {core.__version__}", core.__version__),
              (s["generated"], _dt.datetime.now().strftime("%Y-%m-%d %H:%M"), None)]
     return KeyValues(rows)
@@ -168,7 +168,7 @@ def _orientation(r, unit, s, st) -> list:
     blocks.append(KeyValues([
         (s["status"], s["converged"] if r.converged else s["not_converged"], r.converged),
         (s["iterations"], str(r.iterations), r.iterations),
-        (s["sigma0"], f"{r.sigma0_mm * 1000:.2f} µm ({r.dof})", r.sigma0_mm * 1000),
+        (s["sigma0"], f"{r.sigma0_mm * 1000:.2f} {s['um']} ({r.dof})", r.sigma0_mm * 1000),
         (s["chi2"], chi, r.chi2.statistic if r.chi2 else None),
         (s["cond"], f"{r.cond:.3g}", r.cond),
         (s["outliers"], outl, None)], sheet_prefix=r.station))

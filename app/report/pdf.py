@@ -54,7 +54,10 @@ def register_fonts() -> None:
 
 
 def _table(t: Table) -> str:
-    head = "".join(f'<th align="center">{escape(c.header)}</th>' for c in t.columns)
+    wide = len(t.columns) > 6  # the point table: 13 columns must fit the page width unbroken
+    size = "font-size:7pt;" if wide else ""
+    head = "".join(f'<th align="center" style="{size}white-space:nowrap">{escape(c.header)}</th>'
+                   for c in t.columns)
     body = []
     for i, row in enumerate(t.rows):
         mark = t.marks[i] if i < len(t.marks) else ""
@@ -66,10 +69,12 @@ def _table(t: Table) -> str:
                 text = f'<span style="color:{color}">{text}</span>'
             if mark == "outlier":
                 text = f"<b>{text}</b>"
-            align = "right" if c.kind in ("num", "angle") else "left"
-            cells.append(f'<td align="{align}">{text}</td>')
+            if c.kind in ("num", "angle"):  # a DMS value broken over two lines reads wrong
+                cells.append(f'<td align="right" style="{size}white-space:nowrap">{text}</td>')
+            else:
+                cells.append(f'<td style="{size}">{text}</td>')
         body.append(f"<tr>{''.join(cells)}</tr>")
-    width = "100%" if len(t.columns) > 6 else "65%"  # small tables need not span the page
+    width = "100%" if wide else "65%"  # small tables need not span the page
     return (f"<p><b>{escape(t.title)}</b></p>"
             f'<table border="1" cellspacing="0" cellpadding="2" width="{width}" '
             'style="border-collapse: collapse; border-color: #999999;">'

@@ -41,7 +41,7 @@ EN = {
     "sheet_summary": "Summary", "sheet_points": "Points {st}", "sheet_parallax": "Parallax",
     "sheet_corr": "Correlation", "sheet_skipped": "Left out",
     "c_station": "Station", "c_item": "Item", "c_value": "Value", "c_column": "Column",
-    "c_row": "Row", "c_message": "Message",
+    "c_row": "Row", "c_message": "Message", "um": "µm",
 }
 
 RU = {
@@ -89,7 +89,7 @@ RU = {
     "sheet_summary": "Сводка", "sheet_points": "Точки {st}", "sheet_parallax": "Параллакс",
     "sheet_corr": "Корреляции", "sheet_skipped": "Исключённые строки",
     "c_station": "Снимок", "c_item": "Параметр", "c_value": "Значение", "c_column": "Столбец",
-    "c_row": "Строка", "c_message": "Сообщение",
+    "c_row": "Строка", "c_message": "Сообщение", "um": "мкм",
 }
 
 # The method in a few paragraphs; formulas are plain text so every format shows them alike.
