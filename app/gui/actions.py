@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from PySide6.QtCore import QCoreApplication
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QMessageBox, QStyle
 
@@ -78,21 +79,31 @@ def build_actions(window) -> dict:
 
 
 def retranslate_actions(window) -> None:
-    tr = window.tr
     texts = {
-        "new": tr("&New"), "open": tr("&Open…"), "save": tr("&Save"),
-        "save_as": tr("Save &As…"), "import": tr("&Import CSV/XLSX…"), "quit": tr("&Quit"),
-        "insert_row": tr("&Insert row"), "delete_rows": tr("&Delete rows"),
-        "solve": tr("&Solve now"), "about": tr("&About PhotoTheo"),
+        "new": QCoreApplication.translate("MainWindow", "&New"),
+        "open": QCoreApplication.translate("MainWindow", "&Open…"),
+        "save": QCoreApplication.translate("MainWindow", "&Save"),
+        "save_as": QCoreApplication.translate("MainWindow", "Save &As…"),
+        "import": QCoreApplication.translate("MainWindow", "&Import CSV/XLSX…"),
+        "quit": QCoreApplication.translate("MainWindow", "&Quit"),
+        "insert_row": QCoreApplication.translate("MainWindow", "&Insert row"),
+        "delete_rows": QCoreApplication.translate("MainWindow", "&Delete rows"),
+        "solve": QCoreApplication.translate("MainWindow", "&Solve now"),
+        "about": QCoreApplication.translate("MainWindow", "&About PhotoTheo"),
     }
     for key, text in texts.items():
         window.actions[key].setText(text)
-    menus = {"file": tr("&File"), "edit": tr("&Edit"), "solve": tr("&Solution"),
-             "language": tr("&Language"), "help": tr("&Help")}
+    menus = {
+        "file": QCoreApplication.translate("MainWindow", "&File"),
+        "edit": QCoreApplication.translate("MainWindow", "&Edit"),
+        "solve": QCoreApplication.translate("MainWindow", "&Solution"),
+        "language": QCoreApplication.translate("MainWindow", "&Language"),
+        "help": QCoreApplication.translate("MainWindow", "&Help"),
+    }
     for key, text in menus.items():
         window.menus[key].setTitle(text)
-    window.recent_menu.setTitle(tr("Recent &files"))
-    window.toolbar.setWindowTitle(tr("Main toolbar"))
+    window.recent_menu.setTitle(QCoreApplication.translate("MainWindow", "Recent &files"))
+    window.toolbar.setWindowTitle(QCoreApplication.translate("MainWindow", "Main toolbar"))
     for lang, act in window.language_actions.items():
         act.setChecked(lang == window.language)
 
@@ -100,7 +111,13 @@ def retranslate_actions(window) -> None:
 def about(window) -> None:
     from core import __version__
 
-    QMessageBox.about(window, window.tr("About PhotoTheo"), window.tr(
-        "<b>PhotoTheo %1</b><p>Angular elements of exterior orientation (α, ω, κ) of "
-        "phototheodolite images from measured control directions, by iterative least squares "
-        "(after E. I. Smirnov, 1987).</p>").replace("%1", __version__))
+    QMessageBox.about(
+        window,
+        QCoreApplication.translate("MainWindow", "About PhotoTheo"),
+        QCoreApplication.translate(
+            "MainWindow",
+            "<b>PhotoTheo %1</b><p>Angular elements of exterior orientation (α, ω, κ) of "
+            "phototheodolite images from measured control directions, by iterative least squares "
+            "(after E. I. Smirnov, 1987).</p>",
+        ).replace("%1", __version__),
+    )

@@ -11,15 +11,16 @@ from PySide6.QtWidgets import QMessageBox
 from core.errors import FieldBookError, PhotoTheoError
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("errors", text)
-
-
 def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
     """A PhotoTheoError as a warning box titled by what failed."""
     text = exc.one_line() if isinstance(exc, FieldBookError) else str(exc)
-    box = QMessageBox(QMessageBox.Icon.Warning, title or _tr("PhotoTheo"), text,
-                      QMessageBox.StandardButton.Ok, parent)
+    box = QMessageBox(
+        QMessageBox.Icon.Warning,
+        title or QCoreApplication.translate("errors", "PhotoTheo"),
+        text,
+        QMessageBox.StandardButton.Ok,
+        parent,
+    )
     problems = getattr(exc, "problems", None)
     if problems:
         box.setDetailedText("\n".join(str(p) for p in problems[:200]))
@@ -27,10 +28,17 @@ def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
 
 
 def unexpected_error(parent, text: str) -> None:
-    box = QMessageBox(QMessageBox.Icon.Critical, _tr("Unexpected error"),
-                      _tr("Something went wrong inside PhotoTheo. Your data is kept; you can go "
-                          "on working and save. Please report the details below."),
-                      QMessageBox.StandardButton.Ok, parent)
+    box = QMessageBox(
+        QMessageBox.Icon.Critical,
+        QCoreApplication.translate("errors", "Unexpected error"),
+        QCoreApplication.translate(
+            "errors",
+            "Something went wrong inside PhotoTheo. Your data is kept; "
+            "you can go on working and save. Please report the details below.",
+        ),
+        QMessageBox.StandardButton.Ok,
+        parent,
+    )
     box.setDetailedText(text)
     box.exec()
 

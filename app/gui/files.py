@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from PySide6.QtCore import QByteArray, QSaveFile, QTimer
+from PySide6.QtCore import QByteArray, QCoreApplication, QSaveFile, QTimer
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from app.model import DEFAULTS, PROJECT_SUFFIX, normalised
@@ -49,17 +49,32 @@ class FileActions:
     def _ask_save(self) -> str:
         B = QMessageBox.StandardButton
         answer = QMessageBox.question(
-            self, self.tr("Unsaved changes"),
-            self.tr("The field book has changes that are not saved. Save them?"),
-            B.Save | B.Discard | B.Cancel, B.Save)
+            self,
+            QCoreApplication.translate("MainWindow", "Unsaved changes"),
+            QCoreApplication.translate(
+                "MainWindow", "The field book has changes that are not saved. Save them?"
+            ),
+            B.Save | B.Discard | B.Cancel,
+            B.Save,
+        )
         return {B.Save: "save", B.Discard: "discard"}.get(answer, "cancel")
 
     def _ask_recover(self) -> bool:
         B = QMessageBox.StandardButton
-        return QMessageBox.question(
-            self, self.tr("Recover unsaved work"),
-            self.tr("PhotoTheo was not closed properly last time. Restore the field book as it "
-                    "was then?"), B.Yes | B.No, B.Yes) == B.Yes
+        return (
+            QMessageBox.question(
+                self,
+                QCoreApplication.translate("MainWindow", "Recover unsaved work"),
+                QCoreApplication.translate(
+                    "MainWindow",
+                    "PhotoTheo was not closed properly last time. Restore the field book as it "
+                    "was then?",
+                ),
+                B.Yes | B.No,
+                B.Yes,
+            )
+            == B.Yes
+        )
 
     def maybe_save(self) -> bool:
         """True when it is safe to drop the current field book."""
@@ -79,8 +94,12 @@ class FileActions:
         if not self.maybe_save():
             return
         unit = str(self.settings.value("angle_unit", DEFAULTS["angle_unit"]))
-        fb = FieldBook({st: empty_table(NEW_ROWS) for st in ("L", "R")}, {"L": 190.0, "R": 190.0},
-                       Settings(angle_unit=unit), {"name": ""})
+        fb = FieldBook(
+            {st: empty_table(NEW_ROWS) for st in ("L", "R")},
+            {"L": 190.0, "R": 190.0},
+            Settings(angle_unit=unit),
+            {"name": ""},
+        )
         self.document.replace(fb, None)
         self.load_document()
 
@@ -89,9 +108,14 @@ class FileActions:
             if not self.maybe_save():
                 return False
             path, _f = QFileDialog.getOpenFileName(
-                self, self.tr("Open"), self._folder(),
-                self.tr("PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;"
-                        "All files (*)"))
+                self,
+                QCoreApplication.translate("MainWindow", "Open"),
+                self._folder(),
+                QCoreApplication.translate(
+                    "MainWindow",
+                    "PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)",
+                ),
+            )
             if not path:
                 return False
         from core import io
@@ -99,11 +123,14 @@ class FileActions:
         try:
             fb = io.load(path)
         except PhotoTheoError as exc:
-            known_error(self, exc, self.tr("Cannot open the file"))
+            known_error(self, exc, QCoreApplication.translate("MainWindow", "Cannot open the file"))
             return False
         except OSError as exc:
-            known_error(self, PhotoTheoError(f"{path}: {exc.strerror or exc}"),
-                        self.tr("Cannot open the file"))
+            known_error(
+                self,
+                PhotoTheoError(f"{path}: {exc.strerror or exc}"),
+                QCoreApplication.translate("MainWindow", "Cannot open the file"),
+            )
             return False
         is_project = Path(path).suffix.lower() == PROJECT_SUFFIX
         self.document.replace(fb, path if is_project else None)
@@ -118,8 +145,11 @@ class FileActions:
         if not self.maybe_save():
             return False
         path, _f = QFileDialog.getOpenFileName(
-            self, self.tr("Import a field book"), self._folder(),
-            self.tr("Field books (*.csv *.xlsx);;All files (*)"))
+            self,
+            QCoreApplication.translate("MainWindow", "Import a field book"),
+            self._folder(),
+            QCoreApplication.translate("MainWindow", "Field books (*.csv *.xlsx);;All files (*)"),
+        )
         return self.open_file(path) if path else False
 
     def save(self) -> bool:
@@ -129,11 +159,15 @@ class FileActions:
 
     def save_as(self, path: str | None = None) -> bool:
         if path is None:
-            start = str(Path(self._folder()) / (self.document.title.rsplit(".", 1)[0]
-                                                 + PROJECT_SUFFIX))
+            start = str(
+                Path(self._folder()) / (self.document.title.rsplit(".", 1)[0] + PROJECT_SUFFIX)
+            )
             path, _f = QFileDialog.getSaveFileName(
-                self, self.tr("Save project"), start,
-                self.tr("PhotoTheo projects (*.phototheo)"))
+                self,
+                QCoreApplication.translate("MainWindow", "Save project"),
+                start,
+                QCoreApplication.translate("MainWindow", "PhotoTheo projects (*.phototheo)"),
+            )
             if not path:
                 return False
         if not path.lower().endswith(PROJECT_SUFFIX):
@@ -144,14 +178,16 @@ class FileActions:
         try:
             write_atomic(path, self.document.project_text())
         except PhotoTheoError as exc:
-            known_error(self, exc, self.tr("Cannot save"))
+            known_error(self, exc, QCoreApplication.translate("MainWindow", "Cannot save"))
             return False
         self.document.saved(path)
         self.undo_stack.setClean()
         self.settings.setValue("last_folder", str(Path(path).parent))
         self.add_recent(path)
         self.update_title()
-        self.status.setText(self.tr("Saved %1").replace("%1", path))
+        self.status.setText(
+            QCoreApplication.translate("MainWindow", "Saved %1").replace("%1", path)
+        )
         return True
 
     # -- recent files -----------------------------------------------------------------------
@@ -188,7 +224,11 @@ class FileActions:
             write_atomic(self.document.recovery_path, project)
             write_atomic(self.document.recovery_dir / "recovery.json", info)
         except (OSError, PhotoTheoError) as exc:
-            self.status.setText(self.tr("Autosave failed: %1").replace("%1", str(exc)))
+            self.status.setText(
+                QCoreApplication.translate("MainWindow", "Autosave failed: %1").replace(
+                    "%1", str(exc)
+                )
+            )
             return False
         return True
 
@@ -202,7 +242,7 @@ class FileActions:
         try:
             self.document.restore_recovery()
         except PhotoTheoError as exc:
-            known_error(self, exc, self.tr("Cannot recover"))
+            known_error(self, exc, QCoreApplication.translate("MainWindow", "Cannot recover"))
             return False
         self.document.fieldbook = normalised(self.document.fieldbook)
         self.load_document()

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
+import numpy as np
 from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg, NavigationToolbar2QT
 from matplotlib.figure import Figure
+from matplotlib.text import Annotation
 from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QTabWidget, QVBoxLayout, QWidget
 
@@ -16,6 +20,32 @@ PLOTS = (
     ("angles", plots.draw_angles, False),
     ("parallax", plots.draw_parallax, True),
 )
+
+
+PLOT_LIMIT = 300  # points per image drawn; beyond this a plot is unreadable and slow to draw
+
+
+def plot_sample(solution, limit: int = PLOT_LIMIT, keep=None):
+    """The solution with at most about ``limit`` points per image for drawing: every outlier, the
+    selected point and an even spread of the rest, the same names on both images so parallaxes
+    still pair up. The tables keep every point."""
+    if all(len(r.points) <= limit for r in solution.images.values()):
+        return solution
+    names: set[str] = set()
+    for r in solution.images.values():
+        p = r.points
+        point = p["point"].astype(str).to_numpy()
+        step = int(np.ceil(len(p) / limit))
+        names |= set(point[::step][: limit // max(1, len(solution.images))])
+        names |= set(point[p["outlier"].to_numpy(bool)])
+    if keep:
+        names.add(str(keep[1]))
+    images = {}
+    for st, r in solution.images.items():
+        take = np.isin(np.asarray(r.columns["point"]).astype(str), list(names))
+        columns = {k: np.asarray(v)[take] for k, v in r.columns.items()}
+        images[st] = replace(r, columns=columns)
+    return replace(solution, images=images)
 
 
 class PlotPage(QWidget):
@@ -73,7 +103,13 @@ class PlotsView(QTabWidget):
                 self.pages[key].dirty = True
         self.redraw_current()
 
+    def showEvent(self, event):
+        super().showEvent(event)
+        self.redraw_current()
+
     def redraw_current(self) -> None:
+        if not self.isVisible():
+            return  # a hidden canvas has no size to lay out; drawn when shown
         index = self.currentIndex()
         if index >= 0:
             self.redraw(PLOTS[index][0])
@@ -83,10 +119,15 @@ class PlotsView(QTabWidget):
         if self.solution is None or not (page.dirty or force):
             return
         _key, draw, takes = next(p for p in PLOTS if p[0] == key)
+        shown = plot_sample(self.solution, keep=self.selected)
         if takes:
-            draw(page.figure, self.solution, selected=self.selected, lang=self.lang)
+            draw(page.figure, shown, selected=self.selected, lang=self.lang)
         else:
-            draw(page.figure, self.solution, lang=self.lang)
+            draw(page.figure, shown, lang=self.lang)
+        for ax in page.figure.axes:  # point labels need not move the layout; measuring is slow
+            for text in ax.texts:
+                if isinstance(text, Annotation):
+                    text.set_in_layout(False)
         page.canvas.draw_idle()
         page.dirty = False
 

@@ -32,11 +32,20 @@ class FrameTableModel(QAbstractTableModel):
     def __init__(self, columns, parent=None):
         super().__init__(parent)
         self.columns = list(columns)
-        self.frame = pd.DataFrame({c[0]: [] for c in self.columns})
+        self.set_frame(pd.DataFrame({c[0]: [] for c in self.columns}))
 
     def set_frame(self, frame: pd.DataFrame) -> None:
         self.beginResetModel()
         self.frame = frame.reset_index(drop=True)
+        # Column arrays once per solution: data() is called per visible cell and must be cheap
+        # (a pandas row lookup per cell made 10 000 points take seconds).
+        self.values = {k: self.frame[k].to_numpy() if k in self.frame else
+                       np.full(len(self.frame), "", dtype=object) for k, _h, _d in self.columns}
+        n = len(self.frame)
+        self.outlier = (self.frame["outlier"].to_numpy(bool) if "outlier" in self.frame
+                        else np.zeros(n, bool))
+        self.unused = (~self.frame["used"].to_numpy(bool) if "used" in self.frame
+                       else np.zeros(n, bool))
         self.endResetModel()
 
     def set_headers(self, headers: dict) -> None:
@@ -60,29 +69,27 @@ class FrameTableModel(QAbstractTableModel):
         if not index.isValid() or not (0 <= index.row() < len(self.frame)):
             return None
         key, _h, decimals = self.columns[index.column()]
-        row = self.frame.iloc[index.row()]
-        value = row.get(key)
-        if isinstance(value, np.bool_):
-            value = bool(value)
+        row = index.row()
+        value = self.values[key][row]
+        if isinstance(value, np.generic):
+            value = value.item()
         if role == SORT_ROLE:
-            if isinstance(value, (bool, int, float, np.number)):
-                return float(value) if not (isinstance(value, float) and math.isnan(value)) \
-                    else -math.inf
+            if isinstance(value, (bool, int, float)):
+                return -math.inf if isinstance(value, float) and math.isnan(value) \
+                    else float(value)
             return str(value)
         if role == Qt.ItemDataRole.DisplayRole:
-            if isinstance(value, bool) or decimals is None:
-                return ("✔" if value else "") if isinstance(value, bool) else str(value)
-            try:
-                v = float(value)
-            except (TypeError, ValueError):
+            if isinstance(value, bool):
+                return "✔" if value else ""
+            if decimals is None or not isinstance(value, (int, float)):
                 return str(value)
-            return "—" if math.isnan(v) else f"{v:.{decimals}f}"
+            return "—" if math.isnan(value) else f"{value:.{decimals}f}"
         if role == Qt.ItemDataRole.TextAlignmentRole and decimals is not None:
             return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         if role == Qt.ItemDataRole.BackgroundRole:
-            if bool(row.get("outlier", False)):
+            if self.outlier[row]:
                 return OUTLIER
-            if "used" in row and not bool(row["used"]):
+            if self.unused[row]:
                 return SKIPPED
         return None
 
@@ -108,6 +115,7 @@ def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
     view.verticalHeader().setVisible(False)
     view.verticalHeader().setDefaultSectionSize(20)
     view.horizontalHeader().setStretchLastSection(True)
+    view.horizontalHeader().setResizeContentsPrecision(200)  # sample rows, not all 20 000
     return view, proxy
 
 
@@ -120,6 +128,7 @@ class ResultsView(QWidget):
         super().__init__(parent)
         self.unit = "dms"
         self.solution = None
+        self._sized = False
         self.summary = {st: QLabel() for st in ("L", "R")}
         top = QHBoxLayout()
         for label in self.summary.values():
@@ -178,13 +187,16 @@ class ResultsView(QWidget):
         else:
             other = [str(p) for p in solution.skipped]
             self.skipped.setText("; ".join(other))
-        for view in (self.points_view, self.parallax_view):
-            view.resizeColumnsToContents()
+        if not self._sized or len(self.points_model.frame) < 2000:
+            for view in (self.points_view, self.parallax_view):
+                view.resizeColumnsToContents()
+            self._sized = True
 
     def _summary_html(self, st, r) -> str:
         name = self.tr("Left image") if st == "L" else self.tr("Right image")
         if r is None:
-            return f"<b>{name}</b>: {self.tr('no points')}"
+            none = self.tr("no points")
+            return f"<b>{name}</b>: {none}"
         if not r.success:
             return (f"<b>{name}</b>: <span style='color:#b00000'>"
                     f"{html.escape(r.message or str(r.status))}</span>")
@@ -204,11 +216,13 @@ class ResultsView(QWidget):
             color = "#006000" if chi.passed else "#b00000"
             verdict = f"<span style='color:{color}'>{text}</span>"
         outliers = ", ".join(r.outliers) or "—"
-        return (f"<b>{name}</b> ({self.tr('converged')}, {r.iterations} {self.tr('iterations')})"
+        head = self.tr("converged, %1 iterations").replace("%1", str(r.iterations))
+        dof, test, out = self.tr("dof"), self.tr("global χ² test"), self.tr("Outliers")
+        return (f"<b>{name}</b> ({head})"
                 f"<table cellspacing=2>{angle('α', r.alpha_deg, 'alpha')}"
                 f"{angle('ω', r.omega_deg, 'omega')}{angle('κ', r.kappa_deg, 'kappa')}</table>"
-                f"σ0 = {r.sigma0_mm * 1000:.1f} µm, {self.tr('dof')} = {r.dof}; "
-                f"χ² {self.tr('test')}: {verdict}<br>{self.tr('Outliers')}: {outliers}")
+                f"σ0 = {r.sigma0_mm * 1000:.1f} µm, {dof} = {r.dof}; "
+                f"{test}: {verdict}<br>{out}: {outliers}")
 
     def select_point(self, station, point) -> None:
         """Highlight the row of (station, point) without echoing a selection signal back."""

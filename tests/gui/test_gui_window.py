@@ -1,0 +1,95 @@
+"""The window as a whole: language, screenshot, error handling, a large book off the GUI thread."""
+
+from __future__ import annotations
+
+import sys
+import time
+
+from PySide6.QtCore import Qt, QTimer
+from PySide6.QtGui import QImage
+
+from app.gui import run
+from app.gui.errors import ExceptHook
+
+
+def test_switching_language_changes_menu_texts(window):
+    assert window.menus["file"].title() == "&File"
+    window.set_language("ru")
+    assert window.menus["file"].title() == "&Файл"
+    assert window.actions["save"].text() == "&Сохранить"
+    assert window.table_models["L"].headerData(0, Qt.Orientation.Horizontal) == "Точка"
+    assert "Левая станция" in window.table_boxes["L"].title()
+    assert window.settings.value("language") == "ru"
+    assert window.plots.lang == "ru"
+    window.set_language("en")
+    assert window.menus["file"].title() == "&File"
+
+
+def test_screenshot_writes_a_solved_window(tmp_path):
+    out = tmp_path / "shot.png"
+    assert run(None, str(out)) == 0
+    image = QImage(str(out))
+    assert image.width() >= 1280 and image.height() >= 800
+    colours = {image.pixel(x, y) for x in range(0, image.width(), 37)
+               for y in range(0, image.height(), 29)}
+    assert len(colours) > 20  # not blank: tables, text and plots
+
+
+def test_screenshot_of_a_missing_file_fails_cleanly(tmp_path, messages):
+    assert run(str(tmp_path / "nope.csv"), str(tmp_path / "x.png")) == 2
+    assert messages and "nope.csv" in messages[-1][1]
+
+
+def test_unexpected_exception_opens_a_dialog_and_the_window_goes_on(window, messages):
+    hook = ExceptHook(lambda: window)
+    try:
+        raise RuntimeError("boom")
+    except RuntimeError:
+        hook(*sys.exc_info())
+    title, _text, details = messages[-1]
+    assert title == "Unexpected error" and "RuntimeError: boom" in details
+    model = window.table_models["L"]
+    model.setData(model.index(0, 0), "still works")
+    assert window.solve_now().images["L"].success
+
+
+def test_known_error_becomes_a_titled_message(window, messages):
+    from core.errors import GeometryError
+
+    hook = ExceptHook(lambda: window)
+    try:
+        raise GeometryError("point 7 is behind the camera", "7")
+    except GeometryError:
+        hook(*sys.exc_info())
+    assert messages[-1][0] == "PhotoTheo" and "behind the camera" in messages[-1][1]
+
+
+def test_a_failed_image_is_a_message_not_a_crash(window):
+    model = window.table_models["L"]
+    for row in range(2, len(model.table)):
+        model.setData(model.index(row, 5), 0, 10)  # CheckStateRole: leave 2 points only
+    model.setData(model.index(1, 5), 0, 10)
+    solution = window.solve_now()
+    assert not solution.images["L"].success
+    assert "too few" in window.status.text() or solution.images["L"].message in window.status.text()
+
+
+def test_large_book_solves_off_the_gui_thread(make_window, qtbot):
+    from core.synth import synthetic_pair
+
+    fb, _truth = synthetic_pair(3, n=10_000)
+    window = make_window(fb)
+    qtbot.wait(50)  # the first plot is drawn by then; what is measured is the re-solve
+    ticks = []
+    timer = QTimer()
+    timer.timeout.connect(lambda: ticks.append(time.perf_counter()))
+    timer.start(20)
+    model = window.table_models["L"]
+    with qtbot.waitSignal(window.runner.solved, timeout=60_000):
+        model.setData(model.index(0, 3), "1,5")
+        window.runner.start()
+    timer.stop()
+    assert window.solution.images["L"].success
+    assert len(window.solution.images["L"].points) == 10_000
+    gaps = [b - a for a, b in zip(ticks, ticks[1:], strict=False)]
+    assert len(ticks) >= 3 and max(gaps) < 1.0  # the event loop kept running while solving
