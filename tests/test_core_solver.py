@@ -5,6 +5,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hs
 from scipy.optimize import least_squares
 
 from core import geometry as g
@@ -265,3 +267,33 @@ def test_large_single_image_is_linear_enough_to_run():
     r = solve_image(lam, beta, x, z, 190.0, sigma_xz_um=5.0)
     assert r.success and _dang(r.alpha_deg, truth["alpha"]) < 1e-4
     assert r.status == CONVERGED
+
+
+def test_uniform_agrees_with_scipy_on_both_images_jointly():
+    fb, _ = synthetic_pair(6, 9, "uniform", sigma_xz_um=20.0)
+    sol = solve_fieldbook(fb)
+    obs, _ = fb.observations()
+
+    def fun(t):
+        res = []
+        for s in "LR":
+            o = obs[s]
+            xx, zz, _ = g.project((t[0], 0.0, 0.0), np.radians(o.lam), np.radians(o.beta), o.f)
+            res += [xx - o.x, zz - o.z]
+        return np.concatenate(res)
+
+    ref = least_squares(fun, [np.radians(sol.images["L"].alpha_deg) + 0.01], method="lm",
+                        xtol=1e-15, ftol=1e-15).x
+    assert _dang(sol.images["L"].alpha_deg, math.degrees(ref[0])) < 1e-8
+
+
+@settings(max_examples=60, deadline=None)
+@given(hs.floats(0, 360), hs.floats(-45, 45), hs.floats(-170, 170), hs.integers(3, 30),
+       hs.integers(0, 2 ** 32 - 1))
+def test_any_orientation_converges_from_the_closed_form_start(alpha, omega, kappa, n, seed):
+    (lam, beta, x, z), _ = synthetic_image(seed, n, alpha, omega, kappa, sigma_xz_um=0.0,
+                                           sigma_dir_arcsec=0.0)
+    r = solve_image(lam, beta, x, z, 190.0)
+    assert r.success, r.message
+    assert _dang(r.alpha_deg, alpha) < 1e-8 and abs(r.omega_deg - omega) < 1e-8
+    assert _dang(r.kappa_deg, kappa) < 1e-8
