@@ -101,7 +101,10 @@ def test_a_200_point_book_spans_pages_with_repeated_table_headers(qapp, tmp_path
     assert len(pages) >= 8
     point_pages = [t for t in pages if "T150" in t or "T050" in t or "T199" in t]
     assert point_pages
-    with_rows = [t for t in pages if sum(f"T{i:03d}" in t for i in range(1, 201)) > 20]
+    plots = ("Residual vectors on the image frames", "Residuals v_x, v_z per point",
+             "Parallax residuals")  # plot pages name the points too, in their labels
+    with_rows = [t for t in pages if sum(f"T{i:03d}" in t for i in range(1, 201)) > 20
+                 and not any(p in t for p in plots)]
     assert len(with_rows) >= 4
     for t in with_rows:  # every page of a long table starts with its header row again
         assert "x°, mm" in t or "p°, mm" in t

@@ -25,6 +25,8 @@ from core.angles import format_angle, format_dms
 from .strings import METHOD, strings
 
 FIG_SIZE = (7.2, 3.9)  # inches: the text width of an A4 page with 15 mm margins
+# Real text, not glyph paths: a sixth of the PDF's size, and the plots' labels stay searchable.
+SVG_FONTTYPE = "none"
 # Fixed margins per plot: constrained layout would cost a third of the report's time.
 MARGINS = {
     "draw_residual_vectors": dict(left=0.07, right=0.99, top=0.86, bottom=0.12, wspace=0.18),
@@ -101,12 +103,12 @@ def _yes_no(s):
 
 
 def figure_svg(draw, solution, lang, **kw) -> bytes:
-    """A plot as SVG, fonts as paths so it looks the same in every viewer and in QtSvg."""
+    """A plot as SVG with its text as text (DejaVu Sans first, as matplotlib drew it)."""
     fig = MplFigure(figsize=FIG_SIZE)
     draw(fig, solution, lang=lang, **kw)
     fig.subplots_adjust(**MARGINS.get(draw.__name__, {}))
     buf = io.BytesIO()
-    with matplotlib.rc_context({"svg.fonttype": "path", "svg.hashsalt": "phototheo"}):
+    with matplotlib.rc_context({"svg.fonttype": SVG_FONTTYPE, "svg.hashsalt": "phototheo"}):
         fig.savefig(buf, format="svg", metadata={"Date": None})
     return _drop_empty_glyphs(buf.getvalue())
 

@@ -9,6 +9,7 @@ matplotlib's DejaVu Sans, registered with Qt, so Cyrillic and ° ′ ″ are alw
 from __future__ import annotations
 
 import os
+import re
 from functools import partial
 from html import escape
 
@@ -38,6 +39,7 @@ MONO = "DejaVu Sans Mono"
 _FONT_FILES = ("DejaVuSans.ttf", "DejaVuSans-Bold.ttf", "DejaVuSans-Oblique.ttf",
                "DejaVuSansMono.ttf", "DejaVuSansMono-Bold.ttf")
 _registered = False
+_FAMILIES = re.compile(rb"font-family: [^;\"]+")
 
 
 def register_fonts() -> None:
@@ -114,7 +116,10 @@ def qt_html(blocks) -> str:
 def _segments(rep: Report):
     """Runs of text blocks and runs of figures, in report order."""
     out: list[tuple[str, list]] = []
-    for b in rep.blocks:
+    blocks = rep.blocks
+    for i, b in enumerate(blocks):
+        if isinstance(b, Heading) and i + 1 < len(blocks) and isinstance(blocks[i + 1], Figure):
+            continue  # the figure pages have their captions; a lone heading would be orphaned
         kind = "figures" if isinstance(b, Figure) else "text"
         if out and out[-1][0] == kind:
             out[-1][1].append(b)
@@ -144,7 +149,9 @@ def _renderer(fig: Figure) -> QSvgRenderer:
     """One parsed SVG per figure (parsing is most of the cost of a plot page)."""
     r = getattr(fig, "_renderer", None)
     if r is None:
-        r = QSvgRenderer(QByteArray(fig.svg))
+        # QtSvg does not walk matplotlib's list of fallback families (it drew bold): name one.
+        svg = _FAMILIES.sub(f"font-family: '{FONT}'; font-weight: normal".encode(), fig.svg)
+        r = QSvgRenderer(QByteArray(svg))
         fig._renderer = r
     return r
 
