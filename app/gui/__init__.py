@@ -25,9 +25,18 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     app.setOrganizationName("PhotoTheo")
     app.setApplicationName("PhotoTheo")
     recovery = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation)
+    settings = None
+    if screenshot:  # the same picture on every machine: no remembered geometry or language
+        import tempfile
+
+        from PySide6.QtCore import QSettings
+
+        scratch = tempfile.mkdtemp(prefix="phototheo-shot-")
+        settings = QSettings(str(Path(scratch) / "settings.ini"), QSettings.Format.IniFormat)
+        recovery = str(Path(scratch) / "recovery")
     document = Document(example_fieldbook(), None, recovery_dir=Path(recovery))
-    window = MainWindow(document)
-    language = lang or window.language or i18n.system_language()
+    window = MainWindow(document, settings)
+    language = lang or (window.language if not screenshot else "en") or i18n.system_language()
     window.set_language(language)
     hook = ExceptHook(lambda: window)
     if file:

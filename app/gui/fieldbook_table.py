@@ -217,7 +217,7 @@ class FieldBookView(QTableView):
         self.verticalHeader().setDefaultSectionSize(22)
 
     def set_column_widths(self) -> None:
-        for c, w in enumerate((56, 108, 96, 76, 76, 40)):
+        for c, w in enumerate((50, 100, 92, 72, 72, 36)):
             self.setColumnWidth(c, w)
 
     def keyPressEvent(self, event):

@@ -76,6 +76,7 @@ class MainWindow(FileActions, QMainWindow):
         self.project_dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable
                                       | QDockWidget.DockWidgetFeature.DockWidgetFloatable)
         self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, self.project_dock)
+        self.resizeDocks([self.project_dock], [300], Qt.Orientation.Horizontal)
 
         self.plots = PlotsView()
         self.plots.point_picked.connect(self.select_point)
@@ -84,7 +85,7 @@ class MainWindow(FileActions, QMainWindow):
         right = QSplitter(Qt.Orientation.Vertical)
         right.addWidget(self.plots)
         right.addWidget(self.results)
-        right.setSizes([520, 380])
+        right.setSizes([480, 420])
         main = QSplitter(Qt.Orientation.Horizontal)
         main.addWidget(tables)
         main.addWidget(right)

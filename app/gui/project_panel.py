@@ -36,6 +36,7 @@ class ProjectPanel(QWidget):
         self._loading = False
         self.form = QFormLayout(self)
         self.form.setContentsMargins(4, 4, 4, 4)
+        self.form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
         self.widgets: dict[str, QWidget] = {}
         for key in ("meta.name", "meta.operator", "meta.date", "meta.camera"):
             self._line(key)

@@ -187,10 +187,10 @@ class ResultsView(QWidget):
         else:
             other = [str(p) for p in solution.skipped]
             self.skipped.setText("; ".join(other))
-        if not self._sized or len(self.points_model.frame) < 2000:
+        if not self._sized:  # once: measuring every cell on each edit cost ~100 ms
             for view in (self.points_view, self.parallax_view):
                 view.resizeColumnsToContents()
-            self._sized = True
+            self._sized = len(self.points_model.frame) > 0
 
     def _summary_html(self, st, r) -> str:
         name = self.tr("Left image") if st == "L" else self.tr("Right image")

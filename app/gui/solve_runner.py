@@ -7,7 +7,12 @@ import traceback
 
 from PySide6.QtCore import QObject, QRunnable, QThreadPool, QTimer, Signal
 
-from core.solver import solve_fieldbook
+
+def solve_fieldbook(fb):
+    # Imported on first use: the solver pulls in scipy, which need not delay the window.
+    from core.solver import solve_fieldbook as solve
+
+    return solve(fb)
 
 
 class _Signals(QObject):

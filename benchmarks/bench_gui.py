@@ -1,0 +1,129 @@
+"""Window benchmarks (not timed tests): edit → re-solve → redraw at 50 points, and cold start
+to a solved window against a bare PySide6 + matplotlib window, measured in the same run.
+
+    QT_QPA_PLATFORM=offscreen .venv/bin/python benchmarks/bench_gui.py
+"""
+
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
+
+BARE = """
+import time; t0 = time.perf_counter()
+from PySide6.QtWidgets import QApplication, QMainWindow
+from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg
+from matplotlib.figure import Figure
+app = QApplication([])
+w = QMainWindow()
+fig = Figure(layout="constrained")
+ax = fig.add_subplot()
+ax.plot([0, 1], [0, 1], "o")
+canvas = FigureCanvasQTAgg(fig)
+w.setCentralWidget(canvas)
+w.resize(1440, 900)
+w.show()
+app.processEvents()
+canvas.draw()
+print(time.perf_counter() - t0)
+"""
+
+OURS = """
+import time; t0 = time.perf_counter()
+from pathlib import Path
+from PySide6.QtCore import QSettings
+from PySide6.QtWidgets import QApplication
+from app.gui.main_window import MainWindow
+from app.model import Document, example_fieldbook
+app = QApplication([])
+d = Path({tmp!r})
+w = MainWindow(Document(example_fieldbook(), recovery_dir=d / "rec"),
+               QSettings(str(d / "s.ini"), QSettings.Format.IniFormat))
+w.resize(1440, 900)
+w.show()
+w.solve_now()
+app.processEvents()
+w.plots.pages["vectors"].canvas.draw()
+print(time.perf_counter() - t0)
+"""
+
+
+def cold(code: str) -> float:
+    """Wall time of a fresh interpreter running ``code`` to its end."""
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True)
+    return time.perf_counter() - t0
+
+
+def bench_cold_start(repeats: int = 5) -> tuple[float, float]:
+    tmp = tempfile.mkdtemp(prefix="phototheo-bench-")
+    bare, ours = [], []
+    for _ in range(repeats):  # interleaved, so load on the machine hits both alike
+        bare.append(cold(BARE))
+        ours.append(cold(OURS.format(tmp=tmp)))
+    return statistics.median(bare), statistics.median(ours)
+
+
+def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
+    sys.path.insert(0, str(ROOT))
+    from PySide6.QtCore import QSettings
+    from PySide6.QtWidgets import QApplication
+
+    from app.gui.main_window import MainWindow
+    from app.model import Document
+    from core.solver import solve_fieldbook
+    from core.synth import synthetic_pair
+
+    app = QApplication.instance() or QApplication([])
+    tmp = Path(tempfile.mkdtemp(prefix="phototheo-bench-"))
+    fb, _truth = synthetic_pair(1, n=n_points)
+    w = MainWindow(Document(fb, recovery_dir=tmp / "rec"),
+                   QSettings(str(tmp / "s.ini"), QSettings.Format.IniFormat))
+    w.resize(1440, 900)
+    w.show()
+    w.solve_now()
+    app.processEvents()
+    model = w.table_models["L"]
+    x = model.table.iat[0, 3]
+    times = {"solve": [], "show": [], "draw": [], "total": []}
+    for i in range(repeats):
+        t0 = time.perf_counter()
+        model.setData(model.index(0, 3), x if i % 2 else x + "1")  # one typed edit
+        t1 = time.perf_counter()
+        solution = solve_fieldbook(w.document.fieldbook)  # what the worker does
+        t2 = time.perf_counter()
+        w.show_solution(solution, t2 - t1)
+        t3 = time.perf_counter()
+        w.plots.pages["vectors"].canvas.draw()
+        app.processEvents()
+        t4 = time.perf_counter()
+        times["solve"].append(t2 - t0)
+        times["show"].append(t3 - t2)
+        times["draw"].append(t4 - t3)
+        times["total"].append(t4 - t0)
+    w.runner.timer.stop()
+    w.document.modified = False
+    w.close()
+    return {k: statistics.median(v) * 1000 for k, v in times.items()}
+
+
+def main() -> int:
+    edit = bench_edit_cycle()
+    print("edit → re-solve → redraw at 50 points (median ms): "
+          + ", ".join(f"{k} {v:.1f}" for k, v in edit.items()) + "  (target total ≤ 50 ms)")
+    bare, ours = bench_cold_start()
+    print(f"cold start: bare PySide6 + matplotlib window {bare:.2f} s, PhotoTheo solved window "
+          f"{ours:.2f} s, ratio {ours / bare:.2f} (target ≤ 1.3)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
