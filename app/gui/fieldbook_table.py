@@ -153,6 +153,11 @@ class FieldBookTableModel(QAbstractTableModel):
             self.dataChanged.emit(self.index(0, 0), self.index(len(self.table) - 1, 0),
                                   [Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ToolTipRole])
 
+    def refresh_all(self) -> None:
+        if len(self.table):
+            self.dataChanged.emit(self.index(0, 0),
+                                  self.index(len(self.table) - 1, len(COLUMNS) - 1))
+
     def cell_problem(self, row: int, col: str) -> str | None:
         """Why the cell cannot be used, or None; a wholly empty row is not a mistake."""
         table = self.table

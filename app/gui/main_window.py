@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from importlib.resources import files
+
 from PySide6.QtCore import QEvent, QSettings, Qt, QTimer
-from PySide6.QtGui import QUndoStack
+from PySide6.QtGui import QIcon, QUndoStack
 from PySide6.QtWidgets import (
     QDockWidget,
     QGroupBox,
@@ -102,6 +104,9 @@ class MainWindow(FileActions, QMainWindow):
         self.runner.solved.connect(self.show_solution)
         self.runner.failed.connect(lambda text: unexpected_error(self, text))
         self.runner.busy.connect(self._busy)
+        icon = files("resources.icons") / "phototheo.svg"
+        if icon.is_file():
+            self.setWindowIcon(QIcon(str(icon)))
         self.actions = build_actions(self)
         self.setup_files()
         self.retranslate()
@@ -166,7 +171,7 @@ class MainWindow(FileActions, QMainWindow):
             self.project_panel.load(self.document.fieldbook)
             if command.key in ("settings.angle_unit", "settings.vertical"):
                 for model in self.table_models.values():  # validity of every angle changed
-                    model.layoutChanged.emit()
+                    model.refresh_all()
         self.update_title()
         self.runner.schedule()
 

@@ -136,3 +136,30 @@ def test_selecting_a_row_highlights_the_point(window, qtbot):
     model = window.table_models["L"]
     window.table_views["L"].setCurrentIndex(model.index(4, 1))
     assert window.plots.selected == ("L", model.table.iat[4, 0])
+
+
+def test_a_pick_event_in_a_plot_selects_the_point(window):
+    from types import SimpleNamespace
+
+    window.show()
+    window.plots.redraw("vectors", force=True)
+    artists = [a for ax in window.plots.pages["vectors"].figure.axes for a in ax.collections
+               if getattr(a, "point_names", None) and a.station == "R"]
+    assert artists, "the plot has pickable points"
+    artist = artists[0]
+    event = SimpleNamespace(artist=artist, ind=[2])
+    got = []
+    window.plots.point_picked.connect(lambda st, p: got.append((st, p)))
+    window.plots._picked(event)
+    assert got == [("R", artist.point_names[2])]
+    row = window.table_models["R"].row_of_point(artist.point_names[2])
+    assert window.table_views["R"].currentIndex().row() == row
+
+
+def test_changing_the_angle_unit_re_reads_the_angles(window):
+    model = window.table_models["L"]
+    model.setData(model.index(0, 1), "400.5")  # not a direction in degrees... but fine in gon
+    box = window.project_panel.widgets["settings.angle_unit"]
+    box.setCurrentIndex(box.findData("gon"))
+    assert window.document.fieldbook.settings.angle_unit == "gon"
+    assert window.solve_now().model == "general"
