@@ -59,6 +59,30 @@ class PlotPage(QWidget):
         layout.addWidget(self.toolbar)
         layout.addWidget(self.canvas, 1)
         self.dirty = True
+        # Constrained layout costs more than the drawing itself. Its result is kept and reused
+        # while the plot has the same axes and the canvas the same size (every edit, typically).
+        self.layout_key = None
+        self.positions = None
+        self.canvas.mpl_connect("draw_event", self._remember_layout)
+
+    def _key(self):
+        return (tuple(len(ax.texts) > 0 for ax in self.figure.axes), self.canvas.width(),
+                self.canvas.height(), len(self.figure.axes))
+
+    def prepare_layout(self) -> None:
+        """After a plot function drew on the figure: reuse the remembered layout if it fits."""
+        if self.positions is not None and self._key() == self.layout_key:
+            self.figure.set_layout_engine("none")
+            for ax, pos in zip(self.figure.axes, self.positions, strict=True):
+                ax.set_position(pos, which="original")
+        else:
+            self.figure.set_layout_engine("constrained")
+            self.positions = None
+
+    def _remember_layout(self, _event) -> None:
+        if self.positions is None and self.figure.axes:
+            self.layout_key = self._key()
+            self.positions = [ax.get_position(original=True) for ax in self.figure.axes]
 
 
 class PlotsView(QTabWidget):
@@ -124,6 +148,7 @@ class PlotsView(QTabWidget):
             draw(page.figure, shown, selected=self.selected, lang=self.lang)
         else:
             draw(page.figure, shown, lang=self.lang)
+        page.prepare_layout()
         for ax in page.figure.axes:  # point labels need not move the layout; measuring is slow
             for text in ax.texts:
                 if isinstance(text, Annotation):

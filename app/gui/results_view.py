@@ -147,7 +147,7 @@ class ResultsView(QWidget):
         split = QSplitter(Qt.Orientation.Horizontal)
         split.addWidget(self.points_view)
         split.addWidget(self.parallax_view)
-        split.setSizes([640, 300])
+        split.setSizes([720, 250])
         layout = QVBoxLayout(self)
         layout.setContentsMargins(2, 2, 2, 2)
         layout.addLayout(top)
