@@ -6,7 +6,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy import stats as _st
 
 OUTLIER_W = 3.29  # two-sided normal quantile for α0 = 0.001 (SPEC §7)
 
@@ -33,15 +32,23 @@ class ChiSquareTest:
 
 
 @lru_cache(maxsize=256)
-def _chi2_bounds(dof: int, level: float) -> tuple[float, float]:
-    return float(_st.chi2.ppf(level / 2, dof)), float(_st.chi2.ppf(1 - level / 2, dof))
+def chi2_bounds(dof: int, level: float) -> tuple[float, float]:
+    """Two-sided quantiles of χ²(dof): 2·P⁻¹(dof/2, q), the regularized incomplete gamma inverted.
+
+    ``scipy.special`` instead of ``scipy.stats`` and imported here, not at the top: scipy.stats
+    costs the window half a second of start-up for two numbers.
+    """
+    from scipy.special import gammaincinv
+
+    return (float(2.0 * gammaincinv(dof / 2.0, level / 2)),
+            float(2.0 * gammaincinv(dof / 2.0, 1 - level / 2)))
 
 
 def chi_square_test(vtpv_unit: float, dof: int, level: float = 0.05) -> ChiSquareTest | None:
     """``vtpv_unit`` is vᵀPv already divided by the a-priori variance of unit weight."""
     if dof <= 0:
         return None
-    return ChiSquareTest(float(vtpv_unit), int(dof), *_chi2_bounds(int(dof), level), level)
+    return ChiSquareTest(float(vtpv_unit), int(dof), *chi2_bounds(int(dof), level), level)
 
 
 def cofactors(a: np.ndarray):

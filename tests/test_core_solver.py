@@ -297,3 +297,14 @@ def test_any_orientation_converges_from_the_closed_form_start(alpha, omega, kapp
     assert r.success, r.message
     assert _dang(r.alpha_deg, alpha) < 1e-8 and abs(r.omega_deg - omega) < 1e-8
     assert _dang(r.kappa_deg, kappa) < 1e-8
+
+
+@pytest.mark.parametrize("dof", [1, 2, 7, 21, 35, 200, 20001])
+def test_chi2_bounds_are_scipy_quantiles(dof):
+    from scipy.stats import chi2
+
+    from core.stats import chi2_bounds
+
+    lo, hi = chi2_bounds(dof, 0.05)
+    assert lo == pytest.approx(chi2.ppf(0.025, dof), rel=1e-10)
+    assert hi == pytest.approx(chi2.ppf(0.975, dof), rel=1e-10)
