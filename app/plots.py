@@ -155,6 +155,21 @@ def auto_exaggeration(solution) -> float:
     return _nice(0.1 * 2 * PLATE_X / longest)
 
 
+LABEL_ALL = 30  # points per image that are all named on the plate
+
+
+def _labelled(names, kinds, station, selected) -> np.ndarray:
+    """Which points get their name on the plate: all of a small book; of a larger one only the
+    outliers, the excluded and the selected point. Fifty labels are unreadable on a plate and
+    cost a redraw 80 ms; a click on any point names it in the tables anyway."""
+    if len(names) <= LABEL_ALL:
+        return np.ones(len(names), bool)
+    pick = np.asarray(kinds) != "used"
+    if selected and selected[0] in (station, None):
+        pick |= np.asarray(names, dtype=object) == str(selected[1])
+    return pick
+
+
 def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exaggeration=None):
     """One axes per image: plate frame, points, residual vectors (v_x, v_z) exaggerated."""
     fig.clear()
@@ -190,11 +205,9 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
                 ax.quiver(x[sel], z[sel], vx[sel] * factor, vz[sel] * factor, angles="xy",
                           scale_units="xy", scale=1, color=color, width=0.004, zorder=3)
         _scatter_points(ax, x, z, names, st, kinds, lang=lang)
-        small = len(names) > 40  # keep labels legible on a busy plate
-        for xi, zi, name in zip(x, z, names, strict=True):
-            if math.isfinite(xi) and math.isfinite(zi):
-                ax.annotate(name, (xi, zi), xytext=(3, 3), textcoords="offset points",
-                            fontsize=5 if small else 7, color="#333333")
+        for i in np.flatnonzero(_labelled(names, kinds, st, selected) & finite):
+            ax.annotate(names[i], (x[i], z[i]), xytext=(3, 3), textcoords="offset points",
+                        fontsize=7, color="#333333")
         _ring(ax, x, z, names, st, selected)
         _scale_bar(ax, factor, hx, hz, tr("um", lang))
         ax.set_xlim(-hx * 1.04, hx * 1.04)

@@ -91,6 +91,9 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
     w.show()
     w.solve_now()
     app.processEvents()
+    canvas = w.plots.pages["vectors"].canvas
+    draws = [0]
+    canvas.mpl_connect("draw_event", lambda _e: draws.__setitem__(0, draws[0] + 1))
     model = w.table_models["L"]
     x = model.table.iat[0, 3]
     times = {"solve": [], "show": [], "draw": [], "total": []}
@@ -102,8 +105,10 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
         t2 = time.perf_counter()
         w.show_solution(solution, t2 - t1)
         t3 = time.perf_counter()
-        w.plots.pages["vectors"].canvas.draw()
-        app.processEvents()
+        before = draws[0]
+        app.processEvents()  # the window's own draw_idle: one real draw, as after a real edit
+        if draws[0] == before:
+            canvas.draw()
         t4 = time.perf_counter()
         times["solve"].append(t2 - t0)
         times["show"].append(t3 - t2)

@@ -209,3 +209,17 @@ def test_empty_solution_draws_a_message():
         fig = _figure()
         axes = draw(fig, sol)
         assert len(axes) == 1 and axes[0].texts
+
+
+def test_point_labels_all_for_a_small_book_only_the_telling_ones_for_a_large_one():
+    fb, _ = synthetic_pair(4, 45)
+    fb.stations["L"].loc[3, "x"] = str(float(fb.stations["L"].loc[3, "x"]) + 0.2)
+    fb.stations["L"].loc[5, "use"] = False
+    sol = solve_fieldbook(fb)
+    fig = Figure()
+    axes = plots.draw_residual_vectors(fig, sol, selected=("L", "20"))
+    names = {t.get_text() for t in axes[0].texts}
+    assert {"4", "6", "20"} <= names and "30" not in names
+    small, _ = synthetic_pair(4, 12)
+    axes = plots.draw_residual_vectors(fig, solve_fieldbook(small))
+    assert {str(i) for i in range(1, 13)} <= {t.get_text() for t in axes[0].texts}
