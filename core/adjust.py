@@ -136,10 +136,13 @@ def _adjust(blocks, model, sigma_xz, sigma_dir, max_iter) -> Fit:
     while True:
         angles = full_angles(theta, model)
         rows, res, comp = [], [], []
+        done = step < TOL or it >= max_iter
         for b in blocks:
             x0, z0, ystar, ab = evaluate(b, angles, model)
-            if not (ystar > 0).all():
-                pt = str(b.point[b.use][np.argmax(~(ystar > 0))])
+            # Judged at the start and at the solution only: a wild step on the way may swing
+            # some good point behind the camera, and naming that one would blame the wrong point.
+            if (it == 0 or done) and not (ystar > 0).all():
+                pt = str(b.point[b.use][np.argmin(ystar)])
                 return Fit(BEHIND, f"point {pt!r} lies behind camera {b.station} (Y* ≤ 0): "
                                    f"check its λ, β and x, z", iterations=it, bad_point=pt)
             rb = np.concatenate([x0 - b.x_u, z0 - b.z_u])
@@ -152,7 +155,6 @@ def _adjust(blocks, model, sigma_xz, sigma_dir, max_iter) -> Fit:
         a = np.concatenate(rows) if len(rows) > 1 else rows[0]
         r = np.concatenate(res) if len(res) > 1 else res[0]
         n = a.T @ a
-        done = step < TOL or it >= max_iter
         if it == 0 or done:  # at the start and at the solution: is the geometry determined?
             cond = _condition(n)
             if not math.isfinite(cond) or cond > COND_LIMIT:

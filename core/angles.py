@@ -15,16 +15,17 @@ UNITS = ("deg", "dms", "gon")
 GON = 0.9  # degrees per gon
 
 _NUM = r"\d+(?:\.\d*)?|\.\d+"
-_PLAIN = re.compile(rf"^([+-]?)({_NUM})(?:[eE]([+-]?\d+))?$")
-_GON = re.compile(rf"^([+-]?)({_NUM})\s*(?:g|gon|ᵍ|град)$", re.IGNORECASE)
+_PLAIN = re.compile(rf"^([+-]?)({_NUM})(?:[eE]([+-]?\d+))?$", re.ASCII)
+_GON = re.compile(rf"^([+-]?)({_NUM})\s*(?:g|gon|ᵍ|град)$", re.IGNORECASE | re.ASCII)
 # 123°45'06.7"   123°45′06,7″   123°45'   123°   (prime/double-prime variants and '' for ")
 _SYMBOLS = re.compile(
     rf"^([+-]?)\s*({_NUM})\s*[°º˚]\s*"
     rf"(?:({_NUM})\s*['′’´]\s*)?"
-    rf"(?:({_NUM})\s*(?:[\"″”]|''|′′)\s*)?$"
+    rf"(?:({_NUM})\s*(?:[\"″”]|''|′′)?\s*)?$",  # the ″ after the seconds may be left off
+    re.ASCII,
 )
 # 123 45 06.7   123-45-06.7   123:45:06.7   123 45
-_SEPARATED = re.compile(rf"^([+-]?)(\d+)([ \-:])(\d+(?:\.\d*)?)(?:\3({_NUM}))?$")
+_SEPARATED = re.compile(rf"^([+-]?)(\d+)([ \-:])(\d+(?:\.\d*)?)(?:\3({_NUM}))?$", re.ASCII)
 
 
 def _normalise(text: str) -> str:
@@ -110,6 +111,8 @@ def to_dms(deg: float, decimals: int = 1) -> tuple[int, int, int, float]:
     if m >= 60:
         m -= 60
         d += 1
+    if d == 360 and m == 0 and s == 0:  # 359°59′59.99″ rounds to the same direction as 0°
+        d = 0
     return sign, d, m, s
 
 
@@ -132,16 +135,25 @@ def format_angle(deg: float, unit: str = "dms", decimals: int | None = None) -> 
     if unit == "dms":
         return format_dms(deg, 1 if decimals is None else decimals)
     if unit == "gon":
-        return f"{deg / GON:.{5 if decimals is None else decimals}f} gon"
+        d = 5 if decimals is None else decimals
+        return f"{_no_full_circle(deg / GON, 400.0, d):.{d}f} gon"
     if unit == "deg":
-        return f"{deg:.{6 if decimals is None else decimals}f}°"
+        d = 6 if decimals is None else decimals
+        return f"{_no_full_circle(deg, 360.0, d):.{d}f}°"
     raise ValueError(f"unit must be one of {UNITS}, not {unit!r}")
 
 
+def _no_full_circle(value: float, circle: float, decimals: int) -> float:
+    """A value that would be shown as the full circle is shown as zero: the same direction."""
+    return 0.0 if round(abs(value), decimals) == circle else value
+
+
 def wrap360(deg):
-    """Direction angle in [0°, 360°)."""
+    """Direction angle in [0°, 360°) (a tiny negative angle would give exactly 360.0)."""
     r = deg % 360.0
-    return r if not isinstance(r, float) or r < 360.0 else 0.0
+    if isinstance(r, float):
+        return r if r < 360.0 else 0.0
+    return r * (r < 360.0)
 
 
 def wrap180(deg):

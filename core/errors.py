@@ -23,8 +23,15 @@ class Problem:
     column: str
     text: str
     message: str
+    line: int = 0  # 1-based line (CSV) or row (XLSX) of the file it was read from; 0: none
 
     def __str__(self) -> str:
+        if self.line:  # as the file shows it: its line and its own column name
+            col = {"lam": "lambda"}.get(self.column, self.column)
+            col = col if col in ("point", "") or col.startswith(("focal", "settings")) \
+                else f"{col}_{self.station}"
+            where = [f"line {self.line}"] + ([f"point {self.point!r}"] if self.point else [])
+            return f"{', '.join(where + [f'column {col!r}'])}: {self.message}"
         where = []
         if self.station:
             where.append(f"station {self.station}")

@@ -27,7 +27,7 @@ MODELS = ("general", "convergent", "uniform")
 FRAMES = ("azimuth", "base")
 VERTICALS = ("elevation", "zenith")
 
-_NUMBER = re.compile(r"^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$")
+_NUMBER = re.compile(r"^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$", re.ASCII)
 _TRUE = {"", "1", "true", "yes", "y", "+", "x", "да", "д", "used", "use"}
 _FALSE = {"0", "false", "no", "n", "-", "нет", "н", "off", "unused"}
 
@@ -56,13 +56,21 @@ class Settings:
             errors.append(f"angle unit must be one of {UNITS}, not {self.angle_unit!r}")
         if self.vertical not in VERTICALS:
             errors.append(f"vertical must be one of {VERTICALS}, not {self.vertical!r}")
-        if not (isinstance(self.sigma_xz_um, (int, float)) and self.sigma_xz_um > 0):
-            errors.append(f"sigma of image coordinates must be > 0 µm, not {self.sigma_xz_um!r}")
-        if not (isinstance(self.sigma_dir_arcsec, (int, float)) and self.sigma_dir_arcsec >= 0):
-            errors.append(f"sigma of directions must be >= 0″, not {self.sigma_dir_arcsec!r}")
-        if not math.isfinite(float(self.base_azimuth)):
-            errors.append("base azimuth must be a finite angle")
+        if not _number_in(self.sigma_xz_um, 0.01, 10_000.0):
+            errors.append(f"sigma of image coordinates must be 0.01 … 10000 µm, "
+                          f"not {self.sigma_xz_um!r}")
+        if not _number_in(self.sigma_dir_arcsec, 0.0, 3600.0):
+            errors.append(f"sigma of directions must be 0 … 3600″, not {self.sigma_dir_arcsec!r}")
+        if not _number_in(self.base_azimuth, -360.0, 720.0):
+            errors.append(f"base azimuth must be an angle of 0 … 360°, not {self.base_azimuth!r}")
+        if not isinstance(self.weighted, bool):
+            errors.append(f"weighted must be true or false, not {self.weighted!r}")
         return errors
+
+
+def _number_in(value, lo: float, hi: float) -> bool:
+    return (isinstance(value, (int, float)) and not isinstance(value, bool)
+            and math.isfinite(value) and lo <= value <= hi)
 
 
 @dataclass
@@ -174,6 +182,8 @@ class FieldBook:
     meta: dict[str, str] = field(default_factory=dict)  # name, operator, date, camera, notes
     #: settings the file itself stated (the others are defaults): the CLI refuses to guess those
     stated: set[str] = field(default_factory=set)
+    #: per station, the line of the file each table row came from (messages name it)
+    source_lines: dict[str, list[int]] = field(default_factory=dict)
 
     def copy(self) -> FieldBook:
         return FieldBook(
@@ -182,6 +192,7 @@ class FieldBook:
             Settings(**asdict(self.settings)),
             dict(self.meta),
             set(self.stated),
+            {k: list(v) for k, v in self.source_lines.items()},
         )
 
     def observations(self) -> tuple[dict[str, Observations], list[Problem]]:
@@ -192,7 +203,7 @@ class FieldBook:
             if st not in self.stations:
                 continue
             obs, probs = _station_observations(st, self.stations[st], self.focal.get(st),
-                                               self.settings)
+                                               self.settings, self.source_lines.get(st))
             problems.extend(probs)
             if obs is not None:
                 result[st] = obs
@@ -208,7 +219,10 @@ class FieldBook:
         return obs
 
 
-def _station_observations(st, table, f, settings):
+PLATE_LIMIT = 3.0  # |x|, |z| beyond 3 f are 72° off the axis: no plate, a misread number
+
+
+def _station_observations(st, table, f, settings, lines=None):
     problems = []
     label = {"lam": "λ", "beta": "β"}
     focal_ok = (isinstance(f, (int, float)) and not isinstance(f, bool)
@@ -221,6 +235,10 @@ def _station_observations(st, table, f, settings):
         cols["use"] = [True] * len(table)
     keep = {c: [] for c in COLUMNS}
     rows = []
+
+    def line(i: int) -> int:
+        return lines[i] if lines and i < len(lines) else 0
+
     seen: dict[str, int] = {}
     for i in range(len(table)):
         texts = {c: cols[c][i] for c in COLUMNS}
@@ -235,11 +253,20 @@ def _station_observations(st, table, f, settings):
                 bad = True
                 text = "" if _blank(texts[c]) else str(texts[c])
                 msg = str(exc) if text else f"{label.get(c, c)} is empty"
-                problems.append(Problem(st, i, point, c, text, msg))
+                problems.append(Problem(st, i, point, c, text, msg, line(i)))
+        if focal_ok and not bad:
+            for c in ("x", "z"):
+                if abs(values[c]) > PLATE_LIMIT * f:
+                    bad = True
+                    problems.append(Problem(st, i, point, c, str(texts[c]),
+                                            f"{c} = {texts[c]} mm is farther from the principal "
+                                            f"point than any plate (3·f = {PLATE_LIMIT * f:g} mm)",
+                                            line(i)))
         if point and point in seen:
             bad = True
+            where = f"line {line(seen[point])}" if lines else f"row {seen[point] + 1}"
             problems.append(Problem(st, i, point, "point", point,
-                                    f"point {point!r} is already in row {seen[point] + 1}"))
+                                    f"point {point!r} is already in {where}", line(i)))
         elif point:
             seen[point] = i
         if bad:

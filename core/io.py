@@ -61,14 +61,15 @@ def _cell_text(v) -> str:
 
 
 def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
-                       source: str = "") -> FieldBook:
-    """A wide table (point, lambda_L, beta_L, x_L, z_L, …) into a FieldBook."""
+                       source: str = "", lines: list[int] | None = None) -> FieldBook:
+    """A wide table (point, lambda_L, beta_L, x_L, z_L, …) into a FieldBook; ``lines`` are the
+    file's line numbers of the rows, so that messages can name them."""
     keys = {c: _column_key(c) for c in raw.columns}
     point_cols = [c for c, k in keys.items() if k == ("point", "")]
     if not point_cols:
         raise FieldBookError(f"no 'point' column (columns are {', '.join(map(str, raw.columns))})",
                              source=source)
-    stations = {}
+    stations, source_lines = {}, {}
     for st in STATIONS:
         cols = {k[0]: c for c, k in keys.items() if k and k[1] == st}
         if not cols:
@@ -89,12 +90,32 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
         # A point the other station saw but this one did not is an empty row here, not an error.
         keep = [any(t.loc[i, c].strip() for c in TEXT_COLUMNS[1:]) for i in range(len(t))]
         stations[st] = t[keep].reset_index(drop=True)
+        if lines is not None:
+            source_lines[st] = [n for n, k in zip(lines, keep, strict=True) if k]
     if not stations:
         raise FieldBookError("no station columns (lambda_L, beta_L, x_L, z_L or the same with _R)",
                              source=source)
-    fb = FieldBook(stations, {s: DEFAULT_FOCAL for s in stations}, Settings(), {})
+    fb = FieldBook(stations, {s: DEFAULT_FOCAL for s in stations}, Settings(), {},
+                   source_lines=source_lines)
     _apply_meta(fb, meta_lines or {}, source)
     return fb
+
+
+def _setting_value(key: str, value):
+    """A setting from a file, as the type its default has; ValueError if it is not one."""
+    default = getattr(Settings(), key)
+    if isinstance(default, bool):
+        return parse_use(value)
+    if isinstance(default, float):
+        if isinstance(value, bool) or value is None:
+            raise ValueError(value)
+        number = float(str(value).replace(",", "."))
+        if not math.isfinite(number):
+            raise ValueError(value)
+        return number % 360.0 if key == "base_azimuth" else number
+    if not isinstance(value, str):
+        raise ValueError(value)
+    return value.strip()
 
 
 def _apply_meta(fb: FieldBook, meta: dict, source: str):
@@ -107,14 +128,8 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str):
             elif k in ("focal_l", "focal_r"):
                 fb.focal[k[-1].upper()] = float(str(value).replace(",", "."))
             elif k in _SETTING_KEYS:
+                setattr(fb.settings, k, _setting_value(k, value))
                 fb.stated.add(k)
-                cur = getattr(fb.settings, k)
-                if isinstance(cur, bool):
-                    setattr(fb.settings, k, parse_use(value))
-                elif isinstance(cur, float):
-                    setattr(fb.settings, k, float(str(value).replace(",", ".")))
-                else:
-                    setattr(fb.settings, k, str(value).strip())
             elif k in _META_KEYS:
                 fb.meta[k] = str(value).strip()
         except ValueError:
@@ -133,8 +148,8 @@ def _decode(data: bytes) -> str:
 
 def read_csv_text(text: str, source: str = "") -> FieldBook:
     """A CSV field book from text: ``,``, ``;`` or tab separated, ``# key: value`` header lines."""
-    meta, body = {}, []
-    for line in text.splitlines():
+    meta, body, numbers = {}, [], []
+    for number, line in enumerate(text.splitlines(), start=1):
         s = line.strip()
         if not body and (s.startswith("#") or not s):
             m = re.match(r"^#\s*([\w ]+?)\s*[:=]\s*(.*)$", s)
@@ -142,6 +157,7 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
                 meta[m.group(1)] = m.group(2)
             continue
         body.append(line)
+        numbers.append(number)
     if not body:
         raise FieldBookError("the file has no table", source=source)
     header = body[0]
@@ -150,15 +166,21 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
         rows = list(csv.reader(body, delimiter=sep))
     except csv.Error as exc:
         raise FieldBookError(f"not a CSV table: {exc}", source=source) from None
+    if len(rows) != len(body):  # a quoted cell ran over a line break
+        raise FieldBookError("a quoted cell is not closed", source=source)
     head = [h.strip() for h in rows[0]]
     width = len(head)
-    data = [r + [""] * (width - len(r)) for r in rows[1:] if any(c.strip() for c in r)]
-    for i, r in enumerate(data):
+    data, lines = [], []
+    for number, r in zip(numbers[1:], rows[1:], strict=True):
+        if not any(c.strip() for c in r):
+            continue
         if len(r) > width and any(c.strip() for c in r[width:]):
-            raise FieldBookError(f"row {i + 1} has {len(r)} cells, the header has {width}"
+            raise FieldBookError(f"line {number} has {len(r)} cells, the header has {width}"
                                  f" (a decimal comma in a ',' separated file?)", source=source)
-    raw = pd.DataFrame([r[:width] for r in data], columns=head, dtype=object)
-    return table_to_fieldbook(raw, meta, source)
+        data.append((r + [""] * (width - len(r)))[:width])
+        lines.append(number)
+    raw = pd.DataFrame(data, columns=head, dtype=object)
+    return table_to_fieldbook(raw, meta, source, lines)
 
 
 def read_csv(path) -> FieldBook:
@@ -185,14 +207,16 @@ def read_xlsx(path) -> FieldBook:
     if raw.empty:
         raise FieldBookError("the table sheet is empty", source=str(path))
     raw.columns = [_cell_text(c).strip() for c in raw.iloc[0]]
-    raw = raw.iloc[1:].reset_index(drop=True)
+    raw = raw.iloc[1:]
+    lines = [int(i) + 1 for i in raw.index]  # the sheet's own row numbers
+    raw = raw.reset_index(drop=True)
     meta = {}
     for n in names:
         if n.lower() == "project":
             for _, row in sheets[n].dropna(how="all").iterrows():
                 if len(row) >= 2 and _cell_text(row.iloc[0]):
                     meta[_cell_text(row.iloc[0])] = _cell_text(row.iloc[1])
-    return table_to_fieldbook(raw, meta, str(path))
+    return table_to_fieldbook(raw, meta, str(path), lines)
 
 
 def project_to_json(fb: FieldBook) -> str:
@@ -217,23 +241,38 @@ def project_from_json(text: str, source: str = "") -> FieldBook:
     if doc.get("version") != PROJECT_VERSION:
         raise FieldBookError(f"project version {doc.get('version')!r} is not known to this "
                              f"program (it reads version {PROJECT_VERSION})", source=source)
+    part = "settings"
     try:
-        known = {k: v for k, v in doc.get("settings", {}).items() if k in _SETTING_KEYS}
+        known = {}
+        for k, v in _mapping(doc, "settings").items():
+            if k in _SETTING_KEYS:
+                part = f"settings.{k}"
+                known[k] = _setting_value(k, v)
         settings = Settings(**known)
         stations = {}
-        for st, rows in doc.get("stations", {}).items():
-            if st not in STATIONS:
-                raise ValueError(f"unknown station {st!r}")
+        for st, rows in _mapping(doc, "stations").items():
+            part = f"stations.{st}"
+            if st not in STATIONS or not isinstance(rows, list):
+                raise ValueError(st)
             t = empty_table(len(rows))
             for c in TEXT_COLUMNS:
                 t[c] = text_column(_cell_text(r.get(c, "")) for r in rows)
-            t["use"] = [bool(r.get("use", True)) for r in rows]
+            t["use"] = [parse_use(r.get("use", True)) for r in rows]
             stations[st] = t
-        focal = {k: float(v) for k, v in doc.get("focal", {}).items()}
-    except (TypeError, ValueError, AttributeError) as exc:
-        raise FieldBookError(f"broken project file: {exc}", source=source) from None
-    meta = {k: str(v) for k, v in doc.get("meta", {}).items()}
+        part = "focal"
+        focal = {k: float(v) for k, v in _mapping(doc, "focal").items() if k in STATIONS}
+        part = "meta"
+        meta = {k: str(v) for k, v in _mapping(doc, "meta").items()}
+    except (TypeError, ValueError, AttributeError):
+        raise FieldBookError(f"broken project file: {part} is not valid", source=source) from None
     return FieldBook(stations, focal, settings, meta, set(known))
+
+
+def _mapping(doc: dict, key: str) -> dict:
+    value = doc.get(key, {})
+    if not isinstance(value, dict):
+        raise TypeError(key)
+    return value
 
 
 def read_project(path) -> FieldBook:

@@ -71,6 +71,20 @@ def test_format_dms_carries_rounding():
     assert to_dms(59.999999999, 1) == (1, 60, 0, 0.0)
 
 
+def test_nothing_is_shown_as_the_full_circle():
+    assert format_dms(359.99999999) == "0°00′00.0″"
+    assert format_angle(359.9999999, "deg") == "0.000000°"
+    assert format_angle(359.9999999999, "gon") == "0.00000 gon"
+    assert format_dms(359.99) == "359°59′24.0″"
+
+
+def test_seconds_mark_may_be_left_off_and_only_ascii_digits_count():
+    assert parse_angle("330°51'29.5") == pytest.approx(330 + 51 / 60 + 29.5 / 3600)
+    for text in ("٣", "1٣°", "١٢ 30 00"):
+        with pytest.raises(AngleError):
+            parse_angle(text)
+
+
 def test_format_angle_units():
     assert format_angle(90.0, "gon") == "100.00000 gon"
     assert format_angle(1.5, "deg") == "1.500000°"

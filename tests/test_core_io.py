@@ -145,3 +145,47 @@ def test_csv_reader_fuzz_only_known_errors(rows, header):
     for p in problems:
         assert str(p)
     solve_fieldbook(fb)
+
+
+@pytest.mark.parametrize("patch, needle", [
+    ({"settings": {"base_azimuth": "abc"}}, "settings.base_azimuth"),
+    ({"settings": {"base_azimuth": None}}, "settings.base_azimuth"),
+    ({"settings": {"weighted": "maybe"}}, "settings.weighted"),
+    ({"settings": {"model": 5}}, "settings.model"),
+    ({"meta": 5}, "meta"),
+    ({"settings": []}, "settings"),
+    ({"stations": {"Q": []}}, "stations.Q"),
+    ({"focal": {"L": "long"}}, "focal"),
+])
+def test_project_values_of_the_wrong_type_are_refused(tmp_path, patch, needle):
+    fb, _ = synthetic_pair(3, 3)
+    doc = json.loads(io.project_to_json(fb))
+    doc.update(patch)
+    p = tmp_path / "t.phototheo"
+    p.write_text(json.dumps(doc))
+    with pytest.raises(FieldBookError, match=needle):
+        io.load(p)
+
+
+def test_project_words_for_yes_and_no_are_read_as_such(tmp_path):
+    fb, _ = synthetic_pair(3, 3)
+    doc = json.loads(io.project_to_json(fb))
+    doc["settings"]["weighted"] = "no"
+    doc["stations"]["L"][1]["use"] = "no"
+    doc["settings"]["base_azimuth"] = 450.0
+    p = tmp_path / "w.phototheo"
+    p.write_text(json.dumps(doc))
+    back = io.load(p)
+    assert back.settings.weighted is False and not back.stations["L"].loc[1, "use"]
+    assert back.settings.base_azimuth == 90.0
+
+
+def test_absurd_settings_are_problems_not_crashes():
+    fb, _ = synthetic_pair(3, 4)
+    for key, value in (("sigma_xz_um", 1e200), ("sigma_xz_um", float("inf")),
+                       ("sigma_xz_um", 1e-300), ("sigma_dir_arcsec", 1e300),
+                       ("base_azimuth", 1e300), ("base_azimuth", float("nan"))):
+        bad = fb.copy()
+        setattr(bad.settings, key, value)
+        _, problems = bad.observations()
+        assert problems and problems[0].column == "settings", (key, value)
