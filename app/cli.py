@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -32,17 +33,25 @@ def _positive(text: str) -> float:
     try:
         value = float(text.replace(",", "."))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of mm") from None
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"{text!r} must be positive")
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text!r} must be positive and finite")
     return value
 
 
-def _angle(text: str) -> float:
+def _non_negative(text: str) -> float:
+    value = _positive(text) if text.strip() not in ("0", "0.0", "0,0") else 0.0
+    return value
+
+
+def _azimuth(text: str) -> float:
     try:
-        return parse_angle(text, "deg")
+        value = parse_angle(text, "deg")
     except AngleError as exc:
         raise argparse.ArgumentTypeError(str(exc)) from None
+    if not -360.0 <= value <= 720.0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a direction angle of 0 … 360°")
+    return value % 360.0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -55,7 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="project file or field book (.csv, .xlsx)")
     s.add_argument("--model", choices=MODELS)
     s.add_argument("--frame", choices=FRAMES)
-    s.add_argument("--base-azimuth", type=_angle, metavar="ANGLE",
+    s.add_argument("--base-azimuth", type=_azimuth, metavar="ANGLE",
                    help="direction angle of the base from L to R (for --frame base)")
     s.add_argument("--focal", type=_positive, metavar="MM")
     s.add_argument("--focal-left", type=_positive, metavar="MM")
@@ -63,7 +72,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--angles", choices=UNITS, help="how bare numbers are read and angles shown")
     s.add_argument("--vertical", choices=VERTICALS, help="vertical angles as elevation or zenith")
     s.add_argument("--sigma-xz", type=_positive, metavar="UM", help="a-priori σ of x, z (µm)")
-    s.add_argument("--sigma-dir", type=float, metavar="ARCSEC", help="a-priori σ of directions (″)")
+    s.add_argument("--sigma-dir", type=_non_negative, metavar="ARCSEC",
+                   help="a-priori σ of directions (″)")
     s.add_argument("--weighted", action="store_true", help="weights from the a-priori σ (SPEC §7)")
     s.add_argument("--json", action="store_true", help="print one JSON object (array for several)")
     s.add_argument("--report", metavar="OUT", help="write an orientation report (.pdf or .html)")
@@ -153,7 +163,7 @@ def _cmd_solve(args) -> int:
         data = results if many else (results[0] if results else None)
         if data is not None:
             print(json.dumps(data, ensure_ascii=False, indent=1, allow_nan=False))
-    else:
+    elif texts:
         print("\n\n".join(texts))
     return worst
 

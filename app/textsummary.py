@@ -4,50 +4,76 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from core import __version__
 from core.angles import format_angle, format_dms
 
 _NAMES = {"L": "left", "R": "right"}
+_SYMBOLS = (("alpha", "α"), ("omega", "ω"), ("kappa", "κ"))
 
 
 def _um(v: float) -> str:
-    return "—" if not math.isfinite(v) else f"{v * 1000:7.1f}"
+    return f"{'—':>9}" if not math.isfinite(v) else f"{v * 1000:9.1f}"
 
 
 def _w(v: float) -> str:
-    return "   —" if not math.isfinite(v) else f"{v:5.2f}"
+    return f"{'—':>7}" if not math.isfinite(v) else f"{v:7.2f}"
+
+
+def _mm(v: float) -> str:
+    return f"{'—':>10}" if not math.isfinite(v) else f"{v:10.4f}"
 
 
 def _sigma(v) -> str:
-    return "fixed" if v is None else ("—" if not math.isfinite(v) else f"± {v:.1f}″")
+    return "fixed by the model" if v is None else ("—" if not math.isfinite(v) else f"± {v:.1f}″")
 
 
-def image_summary(r, unit: str = "dms") -> list[str]:
+def _worst(r):
+    """The used point with the largest |w|: the one to look at first when there are outliers."""
+    p = r.points
+    w = np.fmax(np.abs(p["w_x"].to_numpy(float)), np.abs(p["w_z"].to_numpy(float)))
+    if not np.isfinite(w).any():
+        return None
+    i = int(np.nanargmax(w))
+    col = "w_x" if abs(p["w_x"].iloc[i]) >= abs(np.nan_to_num(p["w_z"].iloc[i])) else "w_z"
+    return str(p["point"].iloc[i]), col, float(p[col].iloc[i])
+
+
+def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str]:
     lines = [f"Image {r.station} ({_NAMES.get(r.station, r.station)}), f = {r.f:.3f} mm: "
              f"{r.message}"]
     if not math.isfinite(r.alpha_deg):
         return lines
-    for key, sym in (("alpha", "α"), ("omega", "ω"), ("kappa", "κ")):
+    for key, sym in _SYMBOLS:
         val = getattr(r, f"{key}_deg")
         shown = format_dms(val) if unit == "dms" else format_angle(val, unit)
         lines.append(f"  {sym} = {shown:>16}  {_sigma(r.sigma_arcsec.get(key))}")
-    lines.append(f"  σ0 = {r.sigma0_mm * 1000:.1f} µm (a priori {r.sigma_apriori_mm * 1000:.1f} µm)"
-                 f", dof {r.dof}, condition {r.cond:.3g}")
+    default = "" if apriori_stated else ", the default: the file states none"
+    lines.append(f"  σ0 = {r.sigma0_mm * 1000:.1f} µm (a priori {r.sigma_apriori_mm * 1000:.1f} µm"
+                 f"{default}), dof {r.dof}, condition {r.cond:.3g}")
     if r.chi2 is not None:
         c = r.chi2
         lines.append(f"  global χ² test: {c.verdict} (T = {c.statistic:.2f}, "
                      f"{1 - c.level:.0%} range {c.lower:.2f} … {c.upper:.2f})")
-    head = (f"  {'point':>8} {'x mm':>9} {'z mm':>9} {'x° mm':>9} {'z° mm':>9} "
-            f"{'v_x µm':>7} {'v_z µm':>7} {'w_x':>5} {'w_z':>5}")
-    lines.append(head)
+    free = [(k, s) for k, s in _SYMBOLS if r.sigma_arcsec.get(k) is not None]
+    if len(free) > 1:
+        lines.append("  correlation " + "  ".join(f"{s:>6}" for _, s in free))
+        for i, (_, s) in enumerate(free):
+            lines.append(f"  {s:>11} " + "  ".join(f"{v:6.3f}" for v in r.corr[i]))
+    lines.append(f"  {'point':>8} {'x mm':>10} {'z mm':>10} {'x° mm':>10} {'z° mm':>10} "
+                 f"{'v_x µm':>9} {'v_z µm':>9} {'w_x':>7} {'w_z':>7}")
     for p in r.points.to_dict("records"):
         flag = "  OUTLIER" if p["outlier"] else ("  (not used)" if not p["used"] else "")
-        x0 = "—" if not math.isfinite(p["x0"]) else f"{p['x0']:9.4f}"
-        z0 = "—" if not math.isfinite(p["z0"]) else f"{p['z0']:9.4f}"
-        lines.append(f"  {str(p['point']):>8} {p['x']:9.4f} {p['z']:9.4f} {x0:>9} {z0:>9} "
-                     f"{_um(p['v_x'])} {_um(p['v_z'])} {_w(p['w_x'])} {_w(p['w_z'])}{flag}")
+        lines.append(f"  {str(p['point']):>8} {_mm(p['x'])} {_mm(p['z'])} {_mm(p['x0'])} "
+                     f"{_mm(p['z0'])} {_um(p['v_x'])} {_um(p['v_z'])} {_w(p['w_x'])} "
+                     f"{_w(p['w_z'])}{flag}")
     out = r.outliers
     lines.append(f"  outliers (|w| > 3.29): {', '.join(out) if out else 'none'}")
+    worst = _worst(r) if out else None
+    if worst:
+        lines.append(f"  largest: point {worst[0]} ({worst[1]} = {worst[2]:.2f}); one blunder "
+                     f"spreads into the other residuals, so exclude it alone and solve again")
     return lines
 
 
@@ -59,15 +85,19 @@ def summary(fb, sol, source: str = "") -> str:
              f"model: {sol.model}, frame: {frame}"]
     if fb.meta.get("name") and source:
         lines.append(f"project: {fb.meta['name']}")
+    if sol.model == "uniform" and len(sol.images) == 1:
+        lines.append("one image only: the uniformly deviated case is the convergent one")
     for p in sol.skipped:
         lines.append(f"skipped: {p}")
+    stated = "sigma_xz_um" in fb.stated
     for r in sol.images.values():
         lines.append("")
-        lines.extend(image_summary(r, unit))
+        lines.extend(image_summary(r, unit, stated))
     if len(sol.parallax):
-        lines += ["", "Longitudinal parallaxes p = x_L − x_R",
-                  f"  {'point':>8} {'p mm':>9} {'p° mm':>9} {'v_p µm':>7}"]
+        lines += ["", "Longitudinal parallaxes p = x_L − x_R, v_p = p° − p",
+                  f"  {'point':>8} {'p mm':>10} {'p° mm':>10} {'v_p µm':>9}"]
         for p in sol.parallax.to_dict("records"):
-            p0 = "—" if not math.isfinite(p["p0"]) else f"{p['p0']:9.4f}"
-            lines.append(f"  {str(p['point']):>8} {p['p']:9.4f} {p0:>9} {_um(p['v_p'])}")
+            flag = "" if p["used"] else "  (not used on both images)"
+            lines.append(f"  {str(p['point']):>8} {_mm(p['p'])} {_mm(p['p0'])} "
+                         f"{_um(p['v_p'])}{flag}")
     return "\n".join(lines)

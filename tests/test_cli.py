@@ -91,7 +91,23 @@ def test_bad_cell_names_file_point_and_column(tmp_path):
     fb.stations["R"].loc[3, "beta"] = "1°75'"
     path = tmp_path / "book.csv"
     io.write_csv(fb, path)
-    _one_line_error(run("solve", path), str(path), "point '4'", "'beta'", "1°75'")
+    line = next(i for i, t in enumerate(path.read_text().splitlines(), 1) if t.startswith("4,"))
+    _one_line_error(run("solve", path), str(path), f"line {line},", "point '4'", "'beta_R'",
+                    "1°75'")
+
+
+def test_row_numbers_are_the_files_lines_when_a_station_skips_points(tmp_path):
+    p = tmp_path / "gaps.csv"
+    p.write_text("# focal: 190\n\npoint;lambda_L;beta_L;x_L;z_L;lambda_R;beta_R;x_R;z_R\n"
+                 "1;10;1;0,5;3;9;1;0,4;3\n2;11;2;5;6;;;;\n\n3;12;1;9;3;11;1;8;zz\n")
+    _one_line_error(run("solve", p), "line 7,", "point '3'", "'z_R'", "'zz'")
+
+
+def test_misread_coordinate_is_named_not_a_neighbour(tmp_path):
+    text = (SAMPLES / "general_pair.csv").read_text().replace(",18.6481,", ",186481,")
+    p = tmp_path / "nodp.csv"
+    p.write_text(text)
+    _one_line_error(run("solve", p), "point '4'", "'x_L'", "186481", "plate")
 
 
 @pytest.mark.parametrize("args, needle", [
@@ -143,3 +159,23 @@ def test_internal_errors_never_show_a_traceback(monkeypatch, capsys):
     assert main(["solve", "whatever.csv"]) == 3
     err = capsys.readouterr().err
     assert "internal error" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["--sigma-xz", "1e200"], "sigma of image coordinates"),
+    (["--sigma-xz", "inf"], "positive and finite"),
+    (["--sigma-xz", "1e-300"], "sigma of image coordinates"),
+    (["--sigma-dir", "1e300", "--weighted"], "sigma of directions"),
+    (["--frame", "base", "--base-azimuth", "1e300"], "0 … 360"),
+])
+def test_absurd_options_are_bad_input(args, needle):
+    _one_line_error(run("solve", SAMPLES / "general_pair.csv", *args), needle)
+
+
+def test_base_azimuth_is_a_direction_angle():
+    a = json.loads(run("solve", SAMPLES / "general_pair.csv", "--json", "--frame", "base",
+                       "--base-azimuth", "73.5").stdout)
+    b = json.loads(run("solve", SAMPLES / "general_pair.csv", "--json", "--frame", "base",
+                       "--base-azimuth", "433.5").stdout)
+    assert a["images"]["L"]["alpha_deg"] == pytest.approx(b["images"]["L"]["alpha_deg"],
+                                                          abs=1e-9)
