@@ -18,6 +18,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
+from matplotlib.ticker import AutoLocator, ScalarFormatter
 
 from core.angles import format_dms
 
@@ -93,7 +94,38 @@ def _failed(ax, result) -> None:
     ax.set_yticks([])
 
 
+def _axes(fig: Figure, kind: str, nrows: int, ncols: int, **kw) -> list:
+    """The figure's axes for plot ``kind``: when the same plot is drawn again (every edit in the
+    window) the axes it has, emptied; otherwise new ones. New axes and their ticks are half the
+    time of a redraw, and the drawing code below is the same either way."""
+    key = (kind, nrows, ncols)
+    if getattr(fig, "_phototheo_axes", None) == key and len(fig.axes) == nrows * ncols:
+        for ax in fig.axes:
+            _empty(ax)
+        return list(fig.axes)
+    fig.clear()
+    axes = list(fig.subplots(nrows, ncols, squeeze=False, **kw).ravel())
+    fig._phototheo_axes = key
+    return axes
+
+
+def _empty(ax) -> None:
+    for artist in (*ax.collections, *ax.patches, *ax.texts, *ax.lines, *ax.images):
+        artist.remove()
+    if ax.get_legend() is not None:
+        ax.get_legend().remove()
+    for axis in (ax.xaxis, ax.yaxis):  # a failed image left them without ticks
+        axis.set_major_locator(AutoLocator())
+        axis.set_major_formatter(ScalarFormatter())
+    ax.set_axis_on()
+    ax.relim()
+    ax.set_autoscale_on(True)
+    ax.set_aspect("auto")
+
+
 def _message(fig, text: str):
+    fig.clear()
+    fig._phototheo_axes = None
     ax = fig.add_subplot(1, 1, 1)
     ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes, color="#555555")
     ax.set_axis_off()
@@ -155,6 +187,9 @@ def auto_exaggeration(solution) -> float:
     return _nice(0.1 * 2 * PLATE_X / longest)
 
 
+# A fixed title height: matplotlib's automatic one measures every tick label at each draw, a
+# quarter of a redraw's time, to avoid a top axis these plots never have.
+TITLE_Y = 1.01
 LABEL_ALL = 30  # points per image that are all named on the plate
 
 
@@ -172,16 +207,15 @@ def _labelled(names, kinds, station, selected) -> np.ndarray:
 
 def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exaggeration=None):
     """One axes per image: plate frame, points, residual vectors (v_x, v_z) exaggerated."""
-    fig.clear()
     stations = _stations(solution)
     if not stations:
         return _message(fig, tr("no_images", lang))
     factor = exaggeration or auto_exaggeration(solution)
-    axes = list(fig.subplots(1, len(stations), squeeze=False)[0])
+    axes = _axes(fig, "vectors", 1, len(stations))
     for ax, st in zip(axes, stations, strict=False):
         r = solution.images[st]
         ax.set_title(tr("vectors", lang, image=tr(st, lang)) + "\n"
-                     + tr("exag", lang, factor=_fmt_factor(factor)), fontsize=9)
+                     + tr("exag", lang, factor=_fmt_factor(factor)), fontsize=9, y=TITLE_Y)
         if not r.success:
             _failed(ax, r)
             continue
@@ -240,14 +274,13 @@ def _point_axis(ax, names, lang) -> None:
 
 def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
     """v_x and v_z (µm) per point for each image, with the ±3σ0 band; outliers red."""
-    fig.clear()
     stations = _stations(solution)
     if not stations:
         return _message(fig, tr("no_images", lang))
-    axes = list(fig.subplots(len(stations), 1, squeeze=False)[:, 0])
+    axes = _axes(fig, "per_point", len(stations), 1)
     for ax, st in zip(axes, stations, strict=False):
         r = solution.images[st]
-        ax.set_title(tr("per_point", lang, image=tr(st, lang)), fontsize=9)
+        ax.set_title(tr("per_point", lang, image=tr(st, lang)), fontsize=9, y=TITLE_Y)
         if not r.success:
             _failed(ax, r)
             continue
@@ -296,18 +329,17 @@ def draw_angles(fig: Figure, solution, lang="en"):
     would hide σ entirely: each angle is its own row, the value is written in DMS, the bars are in
     arc-seconds from the estimate, with the same x range for both images so σ compares.
     """
-    fig.clear()
     stations = _stations(solution)
     if not stations:
         return _message(fig, tr("no_images", lang))
-    axes = list(fig.subplots(1, len(stations), squeeze=False, sharex=True)[0])
+    axes = _axes(fig, "angles", 1, len(stations), sharex=True)
     fig.suptitle(tr("angles", lang), fontsize=9)  # one title: per-image ones would not fit
     widest = max((3 * s for r in solution.images.values() if r.success
                   for s in r.sigma_arcsec.values() if s is not None and math.isfinite(s)),
                  default=1.0)
     for ax, st in zip(axes, stations, strict=False):
         r = solution.images[st]
-        ax.set_title(tr(st, lang), fontsize=9)
+        ax.set_title(tr(st, lang), fontsize=9, y=TITLE_Y)
         if not r.success:
             _failed(ax, r)
             continue
@@ -341,9 +373,8 @@ def draw_angles(fig: Figure, solution, lang="en"):
 
 def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
     """v_p = p° − p per point on both images (µm); points not used on both are hollow."""
-    fig.clear()
-    ax = fig.add_subplot(1, 1, 1)
-    ax.set_title(tr("parallax", lang), fontsize=9)
+    ax = _axes(fig, "parallax", 1, 1)[0]
+    ax.set_title(tr("parallax", lang), fontsize=9, y=TITLE_Y)
     par = solution.parallax
     if par is None or par.empty:
         ax.text(0.5, 0.5, tr("no_parallax", lang), ha="center", va="center",

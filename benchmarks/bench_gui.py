@@ -115,6 +115,21 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
         times["draw"].append(t4 - t3)
         times["total"].append(t4 - t0)
     w.runner.timer.stop()
+    # The peer: a bare figure with two empty axes on a canvas of the same size, drawn the same way.
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    bare = Figure(figsize=(canvas.width() / 100, canvas.height() / 100), dpi=100)
+    for ax in bare.subplots(1, 2):
+        ax.set_title("title")
+    bare_canvas = FigureCanvasAgg(bare)
+    bare_canvas.draw()
+    floor = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        bare_canvas.draw()
+        floor.append(time.perf_counter() - t0)
+    times["bare_draw"] = floor
     w.document.modified = False
     w.close()
     return {k: statistics.median(v) * 1000 for k, v in times.items()}
@@ -122,8 +137,12 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
 
 def main() -> int:
     edit = bench_edit_cycle()
+    floor = edit.pop("bare_draw")
     print("edit → re-solve → redraw at 50 points (median ms): "
           + ", ".join(f"{k} {v:.1f}" for k, v in edit.items()) + "  (target total ≤ 50 ms)")
+    print(f"  peer: a bare two-axes figure of the same size draws in {floor:.1f} ms; "
+          f"our draw is {edit['draw'] / floor:.2f}x that, "
+          f"the whole cycle {edit['total'] / floor:.2f}x")
     bare, ours = bench_cold_start()
     print(f"cold start: bare PySide6 + matplotlib window {bare:.2f} s, PhotoTheo solved window "
           f"{ours:.2f} s, ratio {ours / bare:.2f} (target ≤ 1.3)")

@@ -223,3 +223,25 @@ def test_point_labels_all_for_a_small_book_only_the_telling_ones_for_a_large_one
     small, _ = synthetic_pair(4, 12)
     axes = plots.draw_residual_vectors(fig, solve_fieldbook(small))
     assert {str(i) for i in range(1, 13)} <= {t.get_text() for t in axes[0].texts}
+
+
+@pytest.mark.parametrize("draw", [plots.draw_residual_vectors, plots.draw_residuals_per_point,
+                                  plots.draw_angles, plots.draw_parallax])
+def test_redrawing_on_the_same_figure_looks_like_drawing_afresh(draw):
+    first, _ = synthetic_pair(21, 12)
+    second, _ = synthetic_pair(22, 15)
+    broken = first.copy()
+    broken.stations["L"] = broken.stations["L"].iloc[:1]  # too few points: a failed image
+    pictures = []
+    reused = Figure(figsize=(6, 4), dpi=60)
+    for sol in (solve_fieldbook(first), solve_fieldbook(broken), solve_fieldbook(second)):
+        draw(reused, sol)
+    fresh = Figure(figsize=(6, 4), dpi=60)
+    draw(fresh, solve_fieldbook(second))
+    for fig in (reused, fresh):
+        canvas = FigureCanvasAgg(fig)
+        canvas.draw()
+        pictures.append(np.asarray(canvas.buffer_rgba()).astype(int))
+    assert len(reused.axes) == len(fresh.axes)
+    differ = np.abs(pictures[0] - pictures[1]).max(axis=2) > 0
+    assert differ.mean() < 0.001, f"{differ.mean():.2%} of the pixels differ"
