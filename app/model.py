@@ -13,11 +13,9 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
-from core.angles import format_dms
-from core.fieldbook import STATIONS, TEXT_COLUMNS, FieldBook, Settings, empty_table
+from core.fieldbook import STATIONS, TEXT_COLUMNS, FieldBook, empty_table
 
 #: The one place for defaults of what the window remembers (QSettings keys).
 DEFAULTS = {
@@ -157,34 +155,6 @@ def normalised(fb: FieldBook) -> FieldBook:
     return fb
 
 
-def builtin_example(n: int = 12, seed: int = 7) -> FieldBook:
-    """A small exact pair, used when the bundled sample files are not installed."""
-    from core import geometry as g
-
-    rng = np.random.default_rng(seed)
-    f = 193.8
-    lam = np.radians(rng.uniform(-22, 22, n))
-    beta = np.radians(rng.uniform(-8, 12, n))
-    dist = rng.uniform(80, 400, n)
-    pts = np.column_stack([np.sin(lam), np.cos(lam), np.tan(beta)]) * dist[:, None]
-    stations = {}
-    for st, base, theta in (("L", 0.0, (0.03, 0.004, -0.002)), ("R", 25.0, (-0.04, -0.003, 0.003))):
-        rel = pts - np.array([base, 0.0, 0.0])
-        lam_s = np.arctan2(rel[:, 0], rel[:, 1])
-        beta_s = np.arctan2(rel[:, 2], np.hypot(rel[:, 0], rel[:, 1]))
-        x0, z0, _ = g.project(theta, lam_s, beta_s, f)
-        noise = rng.normal(0, 0.010, (2, n))
-        table = empty_table(n)
-        table["point"] = [str(i + 1) for i in range(n)]
-        table["lam"] = [format_dms(float(np.degrees(a)) % 360, 1) for a in lam_s]
-        table["beta"] = [format_dms(float(np.degrees(b)), 1) for b in beta_s]
-        table["x"] = [f"{v:.3f}" for v in x0 + noise[0]]
-        table["z"] = [f"{v:.3f}" for v in z0 + noise[1]]
-        stations[st] = table
-    meta = {"name": "Example pair", "operator": "", "date": "", "camera": "Photheo 19/1318"}
-    return FieldBook(stations, {"L": f, "R": f}, Settings(), meta)
-
-
 def example_fieldbook() -> FieldBook:
     """The bundled example project, or the built-in one."""
     try:
@@ -197,7 +167,9 @@ def example_fieldbook() -> FieldBook:
             return io.project_from_json(sample.read_text(encoding="utf-8"), str(sample))
     except (ImportError, AttributeError, OSError):
         pass
-    return builtin_example()
+    from core.synth import synthetic_pair  # the samples are made the same way
+
+    return synthetic_pair(11, 12)[0]
 
 
 def default_recovery_dir() -> Path:

@@ -27,3 +27,12 @@ def test_core_source_has_no_forbidden_import_lines():
             s = line.strip()
             for mod in ("PySide6", "shiboken6", "matplotlib", "app"):
                 assert not s.startswith((f"import {mod}", f"from {mod}")), (path, line)
+
+
+def test_the_document_model_imports_no_qt():
+    code = ("import sys, app.model\n"
+            "qt = ('PySide6', 'shiboken6')\n"
+            "print(','.join(n for n in sys.modules if n.split('.')[0] in qt))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == ""
