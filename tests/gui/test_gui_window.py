@@ -79,7 +79,12 @@ def test_large_book_solves_off_the_gui_thread(make_window, qtbot):
 
     fb, _truth = synthetic_pair(3, n=10_000)
     window = make_window(fb)
-    qtbot.wait(50)  # the first plot is drawn by then; what is measured is the re-solve
+    # What is measured is the re-solve: first let the window finish drawing the first solution
+    # (matplotlib's draw_idle may still be pending after a short wait on a loaded machine, and a
+    # draw competing with the worker for the GIL would be counted as a freeze of the solve).
+    qtbot.waitUntil(lambda: not any(getattr(p.canvas, "_draw_pending", False)
+                                    for p in window.plots.pages.values()), timeout=20_000)
+    qtbot.wait(50)
     ticks, done = [], []
     timer = QTimer()
     # Ticks of the GUI thread while the worker solves (up to the worker's signal, before the
