@@ -96,7 +96,7 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
     canvas.mpl_connect("draw_event", lambda _e: draws.__setitem__(0, draws[0] + 1))
     model = w.table_models["L"]
     x = model.table.iat[0, 3]
-    times = {"solve": [], "show": [], "draw": [], "total": []}
+    times = {"solve": [], "show": [], "paint": [], "total": []}
     for i in range(repeats):
         t0 = time.perf_counter()
         model.setData(model.index(0, 3), x if i % 2 else x + "1")  # one typed edit
@@ -105,14 +105,11 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
         t2 = time.perf_counter()
         w.show_solution(solution, t2 - t1)
         t3 = time.perf_counter()
-        before = draws[0]
-        app.processEvents()  # the window's own draw_idle: one real draw, as after a real edit
-        if draws[0] == before:
-            canvas.draw()
+        app.processEvents()  # the window's own repaint: a blit, or a full draw_idle
         t4 = time.perf_counter()
         times["solve"].append(t2 - t0)
-        times["show"].append(t3 - t2)
-        times["draw"].append(t4 - t3)
+        times["show"].append(t3 - t2)  # results, plot artists and the blit
+        times["paint"].append(t4 - t3)
         times["total"].append(t4 - t0)
     w.runner.timer.stop()
     # The peer: a bare figure with two empty axes on a canvas of the same size, drawn the same way.
@@ -130,6 +127,9 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
         bare_canvas.draw()
         floor.append(time.perf_counter() - t0)
     times["bare_draw"] = floor
+    blits = w.plots.pages["vectors"].blitter.blits
+    times["full_draws"] = [draws[0] / 1000]  # a count, scaled back by the ms conversion
+    times["blits"] = [blits / 1000]
     w.document.modified = False
     w.close()
     return {k: statistics.median(v) * 1000 for k, v in times.items()}
@@ -138,11 +138,12 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
 def main() -> int:
     edit = bench_edit_cycle()
     floor = edit.pop("bare_draw")
+    counts = f"({edit.pop('blits'):.0f} blits, {edit.pop('full_draws'):.0f} full draws)"
     print("edit → re-solve → redraw at 50 points (median ms): "
-          + ", ".join(f"{k} {v:.1f}" for k, v in edit.items()) + "  (target total ≤ 50 ms)")
+          + ", ".join(f"{k} {v:.1f}" for k, v in edit.items()) + "  (target total ≤ 50 ms) "
+          + counts)
     print(f"  peer: a bare two-axes figure of the same size draws in {floor:.1f} ms; "
-          f"our draw is {edit['draw'] / floor:.2f}x that, "
-          f"the whole cycle {edit['total'] / floor:.2f}x")
+          f"the whole edit cycle takes {edit['total'] / floor:.2f}x that")
     bare, ours = bench_cold_start()
     print(f"cold start: bare PySide6 + matplotlib window {bare:.2f} s, PhotoTheo solved window "
           f"{ours:.2f} s, ratio {ours / bare:.2f} (target ≤ 1.3)")

@@ -12,6 +12,7 @@ from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QTabWidget, QVBoxLayout, QWidget
 
 from app import plots
+from app.gui.blit import Blitter
 
 # (key, drawing function, takes ``selected``)
 PLOTS = (
@@ -48,12 +49,23 @@ def plot_sample(solution, limit: int = PLOT_LIMIT, keep=None):
     return replace(solution, images=images)
 
 
+class _Toolbar(NavigationToolbar2QT):
+    def __init__(self, canvas, parent, blitter):
+        super().__init__(canvas, parent)
+        self.blitter = blitter
+
+    def save_figure(self, *args):
+        with self.blitter.static():  # a saved file must hold the data, not only the frame
+            return super().save_figure(*args)
+
+
 class PlotPage(QWidget):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.figure = Figure(figsize=(6, 4), layout="constrained")
         self.canvas = FigureCanvasQTAgg(self.figure)
-        self.toolbar = NavigationToolbar2QT(self.canvas, self)
+        self.blitter = Blitter(self.canvas)
+        self.toolbar = _Toolbar(self.canvas, self, self.blitter)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.toolbar)
@@ -153,7 +165,7 @@ class PlotsView(QTabWidget):
             for text in ax.texts:
                 if isinstance(text, Annotation):
                     text.set_in_layout(False)
-        page.canvas.draw_idle()
+        page.blitter.show()
         page.dirty = False
 
     def redraw_all_now(self) -> None:

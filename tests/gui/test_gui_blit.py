@@ -1,0 +1,94 @@
+"""After an edit the plot is repainted by blitting the data over the kept frame; what it paints
+must be what a full draw paints, and a changed frame must get a full draw."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.gui.blit import data_artists
+from core.solver import solve_fieldbook
+from core.synth import synthetic_pair
+
+
+def _settled(window, qtbot):
+    window.resize(1440, 900)
+    window.show()
+    qtbot.waitUntil(lambda: not any(getattr(p.canvas, "_draw_pending", False)
+                                    for p in window.plots.pages.values()), timeout=20_000)
+    qtbot.wait(20)
+
+
+def _picture(page):
+    return np.asarray(page.canvas.buffer_rgba()).astype(int).copy()
+
+
+def _edit(window, row, text):
+    model = window.table_models["L"]
+    model.setData(model.index(row, 3), text)
+    window.runner.timer.stop()
+    solution = solve_fieldbook(window.document.fieldbook)
+    window.show_solution(solution, 0.0)
+    return solution
+
+
+def test_a_blitted_update_paints_what_a_full_draw_paints(make_window, qtbot):
+    fb, _ = synthetic_pair(5, 40)
+    window = make_window(fb)
+    _settled(window, qtbot)
+    page = window.plots.pages["vectors"]
+    before = page.blitter.blits
+    x = float(window.document.fieldbook.stations["L"].loc[3, "x"])
+    _edit(window, 3, f"{x + 0.002:.4f}")  # 2 µm: the frame stays, the vectors move
+    assert page.blitter.blits == before + 1
+    blitted = _picture(page)
+    with page.blitter.static():
+        page.canvas.draw()
+    full = _picture(page)
+    differ = np.abs(blitted - full).max(axis=2) > 8
+    assert differ.mean() < 0.001, f"{differ.mean():.3%} of the pixels differ"
+
+
+def test_a_changed_frame_gets_a_full_draw_with_the_data(make_window, qtbot):
+    fb, _ = synthetic_pair(5, 40)
+    window = make_window(fb)
+    _settled(window, qtbot)
+    page = window.plots.pages["vectors"]
+    with page.blitter.static():
+        for _ax, group in data_artists(page.figure):
+            for artist in group:
+                artist.set_visible(False)
+        page.canvas.draw()
+        empty_frame = _picture(page)
+    before = page.blitter.blits
+    x = float(window.document.fieldbook.stations["L"].loc[3, "x"])
+    _edit(window, 3, f"{x + 0.9:.4f}")  # a blunder: the exaggeration, so the title, changes
+    assert page.blitter.blits == before
+    qtbot.waitUntil(lambda: not page.canvas._draw_pending, timeout=20_000)
+    drawn = _picture(page)
+    assert page.blitter.background is not None
+    assert (np.abs(drawn - empty_frame).max(axis=2) > 8).mean() > 0.005  # the data are there
+
+
+def test_saving_from_the_toolbar_keeps_the_data(make_window, qtbot, tmp_path, monkeypatch):
+    import matplotlib.image as mpimg
+
+    window = make_window()
+    _settled(window, qtbot)
+    page = window.plots.pages["vectors"]
+    artists = [a for _ax, group in data_artists(page.figure) for a in group]
+    assert artists and all(a.get_animated() for a in artists)
+    saved = {}
+
+    def fake_save(toolbar, *args):  # what NavigationToolbar2QT.save_figure does after its dialog
+        path = tmp_path / "plot.png"
+        toolbar.canvas.figure.savefig(path, dpi=50)
+        saved["png"] = mpimg.imread(path)
+
+    from matplotlib.backends.backend_qtagg import NavigationToolbar2QT
+    monkeypatch.setattr(NavigationToolbar2QT, "save_figure", fake_save)
+    page.toolbar.save_figure()
+    with_data = saved["png"]
+    page.figure.savefig(tmp_path / "bare.png", dpi=50)  # animated artists are left out
+    bare = mpimg.imread(tmp_path / "bare.png")
+    assert (np.abs(with_data - bare).max(axis=2) > 0.03).mean() > 0.005
+    assert all(a.get_animated() for a in artists)
