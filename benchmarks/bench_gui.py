@@ -38,6 +38,7 @@ print(time.perf_counter() - t0)
 
 OURS = """
 import time; t0 = time.perf_counter()
+import app.gui; app.gui.preload()  # what app.gui.run() does first
 from pathlib import Path
 from PySide6.QtCore import QSettings
 from PySide6.QtWidgets import QApplication

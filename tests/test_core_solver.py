@@ -299,12 +299,13 @@ def test_any_orientation_converges_from_the_closed_form_start(alpha, omega, kapp
     assert _dang(r.kappa_deg, kappa) < 1e-8
 
 
-@pytest.mark.parametrize("dof", [1, 2, 7, 21, 35, 200, 20001])
-def test_chi2_bounds_are_scipy_quantiles(dof):
+@pytest.mark.parametrize("dof", [1, 2, 3, 7, 21, 35, 200, 1999, 20001, 200001])
+@pytest.mark.parametrize("level", [0.001, 0.05, 0.2])
+def test_chi2_bounds_are_scipy_quantiles(dof, level):
     from scipy.stats import chi2
 
     from core.stats import chi2_bounds
 
-    lo, hi = chi2_bounds(dof, 0.05)
-    assert lo == pytest.approx(chi2.ppf(0.025, dof), rel=1e-10)
-    assert hi == pytest.approx(chi2.ppf(0.975, dof), rel=1e-10)
+    lo, hi = chi2_bounds(dof, level)
+    assert lo == pytest.approx(chi2.ppf(level / 2, dof), rel=1e-10)
+    assert hi == pytest.approx(chi2.ppf(1 - level / 2, dof), rel=1e-10)

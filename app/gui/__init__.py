@@ -6,12 +6,27 @@ from __future__ import annotations
 SCREENSHOT_SIZE = (1440, 900)
 
 
+def preload() -> None:
+    """Import the big libraries that are not Qt before PySide6 is first imported.
+
+    Once PySide6 is loaded its import hook (shibokensupport's feature check) inspects every
+    later module; pandas and matplotlib then load some 0.3 s slower (measured
+    here: 0.52 s before PySide6, 0.80 s after), which is most of a cold start's excess."""
+    import matplotlib.figure  # noqa: F401
+    import pandas  # noqa: F401
+
+    import app.model  # noqa: F401
+    import app.plots  # noqa: F401
+    import core.solver  # noqa: F401
+
+
 def run(file: str | None = None, screenshot: str | None = None, lang: str | None = None) -> int:
     """Open the window on ``file`` (or the bundled example); with ``screenshot`` save a picture
     of the solved window there and return 0 without entering the event loop."""
     import sys
     from pathlib import Path
 
+    preload()
     from PySide6.QtCore import QStandardPaths
     from PySide6.QtWidgets import QApplication
 
