@@ -30,6 +30,7 @@ def build_actions(window) -> dict:
         "save": _action(window, "save", window.save, K.Save, SP.SP_DialogSaveButton),
         "save_as": _action(window, "save_as", window.save_as, K.SaveAs),
         "import": _action(window, "import", window.import_file),
+        "export_report": _action(window, "export_report", window.export_report, "Ctrl+E"),
         "quit": _action(window, "quit", window.close, K.Quit),
         "insert_row": _action(window, "insert_row", window.insert_row, "Ctrl+Ins"),
         "delete_rows": _action(window, "delete_rows", window.delete_rows, "Ctrl+Del"),
@@ -47,7 +48,7 @@ def build_actions(window) -> dict:
     bar = window.menuBar()
     window.menus = {key: bar.addMenu("") for key in ("file", "edit", "solve", "language", "help")}
     m = window.menus
-    for key in ("new", "open", "save", "save_as", "import"):
+    for key in ("new", "open", "save", "save_as", "import", "export_report"):
         m["file"].addAction(a[key])
     window.recent_menu = m["file"].addMenu("")
     m["file"].addSeparator()
@@ -85,6 +86,7 @@ def retranslate_actions(window) -> None:
         "save": QCoreApplication.translate("MainWindow", "&Save"),
         "save_as": QCoreApplication.translate("MainWindow", "Save &As…"),
         "import": QCoreApplication.translate("MainWindow", "&Import CSV/XLSX…"),
+        "export_report": QCoreApplication.translate("MainWindow", "Export &report…"),
         "quit": QCoreApplication.translate("MainWindow", "&Quit"),
         "insert_row": QCoreApplication.translate("MainWindow", "&Insert row"),
         "delete_rows": QCoreApplication.translate("MainWindow", "&Delete rows"),

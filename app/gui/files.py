@@ -19,6 +19,7 @@ from core.fieldbook import FieldBook, Settings, empty_table
 from .errors import known_error
 
 NEW_ROWS = 20
+REPORT_SUFFIXES = (".pdf", ".html", ".xlsx")
 
 
 def write_atomic(path: str | os.PathLike, text: str) -> None:
@@ -188,6 +189,38 @@ class FileActions:
         self.status.setText(
             QCoreApplication.translate("MainWindow", "Saved %1").replace("%1", path)
         )
+        return True
+
+    # -- the report ---------------------------------------------------------------------------
+
+    def export_report(self, path: str | None = None) -> bool:
+        """File → Export report…: the solution of the book as it is now, as PDF, HTML or XLSX."""
+        if path is None:
+            stem = self.document.title.rsplit(".", 1)[0]
+            path, chosen = QFileDialog.getSaveFileName(
+                self,
+                QCoreApplication.translate("MainWindow", "Export report"),
+                str(Path(self._folder()) / f"{stem}.pdf"),
+                QCoreApplication.translate(
+                    "MainWindow",
+                    "PDF report (*.pdf);;HTML report (*.html);;Excel workbook (*.xlsx)",
+                ),
+            )
+            if not path:
+                return False
+            if Path(path).suffix.lower() not in REPORT_SUFFIXES:  # typed without one
+                path += next((s for s in REPORT_SUFFIXES if s in chosen), ".pdf")
+        from app.report import export
+
+        solution = self.solve_now()  # a pending re-solve must not leave the report a step behind
+        try:
+            export(path, self.document.fieldbook, solution, lang=self.language)
+        except PhotoTheoError as exc:
+            title = QCoreApplication.translate("MainWindow", "Cannot export the report")
+            known_error(self, exc, title)
+            return False
+        done = QCoreApplication.translate("MainWindow", "Report written to %1")
+        self.status.setText(done.replace("%1", str(path)))
         return True
 
     # -- recent files -----------------------------------------------------------------------

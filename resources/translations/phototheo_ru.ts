@@ -1,39 +1,39 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="ru_RU">
 <context>
     <name>FieldBookTableModel</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="37" />
-        <location filename="../../app/gui/fieldbook_table.py" line="45" />
+        <location filename="../../app/gui/fieldbook_table.py" line="37"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="45"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="38" />
-        <location filename="../../app/gui/fieldbook_table.py" line="45" />
+        <location filename="../../app/gui/fieldbook_table.py" line="38"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="45"/>
         <source>x (mm)</source>
         <translation>x (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="38" />
-        <location filename="../../app/gui/fieldbook_table.py" line="45" />
+        <location filename="../../app/gui/fieldbook_table.py" line="38"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="45"/>
         <source>z (mm)</source>
         <translation>z (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="38" />
-        <location filename="../../app/gui/fieldbook_table.py" line="46" />
+        <location filename="../../app/gui/fieldbook_table.py" line="38"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="46"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="83" />
+        <location filename="../../app/gui/fieldbook_table.py" line="83"/>
         <source>Use this point in the solution</source>
         <translation>Использовать точку в решении</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="165" />
+        <location filename="../../app/gui/fieldbook_table.py" line="170"/>
         <source>this cell is empty</source>
         <translation>ячейка пуста</translation>
     </message>
@@ -41,213 +41,238 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../app/gui/actions.py" line="83" />
+        <location filename="../../app/gui/actions.py" line="84"/>
         <source>&amp;New</source>
         <translation>&amp;Создать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="84" />
+        <location filename="../../app/gui/actions.py" line="85"/>
         <source>&amp;Open…</source>
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="85" />
+        <location filename="../../app/gui/actions.py" line="86"/>
         <source>&amp;Save</source>
         <translation>&amp;Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="86" />
+        <location filename="../../app/gui/actions.py" line="87"/>
         <source>Save &amp;As…</source>
         <translation>Сохранить &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="87" />
+        <location filename="../../app/gui/actions.py" line="88"/>
         <source>&amp;Import CSV/XLSX…</source>
         <translation>&amp;Импорт CSV/XLSX…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="88" />
+        <location filename="../../app/gui/actions.py" line="89"/>
+        <source>Export &amp;report…</source>
+        <translation>Экспорт &amp;отчёта…</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/actions.py" line="90"/>
         <source>&amp;Quit</source>
         <translation>&amp;Выход</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="89" />
+        <location filename="../../app/gui/actions.py" line="91"/>
         <source>&amp;Insert row</source>
         <translation>&amp;Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="90" />
+        <location filename="../../app/gui/actions.py" line="92"/>
         <source>&amp;Delete rows</source>
         <translation>&amp;Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="91" />
+        <location filename="../../app/gui/actions.py" line="93"/>
         <source>&amp;Solve now</source>
         <translation>&amp;Решить сейчас</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="92" />
+        <location filename="../../app/gui/actions.py" line="94"/>
         <source>&amp;About PhotoTheo</source>
         <translation>&amp;О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="97" />
+        <location filename="../../app/gui/actions.py" line="99"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="98" />
+        <location filename="../../app/gui/actions.py" line="100"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="99" />
+        <location filename="../../app/gui/actions.py" line="101"/>
         <source>&amp;Solution</source>
         <translation>&amp;Решение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="100" />
+        <location filename="../../app/gui/actions.py" line="102"/>
         <source>&amp;Language</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="101" />
+        <location filename="../../app/gui/actions.py" line="103"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="105" />
+        <location filename="../../app/gui/actions.py" line="107"/>
         <source>Recent &amp;files</source>
         <translation>Последние &amp;файлы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="106" />
+        <location filename="../../app/gui/actions.py" line="108"/>
         <source>Main toolbar</source>
         <translation>Основная панель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="116" />
+        <location filename="../../app/gui/actions.py" line="118"/>
         <source>About PhotoTheo</source>
         <translation>О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="117" />
+        <location filename="../../app/gui/actions.py" line="119"/>
         <source>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Angular elements of exterior orientation (α, ω, κ) of phototheodolite images from measured control directions, by iterative least squares (after E. I. Smirnov, 1987).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="53" />
+        <location filename="../../app/gui/files.py" line="54"/>
         <source>Unsaved changes</source>
         <translation>Несохранённые изменения</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="54" />
+        <location filename="../../app/gui/files.py" line="55"/>
         <source>The field book has changes that are not saved. Save them?</source>
         <translation>В полевом журнале есть несохранённые изменения. Сохранить их?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="67" />
+        <location filename="../../app/gui/files.py" line="68"/>
         <source>Recover unsaved work</source>
         <translation>Восстановление несохранённой работы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="68" />
+        <location filename="../../app/gui/files.py" line="69"/>
         <source>PhotoTheo was not closed properly last time. Restore the field book as it was then?</source>
         <translation>В прошлый раз PhotoTheo был закрыт некорректно. Восстановить полевой журнал в том виде, в каком он был?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="112" />
+        <location filename="../../app/gui/files.py" line="113"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="114" />
+        <location filename="../../app/gui/files.py" line="115"/>
         <source>PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)</source>
         <translation>Проекты и полевые журналы PhotoTheo (*.phototheo *.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="126" />
-        <location filename="../../app/gui/files.py" line="132" />
+        <location filename="../../app/gui/files.py" line="127"/>
+        <location filename="../../app/gui/files.py" line="133"/>
         <source>Cannot open the file</source>
         <translation>Не удаётся открыть файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="149" />
+        <location filename="../../app/gui/files.py" line="150"/>
         <source>Import a field book</source>
         <translation>Импорт полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="151" />
+        <location filename="../../app/gui/files.py" line="152"/>
         <source>Field books (*.csv *.xlsx);;All files (*)</source>
         <translation>Полевые журналы (*.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="167" />
+        <location filename="../../app/gui/files.py" line="168"/>
         <source>Save project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="169" />
+        <location filename="../../app/gui/files.py" line="170"/>
         <source>PhotoTheo projects (*.phototheo)</source>
         <translation>Проекты PhotoTheo (*.phototheo)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="181" />
+        <location filename="../../app/gui/files.py" line="182"/>
         <source>Cannot save</source>
         <translation>Не удаётся сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="189" />
+        <location filename="../../app/gui/files.py" line="190"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="228" />
+        <location filename="../../app/gui/files.py" line="202"/>
+        <source>Export report</source>
+        <translation>Экспорт отчёта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="204"/>
+        <source>PDF report (*.pdf);;HTML report (*.html);;Excel workbook (*.xlsx)</source>
+        <translation>Отчёт PDF (*.pdf);;Отчёт HTML (*.html);;Книга Excel (*.xlsx)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="219"/>
+        <source>Cannot export the report</source>
+        <translation>Не удалось записать отчёт</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="222"/>
+        <source>Report written to %1</source>
+        <translation>Отчёт записан: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="261"/>
         <source>Autosave failed: %1</source>
         <translation>Автосохранение не удалось: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="245" />
+        <location filename="../../app/gui/files.py" line="278"/>
         <source>Cannot recover</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="126" />
+        <location filename="../../app/gui/main_window.py" line="132"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="127" />
+        <location filename="../../app/gui/main_window.py" line="133"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="128" />
+        <location filename="../../app/gui/main_window.py" line="134"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="177" />
+        <location filename="../../app/gui/main_window.py" line="183"/>
         <source>paste</source>
         <translation>вставка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="215" />
+        <location filename="../../app/gui/main_window.py" line="221"/>
         <source>delete rows</source>
         <translation>удаление строк</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="227" />
+        <location filename="../../app/gui/main_window.py" line="233"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="240" />
+        <location filename="../../app/gui/main_window.py" line="246"/>
         <source>Solved in %1 ms</source>
         <translation>Решено за %1 мс</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="242" />
+        <location filename="../../app/gui/main_window.py" line="248"/>
         <source>%1 row(s) skipped</source>
         <translation>пропущено строк: %1</translation>
     </message>
@@ -255,22 +280,22 @@
 <context>
     <name>PlotsView</name>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="54" />
+        <location filename="../../app/gui/plots_view.py" line="120"/>
         <source>Residual vectors</source>
         <translation>Векторы поправок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="54" />
+        <location filename="../../app/gui/plots_view.py" line="120"/>
         <source>v per point</source>
         <translation>Поправки v по точкам</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="55" />
+        <location filename="../../app/gui/plots_view.py" line="121"/>
         <source>Angles α, ω, κ</source>
         <translation>Углы α, ω, κ</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="55" />
+        <location filename="../../app/gui/plots_view.py" line="121"/>
         <source>Parallax</source>
         <translation>Параллаксы</translation>
     </message>
@@ -278,132 +303,132 @@
 <context>
     <name>ProjectPanel</name>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="91" />
+        <location filename="../../app/gui/project_panel.py" line="92"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="91" />
+        <location filename="../../app/gui/project_panel.py" line="92"/>
         <source>Operator</source>
         <translation>Исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="92" />
+        <location filename="../../app/gui/project_panel.py" line="93"/>
         <source>Date</source>
         <translation>Дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="92" />
+        <location filename="../../app/gui/project_panel.py" line="93"/>
         <source>Camera</source>
         <translation>Камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="93" />
+        <location filename="../../app/gui/project_panel.py" line="94"/>
         <source>Focal length, left</source>
         <translation>Фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="93" />
+        <location filename="../../app/gui/project_panel.py" line="94"/>
         <source>Focal length, right</source>
         <translation>Фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="94" />
+        <location filename="../../app/gui/project_panel.py" line="95"/>
         <source>Plate format</source>
         <translation>Формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="94" />
+        <location filename="../../app/gui/project_panel.py" line="95"/>
         <source>Angle unit</source>
         <translation>Единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="95" />
+        <location filename="../../app/gui/project_panel.py" line="96"/>
         <source>Vertical angles</source>
         <translation>Вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="95" />
+        <location filename="../../app/gui/project_panel.py" line="96"/>
         <source>Frame</source>
         <translation>Система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="96" />
+        <location filename="../../app/gui/project_panel.py" line="97"/>
         <source>Base azimuth</source>
         <translation>Дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="96" />
+        <location filename="../../app/gui/project_panel.py" line="97"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="97" />
+        <location filename="../../app/gui/project_panel.py" line="98"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="98" />
+        <location filename="../../app/gui/project_panel.py" line="99"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="99" />
+        <location filename="../../app/gui/project_panel.py" line="100"/>
         <source>Weighting</source>
         <translation>Веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="102" />
+        <location filename="../../app/gui/project_panel.py" line="103"/>
         <source>DMS</source>
         <translation>° ′ ″</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="102" />
+        <location filename="../../app/gui/project_panel.py" line="103"/>
         <source>degrees</source>
         <translation>градусы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="103" />
+        <location filename="../../app/gui/project_panel.py" line="104"/>
         <source>gon</source>
         <translation>гоны</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="104" />
+        <location filename="../../app/gui/project_panel.py" line="105"/>
         <source>elevation β</source>
         <translation>угол наклона β</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="105" />
+        <location filename="../../app/gui/project_panel.py" line="106"/>
         <source>zenith distance Z</source>
         <translation>зенитное расстояние Z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="106" />
+        <location filename="../../app/gui/project_panel.py" line="107"/>
         <source>azimuth</source>
         <translation>дирекционные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="106" />
+        <location filename="../../app/gui/project_panel.py" line="107"/>
         <source>base</source>
         <translation>от базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="107" />
+        <location filename="../../app/gui/project_panel.py" line="108"/>
         <source>general (α, ω, κ)</source>
         <translation>общий случай (α, ω, κ)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="108" />
+        <location filename="../../app/gui/project_panel.py" line="109"/>
         <source>convergent (α)</source>
         <translation>конвергентный (α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="109" />
+        <location filename="../../app/gui/project_panel.py" line="110"/>
         <source>uniformly deviated (one α)</source>
         <translation>равномерно отклонённый (один α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="119" />
+        <location filename="../../app/gui/project_panel.py" line="120"/>
         <source>propagate direction σ</source>
         <translation>учитывать σ направлений</translation>
     </message>
@@ -411,89 +436,89 @@
 <context>
     <name>ResultsView</name>
     <message>
-        <location filename="../../app/gui/results_view.py" line="151" />
+        <location filename="../../app/gui/results_view.py" line="160"/>
         <source>Image</source>
         <translation>Снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="151" />
-        <location filename="../../app/gui/results_view.py" line="153" />
+        <location filename="../../app/gui/results_view.py" line="160"/>
+        <location filename="../../app/gui/results_view.py" line="162"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="152" />
-        <location filename="../../app/gui/results_view.py" line="153" />
+        <location filename="../../app/gui/results_view.py" line="161"/>
+        <location filename="../../app/gui/results_view.py" line="162"/>
         <source>Used</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="152" />
+        <location filename="../../app/gui/results_view.py" line="161"/>
         <source>Outlier</source>
         <translation>Грубая ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="177" />
+        <location filename="../../app/gui/results_view.py" line="186"/>
         <source>Rows skipped (invalid cells): %1</source>
         <translation>Пропущены строки (ошибочные ячейки): %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="185" />
+        <location filename="../../app/gui/results_view.py" line="196"/>
         <source>Left image</source>
         <translation>Левый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="185" />
+        <location filename="../../app/gui/results_view.py" line="196"/>
         <source>Right image</source>
         <translation>Правый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="187" />
+        <location filename="../../app/gui/results_view.py" line="198"/>
         <source>no points</source>
         <translation>нет точек</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="195" />
+        <location filename="../../app/gui/results_view.py" line="206"/>
         <source>fixed</source>
         <translation>фиксирован</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="201" />
+        <location filename="../../app/gui/results_view.py" line="212"/>
         <source>no redundancy</source>
         <translation>нет избыточных измерений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="203" />
+        <location filename="../../app/gui/results_view.py" line="214"/>
         <source>accepted</source>
         <translation>принята</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="203" />
+        <location filename="../../app/gui/results_view.py" line="214"/>
         <source>σ0 too small</source>
         <translation>σ0 слишком мала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="204" />
+        <location filename="../../app/gui/results_view.py" line="215"/>
         <source>σ0 too large</source>
         <translation>σ0 слишком велика</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="208" />
+        <location filename="../../app/gui/results_view.py" line="219"/>
         <source>converged, %1 iterations</source>
         <translation>сошлось, итераций: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="209" />
+        <location filename="../../app/gui/results_view.py" line="220"/>
         <source>dof</source>
         <translation>число избыточных</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="209" />
+        <location filename="../../app/gui/results_view.py" line="220"/>
         <source>global χ² test</source>
         <translation>глобальный тест χ²</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="209" />
+        <location filename="../../app/gui/results_view.py" line="220"/>
         <source>Outliers</source>
         <translation>Грубые ошибки</translation>
     </message>
@@ -501,17 +526,17 @@
 <context>
     <name>errors</name>
     <message>
-        <location filename="../../app/gui/errors.py" line="19" />
+        <location filename="../../app/gui/errors.py" line="19"/>
         <source>PhotoTheo</source>
         <translation>PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/errors.py" line="33" />
+        <location filename="../../app/gui/errors.py" line="33"/>
         <source>Unexpected error</source>
         <translation>Непредвиденная ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/errors.py" line="34" />
+        <location filename="../../app/gui/errors.py" line="34"/>
         <source>Something went wrong inside PhotoTheo. Your data is kept; you can go on working and save. Please report the details below.</source>
         <translation>Внутренняя ошибка PhotoTheo. Ваши данные сохранены в окне; можно продолжать работу и сохранить их. Пожалуйста, сообщите подробности, приведённые ниже.</translation>
     </message>
