@@ -74,30 +74,45 @@ def test_a_failed_image_is_a_message_not_a_crash(window):
     assert "too few" in window.status.text() or solution.images["L"].message in window.status.text()
 
 
-def test_large_book_solves_off_the_gui_thread(make_window, qtbot):
+def test_large_book_solves_off_the_gui_thread(make_window, qtbot, monkeypatch):
+    """The worker waits until the GUI thread has ticked three times before it solves: on the
+    GUI thread that would never happen (the test would fail on the wait), and it does not hang
+    on a busy machine the way a count of ticks during a 0.4 s solve could."""
+    import threading
+
+    from app.gui import solve_runner
     from core.synth import synthetic_pair
 
+    threads, ticked, ticks = [], threading.Event(), []
+    real = solve_runner.solve_fieldbook
+
+    def gated(fb):
+        threads.append(threading.get_ident())
+        if threads[-1] != main:
+            assert ticked.wait(30), "the GUI thread did not run while the worker waited"
+        return real(fb)
+
+    main = threading.get_ident()
+    monkeypatch.setattr(solve_runner, "solve_fieldbook", gated)
     fb, _truth = synthetic_pair(3, n=10_000)
-    window = make_window(fb)
-    # What is measured is the re-solve: first let the window finish drawing the first solution
-    # (matplotlib's draw_idle may still be pending after a short wait on a loaded machine, and a
-    # draw competing with the worker for the GIL would be counted as a freeze of the solve).
-    qtbot.waitUntil(lambda: not any(getattr(p.canvas, "_draw_pending", False)
-                                    for p in window.plots.pages.values()), timeout=20_000)
-    qtbot.wait(50)
-    ticks, done = [], []
+    window = make_window(fb)  # its first solve runs here, on this thread (solve_now)
     timer = QTimer()
-    # Ticks of the GUI thread while the worker solves (up to the worker's signal, before the
-    # window shows the result).
-    timer.timeout.connect(lambda: None if done else ticks.append(time.perf_counter()))
-    window.runner.signals.done.connect(lambda *a: done.append(time.perf_counter()))
+
+    def tick():
+        ticks.append(time.perf_counter())
+        if len(ticks) >= 3:
+            ticked.set()
+
+    timer.timeout.connect(tick)
     timer.start(20)
     model = window.table_models["L"]
     with qtbot.waitSignal(window.runner.solved, timeout=60_000):
         model.setData(model.index(0, 3), "1,5")
         window.runner.start()
     timer.stop()
+    assert threads[-1] != main  # the re-solve ran on a worker thread
     assert window.solution.images["L"].success
     assert len(window.solution.images["L"].points) == 10_000
+    assert window.document.fieldbook.stations["L"].loc[0, "x"] == "1,5"
     gaps = [b - a for a, b in zip(ticks, ticks[1:], strict=False)]
     assert len(ticks) >= 3 and max(gaps) < 2.0  # the event loop kept running while solving
