@@ -34,7 +34,7 @@ def build_actions(window) -> dict:
         "quit": _action(window, "quit", window.close, K.Quit),
         "insert_row": _action(window, "insert_row", window.insert_row, "Ctrl+Ins"),
         "delete_rows": _action(window, "delete_rows", window.delete_rows, "Ctrl+Del"),
-        "solve": _action(window, "solve", window.runner.start, "F5", SP.SP_BrowserReload),
+        "solve": _action(window, "solve", window.solve_action, "F5", SP.SP_BrowserReload),
         "about": _action(window, "about", lambda: about(window)),
     }
     undo = window.undo_stack.createUndoAction(window)

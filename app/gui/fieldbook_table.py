@@ -209,6 +209,7 @@ class FieldBookView(QTableView):
 
     paste_requested = Signal(int, int, str)  # top, left, text
     clear_requested = Signal(list)  # [(row, col)]
+    append_requested = Signal()  # Enter on the last row: a new row below, as in a spreadsheet
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -240,22 +241,37 @@ class FieldBookView(QTableView):
             return
         if event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter) and \
                 self.state() != QAbstractItemView.State.EditingState:
-            cur = self.currentIndex()
-            nxt = self.model().index(cur.row() + 1, cur.column())
-            if nxt.isValid():
-                self.setCurrentIndex(nxt)
+            self._move_down()
             return
         super().keyPressEvent(event)
+
+    def _move_down(self) -> None:
+        cur = self.currentIndex()
+        if not cur.isValid():
+            return
+        if cur.row() + 1 >= self.model().rowCount():
+            self.append_requested.emit()
+        nxt = self.model().index(cur.row() + 1, cur.column())
+        if nxt.isValid():
+            self.setCurrentIndex(nxt)
+
+    def commit_editor(self) -> None:
+        """Commit the cell being typed in: Save, Solve, Export and closing must not lose it."""
+        if self.state() != QAbstractItemView.State.EditingState:
+            return
+        editor = self.indexWidget(self.currentIndex())
+        if editor is not None:
+            from PySide6.QtWidgets import QAbstractItemDelegate
+
+            self.commitData(editor)
+            super().closeEditor(editor, QAbstractItemDelegate.EndEditHint.NoHint)
 
     def closeEditor(self, editor, hint):
         # Enter while typing commits and moves down, as in a spreadsheet.
         from PySide6.QtWidgets import QAbstractItemDelegate
         if hint == QAbstractItemDelegate.EndEditHint.SubmitModelCache:
             super().closeEditor(editor, QAbstractItemDelegate.EndEditHint.NoHint)
-            cur = self.currentIndex()
-            nxt = self.model().index(cur.row() + 1, cur.column())
-            if nxt.isValid():
-                self.setCurrentIndex(nxt)
+            self._move_down()
             return
         super().closeEditor(editor, hint)
 

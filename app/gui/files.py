@@ -79,6 +79,7 @@ class FileActions:
 
     def maybe_save(self) -> bool:
         """True when it is safe to drop the current field book."""
+        self.commit_edits()
         if not self.document.modified:
             return True
         answer = self.ask_save()
@@ -154,6 +155,7 @@ class FileActions:
         return self.open_file(path) if path else False
 
     def save(self) -> bool:
+        self.commit_edits()
         if not self.document.path:
             return self.save_as()
         return self.save_to(self.document.path)
@@ -176,6 +178,7 @@ class FileActions:
         return self.save_to(path)
 
     def save_to(self, path: str) -> bool:
+        self.commit_edits()
         try:
             write_atomic(path, self.document.project_text())
         except PhotoTheoError as exc:

@@ -7,9 +7,11 @@ from importlib.resources import files
 from PySide6.QtCore import QEvent, QSettings, Qt, QTimer
 from PySide6.QtGui import QIcon, QUndoStack
 from PySide6.QtWidgets import (
+    QApplication,
     QDockWidget,
     QGroupBox,
     QLabel,
+    QLineEdit,
     QMainWindow,
     QScrollArea,
     QSplitter,
@@ -58,6 +60,8 @@ class MainWindow(FileActions, QMainWindow):
             view.paste_requested.connect(lambda top, left, text, s=st: self.paste(s, top, left,
                                                                                    text))
             view.clear_requested.connect(lambda cells, s=st: self.clear_cells(s, cells))
+            view.append_requested.connect(
+                lambda s=st: self.push(InsertRows(s, len(self.table_models[s].table), 1)))
             view.selectionModel().currentRowChanged.connect(
                 lambda cur, _prev, s=st: self._table_row_changed(s, cur.row()))
             box = QGroupBox()
@@ -226,7 +230,21 @@ class MainWindow(FileActions, QMainWindow):
     # -- solving ----------------------------------------------------------------------------
 
     def solve_now(self):
+        self.commit_edits()
         return self.runner.solve_now()
+
+    def solve_action(self) -> None:
+        """F5: the cell being typed in counts too."""
+        self.commit_edits()
+        self.runner.start()
+
+    def commit_edits(self) -> None:
+        """What is being typed becomes part of the book before anything reads the book."""
+        for view in self.table_views.values():
+            view.commit_editor()
+        focus = QApplication.focusWidget()
+        if isinstance(focus, QLineEdit) and self.isAncestorOf(focus):
+            focus.editingFinished.emit()  # the project panel's fields commit on this
 
     def _busy(self, busy: bool) -> None:
         if busy:

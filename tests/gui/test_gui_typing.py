@@ -1,0 +1,61 @@
+"""A value still in the cell editor is part of the book for Save, Solve and closing; Enter on
+the last row adds a row."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QAbstractItemView
+
+from core import io
+
+
+def _type_without_enter(window, qtbot, row, col, text):
+    view = window.table_views["L"]
+    window.show()
+    view.setFocus()
+    index = window.table_models["L"].index(row, col)
+    view.setCurrentIndex(index)
+    view.edit(index)
+    qtbot.waitUntil(lambda: view.state() == QAbstractItemView.State.EditingState, timeout=2000)
+    editor = view.indexWidget(index)
+    editor.selectAll()
+    QTest.keyClicks(editor, text)
+    assert window.document.fieldbook.stations["L"].loc[row, "x"] != text  # not committed yet
+    return view
+
+
+def test_save_commits_the_cell_being_typed(window, qtbot, tmp_path):
+    path = tmp_path / "p.phototheo"
+    _type_without_enter(window, qtbot, 0, 3, "-56.9999")
+    assert window.save_as(str(path))
+    assert io.load(path).stations["L"].loc[0, "x"] == "-56.9999"
+
+
+def test_closing_asks_about_the_cell_being_typed(window, qtbot):
+    asked = []
+    window.ask_save = lambda: asked.append(1) or "cancel"
+    _type_without_enter(window, qtbot, 0, 3, "-56.9999")
+    assert not window.close()
+    assert asked and window.document.fieldbook.stations["L"].loc[0, "x"] == "-56.9999"
+
+
+def test_f5_solves_with_the_cell_being_typed(window, qtbot):
+    before = window.solution.images["L"].alpha_deg
+    _type_without_enter(window, qtbot, 0, 3, "-50.0")
+    with qtbot.waitSignal(window.runner.solved, timeout=10_000):
+        window.actions["solve"].trigger()
+    assert window.solution.images["L"].alpha_deg != before
+
+
+def test_enter_on_the_last_row_appends_a_row(window, qtbot):
+    view = window.table_views["L"]
+    model = window.table_models["L"]
+    n = model.rowCount()
+    window.show()
+    view.setFocus()
+    view.setCurrentIndex(model.index(n - 1, 0))
+    QTest.keyClick(view, Qt.Key.Key_Return)
+    assert model.rowCount() == n + 1 and view.currentIndex().row() == n
+    window.undo_stack.undo()
+    assert model.rowCount() == n
