@@ -78,8 +78,11 @@ class PlotPage(QWidget):
         self.canvas.mpl_connect("draw_event", self._remember_layout)
 
     def _key(self):
-        return (tuple(len(ax.texts) > 0 for ax in self.figure.axes), self.canvas.width(),
-                self.canvas.height(), len(self.figure.axes))
+        # What moves the layout: a failed image's axes have no ticks or labels, and positions
+        # remembered from one would push a solved image's labels off the canvas.
+        axes = tuple((len(ax.texts) > 0, len(ax.get_xticks()) > 0, len(ax.get_yticks()) > 0,
+                      ax.get_xlabel(), ax.get_ylabel(), ax.get_title()) for ax in self.figure.axes)
+        return axes, self.canvas.width(), self.canvas.height(), len(self.figure.axes)
 
     def prepare_layout(self) -> None:
         """After a plot function drew on the figure: reuse the remembered layout if it fits."""

@@ -92,3 +92,29 @@ def test_saving_from_the_toolbar_keeps_the_data(make_window, qtbot, tmp_path, mo
     bare = mpimg.imread(tmp_path / "bare.png")
     assert (np.abs(with_data - bare).max(axis=2) > 0.03).mean() > 0.005
     assert all(a.get_animated() for a in artists)
+
+
+def test_labels_stay_on_the_canvas_after_an_image_failed_and_solved_again(make_window, qtbot):
+    from PySide6.QtCore import Qt
+
+    window = make_window()
+    _settled(window, qtbot)
+    page = window.plots.pages["vectors"]
+    model = window.table_models["L"]
+    use = model.table.columns.get_loc("use")
+
+    def set_use(row, on):
+        state = Qt.CheckState.Checked if on else Qt.CheckState.Unchecked
+        model.setData(model.index(row, use), state.value, Qt.ItemDataRole.CheckStateRole)
+
+    for on in (False, True):
+        for row in range(len(model.table)):
+            set_use(row, on)
+        window.runner.timer.stop()
+        window.show_solution(solve_fieldbook(window.document.fieldbook), 0.0)
+        qtbot.waitUntil(lambda: not page.canvas._draw_pending, timeout=20_000)
+        page.canvas.draw()
+    renderer = page.canvas.get_renderer()
+    for ax in page.figure.axes:
+        label = ax.yaxis.label.get_window_extent(renderer)
+        assert ax.get_ylabel() and label.x0 >= 0, (ax.get_ylabel(), label)
