@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import re
 
-from .errors import AngleError
+from .errors import AngleError, quote
 
 UNITS = ("deg", "dms", "gon")
 GON = 0.9  # degrees per gon
@@ -40,14 +40,14 @@ def _dms_value(text: str, sign: str, d: str, m: str | None, s: str | None) -> fl
     parts = [d, m, s]
     present = [p for p in parts if p is not None]
     if any("." in p for p in present[:-1]):
-        raise AngleError(f"only the last part of {text!r} may have decimals")
+        raise AngleError(f"only the last part of {quote(text)} may have decimals")
     deg = float(d)
     minutes = float(m) if m is not None else 0.0
     seconds = float(s) if s is not None else 0.0
     if minutes >= 60:
-        raise AngleError(f"minutes must be below 60 in {text!r}")
+        raise AngleError(f"minutes must be below 60 in {quote(text)}")
     if seconds >= 60:
-        raise AngleError(f"seconds must be below 60 in {text!r}")
+        raise AngleError(f"seconds must be below 60 in {quote(text)}")
     value = deg + minutes / 60.0 + seconds / 3600.0
     return -value if sign == "-" else value
 
@@ -63,14 +63,14 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
     if unit not in UNITS:
         raise ValueError(f"unit must be one of {UNITS}, not {unit!r}")
     if isinstance(text, bool):
-        raise AngleError(f"{text!r} is not an angle")
+        raise AngleError(f"{quote(text)} is not an angle")
     if isinstance(text, (int, float)):
         value = float(text)
         if not math.isfinite(value):
-            raise AngleError(f"{text!r} is not a finite angle")
+            raise AngleError(f"{quote(text)} is not a finite angle")
         return value * GON if unit == "gon" else value
     if not isinstance(text, str):
-        raise AngleError(f"{text!r} is not an angle")
+        raise AngleError(f"{quote(text)} is not an angle")
     t = _normalise(text)
     if not t:
         raise AngleError("empty angle")
@@ -78,7 +78,7 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
         sign, num, exp = m.groups()
         value = float(f"{num}e{exp}" if exp else num)
         if not math.isfinite(value):
-            raise AngleError(f"{text!r} is not a finite angle")
+            raise AngleError(f"{quote(text)} is not a finite angle")
         value = -value if sign == "-" else value
         return value * GON if unit == "gon" else value
     if m := _GON.match(t):
@@ -89,7 +89,7 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
     if m := _SEPARATED.match(t):
         sign, d, _sep, mnt, s = m.groups()
         return _dms_value(text, sign, d, mnt, s)
-    raise AngleError(f"{text!r} is not an angle (degrees, DMS like 123°45'06.7\" or gon)")
+    raise AngleError(f"{quote(text)} is not an angle (degrees, DMS like 123°45'06.7\" or gon)")
 
 
 def zenith_to_elevation(zenith_deg: float) -> float:

@@ -5,6 +5,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 
+def quote(text) -> str:
+    """Typed text in a message, as typed: “330°51'60"” (repr would escape the quote marks)."""
+    return f"“{text}”"
+
+
 class PhotoTheoError(Exception):
     """Base of all errors the program expects and explains."""
 

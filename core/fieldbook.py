@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from .angles import UNITS, parse_angle, zenith_to_elevation
-from .errors import AngleError, FieldBookError, Problem
+from .errors import AngleError, FieldBookError, Problem, quote
 
 STATIONS = ("L", "R")
 STATION_NAMES = {"L": "left", "R": "right"}
@@ -114,7 +114,7 @@ def empty_table(n: int = 0) -> pd.DataFrame:
 def parse_number(text) -> float:
     """A length as typed: decimal point or comma; raises ValueError quoting the text."""
     if isinstance(text, bool):
-        raise ValueError(f"{text!r} is not a number")
+        raise ValueError(f"{quote(text)} is not a number")
     if isinstance(text, (int, float)):
         value = float(text)
     else:
@@ -122,10 +122,10 @@ def parse_number(text) -> float:
         if not t:
             raise ValueError("empty")
         if not _NUMBER.match(t):
-            raise ValueError(f"{text!r} is not a number")
+            raise ValueError(f"{quote(text)} is not a number")
         value = float(t)
     if not math.isfinite(value):
-        raise ValueError(f"{text!r} is not a finite number")
+        raise ValueError(f"{quote(text)} is not a finite number")
     return value
 
 
@@ -140,7 +140,7 @@ def parse_use(text) -> bool:
         return True
     if t in _FALSE:
         return False
-    raise ValueError(f"{text!r} is not yes/no")
+    raise ValueError(f"{quote(text)} is not yes/no")
 
 
 def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
@@ -155,9 +155,11 @@ def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
     if column == "beta":
         value = parse_angle(text, settings.angle_unit)
         if settings.vertical == "zenith":
-            value = zenith_to_elevation(value)
+            if not 0.0 < value < 180.0:
+                raise ValueError(f"zenith distance {quote(text)} is not between 0° and 180°")
+            return zenith_to_elevation(value)
         if not -90.0 < value < 90.0:
-            raise ValueError(f"vertical angle {text!r} is not between −90° and +90°")
+            raise ValueError(f"vertical angle {quote(text)} is not between −90° and +90°")
         return value
     if column in ("x", "z"):
         return parse_number(text)
@@ -220,6 +222,19 @@ class FieldBook:
 
 
 PLATE_LIMIT = 3.0  # |x|, |z| beyond 3 f are 72° off the axis: no plate, a misread number
+_PLATE = re.compile(r"^\s*(\d+(?:[.,]\d+)?)\s*[x×х*]\s*(\d+(?:[.,]\d+)?)\s*(?:cm|см)?\s*$",
+                    re.ASCII | re.IGNORECASE)
+
+
+def plate_limit(settings: Settings, f: float) -> tuple[float, str]:
+    """How far from the principal point a plate coordinate can be, and what says so: half the
+    longer side of the plate (in cm, "13x18") with a quarter more, else 3·f."""
+    m = _PLATE.match(settings.plate or "")
+    if m:
+        longer = max(float(v.replace(",", ".")) for v in m.groups()) * 10.0
+        if longer > 0:
+            return longer / 2 * 1.25, f"the {settings.plate} plate"
+    return PLATE_LIMIT * f, "any plate (3·f)"
 
 
 def _station_observations(st, table, f, settings, lines=None):
@@ -235,6 +250,7 @@ def _station_observations(st, table, f, settings, lines=None):
         cols["use"] = [True] * len(table)
     keep = {c: [] for c in COLUMNS}
     rows = []
+    limit, what = plate_limit(settings, f) if focal_ok else (math.inf, "")
 
     def line(i: int) -> int:
         return lines[i] if lines and i < len(lines) else 0
@@ -256,11 +272,11 @@ def _station_observations(st, table, f, settings, lines=None):
                 problems.append(Problem(st, i, point, c, text, msg, line(i)))
         if focal_ok and not bad:
             for c in ("x", "z"):
-                if abs(values[c]) > PLATE_LIMIT * f:
+                if abs(values[c]) > limit:
                     bad = True
                     problems.append(Problem(st, i, point, c, str(texts[c]),
-                                            f"{c} = {texts[c]} mm is farther from the principal "
-                                            f"point than any plate (3·f = {PLATE_LIMIT * f:g} mm)",
+                                            f"{c} = {texts[c]} mm is off {what} "
+                                            f"(|{c}| ≤ {limit:g} mm): a misplaced decimal point?",
                                             line(i)))
         if point and point in seen:
             bad = True

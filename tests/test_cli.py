@@ -100,7 +100,7 @@ def test_row_numbers_are_the_files_lines_when_a_station_skips_points(tmp_path):
     p = tmp_path / "gaps.csv"
     p.write_text("# focal: 190\n\npoint;lambda_L;beta_L;x_L;z_L;lambda_R;beta_R;x_R;z_R\n"
                  "1;10;1;0,5;3;9;1;0,4;3\n2;11;2;5;6;;;;\n\n3;12;1;9;3;11;1;8;zz\n")
-    _one_line_error(run("solve", p), "line 7,", "point '3'", "'z_R'", "'zz'")
+    _one_line_error(run("solve", p), "line 7,", "point '3'", "'z_R'", "“zz”")
 
 
 def test_misread_coordinate_is_named_not_a_neighbour(tmp_path):

@@ -53,6 +53,23 @@ def test_zenith_distances_become_vertical_angles():
     assert not problems and obs["L"].beta[0] == pytest.approx(1.5)
 
 
+def test_zenith_distance_out_of_range_says_so():
+    fb = _book([("1", "10", "-9°50'20.1\"", "1", "2")], vertical="zenith")
+    _, problems = fb.observations()
+    assert "zenith distance" in problems[0].message and "-9°50'20.1\"" in problems[0].message
+
+
+@pytest.mark.parametrize("plate, x, bad", [("13x18", "112.4", False), ("13x18", "112.6", True),
+                                           ("13x18", "-484.637", True), ("18×24", "140", False),
+                                           ("unknown", "560", False), ("unknown", "571", True)])
+def test_coordinates_off_the_plate_are_named(plate, x, bad):
+    fb = _book([("1", "10", "1", x, "2")], plate=plate)
+    _, problems = fb.observations()
+    assert bool(problems) == bad
+    if bad:
+        assert problems[0].column == "x" and "decimal point" in problems[0].message
+
+
 def test_gon_unit():
     fb = _book([("1", "100", "2", "1", "2")], angle_unit="gon")
     obs, _ = fb.observations()
