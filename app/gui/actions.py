@@ -37,13 +37,14 @@ def build_actions(window) -> dict:
         "solve": _action(window, "solve", window.solve_action, "F5", SP.SP_BrowserReload),
         "about": _action(window, "about", lambda: about(window)),
     }
-    undo = window.undo_stack.createUndoAction(window)
-    undo.setShortcut(K.Undo)
-    undo.setIcon(window.style().standardIcon(SP.SP_ArrowBack))
-    redo = window.undo_stack.createRedoAction(window)
-    redo.setShortcut(K.Redo)
-    redo.setIcon(window.style().standardIcon(SP.SP_ArrowForward))
-    a["undo"], a["redo"] = undo, redo
+    # Our own actions rather than QUndoStack's: those fix their "Undo %1" in the language of
+    # the moment they are made and never follow a change of language.
+    stack = window.undo_stack
+    a["undo"] = _action(window, "undo", stack.undo, K.Undo, SP.SP_ArrowBack)
+    a["redo"] = _action(window, "redo", stack.redo, K.Redo, SP.SP_ArrowForward)
+    # bound to the window, not a lambda: Qt then drops the connection when the window goes
+    stack.indexChanged.connect(window.refresh_undo_texts)
+    stack.cleanChanged.connect(window.refresh_undo_texts)
 
     bar = window.menuBar()
     window.menus = {key: bar.addMenu("") for key in ("file", "edit", "solve", "language", "help")}
@@ -79,6 +80,18 @@ def build_actions(window) -> dict:
     return a
 
 
+def update_undo_texts(window) -> None:
+    stack, a = window.undo_stack, window.actions
+    for key, can, what, text in (
+        ("undo", stack.canUndo(), stack.undoText(),
+         QCoreApplication.translate("MainWindow", "&Undo %1")),
+        ("redo", stack.canRedo(), stack.redoText(),
+         QCoreApplication.translate("MainWindow", "&Redo %1")),
+    ):
+        a[key].setEnabled(can)
+        a[key].setText(text.replace("%1", what).strip())
+
+
 def retranslate_actions(window) -> None:
     texts = {
         "new": QCoreApplication.translate("MainWindow", "&New"),
@@ -108,6 +121,7 @@ def retranslate_actions(window) -> None:
     window.toolbar.setWindowTitle(QCoreApplication.translate("MainWindow", "Main toolbar"))
     for lang, act in window.language_actions.items():
         act.setChecked(lang == window.language)
+    update_undo_texts(window)
 
 
 def about(window) -> None:

@@ -22,7 +22,7 @@ from app import i18n
 from app.model import DEFAULTS, Document, InsertRows, RemoveRows, SetCells, SetProject
 from core.fieldbook import COLUMNS, STATIONS
 
-from .actions import build_actions, retranslate_actions
+from .actions import build_actions, retranslate_actions, update_undo_texts
 from .commands import DocumentCommand
 from .errors import unexpected_error
 from .fieldbook_table import FieldBookTableModel, FieldBookView
@@ -232,6 +232,10 @@ class MainWindow(FileActions, QMainWindow):
     def solve_now(self):
         self.commit_edits()
         return self.runner.solve_now()
+
+    def refresh_undo_texts(self, *_args) -> None:
+        if getattr(self, "actions", None):
+            update_undo_texts(self)
 
     def solve_action(self) -> None:
         """F5: the cell being typed in counts too."""

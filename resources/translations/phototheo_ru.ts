@@ -41,102 +41,112 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../app/gui/actions.py" line="84"/>
+        <location filename="../../app/gui/actions.py" line="86"/>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Отменить %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/actions.py" line="88"/>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Повторить %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/actions.py" line="96"/>
         <source>&amp;New</source>
         <translation>&amp;Создать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="85"/>
+        <location filename="../../app/gui/actions.py" line="97"/>
         <source>&amp;Open…</source>
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="86"/>
+        <location filename="../../app/gui/actions.py" line="98"/>
         <source>&amp;Save</source>
         <translation>&amp;Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="87"/>
+        <location filename="../../app/gui/actions.py" line="99"/>
         <source>Save &amp;As…</source>
         <translation>Сохранить &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="88"/>
+        <location filename="../../app/gui/actions.py" line="100"/>
         <source>&amp;Import CSV/XLSX…</source>
         <translation>&amp;Импорт CSV/XLSX…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="89"/>
+        <location filename="../../app/gui/actions.py" line="101"/>
         <source>Export &amp;report…</source>
         <translation>Экспорт &amp;отчёта…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="90"/>
+        <location filename="../../app/gui/actions.py" line="102"/>
         <source>&amp;Quit</source>
         <translation>&amp;Выход</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="91"/>
+        <location filename="../../app/gui/actions.py" line="103"/>
         <source>&amp;Insert row</source>
         <translation>&amp;Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="92"/>
+        <location filename="../../app/gui/actions.py" line="104"/>
         <source>&amp;Delete rows</source>
         <translation>&amp;Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="93"/>
+        <location filename="../../app/gui/actions.py" line="105"/>
         <source>&amp;Solve now</source>
         <translation>&amp;Решить сейчас</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="94"/>
+        <location filename="../../app/gui/actions.py" line="106"/>
         <source>&amp;About PhotoTheo</source>
         <translation>&amp;О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="99"/>
+        <location filename="../../app/gui/actions.py" line="111"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="100"/>
+        <location filename="../../app/gui/actions.py" line="112"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="101"/>
+        <location filename="../../app/gui/actions.py" line="113"/>
         <source>&amp;Solution</source>
         <translation>&amp;Решение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="102"/>
+        <location filename="../../app/gui/actions.py" line="114"/>
         <source>&amp;Language</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="103"/>
+        <location filename="../../app/gui/actions.py" line="115"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="107"/>
+        <location filename="../../app/gui/actions.py" line="119"/>
         <source>Recent &amp;files</source>
         <translation>Последние &amp;файлы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="108"/>
+        <location filename="../../app/gui/actions.py" line="120"/>
         <source>Main toolbar</source>
         <translation>Основная панель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="118"/>
+        <location filename="../../app/gui/actions.py" line="131"/>
         <source>About PhotoTheo</source>
         <translation>О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="119"/>
+        <location filename="../../app/gui/actions.py" line="132"/>
         <source>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Angular elements of exterior orientation (α, ω, κ) of phototheodolite images from measured control directions, by iterative least squares (after E. I. Smirnov, 1987).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;</translation>
     </message>
@@ -161,118 +171,118 @@
         <translation>В прошлый раз PhotoTheo был закрыт некорректно. Восстановить полевой журнал в том виде, в каком он был?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="113"/>
+        <location filename="../../app/gui/files.py" line="114"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="115"/>
+        <location filename="../../app/gui/files.py" line="116"/>
         <source>PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)</source>
         <translation>Проекты и полевые журналы PhotoTheo (*.phototheo *.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="127"/>
-        <location filename="../../app/gui/files.py" line="133"/>
+        <location filename="../../app/gui/files.py" line="128"/>
+        <location filename="../../app/gui/files.py" line="134"/>
         <source>Cannot open the file</source>
         <translation>Не удаётся открыть файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="150"/>
+        <location filename="../../app/gui/files.py" line="151"/>
         <source>Import a field book</source>
         <translation>Импорт полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="152"/>
+        <location filename="../../app/gui/files.py" line="153"/>
         <source>Field books (*.csv *.xlsx);;All files (*)</source>
         <translation>Полевые журналы (*.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="168"/>
+        <location filename="../../app/gui/files.py" line="170"/>
         <source>Save project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="170"/>
+        <location filename="../../app/gui/files.py" line="172"/>
         <source>PhotoTheo projects (*.phototheo)</source>
         <translation>Проекты PhotoTheo (*.phototheo)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="182"/>
+        <location filename="../../app/gui/files.py" line="185"/>
         <source>Cannot save</source>
         <translation>Не удаётся сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="190"/>
+        <location filename="../../app/gui/files.py" line="193"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="202"/>
+        <location filename="../../app/gui/files.py" line="205"/>
         <source>Export report</source>
         <translation>Экспорт отчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="204"/>
+        <location filename="../../app/gui/files.py" line="207"/>
         <source>PDF report (*.pdf);;HTML report (*.html);;Excel workbook (*.xlsx)</source>
         <translation>Отчёт PDF (*.pdf);;Отчёт HTML (*.html);;Книга Excel (*.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="219"/>
+        <location filename="../../app/gui/files.py" line="222"/>
         <source>Cannot export the report</source>
         <translation>Не удалось записать отчёт</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="222"/>
+        <location filename="../../app/gui/files.py" line="225"/>
         <source>Report written to %1</source>
         <translation>Отчёт записан: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="261"/>
+        <location filename="../../app/gui/files.py" line="264"/>
         <source>Autosave failed: %1</source>
         <translation>Автосохранение не удалось: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="278"/>
+        <location filename="../../app/gui/files.py" line="281"/>
         <source>Cannot recover</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="132"/>
+        <location filename="../../app/gui/main_window.py" line="136"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="133"/>
+        <location filename="../../app/gui/main_window.py" line="137"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="134"/>
+        <location filename="../../app/gui/main_window.py" line="138"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="183"/>
+        <location filename="../../app/gui/main_window.py" line="187"/>
         <source>paste</source>
         <translation>вставка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="221"/>
+        <location filename="../../app/gui/main_window.py" line="225"/>
         <source>delete rows</source>
         <translation>удаление строк</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="233"/>
+        <location filename="../../app/gui/main_window.py" line="251"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="246"/>
+        <location filename="../../app/gui/main_window.py" line="264"/>
         <source>Solved in %1 ms</source>
         <translation>Решено за %1 мс</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="248"/>
+        <location filename="../../app/gui/main_window.py" line="266"/>
         <source>%1 row(s) skipped</source>
         <translation>пропущено строк: %1</translation>
     </message>
@@ -280,22 +290,22 @@
 <context>
     <name>PlotsView</name>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="120"/>
+        <location filename="../../app/gui/plots_view.py" line="123"/>
         <source>Residual vectors</source>
         <translation>Векторы поправок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="120"/>
+        <location filename="../../app/gui/plots_view.py" line="123"/>
         <source>v per point</source>
         <translation>Поправки v по точкам</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="121"/>
+        <location filename="../../app/gui/plots_view.py" line="124"/>
         <source>Angles α, ω, κ</source>
         <translation>Углы α, ω, κ</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="121"/>
+        <location filename="../../app/gui/plots_view.py" line="124"/>
         <source>Parallax</source>
         <translation>Параллаксы</translation>
     </message>
@@ -521,6 +531,124 @@
         <location filename="../../app/gui/results_view.py" line="220"/>
         <source>Outliers</source>
         <translation>Грубые ошибки</translation>
+    </message>
+</context>
+<context>
+    <name>commands</name>
+    <message>
+        <location filename="../../app/gui/commands.py" line="14"/>
+        <source>point</source>
+        <translation>точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="14"/>
+        <source>Use</source>
+        <translation>Исп.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="21"/>
+        <source>the left table</source>
+        <translation>левой таблицы</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="22"/>
+        <source>the right table</source>
+        <translation>правой таблицы</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="27"/>
+        <source>model</source>
+        <translation>модель</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="28"/>
+        <source>frame</source>
+        <translation>система отсчёта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="29"/>
+        <source>base azimuth</source>
+        <translation>дирекционный угол базиса</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="30"/>
+        <source>angle unit</source>
+        <translation>единица углов</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="31"/>
+        <source>vertical angles</source>
+        <translation>вертикальные углы</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="32"/>
+        <source>σ of x, z</source>
+        <translation>σ координат x, z</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="33"/>
+        <source>σ of directions</source>
+        <translation>σ направлений</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="34"/>
+        <source>weighting</source>
+        <translation>веса</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="35"/>
+        <source>plate format</source>
+        <translation>формат пластинки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="36"/>
+        <source>focal length, left</source>
+        <translation>фокусное расстояние, левый</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="37"/>
+        <source>focal length, right</source>
+        <translation>фокусное расстояние, правый</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="38"/>
+        <source>project name</source>
+        <translation>название проекта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="39"/>
+        <source>operator</source>
+        <translation>исполнитель</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="40"/>
+        <source>date</source>
+        <translation>дата</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="41"/>
+        <source>camera</source>
+        <translation>камера</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="53"/>
+        <source>%1 in row %2 of %3</source>
+        <translation>%1 в строке %2 %3</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="55"/>
+        <source>%1 cells of %2</source>
+        <translation>%1 ячеек %2</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="57"/>
+        <source>%1 row(s) inserted into %2</source>
+        <translation>вставлено строк: %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="60"/>
+        <source>%1 row(s) deleted from %2</source>
+        <translation>удалено строк: %1 (%2)</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,7 @@ the last row adds a row."""
 
 from __future__ import annotations
 
+import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QAbstractItemView
@@ -59,3 +60,13 @@ def test_enter_on_the_last_row_appends_a_row(window, qtbot):
     assert model.rowCount() == n + 1 and view.currentIndex().row() == n
     window.undo_stack.undo()
     assert model.rowCount() == n
+
+
+@pytest.mark.parametrize("lang, words", [("en", ("Undo", "x in row 1 of the left table")),
+                                         ("ru", ("Отменить", "x в строке 1 левой таблицы"))])
+def test_undo_says_what_it_undoes_in_the_language(window, lang, words):
+    window.set_language(lang)
+    model = window.table_models["L"]
+    model.setData(model.index(0, 3), "-56.8")
+    text = window.actions["undo"].text()
+    assert all(w in text for w in words), text
