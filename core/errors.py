@@ -63,11 +63,3 @@ class FieldBookError(PhotoTheoError):
             more = f" (and {len(self.problems) - 1} more)" if len(self.problems) > 1 else ""
             return f"{head}{self.problems[0]}{more}"
         return f"{head}{self}"
-
-
-class GeometryError(PhotoTheoError):
-    """Degenerate geometry: a point behind the camera, a singular normal matrix, too few points."""
-
-    def __init__(self, message: str, point: str = ""):
-        self.point = point
-        super().__init__(message)

@@ -33,14 +33,6 @@ from .angles import wrap180, wrap360
 from .fieldbook import MODELS, STATIONS, Observations, Settings
 
 RHO = 180.0 / math.pi * 3600.0  # arc-seconds per radian
-STATUS_TEXT = {
-    CONVERGED: "converged",
-    NOT_CONVERGED: "did not converge",
-    TOO_FEW: "too few points",
-    SINGULAR: "singular geometry",
-    BEHIND: "point behind the camera",
-    NOT_FINITE: "numbers are not finite",
-}
 POINT_COLUMNS = ("point", "used", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z",
                  "outlier")
 

@@ -54,12 +54,12 @@ def test_unexpected_exception_opens_a_dialog_and_the_window_goes_on(window, mess
 
 
 def test_known_error_becomes_a_titled_message(window, messages):
-    from core.errors import GeometryError
+    from core.errors import FieldBookError
 
     hook = ExceptHook(lambda: window)
     try:
-        raise GeometryError("point 7 is behind the camera", "7")
-    except GeometryError:
+        raise FieldBookError("point 7 is behind the camera")
+    except FieldBookError:
         hook(*sys.exc_info())
     assert messages[-1][0] == "PhotoTheo" and "behind the camera" in messages[-1][1]
 
