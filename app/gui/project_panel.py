@@ -99,6 +99,13 @@ class ProjectPanel(QWidget):
             "settings.sigma_dir_arcsec": self.tr("σ of directions"),
             "settings.weighted": self.tr("Weighting"),
         }
+        suffixes = {"focal.L": self.tr(" mm"), "focal.R": self.tr(" mm"),
+                    "settings.sigma_xz_um": self.tr(" µm")}
+        for key, suffix in suffixes.items():
+            self.widgets[key].setSuffix(suffix)
+        self.widgets["settings.angle_unit"].setToolTip(self.tr(
+            "How angles are shown. A bare number is always decimal degrees (gon with gon); "
+            "type DMS with its marks or spaces: 330°51'29.5\" or 330 51 29.5"))
         items = {
             "settings.angle_unit": {"dms": self.tr("DMS"), "deg": self.tr("degrees"),
                                     "gon": self.tr("gon")},

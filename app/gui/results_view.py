@@ -157,9 +157,12 @@ class ResultsView(QWidget):
         self.retranslate()
 
     def retranslate(self) -> None:
+        um = self.tr("µm")
         self.points_model.set_headers({"station": self.tr("Image"), "point": self.tr("Point"),
-                                       "used": self.tr("Used"), "outlier": self.tr("Outlier")})
-        self.parallax_model.set_headers({"point": self.tr("Point"), "used": self.tr("Used")})
+                                       "used": self.tr("Used"), "outlier": self.tr("Outlier"),
+                                       "v_x_um": f"v_x {um}", "v_z_um": f"v_z {um}"})
+        self.parallax_model.set_headers({"point": self.tr("Point"), "used": self.tr("Used"),
+                                         "v_p_um": f"v_p {um}"})
         if self.solution is not None:
             self.set_solution(self.solution, self.unit)
 
@@ -221,7 +224,7 @@ class ResultsView(QWidget):
         return (f"<b>{name}</b> ({head})"
                 f"<table cellspacing=2>{angle('α', r.alpha_deg, 'alpha')}"
                 f"{angle('ω', r.omega_deg, 'omega')}{angle('κ', r.kappa_deg, 'kappa')}</table>"
-                f"σ0 = {r.sigma0_mm * 1000:.1f} µm, {dof} = {r.dof}; "
+                f"σ0 = {r.sigma0_mm * 1000:.1f} {self.tr('µm')}, {dof} = {r.dof}; "
                 f"{test}: {verdict}<br>{out}: {outliers}")
 
     def select_point(self, station, point) -> None:

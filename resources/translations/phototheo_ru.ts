@@ -41,112 +41,112 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../app/gui/actions.py" line="86"/>
+        <location filename="../../app/gui/actions.py" line="87"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Отменить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="88"/>
+        <location filename="../../app/gui/actions.py" line="89"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Повторить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="96"/>
+        <location filename="../../app/gui/actions.py" line="97"/>
         <source>&amp;New</source>
         <translation>&amp;Создать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="97"/>
+        <location filename="../../app/gui/actions.py" line="98"/>
         <source>&amp;Open…</source>
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="98"/>
+        <location filename="../../app/gui/actions.py" line="99"/>
         <source>&amp;Save</source>
         <translation>&amp;Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="99"/>
+        <location filename="../../app/gui/actions.py" line="100"/>
         <source>Save &amp;As…</source>
         <translation>Сохранить &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="100"/>
+        <location filename="../../app/gui/actions.py" line="101"/>
         <source>&amp;Import CSV/XLSX…</source>
         <translation>&amp;Импорт CSV/XLSX…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="101"/>
+        <location filename="../../app/gui/actions.py" line="102"/>
         <source>Export &amp;report…</source>
         <translation>Экспорт &amp;отчёта…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="102"/>
+        <location filename="../../app/gui/actions.py" line="103"/>
         <source>&amp;Quit</source>
         <translation>&amp;Выход</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="103"/>
+        <location filename="../../app/gui/actions.py" line="104"/>
         <source>&amp;Insert row</source>
         <translation>&amp;Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="104"/>
+        <location filename="../../app/gui/actions.py" line="105"/>
         <source>&amp;Delete rows</source>
         <translation>&amp;Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="105"/>
+        <location filename="../../app/gui/actions.py" line="106"/>
         <source>&amp;Solve now</source>
         <translation>&amp;Решить сейчас</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="106"/>
+        <location filename="../../app/gui/actions.py" line="107"/>
         <source>&amp;About PhotoTheo</source>
         <translation>&amp;О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="111"/>
+        <location filename="../../app/gui/actions.py" line="112"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="112"/>
+        <location filename="../../app/gui/actions.py" line="113"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="113"/>
+        <location filename="../../app/gui/actions.py" line="114"/>
         <source>&amp;Solution</source>
         <translation>&amp;Решение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="114"/>
+        <location filename="../../app/gui/actions.py" line="115"/>
         <source>&amp;Language</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="115"/>
+        <location filename="../../app/gui/actions.py" line="116"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="119"/>
+        <location filename="../../app/gui/actions.py" line="120"/>
         <source>Recent &amp;files</source>
         <translation>Последние &amp;файлы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="120"/>
+        <location filename="../../app/gui/actions.py" line="121"/>
         <source>Main toolbar</source>
         <translation>Основная панель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="131"/>
+        <location filename="../../app/gui/actions.py" line="132"/>
         <source>About PhotoTheo</source>
         <translation>О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="132"/>
+        <location filename="../../app/gui/actions.py" line="133"/>
         <source>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Angular elements of exterior orientation (α, ω, κ) of phototheodolite images from measured control directions, by iterative least squares (after E. I. Smirnov, 1987).&lt;/p&gt;</source>
         <translation>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;</translation>
     </message>
@@ -272,17 +272,17 @@
         <translation>удаление строк</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="251"/>
+        <location filename="../../app/gui/main_window.py" line="255"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="264"/>
+        <location filename="../../app/gui/main_window.py" line="268"/>
         <source>Solved in %1 ms</source>
         <translation>Решено за %1 мс</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="266"/>
+        <location filename="../../app/gui/main_window.py" line="270"/>
         <source>%1 row(s) skipped</source>
         <translation>пропущено строк: %1</translation>
     </message>
@@ -388,57 +388,72 @@
         <translation>Веса</translation>
     </message>
     <message>
+        <location filename="../../app/gui/project_panel.py" line="102"/>
+        <source> mm</source>
+        <translation> мм</translation>
+    </message>
+    <message>
         <location filename="../../app/gui/project_panel.py" line="103"/>
+        <source> µm</source>
+        <translation> мкм</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
+        <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="110"/>
         <source>DMS</source>
         <translation>° ′ ″</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="103"/>
+        <location filename="../../app/gui/project_panel.py" line="110"/>
         <source>degrees</source>
         <translation>градусы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="104"/>
+        <location filename="../../app/gui/project_panel.py" line="111"/>
         <source>gon</source>
         <translation>гоны</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="105"/>
+        <location filename="../../app/gui/project_panel.py" line="112"/>
         <source>elevation β</source>
         <translation>угол наклона β</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="106"/>
+        <location filename="../../app/gui/project_panel.py" line="113"/>
         <source>zenith distance Z</source>
         <translation>зенитное расстояние Z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <location filename="../../app/gui/project_panel.py" line="114"/>
         <source>azimuth</source>
         <translation>дирекционные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <location filename="../../app/gui/project_panel.py" line="114"/>
         <source>base</source>
         <translation>от базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="108"/>
+        <location filename="../../app/gui/project_panel.py" line="115"/>
         <source>general (α, ω, κ)</source>
         <translation>общий случай (α, ω, κ)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="109"/>
+        <location filename="../../app/gui/project_panel.py" line="116"/>
         <source>convergent (α)</source>
         <translation>конвергентный (α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="110"/>
+        <location filename="../../app/gui/project_panel.py" line="117"/>
         <source>uniformly deviated (one α)</source>
         <translation>равномерно отклонённый (один α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="120"/>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
         <source>propagate direction σ</source>
         <translation>учитывать σ направлений</translation>
     </message>
@@ -447,88 +462,93 @@
     <name>ResultsView</name>
     <message>
         <location filename="../../app/gui/results_view.py" line="160"/>
+        <source>µm</source>
+        <translation>мкм</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="161"/>
         <source>Image</source>
         <translation>Снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="160"/>
-        <location filename="../../app/gui/results_view.py" line="162"/>
+        <location filename="../../app/gui/results_view.py" line="161"/>
+        <location filename="../../app/gui/results_view.py" line="164"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="161"/>
         <location filename="../../app/gui/results_view.py" line="162"/>
+        <location filename="../../app/gui/results_view.py" line="164"/>
         <source>Used</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="161"/>
+        <location filename="../../app/gui/results_view.py" line="162"/>
         <source>Outlier</source>
         <translation>Грубая ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="186"/>
+        <location filename="../../app/gui/results_view.py" line="189"/>
         <source>Rows skipped (invalid cells): %1</source>
         <translation>Пропущены строки (ошибочные ячейки): %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="196"/>
+        <location filename="../../app/gui/results_view.py" line="199"/>
         <source>Left image</source>
         <translation>Левый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="196"/>
+        <location filename="../../app/gui/results_view.py" line="199"/>
         <source>Right image</source>
         <translation>Правый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="198"/>
+        <location filename="../../app/gui/results_view.py" line="201"/>
         <source>no points</source>
         <translation>нет точек</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="206"/>
+        <location filename="../../app/gui/results_view.py" line="209"/>
         <source>fixed</source>
         <translation>фиксирован</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="212"/>
+        <location filename="../../app/gui/results_view.py" line="215"/>
         <source>no redundancy</source>
         <translation>нет избыточных измерений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="214"/>
+        <location filename="../../app/gui/results_view.py" line="217"/>
         <source>accepted</source>
         <translation>принята</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="214"/>
+        <location filename="../../app/gui/results_view.py" line="217"/>
         <source>σ0 too small</source>
         <translation>σ0 слишком мала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="215"/>
+        <location filename="../../app/gui/results_view.py" line="218"/>
         <source>σ0 too large</source>
         <translation>σ0 слишком велика</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="219"/>
+        <location filename="../../app/gui/results_view.py" line="222"/>
         <source>converged, %1 iterations</source>
         <translation>сошлось, итераций: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="220"/>
+        <location filename="../../app/gui/results_view.py" line="223"/>
         <source>dof</source>
         <translation>число избыточных</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="220"/>
+        <location filename="../../app/gui/results_view.py" line="223"/>
         <source>global χ² test</source>
         <translation>глобальный тест χ²</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="220"/>
+        <location filename="../../app/gui/results_view.py" line="223"/>
         <source>Outliers</source>
         <translation>Грубые ошибки</translation>
     </message>
