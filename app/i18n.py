@@ -13,6 +13,12 @@ from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 LANGUAGES = {"en": "English", "ru": "Русский"}
 
 _installed: list[QTranslator] = []
+_current = ["en"]
+
+
+def current_language() -> str:
+    """The language last set (for texts made outside Qt's catalogue: the core's messages)."""
+    return _current[0]
 
 
 def translations_dir() -> str:
@@ -28,6 +34,7 @@ def set_language(lang: str) -> str:
     """Install the translators of ``lang`` ('en' removes them); returns the language in force."""
     app = QCoreApplication.instance()
     lang = lang if lang in LANGUAGES else "en"
+    _current[0] = lang
     for tr in _installed:
         app.removeTranslator(tr)
     _installed.clear()

@@ -20,6 +20,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 from matplotlib.ticker import AutoLocator, ScalarFormatter
 
+from app.messages import localize
 from core.angles import format_dms
 
 PLATE_X, PLATE_Z = 90.0, 65.0  # half sizes of a 13×18 cm plate, mm
@@ -85,9 +86,9 @@ def _fmt_factor(factor: float) -> str:
     return f"{factor:.0f}" if factor >= 1 else f"{factor:g}"
 
 
-def _failed(ax, result) -> None:
+def _failed(ax, result, lang="en") -> None:
     """The image's message in place of the data, so a failure is read, not hidden."""
-    text = "\n".join(textwrap.wrap(result.message or "failed", 42)) or "?"
+    text = "\n".join(textwrap.wrap(localize(result.message, lang) or "failed", 42)) or "?"
     ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes,
             color=COLOR_OUTLIER, fontsize=10, wrap=True)
     ax.set_xticks([])
@@ -217,7 +218,7 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
         ax.set_title(tr("vectors", lang, image=tr(st, lang)) + "\n"
                      + tr("exag", lang, factor=_fmt_factor(factor)), fontsize=9, y=TITLE_Y)
         if not r.success:
-            _failed(ax, r)
+            _failed(ax, r, lang)
             continue
         p = r.points
         x, z = p["x"].to_numpy(float), p["z"].to_numpy(float)
@@ -282,7 +283,7 @@ def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
         r = solution.images[st]
         ax.set_title(tr("per_point", lang, image=tr(st, lang)), fontsize=9, y=TITLE_Y)
         if not r.success:
-            _failed(ax, r)
+            _failed(ax, r, lang)
             continue
         p = r.points
         names = p["point"].astype(str).tolist()
@@ -341,7 +342,7 @@ def draw_angles(fig: Figure, solution, lang="en"):
         r = solution.images[st]
         ax.set_title(tr(st, lang), fontsize=9, y=TITLE_Y)
         if not r.success:
-            _failed(ax, r)
+            _failed(ax, r, lang)
             continue
         rows = [("α", r.alpha_deg, r.sigma_arcsec.get("alpha")),
                 ("ω", r.omega_deg, r.sigma_arcsec.get("omega")),
@@ -384,7 +385,7 @@ def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
         return [ax]
     failed = [r for r in solution.images.values() if not r.success]
     if failed:
-        _failed(ax, failed[0])
+        _failed(ax, failed[0], lang)
         return [ax]
     names = par["point"].astype(str).tolist()
     vp = par["v_p"].to_numpy(float) * MU

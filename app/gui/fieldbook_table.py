@@ -6,6 +6,8 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt, Signal
 from PySide6.QtGui import QColor, QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QApplication, QHeaderView, QTableView
 
+from app.i18n import current_language
+from app.messages import localize
 from app.model import SetCells
 from core.errors import AngleError
 from core.fieldbook import COLUMNS, TEXT_COLUMNS, parse_cell, parse_use
@@ -167,7 +169,9 @@ class FieldBookTableModel(QAbstractTableModel):
         try:
             parse_cell(col, value, self.document.fieldbook.settings)
         except (ValueError, AngleError) as exc:
-            return str(exc) if not _blank(value) else self.tr("this cell is empty")
+            if _blank(value):
+                return self.tr("this cell is empty")
+            return localize(str(exc), current_language())
         return self.problems.get((row, col))
 
     def row_of_point(self, point: str) -> int:

@@ -19,6 +19,7 @@ from PySide6.QtWidgets import (
 )
 
 from app import i18n
+from app.messages import localize
 from app.model import DEFAULTS, Document, InsertRows, RemoveRows, SetCells, SetProject
 from core.fieldbook import COLUMNS, STATIONS
 
@@ -260,7 +261,8 @@ class MainWindow(FileActions, QMainWindow):
         self.results.set_solution(solution, unit)
         self.plots.set_solution(solution, self.language)
         for st, model in self.table_models.items():
-            problems = {(p.row, p.column): p.message for p in solution.skipped
+            problems = {(p.row, p.column): localize(p.message, self.language)
+                        for p in solution.skipped
                         if p.station == st and p.column == "point" and p.row >= 0}
             r = solution.images.get(st)
             model.set_findings(problems, set(r.outliers) if r is not None else set())
@@ -268,7 +270,8 @@ class MainWindow(FileActions, QMainWindow):
         text = self.tr("Solved in %1 ms").replace("%1", f"{seconds * 1000:.0f}")
         if rows:
             text += "; " + self.tr("%1 row(s) skipped").replace("%1", str(len(rows)))
-        failed = [r.message for r in solution.images.values() if not r.success]
+        failed = [localize(r.message, self.language) for r in solution.images.values()
+                  if not r.success]
         if failed:
             text += "; " + "; ".join(failed)
         self.status.setText(text)

@@ -18,6 +18,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.i18n import current_language
+from app.messages import localize
 from core.angles import format_angle
 
 from .fieldbook_table import OUTLIER, SKIPPED
@@ -202,7 +204,8 @@ class ResultsView(QWidget):
             return f"<b>{name}</b>: {none}"
         if not r.success:
             return (f"<b>{name}</b>: <span style='color:#b00000'>"
-                    f"{html.escape(r.message or str(r.status))}</span>")
+                    f"{html.escape(localize(r.message, current_language()) or str(r.status))}"
+                    "</span>")
 
         def angle(sym, value, key):
             s = r.sigma_arcsec.get(key)

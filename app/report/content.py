@@ -20,6 +20,7 @@ from matplotlib.figure import Figure as MplFigure
 
 import core
 from app import plots
+from app.messages import localize
 from core.angles import format_angle, format_dms
 
 from .strings import METHOD, strings
@@ -218,12 +219,12 @@ def _parallax(solution, s) -> Table:
     return Table(s["parallax"], cols, rows, sheet=s["sheet_parallax"], marks=marks)
 
 
-def _skipped(problems, s) -> Table:
+def _skipped(problems, s, lang) -> Table:
     cols = [Column(s["c_station"], "text"), Column(s["c_row"], "text"),
             Column(s["c_point"], "text"), Column(s["c_column"], "text"),
             Column(s["c_message"], "text")]
-    rows = [[p.station, str(p.row + 1) if p.row >= 0 else "", p.point, p.column, p.message]
-            for p in problems]
+    rows = [[p.station, str(p.row + 1) if p.row >= 0 else "", p.point, p.column,
+             localize(p.message, lang)] for p in problems]
     return Table(s["skipped"], cols, rows, sheet=s["sheet_skipped"])
 
 
@@ -236,11 +237,12 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
     rep = Report(s["title"], lang, s=s)
     rep.blocks += [Heading(s["title"], 1), _header(fieldbook, solution, s)]
     if solution.skipped:
-        rep.blocks.append(_skipped(solution.skipped, s))
+        rep.blocks.append(_skipped(solution.skipped, s, lang))
     for st, r in solution.images.items():
         rep.blocks.append(Heading(s[st]))
         if not r.success:
-            rep.blocks.append(Para(s["failed"].format(message=r.message), "warning"))
+            rep.blocks.append(Para(s["failed"].format(message=localize(r.message, lang)),
+                                   "warning"))
             if r.status != 0:  # not converged still has numbers worth showing; others do not
                 continue
         rep.blocks += _orientation(r, unit, s, s[st])

@@ -70,3 +70,12 @@ def test_undo_says_what_it_undoes_in_the_language(window, lang, words):
     model.setData(model.index(0, 3), "-56.8")
     text = window.actions["undo"].text()
     assert all(w in text for w in words), text
+
+
+def test_cell_problems_read_in_the_interface_language(window):
+    model = window.table_models["L"]
+    model.setData(model.index(0, 1), "12°6O'")
+    tip = lambda: model.data(model.index(0, 1), Qt.ItemDataRole.ToolTipRole)  # noqa: E731
+    assert "is not an angle" in tip()
+    window.set_language("ru")
+    assert "не угол" in tip() and "12°6O'" in tip()
