@@ -25,6 +25,8 @@ _RU = [
     (r"the normal matrix is singular \(condition (.+)\): the control directions are nearly all "
      r"the same", "нормальная матрица вырождена (обусловленность {0}): корректурные направления "
      "почти совпадают"),
+    (r"the normal matrix is singular: the control directions are nearly all the same",
+     "нормальная матрица вырождена: корректурные направления почти совпадают"),
     (r"point (.+): (.) is not a finite number", "точка {0}: {1} — не конечное число"),
     (r"(“.*”) is not a number", "{0} — не число"),
     (r"(“.*”) is not a finite number", "{0} — не конечное число"),

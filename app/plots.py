@@ -119,6 +119,8 @@ def _empty(ax) -> None:
         axis.set_major_locator(AutoLocator())
         axis.set_major_formatter(ScalarFormatter())
     ax.set_axis_on()
+    ax.set_xlabel("")  # a failed image sets none; the last solution's must not stay
+    ax.set_ylabel("")
     ax.relim()
     ax.set_autoscale_on(True)
     ax.set_aspect("auto")

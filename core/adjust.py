@@ -163,7 +163,11 @@ def _adjust(blocks, model, sigma_xz, sigma_dir, max_iter) -> Fit:
                            iterations=it)
         if done:
             break
-        dtheta = np.linalg.solve(n, -(a.T @ r))  # (2): v = A dθ + (x° − x), [vv] = min
+        try:
+            dtheta = np.linalg.solve(n, -(a.T @ r))  # (2): v = A dθ + (x° − x), [vv] = min
+        except np.linalg.LinAlgError:  # singular on the way, though not at the start
+            return Fit(SINGULAR, "the normal matrix is singular: the control directions are "
+                                 "nearly all the same", iterations=it)
         if not np.isfinite(dtheta).all():
             return Fit(NOT_CONVERGED, "the iteration diverged", iterations=it)
         theta = theta + dtheta

@@ -222,7 +222,7 @@ class FieldBook:
 
 
 PLATE_LIMIT = 3.0  # |x|, |z| beyond 3 f are 72° off the axis: no plate, a misread number
-_PLATE = re.compile(r"^\s*(\d+(?:[.,]\d+)?)\s*[x×х*]\s*(\d+(?:[.,]\d+)?)\s*(?:cm|см)?\s*$",
+_PLATE = re.compile(r"^\s*(\d+(?:[.,]\d+)?)\s*[x×хХ*]\s*(\d+(?:[.,]\d+)?)\s*(?:cm|см)?\s*$",
                     re.ASCII | re.IGNORECASE)
 
 

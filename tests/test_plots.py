@@ -245,3 +245,14 @@ def test_redrawing_on_the_same_figure_looks_like_drawing_afresh(draw):
     assert len(reused.axes) == len(fresh.axes)
     differ = np.abs(pictures[0] - pictures[1]).max(axis=2) > 0
     assert differ.mean() < 0.001, f"{differ.mean():.2%} of the pixels differ"
+
+
+def test_a_failed_image_keeps_no_labels_of_the_solution_before():
+    fb, _ = synthetic_pair(7, 10)
+    fig = Figure()
+    plots.draw_residual_vectors(fig, solve_fieldbook(fb), lang="en")
+    broken = fb.copy()
+    broken.stations["L"]["use"] = False
+    axes = plots.draw_residual_vectors(fig, solve_fieldbook(broken), lang="ru")
+    assert axes[0].get_xlabel() == "" and axes[0].get_ylabel() == ""
+    assert "мм" in axes[1].get_xlabel()

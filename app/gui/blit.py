@@ -31,10 +31,13 @@ def frame_key(figure, canvas) -> tuple:
     suptitle = getattr(figure, "_suptitle", None)
     key.append(suptitle.get_text() if suptitle is not None else None)
     for ax in figure.axes:
-        fx, fy = ax.xaxis.get_major_formatter(), ax.yaxis.get_major_formatter()
+        xt, yt = ax.get_xticks(), ax.get_yticks()
+        # the tick labels as they will be drawn: set_*ticklabels installs a formatter whose
+        # strings are results (the angles tab writes α = … there), not a function of the limits
+        xl = tuple(ax.xaxis.get_major_formatter().format_ticks(xt))
+        yl = tuple(ax.yaxis.get_major_formatter().format_ticks(yt))
         key.append((ax.get_title(), ax.get_xlabel(), ax.get_ylabel(), ax.get_xlim(),
-                    ax.get_ylim(), tuple(ax.get_xticks()), tuple(ax.get_yticks()),
-                    tuple(getattr(fx, "seq", ()) or ()), tuple(getattr(fy, "seq", ()) or ()),
+                    ax.get_ylim(), tuple(xt), tuple(yt), xl, yl,
                     tuple(ax.get_position().bounds), ax.axison, ax.get_aspect()))
     return tuple(key)
 

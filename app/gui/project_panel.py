@@ -14,6 +14,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.i18n import current_language
+from app.messages import localize
 from app.model import project_value
 from core.angles import format_angle, parse_angle
 from core.errors import AngleError
@@ -158,7 +160,7 @@ class ProjectPanel(QWidget):
                 value = parse_angle(text, "deg")
             except (AngleError, ValueError) as exc:
                 edit.setStyleSheet("background: #ffcdcd")
-                edit.setToolTip(str(exc))
+                edit.setToolTip(localize(str(exc), current_language()))
                 return
             edit.setStyleSheet("")
             edit.setToolTip("")

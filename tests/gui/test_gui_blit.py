@@ -4,6 +4,7 @@ must be what a full draw paints, and a changed frame must get a full draw."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from app.gui.blit import data_artists
 from core.solver import solve_fieldbook
@@ -118,3 +119,34 @@ def test_labels_stay_on_the_canvas_after_an_image_failed_and_solved_again(make_w
     for ax in page.figure.axes:
         label = ax.yaxis.label.get_window_extent(renderer)
         assert ax.get_ylabel() and label.x0 >= 0, (ax.get_ylabel(), label)
+
+
+@pytest.mark.parametrize("tab", ["angles", "parallax", "per_point"])
+def test_results_written_in_tick_labels_are_never_left_stale(make_window, qtbot, tab):
+    from core.angles import format_dms, parse_angle
+
+    window = make_window(synthetic_pair(5, 10)[0])
+    window.plots.setCurrentIndex(list(window.plots.pages).index(tab))
+    _settled(window, qtbot)
+    page = window.plots.pages[tab]
+    lam = window.document.fieldbook.stations["R"].loc[2, "lam"]
+    right, left = window.table_models["R"], window.table_models["L"]
+    right.setData(right.index(2, 1), format_dms(parse_angle(lam) - 0.003, 2))  # α_R: 0.4″
+    for model in (left, right):  # a point's name, under the axis of the per-point plots
+        model.setData(model.index(4, 0), "renamed")
+    window.runner.timer.stop()
+    window.show_solution(solve_fieldbook(window.document.fieldbook), 0.0)
+    qtbot.waitUntil(lambda: not page.canvas._draw_pending, timeout=20_000)
+    shown = _picture(page)
+    with page.blitter.static():
+        page.canvas.draw()
+    full = _picture(page)
+    # Tick labels and titles live outside the axes; inside them a blit layers the data over
+    # the frame, which a full draw interleaves (a few pixels differ there by design).
+    outside = np.ones(shown.shape[:2], bool)
+    height = shown.shape[0]
+    for ax in page.figure.axes:
+        b = ax.get_window_extent()
+        outside[int(height - b.y1) - 2:int(height - b.y0) + 2, int(b.x0) - 2:int(b.x1) + 2] = False
+    differ = (np.abs(shown - full).max(axis=2) > 8) & outside
+    assert differ.sum() == 0, f"{differ.sum()} pixels of labels differ from a full draw"
