@@ -73,9 +73,12 @@ class InsertRows:
             [table.iloc[: self.row], new, table.iloc[self.row:]], ignore_index=True)
 
     def undo(self, fb: FieldBook) -> None:
-        table = fb.stations[self.station]
-        fb.stations[self.station] = table.drop(
-            index=range(self.row, self.row + self.count)).reset_index(drop=True)
+        _drop_rows(fb, self.station, self.row, self.count)
+
+
+def _drop_rows(fb: FieldBook, station: str, row: int, count: int) -> None:
+    table = fb.stations[station]
+    fb.stations[station] = table.drop(index=range(row, row + count)).reset_index(drop=True)
 
 
 @dataclass
@@ -90,8 +93,7 @@ class RemoveRows:
     def do(self, fb: FieldBook) -> None:
         table = fb.stations[self.station]
         self.removed = table.iloc[self.row: self.row + self.count].copy()
-        fb.stations[self.station] = table.drop(
-            index=range(self.row, self.row + self.count)).reset_index(drop=True)
+        _drop_rows(fb, self.station, self.row, self.count)
 
     def undo(self, fb: FieldBook) -> None:
         InsertRows(self.station, self.row, self.count, self.removed).do(fb)

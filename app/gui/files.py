@@ -155,7 +155,6 @@ class FileActions:
         return self.open_file(path) if path else False
 
     def save(self) -> bool:
-        self.commit_edits()
         if not self.document.path:
             return self.save_as()
         return self.save_to(self.document.path)

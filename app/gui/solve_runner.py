@@ -9,7 +9,7 @@ from PySide6.QtCore import QObject, QRunnable, QThreadPool, QTimer, Signal
 
 
 def solve_fieldbook(fb):
-    # Imported on first use: the solver pulls in scipy, which need not delay the window.
+    # One name for the worker to call, which tests replace to watch the worker's thread.
     from core.solver import solve_fieldbook as solve
 
     return solve(fb)
