@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import re
 
+from core.messages import Msg, render
+
 _MODELS_RU = {"general": "общий случай", "convergent": "конвергентный",
               "uniform": "равномерно отклонённый"}
 _COLUMNS_RU = {"point": "название точки", "lam": "λ", "beta": "β", "x": "x", "z": "z",
@@ -90,6 +92,8 @@ _COMPILED = {"ru": [(re.compile(f"^{p}$"), t) for p, t in _RU]}
 
 def localize(text: str, lang: str = "en") -> str:
     """``text`` from the core in ``lang`` (unchanged for English or an unknown shape)."""
+    if isinstance(text, Msg):  # a coded message: its catalogue, no guessing by shape
+        return render(text, lang)
     if not text or lang not in _COMPILED:
         return text
     for pattern, template in _COMPILED[lang]:

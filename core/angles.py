@@ -13,6 +13,7 @@ from typing import TypeVar
 import numpy as np
 
 from .errors import AngleError, quote
+from .messages import msg
 from .vocab import UNITS, plain
 
 _Angle = TypeVar("_Angle", float, np.ndarray)  # a scalar or an array (n,) of degrees
@@ -45,14 +46,14 @@ def _dms_value(text: str, sign: str, d: str, m: str | None, s: str | None) -> fl
     parts = [d, m, s]
     present = [p for p in parts if p is not None]
     if any("." in p for p in present[:-1]):
-        raise AngleError(f"only the last part of {quote(text)} may have decimals")
+        raise AngleError(msg("angle.decimals_last", text=quote(text)))
     deg = float(d)
     minutes = float(m) if m is not None else 0.0
     seconds = float(s) if s is not None else 0.0
     if minutes >= 60:
-        raise AngleError(f"minutes must be below 60 in {quote(text)}")
+        raise AngleError(msg("angle.minutes", text=quote(text)))
     if seconds >= 60:
-        raise AngleError(f"seconds must be below 60 in {quote(text)}")
+        raise AngleError(msg("angle.seconds", text=quote(text)))
     value = deg + minutes / 60.0 + seconds / 3600.0
     return -value if sign == "-" else value
 
@@ -66,24 +67,24 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
     the text for empty, junk, non-finite values and minutes or seconds of 60 or more.
     """
     if unit not in UNITS:
-        raise ValueError(f"unit must be one of {plain(UNITS)}, not {unit!r}")
+        raise ValueError(msg("angle.unit", units=plain(UNITS), unit=unit))
     if isinstance(text, bool):
-        raise AngleError(f"{quote(text)} is not an angle")
+        raise AngleError(msg("angle.not_angle", text=quote(text)))
     if isinstance(text, (int, float)):
         value = float(text)
         if not math.isfinite(value):
-            raise AngleError(f"{quote(text)} is not a finite angle")
+            raise AngleError(msg("angle.not_finite", text=quote(text)))
         return value * GON if unit == "gon" else value
     if not isinstance(text, str):
-        raise AngleError(f"{quote(text)} is not an angle")
+        raise AngleError(msg("angle.not_angle", text=quote(text)))
     t = _normalise(text)
     if not t:
-        raise AngleError("empty angle")
+        raise AngleError(msg("angle.empty"))
     if m := _PLAIN.match(t):
         sign, num, exp = m.groups()
         value = float(f"{num}e{exp}" if exp else num)
         if not math.isfinite(value):
-            raise AngleError(f"{quote(text)} is not a finite angle")
+            raise AngleError(msg("angle.not_finite", text=quote(text)))
         value = -value if sign == "-" else value
         return value * GON if unit == "gon" else value
     if m := _GON.match(t):
@@ -94,7 +95,7 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
     if m := _SEPARATED.match(t):
         sign, d, _sep, mnt, s = m.groups()
         return _dms_value(text, sign, d, mnt, s)
-    raise AngleError(f"{quote(text)} is not an angle (degrees, DMS like 123°45'06.7\" or gon)")
+    raise AngleError(msg("angle.not_angle_hint", text=quote(text)))
 
 
 def zenith_to_elevation(zenith_deg: float) -> float:
@@ -145,7 +146,7 @@ def format_angle(deg: float, unit: str = "dms", decimals: int | None = None) -> 
     if unit == "deg":
         d = 6 if decimals is None else decimals
         return f"{_no_full_circle(deg, 360.0, d):.{d}f}°"
-    raise ValueError(f"unit must be one of {plain(UNITS)}, not {unit!r}")
+    raise ValueError(msg("angle.unit", units=plain(UNITS), unit=unit))
 
 
 def _no_full_circle(value: float, circle: float, decimals: int) -> float:

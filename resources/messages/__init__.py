@@ -1,0 +1,13 @@
+"""The message catalogues, one per language: a code → a template with named arguments.
+
+``en`` names every code there is (the code list); another language's catalogue has the same
+codes with the same arguments — a test holds them so. To add a language, add ``<lang>.py`` with
+``MESSAGES`` and list it here (the window's own widget texts are in translations/, Qt's way).
+"""
+
+from __future__ import annotations
+
+from . import en, ru
+
+ENGLISH: dict[str, str] = en.MESSAGES
+CATALOGUES: dict[str, dict[str, str]] = {"en": en.MESSAGES, "ru": ru.MESSAGES}

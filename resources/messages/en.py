@@ -1,0 +1,25 @@
+"""English: every message code there is, with its template (see core/messages.py)."""
+
+MESSAGES: dict[str, str] = {
+    # --- angles (core/angles.py) ---
+    "angle.decimals_last": "only the last part of {text} may have decimals",
+    "angle.minutes": "minutes must be below 60 in {text}",
+    "angle.seconds": "seconds must be below 60 in {text}",
+    "angle.not_angle": "{text} is not an angle",
+    "angle.not_angle_hint": "{text} is not an angle (degrees, DMS like 123°45'06.7\" or gon)",
+    "angle.not_finite": "{text} is not a finite angle",
+    "angle.empty": "empty angle",
+    "angle.unit": "unit must be one of {units}, not {unit!r}",
+
+    # --- core: other messages go below, one section per module ---
+
+    # --- terms: values named per language (core.messages.term) ---
+    "term.model.general": "general",
+    "term.model.convergent": "convergent",
+    "term.model.uniform": "uniform",
+
+    # --- plots (app/plots*.py) ---
+
+    # --- report (app/report/*) ---
+
+}
