@@ -11,7 +11,13 @@ MESSAGES: dict[str, str] = {
     "angle.empty": "угол не заполнен",
     "angle.unit": "единица — одна из {units}, а не {unit!r}",
 
-    # --- core: other messages go below, one section per module ---
+    # --- solve path: cells, settings, field book, solver, interior, plates (section A) ---
+
+    # --- end of section A ---
+
+    # --- files, stations, object points, GSI (section B) ---
+
+    # --- end of section B ---
 
     # --- terms: values named per language (core.messages.term) ---
     "term.model.general": "общий случай",
@@ -19,6 +25,8 @@ MESSAGES: dict[str, str] = {
     "term.model.uniform": "равномерно отклонённый",
 
     # --- plots (app/plots*.py) ---
+
+    # --- end of plots ---
 
     # --- report (app/report/*) ---
 
