@@ -21,6 +21,7 @@ import stat
 from pathlib import Path
 
 from .errors import PhotoTheoError
+from .messages import Msg, msg
 
 
 class WriteError(PhotoTheoError):
@@ -29,15 +30,15 @@ class WriteError(PhotoTheoError):
     def __init__(self, path, reason: str):
         self.path = os.fspath(path)
         self.reason = reason
-        super().__init__(f"{self.path}: cannot write ({reason}); the previous file is intact")
+        super().__init__(msg("write.failed", path=self.path, reason=reason))
 
 
-def describe(exc: OSError) -> str:
+def describe(exc: OSError) -> Msg | str:
     """The reason of an OSError in words a person can act on."""
     if exc.errno == errno.EFBIG:
-        return "the file is larger than this process may write (file-size limit)"
+        return msg("write.too_big")
     if exc.errno == errno.ENOSPC:
-        return "no space left on the device"
+        return msg("write.no_space")
     return exc.strerror or str(exc)
 
 
@@ -52,7 +53,7 @@ def _target(path) -> Path:
     except OSError as exc:
         raise WriteError(path, describe(exc)) from None
     if not stat.S_ISREG(st.st_mode):
-        raise WriteError(path, "not a regular file")
+        raise WriteError(path, msg("write.not_regular"))
     return target
 
 
@@ -122,7 +123,7 @@ class AtomicFile:
         try:
             _fsync_folder(self.target.parent)
         except OSError as exc:  # the file is there, but its rename may not survive a crash
-            raise WriteError(self.path, f"the folder could not be synced: {describe(exc)}"
+            raise WriteError(self.path, msg("write.folder_sync", reason=describe(exc))
                              ) from None
 
     def abort(self) -> None:
@@ -198,4 +199,4 @@ def replace_with(path, finished) -> None:
     try:
         _fsync_folder(target.parent)
     except OSError as exc:
-        raise WriteError(path, f"the folder could not be synced: {describe(exc)}") from None
+        raise WriteError(path, msg("write.folder_sync", reason=describe(exc))) from None

@@ -5,6 +5,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from .messages import Msg, message_of, msg, render
 from .vocab import COLUMN_NAMES
 
 # Control characters (C0, DEL, C1: a terminal takes ESC [ … and CSI for commands), line and
@@ -54,22 +55,29 @@ class Problem:
     line: int = 0  # 1-based line (CSV) or row (XLSX) of the file it was read from; 0: none
 
     def __str__(self) -> str:
+        return self.render("en")
+
+    def render(self, lang: str = "en") -> str:
+        """Where the problem is and what, in ``lang`` (English: the command line's words)."""
+        where: list[Msg] = []
         if self.line:  # as the file shows it: its line and its own column name
             col = COLUMN_NAMES.get(self.column, self.column)
             col = col if col in ("point", "") or not self.station \
                 or col.startswith(("focal", "settings")) else f"{col}_{self.station}"
-            where = [f"line {self.line}"] + ([f"point {self.point!r}"] if self.point else [])
-            return f"{', '.join(where + [f'column {col!r}'])}: {self.message}"
-        where = []
-        if self.station:
-            where.append(f"station {self.station}")
-        if self.row >= 0:
-            where.append(f"row {self.row + 1}")
-        if self.point:
-            where.append(f"point {self.point!r}")
-        if self.column:
-            where.append(f"column {self.column!r}")
-        return f"{', '.join(where)}: {self.message}"
+            where = [msg("problem.line", line=self.line)] \
+                + ([msg("problem.point", point=self.point)] if self.point else []) \
+                + [msg("problem.column", column=col)]
+        else:
+            if self.station:
+                where.append(msg("problem.station", station=self.station))
+            if self.row >= 0:
+                where.append(msg("problem.row", row=self.row + 1))
+            if self.point:
+                where.append(msg("problem.point", point=self.point))
+            if self.column:
+                where.append(msg("problem.column", column=self.column))
+        return render(msg("problem.at", where=", ".join(render(w, lang) for w in where),
+                          message=self.message), lang)
 
 
 class FieldBookError(PhotoTheoError):
@@ -80,9 +88,14 @@ class FieldBookError(PhotoTheoError):
         self.source = source
         super().__init__(message)
 
-    def one_line(self) -> str:
-        head = f"{printable(self.source)}: " if self.source else ""
+    def one_line(self, lang: str = "en") -> str:
+        """The error on one line in ``lang``: the file, the first problem and how many more."""
         if self.problems:
-            more = f" (and {len(self.problems) - 1} more)" if len(self.problems) > 1 else ""
-            return printable(f"{head}{self.problems[0]}{more}")
-        return printable(f"{head}{self}")
+            text = self.problems[0].render(lang)
+            if len(self.problems) > 1:
+                text = render(msg("problem.more", text=text, n=len(self.problems) - 1), lang)
+        else:
+            text = render(message_of(self), lang)
+        if self.source:
+            text = render(msg("problem.source", source=printable(self.source), text=text), lang)
+        return printable(text)

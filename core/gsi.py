@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 from .angles import wrap180, wrap360
 from .errors import PhotoTheoError
+from .messages import message_of, msg, render
 
 #: unit digit (position 6) → (name, degrees per unit, implied decimals)
 ANGLE_UNITS = {"2": ("gon", 0.9, 5), "3": ("deg", 1.0, 5), "4": ("dms", 1.0, 5),
@@ -44,10 +45,18 @@ class GsiProblem:
     args: dict = field(default_factory=dict, compare=False)
 
     def __str__(self) -> str:
-        where = [f"line {self.line}"] if self.line else []
+        return self.render("en")
+
+    def render(self, lang: str = "en") -> str:
+        """The problem with its line and word, in ``lang``."""
+        where = [msg("problem.line", line=self.line)] if self.line else []
         if self.word:
-            where.append(f"word {self.word!r}")
-        return f"{', '.join(where)}: {self.message}" if where else self.message
+            where.append(msg("problem.word", word=self.word))
+        said = render(self.message, lang)
+        if not where:
+            return said
+        return render(msg("problem.at", where=", ".join(render(w, lang) for w in where),
+                          message=said), lang)
 
 
 class GsiError(PhotoTheoError):
@@ -67,10 +76,12 @@ class GsiError(PhotoTheoError):
     def word(self) -> str:
         return self.problem.word
 
-    def one_line(self) -> str:
-        head = f"{self.source}: " if self.source else ""
-        more = f" (and {self.count - 1} more)" if self.count > 1 else ""
-        return f"{head}{self.problem}{more}"
+    def one_line(self, lang: str = "en") -> str:
+        text = self.problem.render(lang)
+        if self.count > 1:
+            text = render(msg("problem.more", text=text, n=self.count - 1), lang)
+        return render(msg("problem.source", source=self.source, text=text), lang) \
+            if self.source else text
 
 
 @dataclass(frozen=True)
@@ -115,13 +126,13 @@ def _problem(line, word, kind, message, **args) -> GsiProblem:
 def _angle(data: str, unit: str) -> float:
     """The digits of an angle word in degrees; ValueError says what is wrong."""
     if not data.isdigit() or not data.isascii():
-        raise ValueError("the data are not digits")
+        raise ValueError(msg("gsi.not_digits"))
     name, per_unit, decimals = ANGLE_UNITS[unit]
     n = int(data)
     if name == "dms":  # ddd mm ss s
         tenths, sec, mnt, deg = n % 10, n // 10 % 100, n // 1000 % 100, n // 100000
         if mnt >= 60 or sec >= 60:
-            raise ValueError("minutes and seconds must be below 60")
+            raise ValueError(msg("gsi.dms_60"))
         return deg + mnt / 60.0 + (sec + tenths / 10.0) / 3600.0
     return n / 10**decimals * per_unit
 
@@ -132,7 +143,7 @@ def parse_gsi(text: str) -> GsiFile:
     blocks = [(n, line.strip()) for n, line in enumerate(text.splitlines(), start=1)]
     blocks = [(n, b) for n, b in blocks if b and b != "\x1a"]  # blank lines, DOS end of file
     if not blocks:
-        out.problems.append(_problem(0, "", "empty", "the file is empty (no GSI blocks)"))
+        out.problems.append(_problem(0, "", "empty", msg("gsi.empty")))
         return out
     first_line, first = blocks[0]
     out.format = "GSI-16" if first.startswith("*") else "GSI-8"
@@ -144,7 +155,7 @@ def parse_gsi(text: str) -> GsiFile:
             which = "GSI-16" if star else "GSI-8"
             out.problems.append(_problem(
                 n, block.split()[0], "mixed_format",
-                f"a {which} block in a {out.format} file (line {first_line} is {out.format})",
+                msg("gsi.mixed_format", which=which, format=out.format, first=first_line),
                 which=which, format=out.format, first=first_line))
             continue
         words: dict[str, str] = {}
@@ -153,14 +164,13 @@ def parse_gsi(text: str) -> GsiFile:
             if len(token) != width or not token[:2].isdigit() or token[6] not in "+-":
                 out.problems.append(_problem(
                     n, token, "bad_word",
-                    f"not a {out.format} word (WI, 4 information characters, sign and "
-                    f"{width - 7} data characters)", format=out.format, data=width - 7))
+                    msg("gsi.bad_word", format=out.format, data=width - 7),
+                    format=out.format, data=width - 7))
                 bad = True
                 continue
             wi = token[:2]
             if wi in words:
-                out.problems.append(_problem(n, token, "twice", f"word index {wi} twice in "
-                                             "one block", wi=wi))
+                out.problems.append(_problem(n, token, "twice", msg("gsi.twice", wi=wi), wi=wi))
                 bad = True
                 continue
             words[wi] = token
@@ -170,13 +180,11 @@ def parse_gsi(text: str) -> GsiFile:
             if WI_POINT not in words or COORDINATE_WORDS & words.keys():
                 out.ignored_lines.append(n)  # a code block, a set-up or coordinates
                 continue
-        missing = [(wi, kind, what) for wi, kind, what in
-                   ((WI_POINT, "no_point", "no point number (WI 11)"),
-                    (WI_HZ, "no_hz", "no horizontal circle reading Hz (WI 21)"),
-                    (WI_V, "no_v", "no vertical circle reading V (WI 22)")) if wi not in words]
+        missing = [kind for wi, kind in ((WI_POINT, "no_point"), (WI_HZ, "no_hz"), (WI_V, "no_v"))
+                   if wi not in words]
         if missing:
-            for _wi, kind, what in missing:
-                out.problems.append(_problem(n, "", kind, f"the block has {what}"))
+            for kind in missing:
+                out.problems.append(_problem(n, "", kind, msg(f"gsi.{kind}")))
             continue
         values = {}
         for wi in (WI_HZ, WI_V):
@@ -184,8 +192,7 @@ def parse_gsi(text: str) -> GsiFile:
             unit = token[5]
             if unit not in ANGLE_UNITS:
                 out.problems.append(_problem(
-                    n, token, "unit", f"unknown angle unit digit {unit!r} in position 6 "
-                    "(2 gon, 3 decimal degrees, 4 DMS, 5 mil)", digit=unit))
+                    n, token, "unit", msg("gsi.unit", digit=unit), digit=unit))
                 break
             name = ANGLE_UNITS[unit][0]
             if not unit_at[1]:
@@ -193,34 +200,32 @@ def parse_gsi(text: str) -> GsiFile:
                 out.unit = name
             elif name != unit_at[1]:
                 out.problems.append(_problem(
-                    n, token, "mixed_units", f"the angles are in {UNIT_NAMES[name]}, line "
-                    f"{unit_at[0]} has {UNIT_NAMES[unit_at[1]]}: one unit per file",
+                    n, token, "mixed_units",
+                    msg("gsi.mixed_units", unit=msg(f"gsi.unit_name.{name}"), first=unit_at[0],
+                        first_unit=msg(f"gsi.unit_name.{unit_at[1]}")),
                     unit=name, first_unit=unit_at[1], first=unit_at[0]))
                 break
             try:
                 value = _angle(token[7:], unit)
             except ValueError as exc:
-                out.problems.append(_problem(n, token, "bad_angle", f"not an angle: {exc}",
+                out.problems.append(_problem(n, token, "bad_angle",
+                                             msg("gsi.bad_angle", reason=message_of(exc)),
                                              reason=str(exc)))
                 break
             if token[6] == "-" or value > 360.0:  # the full circle in every unit
-                hint = " (V set to elevation angles? zenith angles are needed)" \
-                    if wi == WI_V else ""
                 out.problems.append(_problem(n, token, "range",
-                                             f"not a circle reading of 0 … 360°{hint}"))
+                                             msg("gsi.range_v" if wi == WI_V else "gsi.range")))
                 break
             values[wi] = value % 360.0
         else:
             v = values[WI_V]
             if v == 0.0 or v == 180.0:
-                out.problems.append(_problem(n, words[WI_V], "vertical",
-                                             "V points to the zenith or the nadir"))
+                out.problems.append(_problem(n, words[WI_V], "vertical", msg("gsi.vertical")))
                 continue
             name = words[WI_POINT][7:].lstrip("0") or "0"
             out.readings.append(Reading(n, name, values[WI_HZ], v))
     if not out.problems and not out.readings:
-        out.problems.append(_problem(0, "", "no_sightings",
-                                     "the file has no sightings (blocks with WI 21 and 22)"))
+        out.problems.append(_problem(0, "", "no_sightings", msg("gsi.no_sightings")))
     return out
 
 
@@ -342,17 +347,18 @@ def station_directions(directions: list[Direction], station: str, ref: str | Non
     and keeps its row — unless it is named as a station (L, R).
     """
     if station not in OTHER_STATION:
-        raise ValueError(f"station must be L or R, not {station!r}")
+        raise ValueError(msg("gsi.station", station=station))
     ref = OTHER_STATION[station] if ref is None or not str(ref).strip() else str(ref).strip()
     by_name = {d.point: d for d in directions}
     if ref not in by_name:
         names = ", ".join(by_name) or "none"
-        raise GsiError(_problem(0, "", "no_ref", f"no sighting of the reference point {ref!r} "
-                                f"(the file's points: {names}); name it with --ref",
+        raise GsiError(_problem(0, "", "no_ref",
+                                msg("gsi.no_ref", ref=ref,
+                                    points=", ".join(by_name) or msg("gsi.no_points")),
                                 ref=ref, points=names), source)
     a_ref = BASE_FRAME_REF[station] if ref_azimuth is None else float(ref_azimuth)
     if not math.isfinite(a_ref):
-        raise ValueError("the reference azimuth must be finite")
+        raise ValueError(msg("gsi.ref_azimuth"))
     hz_ref = by_name[ref].hz
     skip = {"L", "R"} | ({ref} if ref_azimuth is None else set())
     return [StationDirection(d.point, wrap360(d.hz - hz_ref + a_ref), 90.0 - d.zenith, d)

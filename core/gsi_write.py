@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from .angles import wrap360
 from .fieldbook import Settings, parse_cell
 from .gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
+from .messages import msg
 
 _DIGIT = {name: digit for digit, (name, _, _) in ANGLE_UNITS.items()}
 
@@ -40,7 +41,7 @@ def angle_word(wi: str, deg: float, unit: str, gsi16: bool = False) -> str:
 def point_word(block: int, name: str, gsi16: bool = False) -> str:
     width = 16 if gsi16 else 8
     if len(name) > width:
-        raise ValueError(f"point name {name!r} is longer than {width} characters")
+        raise ValueError(msg("gsi.name_long", name=name, width=width))
     return f"11{block % 10000:04d}+{name.rjust(width, '0')}"
 
 

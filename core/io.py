@@ -39,6 +39,7 @@ from .limits import (
     read_limited,
     regular_file,
 )
+from .messages import message_of, msg
 from .plate import apply_plate_lines, plate_key, plate_lines
 from .project_file import (  # noqa: F401 — the project file is part of io's public face
     PROJECT_FORMAT,
@@ -88,14 +89,14 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
         if k is None:
             continue
         if k in where:
-            what = "the point name" if k[0] == "point" else \
-                f"{_FIELD_NAMES[k[0]]} of station {k[1]}"
-            raise FieldBookError(f"columns {printable(names[where[k]])!r} and {printable(name)!r}"
-                                 f" are both {what}: keep one", source=source)
+            what = msg("read.the_point_name") if k[0] == "point" else \
+                msg("read.field_of_station", field=_FIELD_NAMES[k[0]], station=k[1])
+            raise FieldBookError(msg("read.columns_twice", first=printable(names[where[k]]),
+                                     second=printable(name), what=what), source=source)
         where[k] = j
     if ("point", "") not in where:
         shown = printable(", ".join(names))
-        raise FieldBookError(f"no 'point' column (columns are {shown})", source=source)
+        raise FieldBookError(msg("read.no_point_column", columns=shown), source=source)
 
     def column(j: int) -> list:
         return raw.iloc[:, j].tolist()
@@ -111,7 +112,8 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
             missing = []  # pixel coordinates stand instead of x, z (§9)
         if missing:
             names_ = ", ".join(f"{m if m != 'lam' else 'lambda'}_{st}" for m in missing)
-            raise FieldBookError(f"station {st} has no column {names_}", source=source)
+            raise FieldBookError(msg("read.station_columns", station=st, columns=names_),
+                                 source=source)
         texts = {c: [v if type(v) is str else _cell_text(v) for v in column(cols[c])]
                  for c in (*TEXT_COLUMNS[1:], *PIXEL_COLUMNS) if c in cols}
         # A point the other station saw but this one did not is an empty row here, not an error.
@@ -128,14 +130,14 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
                 t["use"] = [_USE.get(v) if type(v) is str and v in _USE else parse_use(v)
                             for v in _kept(column(cols["use"]), subset)]
             except ValueError as exc:
-                raise FieldBookError(f"column use_{st}: {exc}", source=source) from None
+                raise FieldBookError(msg("read.use_column", station=st, reason=message_of(exc)),
+                                     source=source) from None
         stations[st] = t
         if lines is not None:
             source_lines[st] = [lines[i] for i in keep]
     coords = _coordinates(raw, point, lines)
     if not stations and not len(coords.table):
-        raise FieldBookError("no station columns (lambda_L, beta_L, x_L, z_L or the same with _R)",
-                             source=source)
+        raise FieldBookError(msg("read.no_stations"), source=source)
     fb = FieldBook(stations, {s: DEFAULT_FOCAL for s in stations}, Settings(), {},
                    source_lines=source_lines, objects=coords)
     _apply_meta(fb, meta_lines or {}, source)
@@ -151,8 +153,8 @@ def _coordinates(raw: pd.DataFrame, point: list, lines) -> objects_keys.ObjectBo
         if c is None:
             continue
         if c in cols:
-            raise FieldBookError(f"columns {printable(raw.columns[cols[c]])!r} and "
-                                 f"{printable(name)!r} are both {c}: keep one")
+            raise FieldBookError(msg("read.columns_twice", first=printable(raw.columns[cols[c]]),
+                                     second=printable(name), what=c))
         cols[c] = j
     book = objects_keys.ObjectBook()
     if not cols:
@@ -186,10 +188,10 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str):
             elif (name := objects_keys.canonical_key(k)) is not None:  # §10, checked later
                 fb.objects.keys[name] = str(value).strip()
         except _Invalid as exc:
-            raise FieldBookError(f"header line {printable(key)!r}: {quote(value)}: {exc}",
-                                 source=source) from None
+            raise FieldBookError(msg("read.header_invalid", key=printable(key), value=quote(value),
+                                     reason=message_of(exc)), source=source) from None
         except ValueError:
-            raise FieldBookError(f"header line {printable(key)!r}: {quote(value)} is not valid",
+            raise FieldBookError(msg("read.header_value", key=printable(key), value=quote(value)),
                                  source=source) from None
 
 
@@ -227,23 +229,22 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
         elif h:
             station_key = objects_keys.canonical_key(h.group(1))
             if station_key in key_lines:  # a station given twice: which one is meant?
-                raise FieldBookError(f"line {number}: {station_key} is given twice (also "
-                                     f"on line {key_lines[station_key]})", source=source)
+                raise FieldBookError(msg("read.key_twice", line=number, key=station_key,
+                                         first=key_lines[station_key]), source=source)
             if station_key:
                 key_lines[station_key] = number
             meta[h.group(1)] = h.group(2)
         pos = m.end() if m else len(text)
     body = text[pos:]
     if not body.strip():
-        raise FieldBookError("the file has no table", source=source)
+        raise FieldBookError(msg("read.no_table"), source=source)
     first = _LINE_BREAK.split(body, maxsplit=1)[0]
     sep = max((";", "\t", ","), key=first.count)
     try:
         reader = csv.reader(_io.StringIO(body, newline=""), delimiter=sep)
         rows = list(itertools.islice(reader, MAX_ROWS + 2))
         if len(rows) > MAX_ROWS + 1:
-            raise FieldBookError(f"the table has more than {MAX_ROWS} rows, the most a "
-                                 "field book may have", source=source)
+            raise FieldBookError(msg("limit.rows", limit=MAX_ROWS), source=source)
         if reader.line_num == len(rows):  # a row a line: the usual case
             lines = list(range(number + 1, number + 1 + len(rows)))
         else:  # a quoted cell spans lines: read again, noting where each row starts
@@ -253,21 +254,20 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
                 lines.append(number + last + 1)
                 last = reader.line_num
     except csv.Error as exc:
-        raise FieldBookError(f"not a CSV table: {exc}", source=source) from None
+        raise FieldBookError(msg("read.not_csv", reason=str(exc)), source=source) from None
     if rows and len(rows[-1]) and "\n" in rows[-1][-1] and not body.rstrip().endswith('"'):
-        raise FieldBookError(f"line {lines[-1]}: a quoted cell is not closed", source=source)
+        raise FieldBookError(msg("read.unclosed", line=lines[-1]), source=source)
     head = [h.strip() for h in rows[0]]
     width = len(head)
     if width > MAX_COLUMNS:
-        raise FieldBookError(f"the table has {width} columns, more than the {MAX_COLUMNS} a "
-                             "field book may have", source=source)
+        raise FieldBookError(msg("limit.columns", n=width, limit=MAX_COLUMNS), source=source)
     data, numbers = [], []
     for n, r in zip(lines[1:], rows[1:], strict=True):
         if not "".join(r).strip():
             continue
         if len(r) > width and any(c.strip() for c in r[width:]):
-            raise FieldBookError(f"line {n} has {len(r)} cells, the header has {width}"
-                                 f" (a decimal comma in a ',' separated file?)", source=source)
+            raise FieldBookError(msg("read.row_width", line=n, n=len(r), width=width),
+                                 source=source)
         data.append((r + [""] * (width - len(r)))[:width] if len(r) != width else r)
         numbers.append(n)
     raw = pd.DataFrame(data, columns=head, dtype=object) if data else \
@@ -287,8 +287,8 @@ def _sheet_rows(ws, path: Path) -> list[tuple[int, tuple]]:
     out, blank = [], None
     for n, row in enumerate(ws.iter_rows(max_col=MAX_COLUMNS, values_only=True), start=1):
         if n > MAX_ROWS + 1:
-            raise FieldBookError(f"the sheet {ws.title!r} has more than {MAX_ROWS} rows, the most"
-                                 " a field book may have", source=str(path))
+            raise FieldBookError(msg("limit.sheet_rows", sheet=ws.title, limit=MAX_ROWS),
+                                 source=str(path))
         if row is blank:  # openpyxl gives one tuple for every missing row: skip it at once
             continue
         if row.count(None) == len(row):
@@ -308,13 +308,13 @@ def read_xlsx(path) -> FieldBook:
     try:
         wb = load_workbook(path, read_only=True, data_only=True)
     except Exception as exc:  # openpyxl raises many kinds for a broken file
-        raise FieldBookError(f"not an XLSX workbook ({type(exc).__name__})",
+        raise FieldBookError(msg("read.not_xlsx", kind=type(exc).__name__),
                              source=str(path)) from None
     try:
         names = wb.sheetnames
         table_name = next((n for n in names if n.lower() != "project"), None)
         if table_name is None:
-            raise FieldBookError("the workbook has no table sheet", source=str(path))
+            raise FieldBookError(msg("read.no_sheet"), source=str(path))
         try:
             rows = _sheet_rows(wb[table_name], path)
             meta_rows = [nr for n in names if n.lower() == "project"
@@ -322,12 +322,12 @@ def read_xlsx(path) -> FieldBook:
         except FieldBookError:
             raise
         except Exception as exc:  # a broken sheet inside a good zip
-            raise FieldBookError(f"not an XLSX workbook ({type(exc).__name__})",
+            raise FieldBookError(msg("read.not_xlsx", kind=type(exc).__name__),
                                  source=str(path)) from None
     finally:
         wb.close()
     if not rows:
-        raise FieldBookError("the table sheet is empty", source=str(path))
+        raise FieldBookError(msg("read.empty_sheet"), source=str(path))
     head_row = rows[0][1]
     width = max((j + 1 for j, v in enumerate(head_row) if _cell_text(v).strip()), default=0)
     head = [_cell_text(c).strip() for c in head_row[:width]]
@@ -395,7 +395,7 @@ def load(path) -> FieldBook:
     and at most ``MAX_INPUT_BYTES``."""
     p = Path(path)
     if not p.exists():
-        raise FieldBookError("no such file", source=str(p))
+        raise FieldBookError(msg("read.no_file"), source=str(p))
     suffix = p.suffix.lower()
     if suffix in (PROJECT_SUFFIX, ".json"):
         return read_project(p)
@@ -403,5 +403,5 @@ def load(path) -> FieldBook:
         return read_xlsx(p)
     if suffix in (".csv", ".txt", ".tsv"):
         return read_csv(p)
-    raise FieldBookError(f"unknown kind of file {printable(suffix)!r} (use .csv, .xlsx or "
-                         f"{PROJECT_SUFFIX})", source=str(p))
+    raise FieldBookError(msg("read.suffix", suffix=printable(suffix), project=PROJECT_SUFFIX),
+                         source=str(p))

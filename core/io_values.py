@@ -9,6 +9,7 @@ from typing import Any
 
 from .fieldbook import Settings, parse_use
 from .limits import FOCAL_MAX
+from .messages import msg
 
 _SETTING_KEYS = {f.name for f in fields(Settings)}
 
@@ -59,5 +60,5 @@ def focal_value(value) -> float:
         raise ValueError(value)
     f = float(str(value).strip().replace(",", "."))
     if not (math.isfinite(f) and 0 < f <= FOCAL_MAX):
-        raise _Invalid(f"the focal length must be a positive number of mm, at most {FOCAL_MAX:g}")
+        raise _Invalid(msg("read.focal", limit=FOCAL_MAX))
     return f

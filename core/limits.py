@@ -13,6 +13,7 @@ import zipfile
 from pathlib import Path
 
 from .errors import FieldBookError
+from .messages import Msg, msg
 
 #: Bounds on what a file may make the program do (hostile or broken files must not eat memory).
 MAX_INPUT_BYTES = 64 * 1024 * 1024  # a CSV or project (100 000 points, two stations: 11 MB)
@@ -29,32 +30,33 @@ def read_limited(path: str | os.PathLike, limit: int | None = None) -> bytes:
     try:
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
     except FileNotFoundError:
-        raise FieldBookError("no such file", source=str(path)) from None
+        raise FieldBookError(msg("read.no_file"), source=str(path)) from None
     except OSError as exc:
-        raise FieldBookError(f"cannot read: {exc.strerror or exc}", source=str(path)) from None
+        raise FieldBookError(msg("read.cannot", reason=str(exc.strerror or exc)),
+                             source=str(path)) from None
     with os.fdopen(fd, "rb") as fh:
         info = os.fstat(fh.fileno())
         if stat.S_ISDIR(info.st_mode):
-            raise FieldBookError("this is a folder, not a file", source=str(path))
+            raise FieldBookError(msg("read.folder"), source=str(path))
         if not stat.S_ISREG(info.st_mode):
-            raise FieldBookError("not a regular file (a device or a pipe?): refused",
+            raise FieldBookError(msg("read.not_regular"),
                                  source=str(path))
         if info.st_size > limit:
-            raise FieldBookError(f"the file has {_mib(info.st_size)}, more than the "
-                                 f"{_mib(limit)} a field book may have",
-                                 source=str(path))
+            raise FieldBookError(msg("limit.file_size", size=_mib(info.st_size),
+                                     limit=_mib(limit)), source=str(path))
         try:
             data = fh.read(limit + 1)
         except OSError as exc:
-            raise FieldBookError(f"cannot read: {exc.strerror or exc}", source=str(path)) from None
+            raise FieldBookError(msg("read.cannot", reason=str(exc.strerror or exc)),
+                             source=str(path)) from None
     if len(data) > limit:
-        raise FieldBookError(f"the file has more than the {_mib(limit)} a field book may have",
+        raise FieldBookError(msg("limit.file_more", limit=_mib(limit)),
                              source=str(path))
     return data
 
 
-def _mib(n: int) -> str:
-    return f"{n / 1024 / 1024:.0f} MiB" if n >= 1024 * 1024 else f"{n} bytes"
+def _mib(n: int) -> Msg:
+    return msg("limit.mib", n=n / 1024 / 1024) if n >= 1024 * 1024 else msg("limit.bytes", n=n)
 
 
 def check_workbook(path: Path) -> None:
@@ -65,11 +67,11 @@ def check_workbook(path: Path) -> None:
         with zipfile.ZipFile(path) as z:
             parts = z.infolist()
     except (zipfile.BadZipFile, OSError, ValueError, EOFError):
-        raise FieldBookError("not an XLSX workbook (not a zip archive)", source=str(path)) from None
+        raise FieldBookError(msg("read.not_zip"), source=str(path)) from None
     total = sum(p.file_size for p in parts)
     if total > MAX_XLSX_INFLATED:
-        raise FieldBookError(f"the workbook unpacks to {_mib(total)}, more than the "
-                             f"{_mib(MAX_XLSX_INFLATED)} a field book may have",
+        raise FieldBookError(msg("limit.workbook", size=_mib(total),
+                                 limit=_mib(MAX_XLSX_INFLATED)),
                              source=str(path))
 
 
@@ -78,15 +80,16 @@ def regular_file(path: Path) -> None:
     try:
         info = os.stat(path)
     except FileNotFoundError:
-        raise FieldBookError("no such file", source=str(path)) from None
+        raise FieldBookError(msg("read.no_file"), source=str(path)) from None
     except OSError as exc:
-        raise FieldBookError(f"cannot read: {exc.strerror or exc}", source=str(path)) from None
+        raise FieldBookError(msg("read.cannot", reason=str(exc.strerror or exc)),
+                             source=str(path)) from None
     if not stat.S_ISREG(info.st_mode):
-        raise FieldBookError("not a regular file (a device or a pipe?): refused",
+        raise FieldBookError(msg("read.not_regular"),
                              source=str(path))
     if info.st_size > MAX_INPUT_BYTES:
-        raise FieldBookError(f"the file has {_mib(info.st_size)}, more than the "
-                             f"{_mib(MAX_INPUT_BYTES)} a field book may have",
+        raise FieldBookError(msg("limit.file_size", size=_mib(info.st_size),
+                                 limit=_mib(MAX_INPUT_BYTES)),
                              source=str(path))
 
 

@@ -19,6 +19,7 @@ from . import intersect as ix
 from .errors import Problem
 from .fieldbook import parse_number
 from .geometry import rotation
+from .messages import msg
 from .stations import Stations, directions_from, parse_coordinates, parse_stations
 from .vocab import RHO, STATIONS
 from .vocab import is_blank as _blank
@@ -54,9 +55,7 @@ def prepare(fb) -> Prepared:
     if coords and stations is None and not problems:
         first = next(iter(coords))
         problems.append(Problem("", -1, first, "E", "",
-                                f"{len(coords)} points have coordinates E, N, H (the first is "
-                                f"{first!r}) but the stations are not given: give station_L and "
-                                "station_R (E N H), or base_length and base_azimuth"))
+                                msg("objects.no_stations", n=len(coords), first=first)))
     tables: dict[str, pd.DataFrame] = {}
     computed: dict[str, dict[int, tuple[float, float]]] = {}
     new_rows: dict[str, set[int]] = {}
@@ -82,14 +81,10 @@ def prepare(fb) -> Prepared:
                 other = "R" if st == "L" else "L"
                 if name not in names.get(other, ()):
                     problems.append(Problem(st, i, name, "lam", "",
-                                            f"point {name!r} has no λ, β and is on image {st} "
-                                            "only: it is neither a control point nor can it be "
-                                            "intersected"))
+                                            msg("objects.one_image", point=name, station=st)))
                 elif stations is None and not key_trouble:
                     problems.append(Problem(st, i, name, "lam", "",
-                                            f"point {name!r} has no λ, β: a new point is "
-                                            "intersected only when the stations are given "
-                                            "(station_L and station_R, or base_length)"))
+                                            msg("objects.new_needs_stations", point=name)))
         if fill and stations is not None:  # (fill is only made with stations)
             table = table.copy()
             rows = list(fill)
@@ -192,9 +187,9 @@ def object_points(fb, solution, observations=None, prep: Prepared | None = None,
            or not solution.images[st].success]
     st_ = prep.stations
     if bad:
-        msg = f"image {bad[0]} is not oriented: no object points"
-        cols["status"][:], cols["message"][:] = "not oriented", msg
-        return ObjectResult(st_, pd.DataFrame(cols), msg, prep.computed, prep.new_rows)
+        said = msg("objects.not_oriented", station=bad[0])
+        cols["status"][:], cols["message"][:] = "not oriented", said
+        return ObjectResult(st_, pd.DataFrame(cols), said, prep.computed, prep.new_rows)
     img = solution.images
     theta = {st: _angles(img[st], solution.frame, solution.base_azimuth) for st in STATIONS}
     m = {st: rotation(*theta[st]) for st in STATIONS}
@@ -240,13 +235,12 @@ def _message(name: str, status: int, gamma: float) -> str:
     if status == ix.OK:
         return ""
     if status == ix.PARALLEL:
-        return (f"point {name!r}: the rays are nearly parallel (intersection angle "
-                f"{gamma:.2f}° < {ix.MIN_ANGLE_DEG}°): no coordinates")
+        return msg("objects.parallel", point=name, gamma=float(gamma), limit=ix.MIN_ANGLE_DEG)
     if status == ix.BEHIND:
-        return f"point {name!r}: the rays meet behind a camera: check its x, z on both images"
+        return msg("objects.behind", point=name)
     if status == ix.NOT_FINITE:
-        return f"point {name!r}: the intersection is not determined"
-    return f"point {name!r}: the intersection did not converge"
+        return msg("objects.not_determined", point=name)
+    return msg("objects.not_converged", point=name)
 
 
 def _theodolite(cols, names, seen, has_dir, st_: Stations):

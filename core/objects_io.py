@@ -13,6 +13,7 @@ from pathlib import Path
 
 from . import atomic
 from .errors import PhotoTheoError
+from .messages import message_of, msg
 from .vocab import STATIONS
 
 CSV_COLUMNS = ("point", "kind", "E", "N", "H", "sigma_E", "sigma_N", "sigma_H")
@@ -31,7 +32,7 @@ def _atomic_write(path: Path, data: bytes) -> None:
     try:
         atomic.write_bytes(path, data)
     except atomic.WriteError as exc:
-        raise ExportError(str(exc)) from None
+        raise ExportError(message_of(exc)) from None
 
 
 def _fmt(v, digits: int) -> str:
@@ -98,4 +99,4 @@ def write_points(result, path) -> None:
     elif suffix == ".dxf":
         write_dxf(result, path)
     else:
-        raise ExportError(f"{path}: the catalogue is .csv or .dxf")
+        raise ExportError(msg("write.catalogue_suffix", path=path))

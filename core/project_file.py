@@ -21,6 +21,7 @@ from .fieldbook import (
 )
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
 from .limits import read_limited
+from .messages import message_of, msg
 from .plate import plate_from_dict, plate_to_dict
 
 PROJECT_FORMAT = "phototheo-project"
@@ -46,18 +47,18 @@ def project_from_json(text: str, source: str = "") -> FieldBook:
     try:
         doc = json.loads(text)
     except json.JSONDecodeError as exc:
-        raise FieldBookError(f"not a project file: {exc.msg} at line {exc.lineno}",
+        raise FieldBookError(msg("project.not_json", reason=exc.msg, line=exc.lineno),
                              source=source) from None
     except RecursionError:
-        raise FieldBookError("not a project file: nested too deeply", source=source) from None
+        raise FieldBookError(msg("project.too_deep"), source=source) from None
     except ValueError as exc:  # e.g. an integer of 5000 digits (Python refuses > 4300)
-        raise FieldBookError(f"not a project file: {exc}".split(";")[0], source=source) from None
+        raise FieldBookError(msg("project.not_json_value", reason=str(exc).split(";")[0]),
+                             source=source) from None
     if not isinstance(doc, dict) or doc.get("format") != PROJECT_FORMAT:
-        raise FieldBookError(f"not a project file (format is not {PROJECT_FORMAT!r})",
-                             source=source)
+        raise FieldBookError(msg("project.format", format=PROJECT_FORMAT), source=source)
     if doc.get("version") not in READABLE_VERSIONS:
-        raise FieldBookError(f"project version {doc.get('version')!r} is not known to this "
-                             f"program (it reads version {PROJECT_VERSION})", source=source)
+        raise FieldBookError(msg("project.version", version=doc.get("version"),
+                                 known=PROJECT_VERSION), source=source)
     part = "settings"
     try:
         known = {}
@@ -89,9 +90,10 @@ def project_from_json(text: str, source: str = "") -> FieldBook:
         part = "objects"
         objects = objects_keys.ObjectBook.from_dict(doc.get("objects", {}))
     except _Invalid as exc:
-        raise FieldBookError(f"broken project file: {part}: {exc}", source=source) from None
+        raise FieldBookError(msg("project.invalid", part=part, reason=message_of(exc)),
+                             source=source) from None
     except (TypeError, ValueError, AttributeError, KeyError, RecursionError, OverflowError):
-        raise FieldBookError(f"broken project file: {part} is not valid", source=source) from None
+        raise FieldBookError(msg("project.broken", part=part), source=source) from None
     return FieldBook(stations, focal, settings, meta, set(known), plates=plates, objects=objects)
 
 
@@ -106,7 +108,7 @@ def read_project(path) -> FieldBook:
     try:
         text = read_limited(path).decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise FieldBookError(f"cannot read: not UTF-8 text ({exc.reason} at byte {exc.start})",
+        raise FieldBookError(msg("read.not_utf8", reason=exc.reason, start=exc.start),
                              source=str(path)) from None
     return project_from_json(text, str(path))
 

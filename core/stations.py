@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 
 from .errors import Problem, quote
+from .messages import message_of, msg
 from .vocab import STATIONS
 
 EARTH_RADIUS = 6_371_000.0  # m
@@ -98,10 +99,10 @@ def _text(v) -> str:
 def _number(text) -> float:
     t = str(text).strip().replace("\u2212", "-").replace(",", ".")
     if not _NUMBER.match(t):
-        raise ValueError(f"{quote(text)} is not a number")
+        raise ValueError(msg("stations.not_number", text=quote(text)))
     value = float(t)
     if not math.isfinite(value):
-        raise ValueError(f"{quote(text)} is not a finite number")
+        raise ValueError(msg("stations.not_finite", text=quote(text)))
     return value
 
 
@@ -153,15 +154,15 @@ def parse_stations(keys: dict, base_azimuth: float | None) -> tuple[Stations | N
         else:
             text = given["curvature"]
             problems.append(_key_problem("curvature", text,
-                                         f"curvature is on or off, not {quote(text)}"))
+                                         msg("stations.curvature", text=quote(text))))
     if "refraction_k" in given:
         try:
             k = _number(given["refraction_k"])
             if not -1.0 <= k <= 1.0:
-                raise ValueError(f"the coefficient of refraction {quote(given['refraction_k'])} "
-                                 "is not between −1 and 1 (0.13 is usual)")
+                raise ValueError(msg("stations.refraction", text=quote(given["refraction_k"])))
         except ValueError as exc:
-            problems.append(_key_problem("refraction_k", given["refraction_k"], str(exc)))
+            problems.append(_key_problem("refraction_k", given["refraction_k"],
+                                            message_of(exc)))
     pos: dict[str, np.ndarray | None] = {}
     for st in STATIONS:
         key = f"station_{st}"
@@ -170,39 +171,35 @@ def parse_stations(keys: dict, base_azimuth: float | None) -> tuple[Stations | N
         parts = re.split(r"[\s;]+", given[key])
         try:
             if len(parts) == 2:
-                raise ValueError(f"station {st} gives E N without H: write {key}: E N H (m)")
+                raise ValueError(msg("stations.no_h", station=st, key=key))
             if len(parts) != 3:
-                raise ValueError(f"station {st} needs three numbers E N H (m), "
-                                 f"not {quote(given[key])}")
+                raise ValueError(msg("stations.three", station=st, text=quote(given[key])))
             pos[st] = np.array([_number(p) for p in parts])
         except ValueError as exc:
-            problems.append(_key_problem(key, given[key], str(exc)))
+            problems.append(_key_problem(key, given[key], message_of(exc)))
             pos[st] = None
     if "base_length" in given:
         if "station_R" in given:
             problems.append(_key_problem("base_length", given["base_length"],
-                                         "station R is given twice: by station_R and by "
-                                         "base_length (give one of them)"))
+                                         msg("stations.r_twice")))
             return None, problems
         try:
             b = _number(given["base_length"])
             if not b > 0:
-                raise ValueError(f"the base length must be positive, "
-                                 f"not {quote(given['base_length'])}")
+                raise ValueError(msg("stations.base_positive", text=quote(given["base_length"])))
         except ValueError as exc:
-            problems.append(_key_problem("base_length", given["base_length"], str(exc)))
+            problems.append(_key_problem("base_length", given["base_length"], message_of(exc)))
             return None, problems
         dh = 0.0
         if "base_dh" in given:
             try:
                 dh = _number(given["base_dh"])
             except ValueError as exc:
-                problems.append(_key_problem("base_dh", given["base_dh"], str(exc)))
+                problems.append(_key_problem("base_dh", given["base_dh"], message_of(exc)))
                 return None, problems
         if base_azimuth is None:
             problems.append(_key_problem("base_length", given["base_length"],
-                                         "base_length needs base_azimuth (the direction angle "
-                                         "of the base from L to R)"))
+                                         msg("stations.needs_azimuth")))
             return None, problems
         left = pos.get("L", np.zeros(3))
         if left is None:
@@ -212,23 +209,19 @@ def parse_stations(keys: dict, base_azimuth: float | None) -> tuple[Stations | N
         pos["L"] = left
     elif "base_dh" in given:
         problems.append(_key_problem("base_dh", given["base_dh"],
-                                     "base_dh needs base_length (and base_azimuth)"))
+                                     msg("stations.dh_needs_length")))
     if not pos:
         return None, problems
     for st, other in zip(STATIONS, STATIONS[::-1], strict=True):
         if st in pos and other not in pos:
             problems.append(_key_problem(f"station_{other}", "",
-                                         f"station {other} is not given (station {st} is): give "
-                                         f"station_{other}: E N H, or base_length and "
-                                         "base_azimuth"))
+                                         msg("stations.missing", other=other, station=st)))
             return None, problems
     if pos["L"] is None or pos["R"] is None or problems:
         return None, problems
     if np.linalg.norm(pos["R"][:2] - pos["L"][:2]) < 1e-6:
         key = "station_R" if "station_R" in given else "base_length"
-        problems.append(_key_problem(key, given.get(key, ""),
-                                     "the stations L and R stand on the same spot: "
-                                     "the base has no length"))
+        problems.append(_key_problem(key, given.get(key, ""), msg("stations.same_spot")))
         return None, problems
     return Stations(pos["L"], pos["R"], curvature, k), problems
 
@@ -246,11 +239,11 @@ def parse_coordinates(table: pd.DataFrame, lines=None):
             continue
         name = texts["point"]
         if not name:
-            problems.append(Problem("", i, "", "point", "", "the point has no name", line(i)))
+            problems.append(Problem("", i, "", "point", "", msg("objects.no_name"), line(i)))
             continue
         if name in seen:
             problems.append(Problem("", i, name, "point", name,
-                                    f"point {name!r} has coordinates twice", line(i)))
+                                    msg("objects.coordinates_twice", point=name), line(i)))
             continue
         seen[name] = i
         values = []
@@ -258,11 +251,10 @@ def parse_coordinates(table: pd.DataFrame, lines=None):
             try:
                 if not texts[c]:
                     given = " ".join(k for k in COORDINATES if texts[k])
-                    raise ValueError(f"{c} is empty: a control point by coordinates needs E, N "
-                                     f"and H (m), this one gives {given}")
+                    raise ValueError(msg("objects.coordinate_empty", column=c, given=given))
                 values.append(_number(texts[c]))
             except ValueError as exc:
-                problems.append(Problem("", i, name, c, texts[c], str(exc), line(i)))
+                problems.append(Problem("", i, name, c, texts[c], message_of(exc), line(i)))
         if len(values) == 3:
             coords[name] = np.array(values)
     return coords, problems
