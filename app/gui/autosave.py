@@ -15,6 +15,9 @@ import time
 
 from PySide6.QtCore import QCoreApplication
 
+from app.i18n import current_language
+from core.messages import message_of, render
+
 from .background import _Task, pool
 
 
@@ -70,7 +73,7 @@ class BackgroundAutosave:
         self.task = None
         self.window.status.setText(
             QCoreApplication.translate("MainWindow", "Autosave failed: %1").replace(
-                "%1", str(exc)))
+                "%1", render(message_of(exc), current_language())))
 
     def wait(self, msecs: int = 10000) -> None:
         """Let a serialisation under way finish (closing, tests)."""

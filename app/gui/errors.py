@@ -8,12 +8,15 @@ import traceback
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QMessageBox
 
+from app.i18n import current_language
 from core.errors import FieldBookError, PhotoTheoError
+from core.messages import message_of, render
 
 
 def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
     """A PhotoTheoError as a warning box titled by what failed."""
-    text = exc.one_line() if isinstance(exc, FieldBookError) else str(exc)
+    lang = current_language()  # the core's message in the window's language
+    text = exc.one_line(lang) if isinstance(exc, FieldBookError) else render(message_of(exc), lang)
     box = QMessageBox(
         QMessageBox.Icon.Warning,
         title or QCoreApplication.translate("errors", "PhotoTheo"),
@@ -23,7 +26,8 @@ def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
     )
     problems = getattr(exc, "problems", None)
     if problems:
-        box.setDetailedText("\n".join(str(p) for p in problems[:200]))
+        box.setDetailedText("\n".join(p.render(lang) if hasattr(p, "render") else str(p)
+                                      for p in problems[:200]))
     box.exec()
 
 

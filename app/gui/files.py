@@ -12,10 +12,12 @@ from pathlib import Path
 from PySide6.QtCore import QCoreApplication, QTimer
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
+from app.i18n import current_language
 from app.model import DEFAULTS, PROJECT_SUFFIX, normalised
 from core import atomic
 from core.errors import PhotoTheoError
 from core.fieldbook import FieldBook, Settings, empty_table
+from core.messages import message_of, render
 
 from .autosave import BackgroundAutosave
 from .background import Cancelled, read_long
@@ -189,7 +191,8 @@ class FileActions:
                 "Could not save %1: %2.\n\nThe previous file is intact; "
                 "the changes are not saved yet.",
             )
-            error = PhotoTheoError(text.replace("%1", exc.path).replace("%2", exc.reason))
+            error = PhotoTheoError(text.replace("%1", exc.path).replace(
+                "%2", render(exc.reason, current_language())))
             known_error(self, error, QCoreApplication.translate("MainWindow", "Cannot save"))
             return False
         except PhotoTheoError as exc:
@@ -271,7 +274,7 @@ class FileActions:
         except (OSError, PhotoTheoError) as exc:
             self.status.setText(
                 QCoreApplication.translate("MainWindow", "Autosave failed: %1").replace(
-                    "%1", str(exc)
+                    "%1", render(message_of(exc), current_language())
                 )
             )
             return False
