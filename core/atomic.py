@@ -19,14 +19,16 @@ import os
 import secrets
 import stat
 from pathlib import Path
+from types import TracebackType
 
 from .errors import PhotoTheoError
+from .hints import StrPath
 
 
 class WriteError(PhotoTheoError):
     """A file could not be written; the previous file (if any) is intact."""
 
-    def __init__(self, path, reason: str):
+    def __init__(self, path: StrPath, reason: str):
         self.path = os.fspath(path)
         self.reason = reason
         super().__init__(f"{self.path}: cannot write ({reason}); the previous file is intact")
@@ -41,7 +43,7 @@ def describe(exc: OSError) -> str:
     return exc.strerror or str(exc)
 
 
-def _target(path) -> Path:
+def _target(path: StrPath) -> Path:
     """Where the data really goes: through symlinks, and never over a device, FIFO or folder
     (renaming over /dev/full would replace the device node)."""
     target = Path(os.path.realpath(os.fspath(path)))
@@ -56,7 +58,7 @@ def _target(path) -> Path:
     return target
 
 
-def _write_all(fd: int, data: bytes | memoryview, path) -> None:
+def _write_all(fd: int, data: bytes | memoryview, path: StrPath) -> None:
     view = memoryview(data).cast("B")
     while view:
         n = os.write(fd, view)
@@ -82,7 +84,7 @@ def _fsync_folder(folder: Path) -> None:
 class AtomicFile:
     """A temporary file that becomes ``path`` on ``commit()`` and vanishes on ``abort()``."""
 
-    def __init__(self, path, encoding: str | None = None):
+    def __init__(self, path: StrPath, encoding: str | None = None):
         self.path = os.fspath(path)
         self.encoding = encoding
         self.target = _target(path)
@@ -140,29 +142,30 @@ class AtomicFile:
     def __enter__(self) -> AtomicFile:
         return self
 
-    def __exit__(self, etype, value, tb) -> None:
+    def __exit__(self, etype: type[BaseException] | None, value: BaseException | None,
+                 tb: TracebackType | None) -> None:
         if etype is None:
             self.commit()
         else:
             self.abort()
 
 
-def open_atomic(path, encoding: str | None = None) -> AtomicFile:
+def open_atomic(path: StrPath, encoding: str | None = None) -> AtomicFile:
     """``with open_atomic(p) as f: f.write(...)``: ``path`` is replaced when the block ends
     without an error; ``str`` is encoded with ``encoding`` (UTF-8)."""
     return AtomicFile(path, encoding)
 
 
-def write_bytes(path, data: bytes) -> None:
+def write_bytes(path: StrPath, data: bytes) -> None:
     with open_atomic(path) as f:
         f.write(data)
 
 
-def write_text(path, text: str, encoding: str = "utf-8") -> None:
+def write_text(path: StrPath, text: str, encoding: str = "utf-8") -> None:
     write_bytes(path, text.encode(encoding))
 
 
-def scratch_beside(path, suffix: str = "") -> Path:
+def scratch_beside(path: StrPath, suffix: str = "") -> Path:
     """A fresh hidden name in the real folder of ``path`` (through symlinks), for a file that a
     writer of its own (a report library) fills and ``replace_with`` then puts in place; raises
     ``WriteError`` at once when ``path`` is a device, FIFO or folder."""
@@ -170,7 +173,7 @@ def scratch_beside(path, suffix: str = "") -> Path:
     return target.with_name(f".{target.stem}.{secrets.token_hex(4)}.part{suffix}")
 
 
-def replace_with(path, finished) -> None:
+def replace_with(path: StrPath, finished: StrPath) -> None:
     """Put the finished, closed file ``finished`` (in the folder of ``path``, see
     ``scratch_beside``) in place of ``path`` as ``AtomicFile.commit`` does: its bytes fsynced,
     renamed over the target, the folder fsynced. Never over a device, FIFO or folder; on any

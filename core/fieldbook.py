@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -18,6 +19,7 @@ import pandas as pd
 from .angles import parse_angle, zenith_to_elevation
 from .errors import FieldBookError, Problem, has_unprintable, quote
 from .fastparse import parse_column
+from .hints import Cell, Column
 from .interior import InteriorResult
 from .limits import FOCAL_MAX
 from .plate import PlateSetup
@@ -98,7 +100,7 @@ _ENUM_FIELDS: dict[str, type] = {"model": Model, "frame": Frame, "angle_unit": A
                                   "vertical": Vertical}
 
 
-def _number_in(value, lo: float, hi: float) -> bool:
+def _number_in(value: object, lo: float, hi: float) -> bool:
     return (isinstance(value, (int, float)) and not isinstance(value, bool)
             and math.isfinite(value) and lo <= value <= hi)
 
@@ -145,7 +147,7 @@ class Observations:
         return len(self.point)
 
 
-def text_column(values) -> pd.Series:
+def text_column(values: Iterable[object]) -> pd.Series:
     """Typed text as an object column: pandas 3 would infer ``str`` and refuse other values."""
     return pd.Series(list(values), dtype=object)
 
@@ -158,7 +160,7 @@ def empty_table(n: int = 0) -> pd.DataFrame:
     return pd.DataFrame(data)
 
 
-def parse_number(text) -> float:
+def parse_number(text: Cell) -> float:
     """A length as typed: decimal point or comma; raises ValueError quoting the text."""
     if isinstance(text, bool):
         raise ValueError(f"{quote(text)} is not a number")
@@ -176,7 +178,7 @@ def parse_number(text) -> float:
     return value
 
 
-def parse_use(text) -> bool:
+def parse_use(text: Cell) -> bool:
     if isinstance(text, (bool, np.bool_)):
         return bool(text)
     if isinstance(text, (int, float)) and not (isinstance(text, float) and math.isnan(text)):
@@ -190,7 +192,7 @@ def parse_use(text) -> bool:
     raise ValueError(f"{quote(text)} is not yes/no")
 
 
-def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
+def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | bool:
     """The value of one typed cell; raises ValueError/AngleError with a message for the person."""
     if column == "point":
         name = "" if text is None else str(text).strip()
@@ -290,7 +292,11 @@ def plate_limit(settings: Settings, f: float) -> tuple[float, str]:
     return PLATE_LIMIT * f, "any plate (3·f)"
 
 
-def _station_observations(st, table, f, settings, lines=None):
+def _station_observations(st: str, table: pd.DataFrame, f: Cell, settings: Settings,
+                          lines: list[int] | None = None
+                          ) -> tuple[Observations | None, list[Problem]]:
+    """The rows of one station's table without problems, and the problems; ``f`` is the focal
+    length as the book gives it (None, or anything a file held: it is checked here)."""
     problems = []
     label = {"lam": "λ", "beta": "β"}
     focal_ok = (isinstance(f, (int, float)) and not isinstance(f, bool)
@@ -360,13 +366,18 @@ def _station_observations(st, table, f, settings, lines=None):
     if not focal_ok or not len(rows):
         return None, problems
     keep = {c: [parsed[c][0][i] for i in rows.tolist()] for c in COLUMNS}
-    obs = Observations(st, keep["point"], keep["lam"], keep["beta"], keep["x"], keep["z"],
-                       keep["use"], float(f), rows.astype(int))
+    # lists: Observations.__post_init__ makes them arrays
+    obs = Observations(st, keep["point"], keep["lam"], keep["beta"], keep["x"], keep["z"],  # type: ignore[arg-type]
+                       keep["use"], float(f), rows.astype(int))  # type: ignore[arg-type]
     return obs, problems
 
 
-def table_from_values(point, lam, beta, x, z, use=None, angle_fmt=None) -> pd.DataFrame:
-    """A typed table from numbers (for synthetic books and imports): angles as text."""
+def table_from_values(point: Column, lam: Column, beta: Column, x: Column, z: Column,
+                      use: Column | None = None,
+                      angle_fmt: Callable[[float], str] | None = None) -> pd.DataFrame:
+    """A typed table from numbers (for synthetic books and imports): angles as text.
+
+    point, lam, beta, x, z, use: (n,); lam, beta in degrees, x, z in mm."""
     fmt = angle_fmt or (lambda a: f"{a:.8f}")
     n = len(point)
     use = [True] * n if use is None else [bool(u) for u in use]

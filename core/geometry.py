@@ -12,6 +12,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from .hints import Theta
+
 
 def rotation(alpha: float, omega: float, kappa: float) -> np.ndarray:
     """Rows (a1 b1 c1), (a2 b2 c2), (a3 b3 c3) of (1): x axis, optical axis, z axis."""
@@ -70,7 +72,7 @@ def rotation_derivatives(alpha: float, omega: float, kappa: float) -> np.ndarray
     ])
 
 
-def project_design(theta: Sequence[float], d: np.ndarray,
+def project_design(theta: Theta, d: np.ndarray,
                    f: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """x°, z°, Y* (each (n,)) and the (2n, 3) design (rows x of all points, then z) in one pass.
 

@@ -108,7 +108,7 @@ class GsiFile:
         return list(dict.fromkeys(r.point for r in self.readings))
 
 
-def _problem(line, word, kind, message, **args) -> GsiProblem:
+def _problem(line: int, word: str, kind: str, message: str, **args: object) -> GsiProblem:
     return GsiProblem(line, word, kind, message, args)
 
 
@@ -369,7 +369,7 @@ def table_csv(rows: list[StationDirection], station: str, comment: str = "",
         lines.append("# base_azimuth: 90.0")
     lines.append(f"point,lambda_{s},beta_{s},x_{s},z_{s},faces_{s},spread_hz_{s},spread_v_{s}")
 
-    def sec(v):
+    def sec(v: float | None) -> str:
         return "" if v is None else f"{v:.1f}"
 
     for r in rows:

@@ -8,7 +8,10 @@ collimation error c and an index error i that the faces cancel.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
+
+import pandas as pd
 
 from .angles import wrap360
 from .fieldbook import Settings, parse_cell
@@ -80,14 +83,15 @@ def two_faces(point: str, hz: float, zenith: float, c_arcsec: float = 0.0,
             Sighting(point, wrap360(hz + 180.0 - dc), 360.0 - zenith + di))
 
 
-def synthetic_readings(points, lam, beta, station: str, ref_azimuth: float,
+def synthetic_readings(points: Iterable[object], lam: Iterable[float | str],
+                       beta: Iterable[float | str], station: str, ref_azimuth: float,
                        orientation: float, ref_zenith: float = 90.2, c_arcsec: float = 12.0,
                        i_arcsec: float = -8.0, one_face: tuple[str, ...] = (),
                        twice: tuple[str, ...] = ()) -> list[Sighting]:
     """A set as observed: the other station (the reference sight) first, the points in face I,
     then face II in reverse order. ``orientation`` is the direction angle of the circle's zero;
     points in ``one_face`` are read in face I only, points in ``twice`` pointed twice in face I
-    (1″ apart, as a second pointing would be)."""
+    (1″ apart, as a second pointing would be). points, lam, beta: (n,), λ and β in degrees."""
     sights = [(OTHER_STATION[station], ref_azimuth, ref_zenith)]
     sights += [(str(p), float(a), 90.0 - float(b)) for p, a, b in zip(points, lam, beta,
                                                                       strict=True)]
@@ -102,7 +106,7 @@ def synthetic_readings(points, lam, beta, station: str, ref_azimuth: float,
     return face1 + face2[::-1]
 
 
-def sample_text(table, station: str, base_azimuth: float, unit: str, gsi16: bool,
+def sample_text(table: pd.DataFrame, station: str, base_azimuth: float, unit: str, gsi16: bool,
                 orientation: float) -> str:
     """A GSI file of one station of a field book (its typed λ, β): the bundled samples."""
     settings = Settings()

@@ -18,9 +18,11 @@ subclasses; geometry that does not determine the map (marks on a line) is a resu
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .adjust import CONVERGED, NOT_CONVERGED, SINGULAR
 from .errors import PhotoTheoError
@@ -104,40 +106,41 @@ class InteriorResult:
     def n_marks(self) -> int:
         return len(self.names)
 
-    def _check(self):
+    def _check(self) -> None:
         if not self.success:
             raise InteriorError(f"the {self.model} interior orientation failed: {self.message}")
 
-    def to_mm(self, u, v):
-        """(x, z) in mm of pixel positions (u, v); arrays of any one shape."""
+    def to_mm(self, u: ArrayLike, v: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """(x, z) in mm of pixel positions (u, v); arrays of any one shape, the results too."""
         self._check()
         return _apply(self.H, u, v)
 
-    def to_px(self, x, z):
-        """(u, v) in px of plate positions (x, z) in mm: the inverse map."""
+    def to_px(self, x: ArrayLike, z: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
+        """(u, v) in px of plate positions (x, z) in mm: the inverse map (shapes as to_mm)."""
         self._check()
         return _apply(np.linalg.inv(self.H), x, z)
 
-    def jacobian(self, u, v) -> np.ndarray:
-        """∂(x, z)/∂(u, v) at (u, v): shape (n, 2, 2), rows x, z, columns u, v (mm/px)."""
+    def jacobian(self, u: ArrayLike, v: ArrayLike) -> np.ndarray:
+        """∂(x, z)/∂(u, v) at n points (u, v) of any shape: shape (n, 2, 2), rows x, z, columns
+        u, v (mm/px)."""
         self._check()
         return _jacobian(self.H, u, v)
 
-    def jacobian_px(self, x, z) -> np.ndarray:
+    def jacobian_px(self, x: ArrayLike, z: ArrayLike) -> np.ndarray:
         """∂(u, v)/∂(x, z) at plate positions (x, z): shape (n, 2, 2) (px/mm); it carries a
         covariance in mm into px: Σ_px = J Σ_mm Jᵀ."""
         self._check()
         return _jacobian(np.linalg.inv(self.H), x, z)
 
 
-def _apply(h, a, b):
+def _apply(h: np.ndarray, a: ArrayLike, b: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     w = h[2, 0] * a + h[2, 1] * b + h[2, 2]
     return (h[0, 0] * a + h[0, 1] * b + h[0, 2]) / w, (h[1, 0] * a + h[1, 1] * b + h[1, 2]) / w
 
 
-def _jacobian(h, a, b) -> np.ndarray:
+def _jacobian(h: np.ndarray, a: ArrayLike, b: ArrayLike) -> np.ndarray:
     a = np.atleast_1d(np.asarray(a, dtype=float)).ravel()
     b = np.atleast_1d(np.asarray(b, dtype=float)).ravel()
     w = h[2, 0] * a + h[2, 1] * b + h[2, 2]
@@ -151,7 +154,7 @@ def _jacobian(h, a, b) -> np.ndarray:
     return j
 
 
-def _marks(fiducials):
+def _marks(fiducials: Iterable[Fiducial]) -> tuple[list[str], np.ndarray]:
     """Names and (n, 4) arrays x, z, u, v of the measured marks; named errors for bad ones."""
     names, rows, seen = [], [], set()
     for f in fiducials:
@@ -161,7 +164,7 @@ def _marks(fiducials):
         if name in seen:
             raise DuplicateMarkError(f"fiducial mark {name!r} is measured twice")
         seen.add(name)
-        row = [float(f.x_mm), float(f.z_mm), float(f.u_px), float(f.v_px)]
+        row = [float(f.x_mm), float(f.z_mm), float(f.u_px), float(f.v_px)]  # type: ignore[arg-type]  # measured: not None
         if not all(math.isfinite(c) for c in row):
             raise InteriorError(f"fiducial mark {name!r}: a coordinate is not a finite number")
         names.append(name)
@@ -169,15 +172,15 @@ def _marks(fiducials):
     return names, np.array(rows, dtype=float).reshape(-1, 4)
 
 
-def _normaliser(a, b):
+def _normaliser(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Shift to the centroid and scale to unit RMS distance: conditions the projective fit."""
     ca, cb = a.mean(), b.mean()
     s = math.sqrt(((a - ca) ** 2 + (b - cb) ** 2).mean()) or 1.0
     return np.array([[1 / s, 0, -ca / s], [0, 1 / s, -cb / s], [0, 0, 1.0]])
 
 
-def fit_interior(model: str, fiducials=(), pixel_mm: float | None = None,
-                 principal_px=None) -> InteriorResult:
+def fit_interior(model: str, fiducials: Iterable[Fiducial] = (), pixel_mm: float | None = None,
+                 principal_px: Sequence[float] | None = None) -> InteriorResult:
     """The interior orientation ``model`` from ``fiducials`` (``Fiducial``s; unmeasured ones are
     left out) or, for ``pitch``, from ``pixel_mm`` and ``principal_px`` = (u0, v0).
 
@@ -214,7 +217,8 @@ def fit_interior(model: str, fiducials=(), pixel_mm: float | None = None,
     return _fit_projective(names, x, z, u, v, pixel_mm)
 
 
-def _fit_linear(model, names, m, pixel_mm) -> InteriorResult:
+def _fit_linear(model: str, names: list[str], m: np.ndarray,
+                pixel_mm: float | None) -> InteriorResult:
     x, z, u, v = m.T
     n = len(x)
     # Centred pixel coordinates keep the normal matrix well conditioned (u, v are thousands).
@@ -247,18 +251,19 @@ def _fit_linear(model, names, m, pixel_mm) -> InteriorResult:
     return _finish(model, h, params, names, m, PARAMETERS[model], pixel_mm)
 
 
-def _on_a_line(u, v) -> bool:
+def _on_a_line(u: np.ndarray, v: np.ndarray) -> bool:
     """Marks whose spread across their main line is below 1 % of the spread along it."""
     sv = np.linalg.svd(np.column_stack([u - u.mean(), v - v.mean()]), compute_uv=False)
     return not sv[-1] > LINE_LIMIT * sv[0]
 
 
-def _singular(a) -> bool:
+def _singular(a: np.ndarray) -> bool:
     sv = np.linalg.svd(a, compute_uv=False)
     return not (sv[-1] > 0 and sv[0] / sv[-1] < COND_LIMIT)
 
 
-def _fit_projective(names, x, z, u, v, pixel_mm) -> InteriorResult:
+def _fit_projective(names: list[str], x: np.ndarray, z: np.ndarray, u: np.ndarray, v: np.ndarray,
+                    pixel_mm: float | None) -> InteriorResult:
     tp = _normaliser(u, v)  # px → normalised
     tm = _normaliser(x, z)  # mm → normalised (a uniform scale: the least-squares solution is kept)
     un, vn = _apply(tp, u, v)
@@ -303,7 +308,8 @@ def _fit_projective(names, x, z, u, v, pixel_mm) -> InteriorResult:
     return res
 
 
-def _finish(model, h, params, names, m, u_count, pixel_mm, iterations=0) -> InteriorResult:
+def _finish(model: str, h: np.ndarray, params: np.ndarray, names: list[str], m: np.ndarray,
+            u_count: int, pixel_mm: float | None, iterations: int = 0) -> InteriorResult:
     x, z, u, v = m.T
     xc, zc = _apply(h, u, v)
     resid = np.column_stack([xc - x, zc - z]) * 1000.0

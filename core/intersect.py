@@ -13,9 +13,13 @@ one batch of 3×3 solves per iteration).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
+
+from .hints import Theta
 
 OK, NOT_CONVERGED, BEHIND, PARALLEL, NOT_FINITE = 1, 0, -3, -5, -4
 MIN_ANGLE_DEG = 0.5  # below it the rays are nearly parallel: no coordinates rather than absurd ones
@@ -28,15 +32,20 @@ def rays(m: np.ndarray, f: float, x: np.ndarray, z: np.ndarray) -> np.ndarray:
     return np.column_stack([x, np.full(len(x), float(f)), z]) @ m
 
 
-def project(m, f, s, p):
-    """Image coordinates x, z (mm) of points p (n, 3) seen from s, and the depth v1 (m)."""
+def project(m: np.ndarray, f: float, s: np.ndarray,
+            p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Image coordinates x, z (mm) of points p (n, 3) seen from s (3,) through the rotation m
+    (3, 3), and the depth v1 (m): three arrays (n,)."""
     v = (p - s) @ m.T
     with np.errstate(divide="ignore", invalid="ignore"):
         return f * v[:, 0] / v[:, 1], f * v[:, 2] / v[:, 1], v[:, 1]
 
 
-def midpoint(sl, rl, sr, rr):
-    """Midpoint of the shortest segment between the lines sl + s·rl and sr + t·rr, with s, t."""
+def midpoint(sl: np.ndarray, rl: np.ndarray, sr: np.ndarray,
+             rr: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Midpoint of the shortest segment between the lines sl + s·rl and sr + t·rr, with s, t.
+
+    sl, sr: (3,) stations; rl, rr: (n, 3) ray directions. Returns p (n, 3), s, t (n,)."""
     w0 = sl - sr
     a = (rl * rl).sum(1)
     b = (rl * rr).sum(1)
@@ -51,8 +60,8 @@ def midpoint(sl, rl, sr, rr):
     return p, s, t
 
 
-def intersection_angle(rl, rr) -> np.ndarray:
-    """Angle between the two rays at the point, degrees."""
+def intersection_angle(rl: np.ndarray, rr: np.ndarray) -> np.ndarray:
+    """Angle between the two rays rl, rr (n, 3) at the point, degrees (n,)."""
     cross = np.linalg.norm(np.cross(rl, rr), axis=1)
     return np.degrees(np.arctan2(cross, (rl * rr).sum(1)))
 
@@ -69,8 +78,11 @@ class Intersection:
     iterations: int
 
 
-def intersect(sl, ml, fl, sr, mr, fr, obs: np.ndarray) -> Intersection:
-    """Intersect points whose measured (x_L, z_L, x_R, z_R) are the rows of ``obs`` (n, 4)."""
+def intersect(sl: ArrayLike, ml: np.ndarray, fl: float, sr: ArrayLike, mr: np.ndarray, fr: float,
+              obs: ArrayLike) -> Intersection:
+    """Intersect points whose measured (x_L, z_L, x_R, z_R) are the rows of ``obs`` (n, 4).
+
+    sl, sr: (3,) projection centres (m); ml, mr: (3, 3) rotations; fl, fr: focal lengths (mm)."""
     obs = np.asarray(obs, dtype=float).reshape(-1, 4)
     n = len(obs)
     sl, sr = np.asarray(sl, float), np.asarray(sr, float)
@@ -129,7 +141,8 @@ def intersect(sl, ml, fl, sr, mr, fr, obs: np.ndarray) -> Intersection:
     return Intersection(status, p, a, resid, gamma, it)
 
 
-def _rows(m, f, s, pe, pn, ph):
+def _rows(m: np.ndarray, f: float, s: np.ndarray, pe: np.ndarray, pn: np.ndarray, ph: np.ndarray
+          ) -> tuple[np.ndarray, np.ndarray, list[np.ndarray], list[np.ndarray]]:
     """x, z and the rows ∂x/∂(E, N, H), ∂z/∂(E, N, H) as lists of three vectors."""
     de, dn, dh = pe - s[0], pn - s[1], ph - s[2]
     v0 = m[0, 0] * de + m[0, 1] * dn + m[0, 2] * dh
@@ -143,7 +156,8 @@ def _rows(m, f, s, pe, pn, ph):
     return x, z, ax, az
 
 
-def _step(rows, res):
+def _step(rows: list[list[np.ndarray]],
+          res: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The Gauss–Newton correction −(AᵀA)⁻¹Aᵀr, the symmetric 3×3 solved by its cofactors."""
     n00, n01, n02, n11, n12, n22 = (sum(r[i] * r[j] for r in rows) for i, j in
                                     ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))
@@ -156,9 +170,9 @@ def _step(rows, res):
             (c02 * g0 + c12 * g1 + c22 * g2) * inv)
 
 
-def image_design(theta, f, s, p):
-    """∂(x, z)/∂(α, ω, κ) of points p seen from s: (n, 2, 3). Uses the solver's own derivatives:
-    x = f N1/N2 does not change when the direction d = P − S is scaled."""
+def image_design(theta: Theta, f: float, s: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """∂(x, z)/∂(α, ω, κ) of points p (n, 3) seen from s (3,): (n, 2, 3). Uses the solver's own
+    derivatives: x = f N1/N2 does not change when the direction d = P − S is scaled."""
     from .geometry import project_design
 
     _, _, _, a = project_design(theta, p - s, f)
@@ -166,7 +180,8 @@ def image_design(theta, f, s, p):
     return np.stack([a[:n], a[n:]], axis=1)
 
 
-def covariances(a, sigma_xz, b=None, cov_theta=None):
+def covariances(a: np.ndarray, sigma_xz: float, b: np.ndarray | None = None,
+                cov_theta: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Σ_image = σ²(AᵀA)⁻¹ and Σ_total = G(σ² I + B Σ_θ Bᵀ)Gᵀ, G = (AᵀA)⁻¹Aᵀ (n, 3, 3) each.
 
     ``a`` (n, 4, 3) is the design by E, N, H; ``b`` (n, 4, 6) by the angles of both images and
@@ -184,7 +199,7 @@ def covariances(a, sigma_xz, b=None, cov_theta=None):
     return image, total
 
 
-def _inverse(nrm):
+def _inverse(nrm: np.ndarray) -> np.ndarray:
     """Inverses of symmetric 3×3 matrices (n, 3, 3) by cofactors; NaN where singular."""
     n00, n01, n02 = nrm[:, 0, 0], nrm[:, 0, 1], nrm[:, 0, 2]
     n11, n12, n22 = nrm[:, 1, 1], nrm[:, 1, 2], nrm[:, 2, 2]
@@ -199,8 +214,9 @@ def _inverse(nrm):
         return np.where((np.abs(det) > 0)[:, None, None], c / det[:, None, None], np.nan)
 
 
-def ellipse(cov):
-    """Plan error ellipse from Σ (n, 3, 3): semi-axes a ≥ b (m), the azimuth of a (°, [0, 180))."""
+def ellipse(cov: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Plan error ellipse from Σ (n, 3, 3): semi-axes a ≥ b (m), the azimuth of a (°, [0, 180)),
+    each (n,)."""
     ee, nn, en = cov[:, 0, 0], cov[:, 1, 1], cov[:, 0, 1]
     mean = (ee + nn) / 2.0
     rad = np.sqrt(((ee - nn) / 2.0) ** 2 + en ** 2)
@@ -210,9 +226,14 @@ def ellipse(cov):
     return a, b, (90.0 - phi) % 180.0
 
 
-def planar_intersection(sl, sr, lam_l, lam_r):
+def planar_intersection(sl: Sequence[float] | np.ndarray, sr: Sequence[float] | np.ndarray,
+                        lam_l: ArrayLike, lam_r: ArrayLike
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """E, N of the intersection of the directions λ_L, λ_R (degrees) from the stations, and the
-    horizontal distances D_L, D_R; NaN where the directions are nearly parallel or meet behind."""
+    horizontal distances D_L, D_R; NaN where the directions are nearly parallel or meet behind.
+
+    sl, sr: stations (at least E, N); lam_l, lam_r: (n,) degrees. Returns en (n, 2) and D_L, D_R
+    (n,)."""
     ul = np.column_stack([np.sin(np.radians(lam_l)), np.cos(np.radians(lam_l))])
     ur = np.column_stack([np.sin(np.radians(lam_r)), np.cos(np.radians(lam_r))])
     w = np.asarray(sr[:2], float) - np.asarray(sl[:2], float)

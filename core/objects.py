@@ -9,8 +9,9 @@ points (image coordinates only). ``object_points(fb, solution, observations)`` i
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
@@ -22,6 +23,13 @@ from .geometry import rotation
 from .stations import Stations, directions_from, parse_coordinates, parse_stations
 from .vocab import RHO, STATIONS
 from .vocab import is_blank as _blank
+
+if TYPE_CHECKING:
+    from .fieldbook import FieldBook, Observations
+    from .solver import ImageResult, Solution
+
+#: point → (x, z, λ, β) on one image (mm, degrees; λ, β NaN for a new point)
+Seen = dict[str, tuple[float, float, float, float]]
 
 STATUS_TEXT = {ix.OK: "ok", ix.NOT_CONVERGED: "not converged", ix.BEHIND: "behind",
                ix.PARALLEL: "parallel", ix.NOT_FINITE: "not finite"}
@@ -42,7 +50,7 @@ class Prepared:
     problems: list = field(default_factory=list)
 
 
-def prepare(fb) -> Prepared:
+def prepare(fb: FieldBook) -> Prepared:
     """What the stations and coordinates add to reading the station tables (never raises)."""
     objects = getattr(fb, "objects", None)
     keys = dict(objects.keys) if objects is not None else {}
@@ -122,13 +130,13 @@ class ObjectResult:
     new_rows: dict = field(default_factory=dict)  # Prepared.new_rows: x, z only, intersected
 
 
-def _angles(result, frame: str, base_azimuth: float):
-    """α, ω, κ (radians) of an image in the object frame (base-frame α turned back)."""
+def _angles(result: ImageResult, frame: str, base_azimuth: float) -> np.ndarray:
+    """α, ω, κ (radians) of an image in the object frame (base-frame α turned back): (3,)."""
     alpha = result.alpha_deg + ((base_azimuth - 90.0) if frame == "base" else 0.0)
     return np.radians([alpha, result.omega_deg, result.kappa_deg])
 
 
-def _theta_cov(result) -> np.ndarray:
+def _theta_cov(result: ImageResult) -> np.ndarray:
     """σ0²Q of α, ω, κ (rad²) from the solution's σ and correlations; fixed angles count 0."""
     names = ("alpha", "omega", "kappa")
     free = [i for i, n in enumerate(names) if result.sigma_arcsec.get(n) is not None]
@@ -142,7 +150,8 @@ def _theta_cov(result) -> np.ndarray:
     return cov
 
 
-def _image_points(table, obs, new_rows) -> dict:
+def _image_points(table: pd.DataFrame, obs: Observations | None,
+                  new_rows: Iterable[int]) -> Seen:
     """point → (x, z, λ, β) on one image: the valid rows of the solution and the new points."""
     out = {}
     if obs is not None:
@@ -162,7 +171,9 @@ def _image_points(table, obs, new_rows) -> dict:
     return out
 
 
-def object_points(fb, solution, observations=None, prep: Prepared | None = None,
+def object_points(fb: FieldBook, solution: Solution,
+                  observations: dict[str, Observations] | None = None,
+                  prep: Prepared | None = None,
                   cov_theta: np.ndarray | None = None) -> ObjectResult | None:
     """Intersect every point on both images; None when the book does not give both stations."""
     objects = getattr(fb, "objects", None)
@@ -249,7 +260,8 @@ def _message(name: str, status: int, gamma: float) -> str:
     return f"point {name!r}: the intersection did not converge"
 
 
-def _theodolite(cols, names, seen, has_dir, st_: Stations):
+def _theodolite(cols: dict[str, np.ndarray], names: list[str], seen: dict[str, Seen],
+                has_dir: dict[str, np.ndarray], st_: Stations) -> None:
     """Planar intersection of λ_L, λ_R; H from β_L, β_R (mean, with c(D)); distance to the
     photogrammetric point."""
     both = has_dir["L"] & has_dir["R"]
@@ -269,7 +281,7 @@ def _theodolite(cols, names, seen, has_dir, st_: Stations):
     cols["theo_d_m"][idx] = d
 
 
-def _num(v):
+def _num(v: float | None) -> float | None:
     if v is None:
         return None
     v = float(v)

@@ -10,10 +10,17 @@ import csv
 import io
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from . import atomic
 from .errors import PhotoTheoError
+from .hints import StrPath
 from .vocab import STATIONS
+
+if TYPE_CHECKING:
+    from ezdxf.document import Drawing
+
+    from .objects import ObjectResult
 
 CSV_COLUMNS = ("point", "kind", "E", "N", "H", "sigma_E", "sigma_N", "sigma_H")
 LAYERS = {"control": 3, "new": 1, "base": 5}  # DXF colour numbers: green, red, blue
@@ -34,11 +41,11 @@ def _atomic_write(path: Path, data: bytes) -> None:
         raise ExportError(str(exc)) from None
 
 
-def _fmt(v, digits: int) -> str:
+def _fmt(v: float | None, digits: int) -> str:
     return "" if v is None or not math.isfinite(float(v)) else f"{float(v):.{digits}f}"
 
 
-def catalogue_csv(result) -> str:
+def catalogue_csv(result: ObjectResult) -> str:
     """One row per point seen on both images; a point without coordinates keeps its row, empty."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -49,11 +56,11 @@ def catalogue_csv(result) -> str:
     return buf.getvalue()
 
 
-def write_csv(result, path) -> None:
+def write_csv(result: ObjectResult, path: StrPath) -> None:
     _atomic_write(Path(path), catalogue_csv(result).encode("utf-8"))
 
 
-def catalogue_dxf(result):
+def catalogue_dxf(result: ObjectResult) -> Drawing:
     """An ezdxf document: a 3-D POINT and a TEXT label per point on layers ``control`` and
     ``new``; the stations (points and labels) and the base (a line) on layer ``base``."""
     import ezdxf  # only when a DXF is asked for: it is not light to import
@@ -83,14 +90,14 @@ def catalogue_dxf(result):
     return doc
 
 
-def write_dxf(result, path) -> None:
+def write_dxf(result: ObjectResult, path: StrPath) -> None:
     doc = catalogue_dxf(result)
     buf = io.StringIO()
     doc.write(buf)
     _atomic_write(Path(path), buf.getvalue().encode("utf-8"))
 
 
-def write_points(result, path) -> None:
+def write_points(result: ObjectResult, path: StrPath) -> None:
     """By the suffix: .csv or .dxf."""
     suffix = Path(path).suffix.lower()
     if suffix == ".csv":

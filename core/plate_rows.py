@@ -9,27 +9,39 @@ table is never changed; the parser reads a copy with the derived x, z.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 
 from .angles import AngleError
 from .errors import Problem
-from .plate import fit_or_problem
+from .hints import Cell
+from .plate import PlateSetup, fit_or_problem
 from .vocab import is_blank as _blank
 
+if TYPE_CHECKING:
+    from .fieldbook import Observations, Settings
 
-def plate_observations(st, table, f, settings, lines, plate, base):
+#: fieldbook._station_observations: (st, table, f, settings, lines) → (observations, problems)
+Parser = Callable[[str, pd.DataFrame, Cell, "Settings", "list[int] | None"],
+                  "tuple[Observations | None, list[Problem]]"]
+
+
+def plate_observations(st: str, table: pd.DataFrame, f: Cell, settings: Settings,
+                       lines: list[int] | None, plate: PlateSetup | None,
+                       base: Parser) -> tuple[Observations | None, list[Problem]]:
     """``base(st, table, f, settings, lines)`` with the plate's pixel and unmeasured rows:
     returns (Observations or None, problems) like it."""
     from .fieldbook import parse_cell
 
     interior, why = fit_or_problem(plate)
-    head = [Problem(st, -1, "", "interior", plate.interior or "", why)] if why else []
+    head = [Problem(st, -1, "", "interior", plate.interior or "", why)] if why else []  # type: ignore[union-attr]  # why: a plate
     n = len(table)
 
-    def col(c):
+    def col(c: str) -> list:
         return table[c].tolist() if c in table else [""] * n
 
     x, z, u, v = col("x"), col("z"), col("u"), col("v")
@@ -102,6 +114,6 @@ def plate_observations(st, table, f, settings, lines, plate, base):
     xo, zo = obs.x[keep].copy(), obs.z[keep].copy()
     xo[~measured] = zo[~measured] = np.nan
     cls = type(obs)
-    out = cls(st, obs.point[keep], obs.lam[keep], obs.beta[keep], xo, zo, obs.use[keep], obs.f,
-              rows, uu[rows], vv[rows], measured, interior)
-    return out, problems
+    result = cls(st, obs.point[keep], obs.lam[keep], obs.beta[keep], xo, zo, obs.use[keep],
+                 obs.f, rows, uu[rows], vv[rows], measured, interior)
+    return result, problems
