@@ -28,7 +28,7 @@ from .hints import StrPath
 class WriteError(PhotoTheoError):
     """A file could not be written; the previous file (if any) is intact."""
 
-    def __init__(self, path: StrPath, reason: str):
+    def __init__(self, path: StrPath, reason: str) -> None:
         self.path = os.fspath(path)
         self.reason = reason
         super().__init__(f"{self.path}: cannot write ({reason}); the previous file is intact")
@@ -84,7 +84,7 @@ def _fsync_folder(folder: Path) -> None:
 class AtomicFile:
     """A temporary file that becomes ``path`` on ``commit()`` and vanishes on ``abort()``."""
 
-    def __init__(self, path: StrPath, encoding: str | None = None):
+    def __init__(self, path: StrPath, encoding: str | None = None) -> None:
         self.path = os.fspath(path)
         self.encoding = encoding
         self.target = _target(path)

@@ -75,7 +75,8 @@ class Problem:
 class FieldBookError(PhotoTheoError):
     """A field book that cannot be used; ``problems`` lists every invalid cell at once."""
 
-    def __init__(self, message: str, problems: list[Problem] | None = None, source: str = ""):
+    def __init__(self, message: str, problems: list[Problem] | None = None,
+                 source: str = "") -> None:
         self.problems = list(problems or [])
         self.source = source
         super().__init__(message)

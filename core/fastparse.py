@@ -11,9 +11,12 @@ its value and its message are exactly the ones a single cell gets.
 from __future__ import annotations
 
 import re
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .angles import GON
+
+if TYPE_CHECKING:
+    from .fieldbook import Settings
 
 _PLAIN = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
 _DMS = re.compile(r"(-?)(\d+)°(\d+)['′](\d+(?:\.\d*)?)[\"″]", re.ASCII)
@@ -21,7 +24,7 @@ _UNPRINTABLE = re.compile("[\\x00-\\x1f\\x7f-\\x9f\\u2028\\u2029\\u202a-\\u202e\
 _INF = float("inf")
 
 
-def _angle(t) -> float | None:
+def _angle(t: object) -> float | None:
     """Degrees of a plain number or canonical DMS, as ``parse_angle`` gives them; else None."""
     if type(t) is not str:
         return None
@@ -41,25 +44,26 @@ def _angle(t) -> float | None:
     return -value if sign == "-" else value
 
 
-def _number(t) -> float | None:
+def _number(t: object) -> float | None:
     if type(t) is not str or not _PLAIN.fullmatch(t):
         return None
     v = float(t)
     return v if -_INF < v < _INF else None
 
 
-def _name(t) -> str | None:
+def _name(t: object) -> str | None:
     if type(t) is not str:
         return None
     name = t.strip()
     return name if name and not _UNPRINTABLE.search(name) else None
 
 
-def _use(t) -> bool | None:
+def _use(t: object) -> bool | None:
     return t if type(t) is bool else None
 
 
-def parse_column(column: str, texts: list, settings) -> tuple[list, dict[int, Exception]]:
+def parse_column(column: str, texts: list, settings: Settings
+                 ) -> tuple[list, dict[int, Exception]]:
     """(values, errors): ``values[i]`` is what ``parse_cell(column, texts[i], settings)``
     returns (None where it raises), ``errors[i]`` the exception it raises."""
     from .fieldbook import parse_cell

@@ -16,7 +16,7 @@ from .hints import Theta
 
 
 def rotation(alpha: float, omega: float, kappa: float) -> np.ndarray:
-    """Rows (a1 b1 c1), (a2 b2 c2), (a3 b3 c3) of (1): x axis, optical axis, z axis."""
+    """Rows (a1 b1 c1), (a2 b2 c2), (a3 b3 c3) of (1): x axis, optical axis, z axis; (3, 3)."""
     sa, ca = math.sin(alpha), math.cos(alpha)
     so, co = math.sin(omega), math.cos(omega)
     sk, ck = math.sin(kappa), math.cos(kappa)
@@ -28,7 +28,8 @@ def rotation(alpha: float, omega: float, kappa: float) -> np.ndarray:
 
 
 def angles_from_matrix(m: np.ndarray) -> tuple[float, float, float]:
-    """α, ω, κ (radians) back from the matrix: ω = asin c2, α = atan2(a2, b2), κ = atan2(c1, c3)."""
+    """α, ω, κ (radians) back from the matrix m (3, 3): ω = asin c2, α = atan2(a2, b2),
+    κ = atan2(c1, c3)."""
     omega = math.asin(min(1.0, max(-1.0, float(m[1, 2]))))
     alpha = math.atan2(m[1, 0], m[1, 1])
     kappa = math.atan2(m[0, 2], m[2, 2])
@@ -54,7 +55,7 @@ def project(theta: Sequence[float], lam: np.ndarray, beta: np.ndarray,
 
 
 def rotation_derivatives(alpha: float, omega: float, kappa: float) -> np.ndarray:
-    """M and its derivatives by α and ω stacked as nine rows: r1 r2 r3, ∂r/∂α, ∂r/∂ω.
+    """M and its derivatives by α and ω stacked as nine rows (9, 3): r1 r2 r3, ∂r/∂α, ∂r/∂ω.
 
     ∂r_i/∂α = (b_i, −a_i, 0); ∂M/∂κ needs no rows of its own: it gives ∂x/∂κ = z, ∂z/∂κ = −x.
     """

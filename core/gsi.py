@@ -53,7 +53,7 @@ class GsiProblem:
 class GsiError(PhotoTheoError):
     """A GSI file that cannot be used; ``problem`` names the line and word."""
 
-    def __init__(self, problem: GsiProblem, source: str = "", count: int = 1):
+    def __init__(self, problem: GsiProblem, source: str = "", count: int = 1) -> None:
         self.problem = problem
         self.source = source
         self.count = count

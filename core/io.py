@@ -15,6 +15,7 @@ import itertools
 import re
 from dataclasses import fields
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pandas as pd
 
@@ -31,6 +32,7 @@ from .fieldbook import (
     parse_use,
     text_column,
 )
+from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
 from .limits import (
     MAX_COLUMNS,
@@ -51,12 +53,15 @@ from .project_file import (  # noqa: F401 — the project file is part of io's p
 )
 from .vocab import COLUMN_NAMES, DEFAULT_FOCAL, PROJECT_SUFFIX
 
+if TYPE_CHECKING:
+    from openpyxl.worksheet._read_only import ReadOnlyWorksheet
+
 _ALIASES = {"lambda": "lam", "lam": "lam", "λ": "lam", "beta": "beta", "β": "beta",
             "x": "x", "z": "z", "use": "use", "used": "use", "u": "u", "v": "v"}
 _META_KEYS = {"name", "operator", "date", "camera", "notes"}
 
 
-def _column_key(name: str):
+def _column_key(name: str) -> tuple[str, str] | None:
     """'lambda_L' → ('lam', 'L'); 'point' → ('point', ''); anything else → None."""
     n = str(name).strip()
     if n.lower() in ("point", "pt", "точка", "name"):
@@ -143,7 +148,8 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
     return fb
 
 
-def _coordinates(raw: pd.DataFrame, point: list, lines) -> objects_keys.ObjectBook:
+def _coordinates(raw: pd.DataFrame, point: list,
+                 lines: list[int] | None) -> objects_keys.ObjectBook:
     """Columns E, N, H (control points by coordinates, §10): the rows that give any."""
     cols: dict[str, int] = {}
     for j, name in enumerate(raw.columns):
@@ -169,7 +175,7 @@ def _coordinates(raw: pd.DataFrame, point: list, lines) -> objects_keys.ObjectBo
     return book
 
 
-def _apply_meta(fb: FieldBook, meta: dict, source: str):
+def _apply_meta(fb: FieldBook, meta: dict, source: str) -> None:
     """``# key: value`` lines above a CSV table: focal lengths, settings and the project's name."""
     for key, value in meta.items():
         k = key.strip().lower()
@@ -275,11 +281,11 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
     return table_to_fieldbook(raw, meta, source, numbers, plates)
 
 
-def read_csv(path) -> FieldBook:
+def read_csv(path: StrPath) -> FieldBook:
     return read_csv_text(_decode(read_limited(path)), str(path))
 
 
-def _sheet_rows(ws, path: Path) -> list[tuple[int, tuple]]:
+def _sheet_rows(ws: ReadOnlyWorksheet, path: Path) -> list[tuple[int, tuple]]:
     """(sheet row number, values) of the non-empty rows, at most MAX_COLUMNS wide. The sheet's
     own stated dimension is ignored: a 5 KB file that claims XFD1048576 would be padded to 17
     billion cells."""
@@ -298,7 +304,7 @@ def _sheet_rows(ws, path: Path) -> list[tuple[int, tuple]]:
     return out
 
 
-def read_xlsx(path) -> FieldBook:
+def read_xlsx(path: StrPath) -> FieldBook:
     """The first sheet is the table; an optional sheet 'project' holds key/value rows."""
     path = Path(path)
     regular_file(path)
@@ -390,7 +396,7 @@ def write_csv(fb: FieldBook, path: str | Path) -> None:
     atomic.write_text(path, buf.getvalue())
 
 
-def load(path) -> FieldBook:
+def load(path: StrPath) -> FieldBook:
     """Any field book or project by its suffix; only a regular file (never a FIFO or a device),
     and at most ``MAX_INPUT_BYTES``."""
     p = Path(path)

@@ -8,12 +8,13 @@ from dataclasses import fields
 from typing import Any
 
 from .fieldbook import Settings, parse_use
+from .hints import Cell
 from .limits import FOCAL_MAX
 
 _SETTING_KEYS = {f.name for f in fields(Settings)}
 
 
-def _cell_text(v) -> str:
+def _cell_text(v: Cell) -> str:
     if type(v) is str:  # nearly every cell: the quick way first
         return v
     if v is None or (isinstance(v, float) and math.isnan(v)):
@@ -53,7 +54,7 @@ def _setting_value(key: str, value: object) -> Any:
     return number
 
 
-def focal_value(value) -> float:
+def focal_value(value: object) -> float:
     """A focal length from a file (mm): positive, finite and at most ``FOCAL_MAX``."""
     if isinstance(value, bool) or value is None:
         raise ValueError(value)

@@ -175,7 +175,10 @@ def object_points(fb: FieldBook, solution: Solution,
                   observations: dict[str, Observations] | None = None,
                   prep: Prepared | None = None,
                   cov_theta: np.ndarray | None = None) -> ObjectResult | None:
-    """Intersect every point on both images; None when the book does not give both stations."""
+    """Intersect every point on both images; None when the book does not give both stations.
+
+    ``cov_theta`` (6, 6): the covariance of α, ω, κ of L then R (rad²); by default from the
+    solution's σ and correlations."""
     objects = getattr(fb, "objects", None)
     if prep is None and (objects is None or not objects.keys):
         return None  # no station keys, no stations: spare the orientation-only book a pass

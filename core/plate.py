@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from .errors import FieldBookError
@@ -51,7 +52,7 @@ class PlateSetup:
         return fit_interior(self.interior, self.fiducials, self.pixel_mm, self.principal_px)
 
 
-def plate_key(key: str):
+def plate_key(key: str) -> tuple[str, str] | None:
     """'fiducial_L' → ('fiducial', 'L'); None for a key that is not about a plate."""
     m = _KEY.match(key.strip())
     return (m.group(1).lower(), m.group(2).upper()) if m else None
@@ -72,7 +73,7 @@ def _numbers(text: str) -> list[float]:
 def apply_plate_line(plates: dict, key: str, value: str) -> None:
     """One ``# key: value`` line into ``plates`` (station → PlateSetup); ValueError if the value
     is not what the key takes."""
-    kind, st = plate_key(key)
+    kind, st = plate_key(key)  # type: ignore[misc]  # callers pass plate keys only
     setup = plates.setdefault(st, PlateSetup())
     value = value.strip()
     if kind == "scan":
@@ -102,7 +103,8 @@ def apply_plate_line(plates: dict, key: str, value: str) -> None:
         setup.fiducials.append(Fiducial(parts[0], nums[0], nums[1], u, v))
 
 
-def apply_plate_lines(lines, source: str = "") -> dict[str, PlateSetup]:
+def apply_plate_lines(lines: Iterable[tuple[str, str, int]],
+                      source: str = "") -> dict[str, PlateSetup]:
     """Plates from ``(key, value, line)`` triples; ``FieldBookError`` names the line and key."""
     plates: dict[str, PlateSetup] = {}
     for key, value, number in lines:
@@ -150,7 +152,7 @@ def plate_to_dict(p: PlateSetup) -> dict:
                            "v_px": f.v_px if f.measured else None} for f in p.fiducials]}
 
 
-def _opt_float(v):
+def _opt_float(v: object) -> float | None:
     if v is None:
         return None
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
@@ -177,11 +179,12 @@ def plate_from_dict(d: dict) -> PlateSetup:
             raise ValueError(pp)
     fids = []
     for f in d.get("fiducials", []) or []:
-        fids.append(Fiducial(str(f["name"]), _opt_float(f["x_mm"]), _opt_float(f["z_mm"]),
+        # a None x_mm or z_mm is refused just below (as a None in pp is above)
+        fids.append(Fiducial(str(f["name"]), _opt_float(f["x_mm"]), _opt_float(f["z_mm"]),  # type: ignore[arg-type]
                              _opt_float(f.get("u_px")), _opt_float(f.get("v_px"))))
         if fids[-1].x_mm is None or fids[-1].z_mm is None:
             raise ValueError(f)
-    return PlateSetup(scan, interior, _opt_float(d.get("pixel_mm")), pp, fids)
+    return PlateSetup(scan, interior, _opt_float(d.get("pixel_mm")), pp, fids)  # type: ignore[arg-type]
 
 
 def fit_or_problem(setup: PlateSetup | None) -> tuple[InteriorResult | None, str]:

@@ -19,6 +19,7 @@ from .fieldbook import (
     parse_use,
     text_column,
 )
+from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
 from .limits import read_limited
 from .plate import plate_from_dict, plate_to_dict
@@ -102,7 +103,7 @@ def _mapping(doc: dict, key: str) -> dict:
     return value
 
 
-def read_project(path) -> FieldBook:
+def read_project(path: StrPath) -> FieldBook:
     try:
         text = read_limited(path).decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -111,6 +112,6 @@ def read_project(path) -> FieldBook:
     return project_from_json(text, str(path))
 
 
-def save_project(fb: FieldBook, path) -> None:
+def save_project(fb: FieldBook, path: StrPath) -> None:
     """All or nothing (``core.atomic``): a failed save leaves the previous file whole."""
     atomic.write_text(path, project_to_json(fb))

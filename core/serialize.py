@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any, SupportsFloat
 
 import numpy as np
 
+if TYPE_CHECKING:
+    from .interior import InteriorResult
+    from .solver import ImageResult, Solution
 
-def _num(v):
+
+def _num(v: SupportsFloat | None) -> float | None:
     if v is None:
         return None
     v = float(v)
@@ -34,7 +38,7 @@ def plate_point(row: dict, oriented: bool) -> dict:
     return out
 
 
-def interior_to_dict(ior) -> dict:
+def interior_to_dict(ior: InteriorResult) -> dict:
     """An ``InteriorResult`` as §9's ``"interior"`` object (residuals in µm)."""
     res = [{"name": n, "v_x_um": _num(vx), "v_z_um": _num(vz)}
            for n, (vx, vz) in zip(ior.names, ior.residuals_um, strict=True)]
@@ -50,7 +54,7 @@ def interior_to_dict(ior) -> dict:
     return out
 
 
-def image_to_dict(r) -> dict:
+def image_to_dict(r: ImageResult) -> dict:
     pts = []
     for row in r.points.to_dict("records"):
         pts.append({"point": str(row["point"]), "x": _num(row["x"]), "z": _num(row["z"]),
@@ -80,8 +84,8 @@ def image_to_dict(r) -> dict:
     }
 
 
-def solution_to_dict(sol, source: str = "") -> dict:
-    out = {"model": sol.model, "frame": sol.frame}
+def solution_to_dict(sol: Solution, source: str = "") -> dict:
+    out: dict[str, Any] = {"model": sol.model, "frame": sol.frame}
     if source:
         out["file"] = source
     if sol.frame == "base":
@@ -91,7 +95,7 @@ def solution_to_dict(sol, source: str = "") -> dict:
                         "v_p": _num(row["v_p"]), "used": bool(row["used"])}
                        for row in sol.parallax.to_dict("records")]
     out["skipped"] = [str(p) for p in sol.skipped]
-    if getattr(sol, "objects", None) is not None:  # §10: whenever both stations are known
+    if sol.objects is not None:  # §10: whenever both stations are known
         from .objects import to_dict
 
         out.update(to_dict(sol.objects))

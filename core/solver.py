@@ -10,9 +10,10 @@ wrong kind raise ``ValueError`` naming the argument. The iteration itself is ``c
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -36,6 +37,9 @@ from .errors import Problem
 from .fieldbook import FieldBook, Observations, Settings
 from .interior import InteriorResult
 from .vocab import MODELS, RHO, STATIONS, Frame, Model, coerce
+
+if TYPE_CHECKING:
+    from .objects import ObjectResult
 
 
 @dataclass
@@ -96,7 +100,7 @@ class Solution:
     base_azimuth: float
     images: dict[str, ImageResult]
     skipped: list = field(default_factory=list)  # Problems of rows left out
-    objects: object = None  # core.objects.ObjectResult when the book gives both stations
+    objects: ObjectResult | None = None  # when the book gives both stations
 
     @property
     def success(self) -> bool:
@@ -128,7 +132,9 @@ def _block(obs: Observations, frame: str, base_azimuth: float) -> k.Block:
                    obs.use & obs.measured, obs.f)
 
 
-def _columns(b: k.Block, model, angles=None, x0u=None, z0u=None, red=None, w=None):
+def _columns(b: k.Block, model: str, angles: Sequence[float] | None = None,
+             x0u: np.ndarray | None = None, z0u: np.ndarray | None = None,
+             red: np.ndarray | None = None, w: np.ndarray | None = None) -> dict[str, np.ndarray]:
     n, u = len(b.point), b.use
     nan = np.full(n, np.nan)
     cols = {"point": b.point.astype(str), "used": u.copy(), "x": b.x, "z": b.z,
@@ -138,8 +144,8 @@ def _columns(b: k.Block, model, angles=None, x0u=None, z0u=None, red=None, w=Non
     if angles is not None:
         cols["x0"][u], cols["z0"][u] = x0u, z0u
         m = int(u.sum())
-        cols["r_x"][u], cols["r_z"][u] = red[:m], red[m:]
-        cols["w_x"][u], cols["w_z"][u] = w[:m], w[m:]
+        cols["r_x"][u], cols["r_z"][u] = red[:m], red[m:]  # type: ignore[index]  # given with angles
+        cols["w_x"][u], cols["w_z"][u] = w[:m], w[m:]  # type: ignore[index]
         if (~u).any():  # excluded points: where the solution puts them, to show what they'd say
             ex = k.Block(b.station, b.point, b.lam, b.beta, b.x, b.z, ~u, b.f)
             with np.errstate(divide="ignore", invalid="ignore"):
@@ -156,7 +162,8 @@ def _columns(b: k.Block, model, angles=None, x0u=None, z0u=None, red=None, w=Non
     return cols
 
 
-def _results(blocks, model, frame, fit: k.Fit, sigma_xz) -> dict[str, ImageResult]:
+def _results(blocks: list[k.Block], model: str, frame: str, fit: k.Fit,
+             sigma_xz: float) -> dict[str, ImageResult]:
     if fit.theta is None:  # failed before a solution existed
         return {b.station: ImageResult(b.station, model, frame, fit.status, fit.message, b.f,
                                        sigma_apriori_mm=sigma_xz, iterations=fit.iterations,

@@ -19,8 +19,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 from .errors import Problem, quote
+from .hints import Cell
 from .vocab import STATIONS
 
 EARTH_RADIUS = 6_371_000.0  # m
@@ -69,7 +71,7 @@ class ObjectBook:
         return {"keys": dict(self.keys), "points": rows}
 
     @classmethod
-    def from_dict(cls, doc) -> ObjectBook:
+    def from_dict(cls, doc: object) -> ObjectBook:
         """From ``to_dict``'s shape; raises TypeError/ValueError for a broken one."""
         if not isinstance(doc, dict):
             raise TypeError("objects")
@@ -89,13 +91,13 @@ class ObjectBook:
         return cls(known, table)
 
 
-def _text(v) -> str:
+def _text(v: Cell) -> str:
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return ""
     return repr(v) if isinstance(v, float) else str(v)
 
 
-def _number(text) -> float:
+def _number(text: Cell) -> float:
     t = str(text).strip().replace("\u2212", "-").replace(",", ".")
     if not _NUMBER.match(t):
         raise ValueError(f"{quote(text)} is not a number")
@@ -114,8 +116,9 @@ class Stations:
     curvature: bool = True
     k: float = DEFAULT_K
 
-    def c(self, d):
-        """c(D) = (1 − k)·D²/(2R): how much lower a point at distance D is seen (m)."""
+    def c(self, d: ArrayLike) -> np.ndarray:
+        """c(D) = (1 − k)·D²/(2R): how much lower a point at distance D is seen (m); D (m) of any
+        shape, the result of the same."""
         d = np.asarray(d, dtype=float)
         return (1.0 - self.k) * d * d / (2.0 * EARTH_RADIUS) if self.curvature else d * 0.0
 
@@ -133,7 +136,7 @@ class Stations:
         return self.L if st == "L" else self.R
 
 
-def _key_problem(key, text, message) -> Problem:
+def _key_problem(key: str, text: object, message: str) -> Problem:
     return Problem("", -1, "", key, str(text), message)
 
 
@@ -233,11 +236,13 @@ def parse_stations(keys: dict, base_azimuth: float | None) -> tuple[Stations | N
     return Stations(pos["L"], pos["R"], curvature, k), problems
 
 
-def parse_coordinates(table: pd.DataFrame, lines=None):
-    """{point: (E, N, H)} of the valid rows, and a Problem for each invalid cell or row."""
+def parse_coordinates(table: pd.DataFrame, lines: list[int] | None = None
+                      ) -> tuple[dict[str, np.ndarray], list[Problem]]:
+    """{point: (E, N, H)} of the valid rows, each (3,) m, and a Problem for each invalid cell or
+    row."""
     coords, problems, seen = {}, [], {}
 
-    def line(i):
+    def line(i: int) -> int:
         return lines[i] if lines and i < len(lines) else 0
 
     for i, r in enumerate(table.to_dict("records")):
@@ -268,8 +273,10 @@ def parse_coordinates(table: pd.DataFrame, lines=None):
     return coords, problems
 
 
-def directions_from(st_pos: np.ndarray, points: np.ndarray, stations: Stations):
-    """λ, β (degrees) of points (n, 3) seen from a station, with c(D) (§10)."""
+def directions_from(st_pos: np.ndarray, points: np.ndarray,
+                    stations: Stations) -> tuple[np.ndarray, np.ndarray]:
+    """λ, β (degrees, each (n,)) of points (n, 3) seen from a station st_pos (3,), with c(D)
+    (§10)."""
     rel = np.atleast_2d(points) - st_pos
     d = np.hypot(rel[:, 0], rel[:, 1])
     lam = np.degrees(np.arctan2(rel[:, 0], rel[:, 1])) % 360.0

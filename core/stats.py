@@ -116,11 +116,14 @@ def cofactors(a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def correlation(q: np.ndarray) -> np.ndarray:
+    """The correlation matrix (u, u) of the cofactor matrix q (u, u)."""
     s = np.sqrt(np.diag(q))
     return q / np.outer(s, s)
 
 
 def standardized(v: np.ndarray, sigma: float, r: np.ndarray) -> np.ndarray:
-    """w = v / (σ √q_vv); NaN where an observation has no redundancy (it checks nothing)."""
+    """w = v / (σ √q_vv); NaN where an observation has no redundancy (it checks nothing).
+
+    v, r: (m,) residuals and redundancy numbers; the result (m,)."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(r > 1e-10, v / (sigma * np.sqrt(r)), np.nan)

@@ -9,6 +9,8 @@ earth's curvature and refraction put it, c(D) lower (the same model that turns c
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -18,14 +20,19 @@ from .angles import wrap360
 from .fieldbook import FieldBook, Settings
 from .stations import ObjectBook, Stations, directions_from
 from .synth import points_on_both
-from .vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS
+from .vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS, Model
 
 PLATE = PLATE_MM
 
 
-def scene(seed=0, n=16, base=250.0, base_azimuth=63.0, distance=(1000.0, 3000.0), f=190.0,
-          left=(5200.0, 7400.0, 312.0), dh=4.5, angles=None, curvature=True, k=0.13):
-    """True points (n, 3), the stations and the angles (degrees, object frame) of both images."""
+def scene(seed: int = 0, n: int = 16, base: float = 250.0, base_azimuth: float = 63.0,
+          distance: tuple[float, float] = (1000.0, 3000.0), f: float = DEFAULT_FOCAL,
+          left: Sequence[float] = (5200.0, 7400.0, 312.0), dh: float = 4.5,
+          angles: dict[str, tuple[float, float, float]] | None = None, curvature: bool = True,
+          k: float = 0.13) -> tuple[np.ndarray, Stations, dict[str, tuple[float, float, float]],
+                                    dict[str, np.ndarray]]:
+    """True points (n, 3), the stations and the angles (degrees, object frame) of both images,
+    and their rotations (3, 3) by station."""
     rng = np.random.default_rng(seed)
     t = math.radians(base_azimuth)
     sl = np.array(left, float)
@@ -52,8 +59,10 @@ def scene(seed=0, n=16, base=250.0, base_azimuth=63.0, distance=(1000.0, 3000.0)
     return points_on_both(n, draw), st, ang, m
 
 
-def image_of(p, s, st: Stations, m, f):
-    """x, z (mm) of points p as image s sees them (apparent, c(D) lower)."""
+def image_of(p: np.ndarray, s: str, st: Stations, m: np.ndarray, f: float
+             ) -> tuple[Any, Any]:
+    """x, z (mm) of points p (n, 3) or (3,) as image s (rotation m (3, 3)) sees them (apparent,
+    c(D) lower): two floats for one point, else two arrays (n,)."""
     p = np.atleast_2d(p)
     rel = p - st[s]
     rel = rel - np.column_stack([np.zeros((len(p), 2)), st.c(np.hypot(rel[:, 0], rel[:, 1]))])
@@ -62,8 +71,9 @@ def image_of(p, s, st: Stations, m, f):
     return (x[0], z[0]) if len(x) == 1 else (x, z)
 
 
-def objects_pair(seed=0, n_dir=8, n_coord=3, n_new=5, sigma_xz_um=5.0, sigma_dir_arcsec=3.0,
-                 by_base=False, curvature=True, **kw):
+def objects_pair(seed: int = 0, n_dir: int = 8, n_coord: int = 3, n_new: int = 5,
+                 sigma_xz_um: float = 5.0, sigma_dir_arcsec: float = 3.0, by_base: bool = False,
+                 curvature: bool = True, **kw: Any) -> tuple[FieldBook, dict[str, Any]]:
     """A field book: ``n_dir`` control points by λ, β on both stations, ``n_coord`` by coordinates
     only (E, N, H, λ, β computed), ``n_new`` new points (x, z only); and its truth."""
     n = n_dir + n_coord + n_new
@@ -107,7 +117,7 @@ def objects_pair(seed=0, n_dir=8, n_coord=3, n_new=5, sigma_xz_um=5.0, sigma_dir
     # As core.synth does: the a-priori σ the unweighted adjustment sees is the plate's noise and
     # the theodolite's carried onto the plate (f·σ_dir); the intersection uses the same σ.
     seen = math.hypot(sigma_xz_um, f * sigma_dir_arcsec / RHO * 1000)
-    settings = Settings(model="general", base_azimuth=round(theta_b, 10),
+    settings = Settings(model=Model.GENERAL, base_azimuth=round(theta_b, 10),
                         sigma_xz_um=round(max(seen, 0.1), 1), sigma_dir_arcsec=sigma_dir_arcsec)
     fb = FieldBook(tables, {"L": f, "R": f}, settings,
                    {"name": f"Synthetic survey (seed {seed})", "operator": "synthetic",

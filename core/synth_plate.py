@@ -11,12 +11,23 @@ Nothing here is used by the solver.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from .fieldbook import FieldBook
+from .hints import StrPath
 from .interior import Fiducial
 from .plate import PlateSetup
 from .synth import synthetic_pair
+
+if TYPE_CHECKING:
+    from PIL.ImageDraw import ImageDraw
+
+#: Draws a mark on a canvas: (draw, cx, cy, ss) with the centre (cx, cy) in canvas px, ss× finer.
+Shapes = Callable[["ImageDraw", float, float, int], None]
 
 PITCH_MM = 25.4 / 1200  # 1200 dpi
 SCAN_MM = (186.0, 136.0)  # the scanned area: the 13×18 plate with a margin
@@ -35,7 +46,7 @@ def scan_size() -> tuple[int, int]:
 
 
 def true_interior(station: str) -> np.ndarray:
-    """The true map (u, v, 1) → (x, z, 1) of a plate's scan, 3×3 (affine)."""
+    """The true map (u, v, 1) → (x, z, 1) of a plate's scan, (3, 3) (affine)."""
     sx_ppm, sz_ppm, rot_deg, shear_deg, (du, dv) = DISTORTION[station]
     sx, sz = PITCH_MM * (1 + sx_ppm * 1e-6), PITCH_MM * (1 + sz_ppm * 1e-6)
     r, sh = math.radians(rot_deg), math.radians(shear_deg)
@@ -51,15 +62,16 @@ def true_interior(station: str) -> np.ndarray:
     return m
 
 
-def _to_px(m: np.ndarray, x, z):
+def _to_px(m: np.ndarray, x: ArrayLike, z: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
     inv = np.linalg.inv(m)
     x, z = np.asarray(x, float), np.asarray(z, float)
     return inv[0, 0] * x + inv[0, 1] * z + inv[0, 2], inv[1, 0] * x + inv[1, 1] * z + inv[1, 2]
 
 
-def scanned_pair(seed: int = 11, n: int = 12, *, mm_points=("1", "2"),
-                 unmeasured=(("L", ("11", "12")), ("R", ("12",))), mark_noise_px: float = 0.3,
-                 **pair):
+def scanned_pair(seed: int = 11, n: int = 12, *, mm_points: Sequence[str] = ("1", "2"),
+                 unmeasured: Sequence[tuple[str, Sequence[str]]] = (("L", ("11", "12")),
+                                                                     ("R", ("12",))),
+                 mark_noise_px: float = 0.3, **pair: Any) -> tuple[FieldBook, dict[str, Any]]:
     """The general pair of ``synthetic_pair(seed, n, **pair)`` on scanned plates.
 
     Rows named in ``mm_points`` keep x, z as measured on a comparator; the rows of
@@ -102,7 +114,7 @@ def scanned_pair(seed: int = 11, n: int = 12, *, mm_points=("1", "2"),
     return fb, truth
 
 
-def _stamp(arr: np.ndarray, u: float, v: float, radius: int, shapes, dark: bool,
+def _stamp(arr: np.ndarray, u: float, v: float, radius: int, shapes: Shapes, dark: bool,
            ss: int = 16) -> None:
     """Draw ``shapes(draw, cx, cy, ss)`` centred at the sub-pixel position (u, v) of ``arr``:
     drawn ``ss`` times finer and box-filtered down, so that the mark's centre is where the truth
@@ -128,8 +140,8 @@ def _stamp(arr: np.ndarray, u: float, v: float, radius: int, shapes, dark: bool,
     arr[b0:b1, a0:a1] = np.minimum(region, part) if dark else np.maximum(region, part)
 
 
-def _fiducial_shape(r: int, ink: int):
-    def shapes(d, cx, cy, ss):
+def _fiducial_shape(r: int, ink: int) -> Shapes:
+    def shapes(d: ImageDraw, cx: float, cy: float, ss: int) -> None:
         rr = r * ss
         d.ellipse([cx - rr, cy - rr, cx + rr, cy + rr], outline=ink, width=5 * ss)
         d.line([cx - 1.6 * rr, cy, cx + 1.6 * rr, cy], fill=ink, width=3 * ss)
@@ -137,15 +149,17 @@ def _fiducial_shape(r: int, ink: int):
     return shapes
 
 
-def _target_shape(r: int, ink: int):
-    def shapes(d, cx, cy, ss):
+def _target_shape(r: int, ink: int) -> Shapes:
+    def shapes(d: ImageDraw, cx: float, cy: float, ss: int) -> None:
         rr = r * ss
         d.ellipse([cx - rr, cy - rr, cx + rr, cy + rr], outline=ink, width=6 * ss)
         d.ellipse([cx - 4 * ss, cy - 4 * ss, cx + 4 * ss, cy + 4 * ss], fill=ink)
     return shapes
 
 
-def draw_scan(path, fiducials_px: dict, points_px: dict, size=None, label: str = "") -> None:
+def draw_scan(path: StrPath, fiducials_px: dict[str, Sequence[float]],
+              points_px: dict[str, Sequence[float]], size: tuple[int, int] | None = None,
+              label: str = "") -> None:
     """An 8-bit grey PNG of a scanned plate: the emulsion a mid grey, the plate's edge, a cross in
     a ring at every fiducial mark and a ring with a dot at every point target, each named, the
     marks and targets centred on their true sub-pixel positions.
