@@ -95,10 +95,10 @@ def plan_merge(fb: FieldBook, station: str, rows: list[StationDirection]) -> Mer
     settings = fb.settings
     table = fb.stations[station]
     names = [str(p).strip() for p in table["point"]]
-    first = {}
-    for i, n in enumerate(names):
+    first: dict[str, int] = {}
+    for row, n in enumerate(names):
         if n and n not in first:
-            first[n] = i  # a name typed twice: the first row, as the window's selection does
+            first[n] = row  # a name typed twice: the first row, as the window's selection does
     plan = MergePlan(station)
     plan.insert_at = len(table)
     for r in rows:

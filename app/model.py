@@ -10,6 +10,7 @@ import math
 import os
 import re
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -39,7 +40,7 @@ class SetCells:
     """Typed cells of one station: ``changes`` are (row, column, old, new)."""
 
     station: str
-    changes: list[tuple[int, str, object, object]]
+    changes: Sequence[tuple[int, str, object, object]]  # read only: a list or a tuple
 
     def do(self, fb: FieldBook) -> None:
         self._put(fb, 3)

@@ -100,7 +100,7 @@ def _axes(fig: Figure, kind: str, nrows: int, ncols: int, **kw) -> list:
         return list(fig.axes)
     fig.clear()
     axes = list(fig.subplots(nrows, ncols, squeeze=False, **kw).ravel())
-    fig._phototheo_axes = key
+    fig._phototheo_axes = key  # type: ignore[attr-defined]  # our mark on a matplotlib Figure
     return axes
 
 

@@ -82,7 +82,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
         ends_e, ends_n = st[s][0] + dist * np.sin(t), st[s][1] + dist * np.cos(t)
         segs = np.stack([np.column_stack([np.full(len(t), st[s][0]), np.full(len(t), st[s][1])]),
                          np.column_stack([ends_e, ends_n])], axis=1)
-        ax.add_collection(LineCollection(segs, colors=COLOR_RAY, linewidths=0.6, zorder=1))
+        ax.add_collection(LineCollection(segs, colors=COLOR_RAY, linewidths=0.6, zorder=1))  # type: ignore[arg-type]  # (n, 2, 2): n segments
     ax.plot([st.L[0], st.R[0]], [st.L[1], st.R[1]], color=COLOR_BASE, linewidth=2.0, zorder=2)
     ax.scatter([st.L[0], st.R[0]], [st.L[1], st.R[1]], marker="^", s=70, c=COLOR_BASE, zorder=4)
     for s in STATIONS:
@@ -102,7 +102,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
                                 units="xy", offsets=np.column_stack([e[drawn], n[drawn]]),
                                 offset_transform=ax.transData, facecolors="none",
                                 edgecolors=list(colours), linewidths=0.9, zorder=3)
-        ell.point_names_drawn = [str(v) for v in names[drawn]]
+        ell.point_names_drawn = [str(v) for v in names[drawn]]  # type: ignore[attr-defined]  # which point each ellipse is
         ax.add_collection(ell)
     for kind, colour, marker in (("control", COLOR_CONTROL, "s"), ("new", COLOR_NEW, "o")):
         sel = ok & (kinds == kind)
@@ -117,7 +117,8 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
     for i in np.flatnonzero(label & ok):
         ax.annotate(names[i], (e[i], n[i]), xytext=(3, 3), textcoords="offset points",
                     fontsize=7, color="#333333")
-    hit = np.flatnonzero(ok & (names == str(chosen))) if chosen is not None else []
+    hit: np.ndarray | list[int] = (np.flatnonzero(ok & (names == str(chosen)))
+                                   if chosen is not None else [])
     if len(hit):
         ax.scatter([e[hit[0]]], [n[hit[0]]], s=220, facecolors="none", edgecolors=COLOR_SELECTED,
                    linewidths=2.0, zorder=5)

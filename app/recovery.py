@@ -25,7 +25,7 @@ from core.vocab import PROJECT_SUFFIX, RECOVERY_PREFIX
 try:
     import fcntl
 except ImportError:  # Windows
-    fcntl = None
+    fcntl = None  # type: ignore[assignment]  # no such module here: msvcrt locks instead
     import msvcrt
 
 PREFIX = RECOVERY_PREFIX

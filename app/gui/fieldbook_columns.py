@@ -8,12 +8,26 @@ orientation, the names with coordinates — so that ``data`` does no fitting or 
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication, Qt
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
+from PySide6.QtCore import QAbstractTableModel, QCoreApplication, Qt
 from PySide6.QtGui import QColor
 
 from core.errors import AngleError
-from core.fieldbook import COLUMNS, PIXEL_COLUMNS, parse_cell
+from core.fieldbook import COLUMNS, PIXEL_COLUMNS, FieldBook, parse_cell
 from core.vocab import is_blank as _blank
+
+if TYPE_CHECKING:
+    import pandas as pd
+    from PySide6.QtCore import SignalInstance
+
+    from app.model import Document
+    from core.interior import InteriorResult
+
+    _Model = QAbstractTableModel  # what the mixin is mixed into: its index() and dataChanged
+else:
+    _Model = object
 
 SKIPPED = QColor(235, 235, 235)
 DERIVED = QColor(20, 120, 60)  # text of x, z derived from a scan's u, v
@@ -34,15 +48,23 @@ def _tr(text: str) -> str:
 
 
 
-class ExtraColumns:
+class ExtraColumns(_Model):
     """u, v, the derived x, z and the kind; needs ``document``, ``station``, ``table``."""
+
+    if TYPE_CHECKING:  # given by FieldBookTableModel
+        document: Document
+        station: str
+        columns_changed: SignalInstance
+
+        @property
+        def table(self) -> pd.DataFrame: ...
 
     def init_extra(self) -> None:
         #: row → (x, z) mm derived from its u, v through the plate's interior orientation
         self.derived: dict[int, tuple[float, float]] = {}
         self.pixel_rows: set[int] = set()  # rows with any u or v typed
         self.control_names: set[str] = set()  # points with E, N, H in the coordinates table
-        self._interior = None
+        self._interior: InteriorResult | None = None
 
     def shows_pixels(self) -> bool:
         """u, v are shown when the station has a plate setup or any u, v typed: an
@@ -50,7 +72,7 @@ class ExtraColumns:
         plates = getattr(self.document.fieldbook, "plates", None) or {}
         return plates.get(self.station) is not None or bool(self.pixel_rows)
 
-    def refresh_pixels(self, rows=None, notify: bool = True) -> None:
+    def refresh_pixels(self, rows: Iterable[int] | None = None, notify: bool = True) -> None:
         """Find the rows with u, v (all, or only ``rows``) and their x, z through the plate's
         interior orientation (fitted again when ``rows`` is None: its marks may have moved);
         ``notify=False`` inside a model reset, where no cell may be said to change."""
@@ -144,7 +166,7 @@ class ExtraColumns:
         return None
 
 
-def _control_names(fb) -> set[str]:
+def _control_names(fb: FieldBook) -> set[str]:
     """The points of the coordinates table that give any of E, N, H."""
     objects = getattr(fb, "objects", None)
     table = getattr(objects, "table", None)

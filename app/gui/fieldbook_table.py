@@ -299,6 +299,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
                     continue  # the kind is read off the row
                 old = self.table.at[row, col] if row < n_rows and col in self.table else (
                     "" if col != "use" else True)
+                new: bool | str
                 if col == "use":
                     try:
                         new = parse_use(cell)
@@ -359,6 +360,8 @@ class FieldBookView(QTableView):
 
     def update_columns(self) -> None:
         model = self.model()
+        if not isinstance(model, FieldBookTableModel):
+            return  # no station's table: no optional columns to show or hide
         for col in PIXEL_COLUMNS:
             self.setColumnHidden(MODEL_COLUMNS.index(col), not model.shows_pixels())
         self.setColumnHidden(MODEL_COLUMNS.index("kind"), not model.shows_kinds())

@@ -12,7 +12,7 @@ import math
 from collections import OrderedDict
 
 import numpy as np
-from PySide6.QtCore import QPointF, QRectF, Qt, QTimer, Signal
+from PySide6.QtCore import QPointF, QRect, QRectF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QImage, QPainter, QPen
 from PySide6.QtWidgets import QGraphicsScene, QGraphicsView
 
@@ -212,6 +212,7 @@ class PlateView(QGraphicsView):
         key = (k, tx, ty)
         img = self._tiles.get(key)
         if img is None:
+            assert self.pyramid is not None  # tiles are drawn only while a pyramid is shown
             img = to_qimage(self.pyramid.tile(k, tx, ty), self._lut)
             self._tiles[key] = img
             if len(self._tiles) > self.tile_budget:
@@ -220,7 +221,7 @@ class PlateView(QGraphicsView):
             self._tiles.move_to_end(key)
         return img
 
-    def drawBackground(self, painter: QPainter, rect: QRectF) -> None:
+    def drawBackground(self, painter: QPainter, rect: QRectF | QRect) -> None:
         painter.fillRect(rect, self.backgroundBrush())
         if self.info is None:
             return
@@ -237,7 +238,7 @@ class PlateView(QGraphicsView):
         k = self.level_for_scale(scale)
         f = 2 ** k
         nx, ny = self.pyramid.tiles(k)
-        area = rect.intersected(image)
+        area = QRectF(rect).intersected(image)
         tx0 = max(int((area.left() + 0.5) / f) // TILE, 0)
         tx1 = min(int((area.right() + 0.5) / f) // TILE, nx - 1)
         ty0 = max(int((area.top() + 0.5) / f) // TILE, 0)
@@ -249,7 +250,7 @@ class PlateView(QGraphicsView):
                                          img.width() * f, img.height() * f), img)
         painter.restore()
 
-    def drawForeground(self, painter: QPainter, rect: QRectF) -> None:
+    def drawForeground(self, painter: QPainter, rect: QRectF | QRect) -> None:
         painter.save()
         painter.resetTransform()  # viewport coordinates
         if any(isinstance(i, ResidualItem) for i in self._overlay_items):
@@ -259,13 +260,13 @@ class PlateView(QGraphicsView):
                              QColor(0, 0, 0, 150))
             painter.drawText(QPointF(12, self.viewport().height() - 10), text)
         if self.loupe and self._mouse is not None and self.pyramid is not None:
-            self._draw_loupe(painter)
+            self._draw_loupe(painter, self._mouse, self.pyramid)
         painter.restore()
 
-    def _draw_loupe(self, painter: QPainter) -> None:
-        p = self.scene_point(self._mouse)
+    def _draw_loupe(self, painter: QPainter, mouse: QPointF, pyramid: Pyramid) -> None:
+        p = self.scene_point(mouse)
         iu, iv, r = int(round(p.x())), int(round(p.y())), LOUPE_RADIUS
-        level0 = self.pyramid.levels[0]
+        level0 = pyramid.levels[0]
         h, w = level0.shape[:2]
         patch = np.zeros((2 * r + 1, 2 * r + 1) + level0.shape[2:], level0.dtype)
         x0, x1, y0, y1 = max(iu - r, 0), min(iu + r + 1, w), max(iv - r, 0), min(iv + r + 1, h)

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg, NavigationToolbar2QT
 from matplotlib.figure import Figure
 from matplotlib.text import Annotation
@@ -13,7 +16,8 @@ from app.gui.blit import Blitter
 from core.vocab import DEFAULT_PLATE
 
 # (key, drawing function, takes ``selected``)
-PLOTS = (
+# (the signatures differ: draw(figure, solution, [selected=...,] lang=..., **extra))
+PLOTS: tuple[tuple[str, Callable[..., Any], bool], ...] = (
     ("vectors", plots.draw_residual_vectors, True),
     ("per_point", plots.draw_residuals_per_point, True),
     ("angles", plots.draw_angles, False),

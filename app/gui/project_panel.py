@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import TypeVar
 
 from PySide6.QtCore import Signal
 from PySide6.QtWidgets import (
@@ -22,6 +23,8 @@ from core.errors import AngleError
 from core.vocab import FRAMES, MODELS, PLATES, STATIONS, UNITS, VERTICALS, plain
 
 from .spinbox import NumberBox
+
+_W = TypeVar("_W", bound=QWidget)
 
 
 class ProjectPanel(QWidget):
@@ -69,6 +72,13 @@ class ProjectPanel(QWidget):
         self._add("settings.weighted", check)
         self.retranslate()
 
+    def _widget(self, key: str, kind: type[_W]) -> _W:
+        """The widget of ``key``, known to be a ``kind`` (a line, combo, number or check box)."""
+        widget = self.widgets[key]
+        if not isinstance(widget, kind):
+            raise TypeError(f"{key}: {type(widget).__name__}, not {kind.__name__}")
+        return widget
+
     def _add(self, key, widget):
         self.widgets[key] = widget
         self.form.addRow(key, widget)
@@ -105,7 +115,7 @@ class ProjectPanel(QWidget):
         suffixes = {"focal.L": self.tr(" mm"), "focal.R": self.tr(" mm"),
                     "settings.sigma_xz_um": self.tr(" µm")}
         for key, suffix in suffixes.items():
-            self.widgets[key].setSuffix(suffix)
+            self._widget(key, NumberBox).setSuffix(suffix)
         self.widgets["settings.angle_unit"].setToolTip(self.tr(
             "How angles are shown. A bare number is always decimal degrees (gon with gon); "
             "type DMS with its marks or spaces: 330°51'29.5\" or 330 51 29.5"))
@@ -124,10 +134,10 @@ class ProjectPanel(QWidget):
             if label is not None:
                 label.setText(text)
         for key, names in items.items():
-            box = self.widgets[key]
+            box = self._widget(key, QComboBox)
             for i in range(box.count()):
                 box.setItemText(i, names.get(box.itemData(i), box.itemData(i)))
-        self.widgets["settings.weighted"].setText(self.tr("propagate direction σ"))
+        self._widget("settings.weighted", QCheckBox).setText(self.tr("propagate direction σ"))
 
     def load(self, fb) -> None:
         self.fieldbook = fb

@@ -145,8 +145,9 @@ class ResultsTable(QTableView):
     def context_menu(self) -> QMenu:
         menu = QMenu(self)
         menu.addAction(self.tr("Copy"), self.copy_rows).setEnabled(bool(self.selected_rows()))
-        source = self.model().sourceModel()
-        if "station" in source.frame:  # the points table: the rows name their image
+        source = self._proxy().sourceModel()
+        # the points table: the rows name their image
+        if isinstance(source, FrameTableModel) and "station" in source.frame:
             points = [(str(source.frame.at[r, "station"]), str(source.frame.at[r, "point"]))
                       for r in self.selected_source_rows()]
             menu.addSeparator()
@@ -157,8 +158,15 @@ class ResultsTable(QTableView):
     def selected_rows(self) -> list[int]:
         return sorted({i.row() for i in self.selectionModel().selectedIndexes()})
 
-    def selected_source_rows(self) -> list[int]:
+    def _proxy(self) -> QSortFilterProxyModel:
+        """The sorting proxy this table shows (over a ``FrameTableModel``)."""
         proxy = self.model()
+        if not isinstance(proxy, QSortFilterProxyModel):
+            raise TypeError(f"a results table shows a sorting proxy, not {type(proxy).__name__}")
+        return proxy
+
+    def selected_source_rows(self) -> list[int]:
+        proxy = self._proxy()
         return [proxy.mapToSource(proxy.index(r, 0)).row() for r in self.selected_rows()]
 
     def copy_rows(self) -> None:

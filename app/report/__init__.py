@@ -8,9 +8,15 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from core.atomic import describe
 from core.errors import PhotoTheoError
+
+if TYPE_CHECKING:
+    from PySide6.QtGui import QGuiApplication
+
+_APP: QGuiApplication | None = None  # made by _ensure_qt_app when a PDF needs one
 
 FORMATS = {".pdf": "pdf", ".html": "html", ".htm": "html", ".xlsx": "xlsx"}
 

@@ -127,6 +127,7 @@ def _drop_empty_glyphs(svg: bytes) -> bytes:
 
 
 def _header(fb, solution, s) -> KeyValues:
+    rows: list[tuple[str, str, Any]]  # label, text, raw value (KeyValues)
     st = fb.settings
     meta = fb.meta or {}
     rows = [(s["project"], str(meta.get("name", "")), None),

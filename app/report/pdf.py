@@ -153,7 +153,7 @@ def _renderer(fig: Figure) -> QSvgRenderer:
         # QtSvg does not walk matplotlib's list of fallback families (it drew bold): name one.
         svg = _FAMILIES.sub(f"font-family: '{FONT}'; font-weight: normal".encode(), fig.svg)
         r = QSvgRenderer(QByteArray(svg))
-        fig._renderer = r
+        fig._renderer = r  # type: ignore[attr-defined]  # a cache kept on the report's Figure
     return r
 
 

@@ -4,6 +4,7 @@ at the fiducial marks, and the predicted positions of the points not yet measure
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from .content import Column, KeyValues, Table, num
 
@@ -11,6 +12,7 @@ from .content import Column, KeyValues, Table, num
 def plate_blocks(r, st_name: str, s: dict) -> list:
     """Blocks for one solved image ``r`` (an ``ImageResult``); none without a plate."""
     blocks: list = []
+    rows: list[Any]  # key-value rows (KeyValues), then table rows (Table)
     ior = r.interior
     if ior is not None:
         s0 = ior.sigma0_um

@@ -85,7 +85,8 @@ def _half_band(band: np.ndarray) -> np.ndarray:
     top, bottom = band[0::2], band[1::2]
     h2, w = top.shape[:2]
     w2 = w // 2
-    wide = np.uint32 if band.dtype == np.uint16 else np.uint16
+    # twice as wide as a pixel: a sum of four never overflows
+    wide: type[np.unsignedinteger] = np.uint32 if band.dtype == np.uint16 else np.uint16
     if band.ndim == 2 and w % 2 == 0 and bottom.shape[0] == h2:
         # grey, even width: read each horizontal pair as one wider integer; its two halves are
         # the two pixels (a quarter fewer passes over memory than strided column sums)
@@ -228,7 +229,7 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
                 "height": info.height, "channels": info.channels, "dtype": info.dtype.name,
                 "format": info.format, "levels": len(shapes),
                 "level0": "source" if source.memmappable else "cache"}
-        levels = out = level0 = None  # unmap before the rename (Windows needs it); no flush:
+        del levels, out, level0  # unmap before the rename (Windows needs it); no flush:
         # the pages reach the disk anyway and meta.json, written next, is what marks it whole
         (part / "meta.json").write_text(json.dumps(meta), encoding="utf-8")
         shutil.rmtree(final, ignore_errors=True)
