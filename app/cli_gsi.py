@@ -12,7 +12,15 @@ from pathlib import Path
 from app.cli import direction_angle
 from core import atomic
 from core.errors import FieldBookError, printable
-from core.gsi import GsiError, average_faces, decode, read_gsi, station_directions, table_csv
+from core.gsi import (
+    OTHER_STATION,
+    GsiError,
+    average_faces,
+    decode,
+    read_gsi,
+    station_directions,
+    table_csv,
+)
 from core.limits import read_limited
 from core.vocab import STATIONS, plain
 
@@ -45,7 +53,7 @@ def run(args) -> int:
     except GsiError as exc:
         print(f"phototheo: {exc.one_line()}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    ref = args.ref or {"L": "R", "R": "L"}[args.station]
+    ref = args.ref or OTHER_STATION[args.station]
     frame = "base frame" if args.ref_azimuth is None else f"azimuth of {ref} {args.ref_azimuth:g}°"
     comment = f"{path.name}, {gsi.format} {gsi.unit}, station {args.station}, reference {ref}, " \
               f"{frame}"

@@ -17,6 +17,8 @@ import sys
 from importlib.resources import files
 from pathlib import Path
 
+from core.vocab import PROJECT_SUFFIX
+
 MIME_TYPE = "application/x-phototheo"
 DESKTOP_NAME = "phototheo.desktop"
 MIME_PACKAGE = "phototheo.xml"
@@ -24,14 +26,14 @@ ICON_APP = Path("icons/hicolor/scalable/apps/phototheo.svg")
 ICON_MIME = Path("icons/hicolor/scalable/mimetypes/application-x-phototheo.svg")
 TOOL_TIMEOUT = 60  # seconds; a hung cache tool must not hang the command
 
-MIME_XML = """<?xml version="1.0" encoding="UTF-8"?>
+MIME_XML = f"""<?xml version="1.0" encoding="UTF-8"?>
 <mime-info xmlns="http://www.freedesktop.org/standards/shared-mime-info">
   <mime-type type="application/x-phototheo">
     <comment>PhotoTheo project</comment>
     <comment xml:lang="ru">Проект PhotoTheo</comment>
     <sub-class-of type="application/json"/>
     <icon name="application-x-phototheo"/>
-    <glob pattern="*.phototheo"/>
+    <glob pattern="*{PROJECT_SUFFIX}"/>
   </mime-type>
 </mime-info>
 """

@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from core.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
-from core.vocab import PROJECT_SUFFIX  # noqa: F401 - the window imports it from here
+from core.vocab import PROJECT_SUFFIX  # the window imports it from here too
 
 #: The one place for defaults of what the window remembers (QSettings keys).
 DEFAULTS = {
@@ -171,7 +171,7 @@ def example_fieldbook() -> FieldBook:
 
         from core import io
 
-        sample = files("resources.samples") / "example.phototheo"
+        sample = files("resources.samples") / f"example{PROJECT_SUFFIX}"
         if sample.is_file():
             return io.project_from_json(sample.read_text(encoding="utf-8"), str(sample))
     except (ImportError, AttributeError, OSError):

@@ -6,6 +6,7 @@ from PySide6.QtCore import QCoreApplication
 from PySide6.QtGui import QUndoCommand
 
 from app.model import InsertRows, RemoveRows, SetCells, SetProject
+from core.vocab import Station
 
 translate = QCoreApplication.translate  # lupdate reads calls of this name with literal texts
 
@@ -17,7 +18,7 @@ def _column(col: str) -> str:
 
 
 def table_name(station: str) -> str:
-    if station == "L":
+    if station == Station.L:
         return translate("commands", "the left table")
     return translate("commands", "the right table")
 

@@ -42,6 +42,7 @@ from core.gsi import (
     parse_gsi,
     station_directions,
 )
+from core.vocab import STATIONS, Station
 
 from .fieldbook_table import INVALID
 
@@ -143,7 +144,7 @@ class PreviewModel(QAbstractTableModel):
 class GsiImportDialog(QDialog):
     """Pick the file, the station, the reference sight and its azimuth; preview; OK imports."""
 
-    def __init__(self, fieldbook, station: str = "L", path: str | None = None, parent=None,
+    def __init__(self, fieldbook, station: str = Station.L, path: str | None = None, parent=None,
                  folder: str = ""):
         super().__init__(parent)
         self.fieldbook = fieldbook
@@ -156,9 +157,9 @@ class GsiImportDialog(QDialog):
         self.browse_button = QPushButton()
         self.browse_button.clicked.connect(self.browse)
         self.station_combo = QComboBox()
-        for st in ("L", "R"):
+        for st in STATIONS:
             self.station_combo.addItem("", st)
-        self.station_combo.setCurrentIndex(0 if station == "L" else 1)
+        self.station_combo.setCurrentIndex(STATIONS.index(station))
         self.ref_combo = QComboBox()
         self.azimuth_edit = QLineEdit()
         self.frame_label = QLabel()
@@ -270,7 +271,7 @@ class GsiImportDialog(QDialog):
         self.refresh()
 
     def _station_changed(self, _index: int) -> None:
-        old_default = OTHER_STATION["R" if self.station == "L" else "L"]
+        old_default = OTHER_STATION[OTHER_STATION[self.station]]  # the station before the change
         if self.ref in ("", old_default):
             self.ref_combo.setCurrentIndex(self.ref_combo.findText(OTHER_STATION[self.station]))
         self.refresh()
@@ -286,7 +287,7 @@ class GsiImportDialog(QDialog):
                            "sight must be the other station.")
             theta = self.fieldbook.settings.base_azimuth % 360.0
             if abs(theta - 90.0) > 1e-9:  # the book's λ are azimuths: say how to match them
-                toward = theta if self.station == "L" else (theta + 180.0) % 360.0
+                toward = theta if self.station == Station.L else (theta + 180.0) % 360.0
                 unit = self.fieldbook.settings.angle_unit
                 text += " " + self.tr("For direction angles like the book's (base azimuth %1), "
                                       "enter %2.").replace("%1", format_angle(theta, unit)) \

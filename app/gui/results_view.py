@@ -25,6 +25,7 @@ from app.i18n import current_language
 from app.messages import localize
 from core.angles import format_angle
 from core.stats import OUTLIER_W
+from core.vocab import STATIONS, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
 
@@ -206,7 +207,7 @@ class ResultsView(QWidget):
         self.unit = "dms"
         self.solution = None
         self._sized = False
-        self.summary = {st: QLabel() for st in ("L", "R")}
+        self.summary = {st: QLabel() for st in STATIONS}
         top = QHBoxLayout()
         for label in self.summary.values():
             label.setTextFormat(Qt.TextFormat.RichText)
@@ -250,7 +251,7 @@ class ResultsView(QWidget):
         if same:
             return  # a change of language: the tables' numbers are what they were
         frames = []
-        for st in ("L", "R"):
+        for st in STATIONS:
             r = solution.images.get(st)
             if r is not None and not r.points.empty:
                 p = r.points.copy()
@@ -276,7 +277,7 @@ class ResultsView(QWidget):
     def _texts(self) -> None:
         """The summaries and the skipped rows, in the language of the moment."""
         solution = self.solution
-        for st in ("L", "R"):
+        for st in STATIONS:
             self.summary[st].setText(self._summary_html(st, solution.images.get(st)))
         skipped = [p for p in solution.skipped if p.row >= 0]
         if skipped:
@@ -288,7 +289,7 @@ class ResultsView(QWidget):
             self.skipped.setText("; ".join(other))
 
     def _summary_html(self, st, r) -> str:
-        name = self.tr("Left image") if st == "L" else self.tr("Right image")
+        name = self.tr("Left image") if st == Station.L else self.tr("Right image")
         if r is None:
             none = self.tr("no points")
             return f"<b>{name}</b>: {none}"
