@@ -17,21 +17,24 @@ import sys
 from importlib.resources import files
 from pathlib import Path
 
+from core.vocab import PROJECT_SUFFIX
+
 MIME_TYPE = "application/x-phototheo"
+MIME_ICON = MIME_TYPE.replace("/", "-")  # the icon-naming spec's name of a type's icon
 DESKTOP_NAME = "phototheo.desktop"
 MIME_PACKAGE = "phototheo.xml"
 ICON_APP = Path("icons/hicolor/scalable/apps/phototheo.svg")
-ICON_MIME = Path("icons/hicolor/scalable/mimetypes/application-x-phototheo.svg")
+ICON_MIME = Path(f"icons/hicolor/scalable/mimetypes/{MIME_ICON}.svg")
 TOOL_TIMEOUT = 60  # seconds; a hung cache tool must not hang the command
 
-MIME_XML = """<?xml version="1.0" encoding="UTF-8"?>
+MIME_XML = f"""<?xml version="1.0" encoding="UTF-8"?>
 <mime-info xmlns="http://www.freedesktop.org/standards/shared-mime-info">
-  <mime-type type="application/x-phototheo">
+  <mime-type type="{MIME_TYPE}">
     <comment>PhotoTheo project</comment>
     <comment xml:lang="ru">Проект PhotoTheo</comment>
     <sub-class-of type="application/json"/>
-    <icon name="application-x-phototheo"/>
-    <glob pattern="*.phototheo"/>
+    <icon name="{MIME_ICON}"/>
+    <glob pattern="*{PROJECT_SUFFIX}"/>
   </mime-type>
 </mime-info>
 """
@@ -48,7 +51,7 @@ TryExec={try_exec}
 Exec={exec} gui %f
 Icon=phototheo
 Terminal=false
-MimeType=application/x-phototheo;
+MimeType={mime};
 Categories=Science;Geoscience;
 Keywords=photogrammetry;phototheodolite;survey;фотограмметрия;фототеодолит;
 X-PhotoTheo-Installed-By=phototheo install-desktop
@@ -119,7 +122,8 @@ def install(base: Path | None = None, command: list[str] | None = None, say=prin
     icon = (files("resources.icons") / "phototheo.svg").read_bytes()
     written = []
     for rel, data in ((Path("applications") / DESKTOP_NAME,
-                       DESKTOP_ENTRY.format(exec=exec_line, try_exec=try_exec).encode("utf-8")),
+                       DESKTOP_ENTRY.format(exec=exec_line, try_exec=try_exec,
+                                            mime=MIME_TYPE).encode("utf-8")),
                       (Path("mime/packages") / MIME_PACKAGE, MIME_XML.encode("utf-8")),
                       (ICON_APP, icon), (ICON_MIME, icon)):
         path = base / rel
