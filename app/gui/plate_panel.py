@@ -127,6 +127,7 @@ class PlatePanel(QWidget):
         self.contrast.valueChanged.connect(lambda v: self.view.set_contrast(v / 10.0))
         self.where = QLabel()
         self.where.setMinimumWidth(0)
+        self.view.source_lost.connect(self._failed)
         self.view.cursor_moved.connect(
             lambda u, v: self.where.setText(f"u {u:.1f}  v {v:.1f} px"))
         # a tool bar, not a row of buttons: when the panel is narrow (1024-px screens) it folds

@@ -19,7 +19,7 @@ from PySide6.QtWidgets import QGraphicsScene, QGraphicsView
 from app.scan.centring import refine_mark
 from app.scan.overlay import Mark, Prediction, Residual
 from app.scan.pyramid import TILE, Pyramid
-from app.scan.reader import ScanInfo
+from app.scan.reader import ScanError, ScanInfo
 
 from .plate_items import MarkerItem, PredictionItem, ResidualItem
 
@@ -51,6 +51,8 @@ class PlateView(QGraphicsView):
     moved = Signal(str, float, float)  # a measured point dragged to u, v
     fiducial_moved = Signal(str, float, float)
     cursor_moved = Signal(float, float)
+    #: the scan was changed on disk under its memory map (a ScanError): the view lets it go
+    source_lost = Signal(object)
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -242,12 +244,22 @@ class PlateView(QGraphicsView):
         tx1 = min(int((area.right() + 0.5) / f) // TILE, nx - 1)
         ty0 = max(int((area.top() + 0.5) / f) // TILE, 0)
         ty1 = min(int((area.bottom() + 0.5) / f) // TILE, ny - 1)
-        for ty in range(ty0, ty1 + 1):
-            for tx in range(tx0, tx1 + 1):
-                img = self._tile_image(k, tx, ty)
-                painter.drawImage(QRectF(tx * TILE * f - 0.5, ty * TILE * f - 0.5,
-                                         img.width() * f, img.height() * f), img)
+        try:
+            for ty in range(ty0, ty1 + 1):
+                for tx in range(tx0, tx1 + 1):
+                    img = self._tile_image(k, tx, ty)
+                    painter.drawImage(QRectF(tx * TILE * f - 0.5, ty * TILE * f - 0.5,
+                                             img.width() * f, img.height() * f), img)
+        except ScanError as exc:
+            self._lose_source(exc)
         painter.restore()
+
+    def _lose_source(self, exc: ScanError) -> None:
+        """Stop reading a scan that changed on disk (reading on could kill the program); the
+        panel says so after this paint."""
+        self.pyramid = None
+        self._tiles.clear()
+        QTimer.singleShot(0, lambda: self.source_lost.emit(exc))
 
     def drawForeground(self, painter: QPainter, rect: QRectF) -> None:
         painter.save()
@@ -259,7 +271,10 @@ class PlateView(QGraphicsView):
                              QColor(0, 0, 0, 150))
             painter.drawText(QPointF(12, self.viewport().height() - 10), text)
         if self.loupe and self._mouse is not None and self.pyramid is not None:
-            self._draw_loupe(painter)
+            try:
+                self._draw_loupe(painter)
+            except ScanError as exc:
+                self._lose_source(exc)
         painter.restore()
 
     def _draw_loupe(self, painter: QPainter) -> None:
@@ -383,7 +398,11 @@ class PlateView(QGraphicsView):
         p = self.scene_point(event.position())
         u, v = p.x(), p.y()
         if self.refine and self.pyramid is not None:
-            better = refine_mark(self.pyramid.levels[0], u, v)
+            try:
+                better = refine_mark(self.pyramid.levels[0], u, v)
+            except ScanError as exc:
+                self._lose_source(exc)
+                return
             if better is not None:
                 u, v = better
         self.clicked.emit(u, v)

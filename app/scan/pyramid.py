@@ -36,11 +36,47 @@ def cache_key(path) -> str:
     return hashlib.sha1(text.encode("utf-8")).hexdigest()[:24]
 
 
+class GuardedSource:
+    """Level 0 when it is the scan itself, memory-mapped in place: every read first checks that
+    the file is still the one mapped. Reading a page of a mapped file that another program has
+    truncated (a scanner or an editor saving over the scan) kills the process with SIGBUS, which
+    Python cannot catch; a changed size, mtime or inode raises ``ScanError("changed")`` instead.
+    (A rewrite between the check and the read is not caught; one ``stat`` per tile is cheap.)"""
+
+    def __init__(self, array: np.ndarray, path: str):
+        self._a, self.path = array, path
+        self._stamp = _stamp(path)
+        self.shape, self.dtype, self.ndim = array.shape, array.dtype, array.ndim
+
+    def intact(self) -> bool:
+        try:
+            return _stamp(self.path) == self._stamp
+        except OSError:
+            return False
+
+    def _check(self) -> None:
+        if not self.intact():
+            raise ScanError("changed", self.path)
+
+    def __getitem__(self, key) -> np.ndarray:
+        self._check()
+        return np.array(self._a[key])  # a copy: the view must not outlive the check
+
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        self._check()
+        return np.asarray(self._a, dtype=dtype)
+
+
+def _stamp(path: str) -> tuple[int, int, int]:
+    st = os.stat(path)
+    return st.st_ino, st.st_size, st.st_mtime_ns
+
+
 class Pyramid:
     """``levels[k]`` is an array (h_k, w_k) or (h_k, w_k, 3) of uint8/uint16; ``hist`` counts
     the values of a small level (for the contrast stretch)."""
 
-    def __init__(self, info: ScanInfo, levels: list[np.ndarray], hist: np.ndarray,
+    def __init__(self, info: ScanInfo, levels: list, hist: np.ndarray,
                  folder: Path | None = None):
         self.info, self.levels, self.hist, self.folder = info, levels, hist, folder
 
@@ -166,8 +202,8 @@ def load_cached(path, cache_root) -> Pyramid | None:
                 import tifffile
 
                 a = tifffile.memmap(path, page=0, mode="r")
-                levels.append(a[..., :3] if a.ndim == 3 and info.channels == 3 else
-                              (a[..., 0] if a.ndim == 3 else a))
+                levels.append(GuardedSource(a[..., :3] if a.ndim == 3 and info.channels == 3
+                                            else (a[..., 0] if a.ndim == 3 else a), str(path)))
             else:
                 levels.append(np.load(folder / f"level{k}.npy", mmap_mode="r"))
         hist = np.load(folder / "hist.npy")

@@ -7,8 +7,8 @@ JPEG (with a draft decode at 1/8 size in a few ms: the quick preview) and PNG; i
 decompression-bomb limit (179 Mpx) is replaced by our single size check, made from the header
 before a pixel is decoded. Qt's image reader is not used: it refuses images over 256 MB.
 
-Every refusal is a ``ScanError`` with a kind and the values its message names, so the window
-can say it in its own language (``app.gui.scan_messages``).
+Every refusal is a ``ScanError`` with a kind and the values its message names: the message code
+``scan.<kind>`` of the catalogues, so the window says it in its own language.
 """
 
 from __future__ import annotations
@@ -22,29 +22,21 @@ from pathlib import Path
 
 import numpy as np
 
+from core.messages import msg
+
 MAX_PIXELS = 1_000_000_000  # 1 Gpx: a 16-bit RGB at that size is already 6 GB decoded
 
-MESSAGES = {
-    "missing": "{path}: the scan is not there",
-    "not_image": "{path}: not an image this program reads (TIFF, JPEG or PNG)",
-    "truncated": "{path}: the file is truncated or damaged",
-    "empty": "{path}: the image has no pixels ({width} × {height})",
-    "bilevel": "{path}: a 1-bit (black and white) scan cannot be measured; scan in 8- or 16-bit",
-    "cmyk": "{path}: CMYK colour is not supported; save the scan as grey or RGB",
-    "float": "{path}: floating-point samples ({bits}-bit) are not supported; save as 8- or 16-bit",
-    "too_big": "{path}: {width} × {height} = {mpx} Mpx is more than the {limit} Mpx this program "
-               "opens",
-    "unsupported": "{path}: {detail} is not supported",
-}
 
 
 class ScanError(Exception):
-    """A scan that cannot be shown; ``kind`` is a key of MESSAGES, ``params`` its values."""
+    """A scan that cannot be shown; its message is the code ``scan.<kind>`` of the catalogues
+    (resources/messages), ``params`` its values."""
 
     def __init__(self, kind: str, path, **params):
         self.kind = kind
         self.params = {"path": str(path), **params}
-        super().__init__(MESSAGES[kind].format(**self.params))
+        self.msg = msg(f"scan.{kind}", **self.params)
+        super().__init__(self.msg)
 
 
 class Cancelled(Exception):

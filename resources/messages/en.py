@@ -19,6 +19,22 @@ MESSAGES: dict[str, str] = {
 
     # --- end of section B ---
 
+    # --- scans (app/scan) ---
+    "scan.missing": "{path}: the scan is not there",
+    "scan.not_image": "{path}: not an image this program reads (TIFF, JPEG or PNG)",
+    "scan.truncated": "{path}: the file is truncated or damaged",
+    "scan.empty": "{path}: the image has no pixels ({width} × {height})",
+    "scan.bilevel": "{path}: a 1-bit (black and white) scan cannot be measured; scan in 8- or "
+                    "16-bit",
+    "scan.cmyk": "{path}: CMYK colour is not supported; save the scan as grey or RGB",
+    "scan.float": "{path}: floating-point samples ({bits}-bit) are not supported; save as 8- or "
+                  "16-bit",
+    "scan.too_big": "{path}: {width} × {height} = {mpx} Mpx is more than the {limit} Mpx this "
+                    "program opens",
+    "scan.unsupported": "{path}: {detail} is not supported",
+    "scan.changed": "{path}: the scan was changed on disk while it was shown; open the plate "
+                    "again",
+
     # --- terms: values named per language (core.messages.term) ---
     "term.model.general": "general",
     "term.model.convergent": "convergent",

@@ -19,6 +19,21 @@ MESSAGES: dict[str, str] = {
 
     # --- end of section B ---
 
+    # --- scans (app/scan) ---
+    "scan.missing": "{path}: скана нет на месте",
+    "scan.not_image": "{path}: это не изображение, которое читает программа (TIFF, JPEG или PNG)",
+    "scan.truncated": "{path}: файл обрезан или повреждён",
+    "scan.empty": "{path}: в изображении нет пикселей ({width} × {height})",
+    "scan.bilevel": "{path}: по 1-битному (чёрно-белому) скану измерять нельзя; сканируйте в 8 "
+                    "или 16 бит",
+    "scan.cmyk": "{path}: цвет CMYK не поддерживается; сохраните скан в оттенках серого или RGB",
+    "scan.float": "{path}: отсчёты с плавающей точкой ({bits} бит) не поддерживаются; сохраните "
+                  "в 8 или 16 бит",
+    "scan.too_big": "{path}: {width} × {height} = {mpx} Мпикс — больше {limit} Мпикс, которые "
+                    "открывает программа",
+    "scan.unsupported": "{path}: не поддерживается: {detail}",
+    "scan.changed": "{path}: скан изменён на диске, пока был открыт; откройте снимок заново",
+
     # --- terms: values named per language (core.messages.term) ---
     "term.model.general": "общий случай",
     "term.model.convergent": "конвергентный",

@@ -303,3 +303,28 @@ def test_cancel_stops_the_build_and_says_so(qtbot, tmp_path, scan, monkeypatch):
     assert p.message.text() == "Opening was cancelled."
     assert p.view.pyramid is None and p.loader is None
     assert not p.cancel_button.isVisibleTo(p)
+
+
+def test_a_scan_truncated_while_shown_is_let_go_with_a_message(qtbot, tmp_path):
+    a = np.full((H, W), 60, np.uint8)
+    path = tmp_path / "raw.tif"
+    tifffile.imwrite(path, a)  # uncompressed: shown straight from the mapped file
+    p = PlatePanel("L", cache_root=tmp_path / "cache")
+    qtbot.addWidget(p)
+    p.resize(900, 700)
+    p.show()
+    qtbot.waitExposed(p)
+    p.open(str(path))
+    with qtbot.waitSignal(p.loaded, timeout=20000):
+        pass
+    p.view.centre_on(600, 450, scale=2.0)  # level 0: the file's own pages
+    p.view.viewport().repaint()
+    assert p.message.isHidden()
+    with open(path, "r+b") as f:
+        f.truncate(4096)
+    with qtbot.waitSignal(p.view.source_lost, timeout=5000):
+        p.view.centre_on(100, 100)  # tiles not drawn yet (those drawn are kept as copies)
+        p.view.viewport().repaint()
+    assert p.view.pyramid is None
+    qtbot.waitUntil(lambda: p.message.isVisible())
+    assert "changed on disk" in p.message.text()
