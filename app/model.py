@@ -241,7 +241,8 @@ class Document:
 
     def recovery_payload(self) -> tuple[str, dict]:
         """(project text, info) of this window's recovery copy."""
-        info = {"path": self.path, "time": time.time(), "pid": os.getpid()}
+        info = {"path": self.path, "source": self.source, "time": time.time(),
+                "pid": os.getpid()}
         return self.project_text(), info
 
     def write_recovery(self) -> None:
@@ -276,6 +277,7 @@ class Document:
         fb = io.project_from_json(copy.read_text(), str(copy.path))
         self.fieldbook = normalised(fb)
         self.path = copy.source
+        self.source = copy.origin  # a book read from a CSV finds its scans beside it again
         self.modified = True
 
     def discard_recovery(self) -> None:

@@ -86,6 +86,13 @@ class Copy:
         return str(src) if src else None
 
     @property
+    def origin(self) -> str | None:
+        """The file the field book was read from (a CSV or XLSX too): its scans are named
+        relative to it. Copies written before this was kept fall back to ``source``."""
+        src = self.info.get("source")
+        return str(src) if isinstance(src, str) and src else self.source
+
+    @property
     def time(self) -> float:
         t = self.info.get("time")
         if isinstance(t, (int, float)) and not isinstance(t, bool):
