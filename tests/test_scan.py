@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import struct
 import zlib
 
@@ -216,3 +217,31 @@ def test_planar_rgb_and_grey_with_alpha_read_as_rgb_and_grey(tmp_path):
                      compression="zlib")
     p = pyr.build(tmp_path / "ga.tif", tmp_path / "cache")
     assert p.info.channels == 1 and np.array_equal(np.asarray(p.levels[0]), ga[..., 0])
+
+
+def test_the_cache_keeps_to_its_budget_dropping_the_longest_unused_first(tmp_path):
+    cache = tmp_path / "cache"
+    keys = []
+    for i in range(3):
+        path = tmp_path / f"s{i}.tif"
+        tifffile.imwrite(path, _noise((600, 700), np.uint8, seed=i), compression="zlib")
+        pyr.build(path, cache)
+        keys.append(pyr.cache_key(path))
+        os.utime(cache / keys[-1] / "meta.json", (1000.0 + i, 1000.0 + i))  # s0 used longest ago
+    sizes = {k: sum(f.stat().st_size for f in (cache / k).iterdir()) for k in keys}
+    stale, fresh = cache / "x.part-1-2", cache / "y.part-3-4"
+    stale.mkdir()
+    fresh.mkdir()
+    os.utime(stale, (0.0, 0.0))
+    now = 10_000_000.0
+    os.utime(fresh, (now, now))
+    # room for two: the oldest (s0) goes, and the crashed build's leftover
+    removed = pyr.prune(cache, budget=sizes[keys[1]] + sizes[keys[2]], now=now)
+    assert sorted(removed) == sorted([keys[0], stale.name])
+    assert fresh.is_dir() and not (cache / keys[0]).exists()
+    # opening s1 makes it the latest used: with room for one, s2 goes, not s1
+    assert pyr.load_cached(tmp_path / "s1.tif", cache) is not None
+    assert pyr.prune(cache, budget=sizes[keys[1]], now=now) == [keys[2]]
+    # what is in use is never dropped, even over the budget
+    assert pyr.prune(cache, budget=0, keep={keys[1]}, now=now) == []
+    assert (cache / keys[1]).is_dir()

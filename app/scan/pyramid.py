@@ -16,6 +16,7 @@ import hashlib
 import json
 import os
 import shutil
+import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -27,6 +28,10 @@ from .reader import Cancelled, ScanError, ScanInfo, ScanSource, open_scan
 TILE = 256
 VERSION = 1
 BAND = 512  # rows of the finer level per downsampling step: bounded memory, progress, cancel
+#: Bytes of cached levels kept on disk; beyond it the scans opened longest ago are dropped whole
+#: (a 200-Mpx 8-bit scan takes 67 MB when mapped in place, 267 MB when its level 0 is cached).
+CACHE_BUDGET = 8 * 2**30
+STALE_PART = 24 * 3600  # seconds: an unfinished build this old was a crash, not a build
 
 
 def cache_key(path) -> str:
@@ -193,6 +198,10 @@ def load_cached(path, cache_root) -> Pyramid | None:
         return None
     if meta.get("version") != VERSION:
         return None
+    try:  # the folder's age is its last use: pruning drops the longest unused first
+        os.utime(folder / "meta.json")
+    except OSError:
+        pass
     info = ScanInfo(str(path), meta["width"], meta["height"], meta["channels"],
                     np.dtype(meta["dtype"]), meta["format"])
     levels = []
@@ -272,11 +281,62 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
     except BaseException:
         shutil.rmtree(part, ignore_errors=True)
         raise
+    prune(root, keep={key})
     pyr = load_cached(info.path, root)
     if pyr is None:  # the folder vanished under us (another process pruned it)
         raise ScanError("unsupported", info.path, detail="a cache folder that cannot be kept")
     report(1.0)
     return pyr
+
+
+def _folder_bytes(folder: Path) -> int:
+    total = 0
+    for f in folder.iterdir():
+        try:
+            total += f.stat().st_size
+        except OSError:
+            pass
+    return total
+
+
+def prune(cache_root, budget: int = CACHE_BUDGET, keep: set[str] | frozenset = frozenset(),
+          now: float | None = None) -> list[str]:
+    """Drop cached pyramids, the longest unused first, until the cache holds at most ``budget``
+    bytes; never those in ``keep``. Unfinished builds older than STALE_PART go too. Returns the
+    folders removed. A folder another window still maps is removed as well on POSIX (its pages
+    stay valid until unmapped); where the system refuses, it is left for next time."""
+    root = Path(cache_root)
+    now = time.time() if now is None else now
+    removed: list[str] = []
+    done: list[tuple[float, int, Path]] = []
+    try:
+        entries = list(root.iterdir())
+    except OSError:
+        return removed
+    for folder in entries:
+        try:
+            if not folder.is_dir():
+                continue
+            if ".part-" in folder.name:
+                if now - folder.stat().st_mtime > STALE_PART:
+                    shutil.rmtree(folder, ignore_errors=True)
+                    removed.append(folder.name)
+                continue
+            used = (folder / "meta.json").stat().st_mtime
+        except OSError:
+            continue
+        done.append((used, _folder_bytes(folder), folder))
+    total = sum(size for _used, size, _f in done)
+    for _used, size, folder in sorted(done, key=lambda d: d[0]):
+        if total <= budget:
+            break
+        if folder.name in keep:
+            continue
+        shutil.rmtree(folder, ignore_errors=True)
+        if not folder.exists():
+            total -= size
+            removed.append(folder.name)
+    return removed
 
 
 def open_pyramid(path, cache_root, **kw) -> Pyramid:
