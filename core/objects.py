@@ -19,6 +19,7 @@ from . import intersect as ix
 from .errors import Problem
 from .fieldbook import parse_number
 from .geometry import rotation
+from .interior import InteriorError
 from .stations import Stations, directions_from, parse_coordinates, parse_stations
 from .vocab import RHO, STATIONS
 from .vocab import is_blank as _blank
@@ -77,7 +78,8 @@ def prepare(fb) -> Prepared:
                 fill[i] = name
             elif name in coords:
                 continue  # the missing stations are the problem, already said
-            elif name and any(not _blank(table[c].iat[i]) for c in ("x", "z") if c in table):
+            elif name and any(not _blank(table[c].iat[i]) for c in ("x", "z", "u", "v")
+                              if c in table):
                 new_rows[st].add(i)
                 other = "R" if st == "L" else "L"
                 if name not in names.get(other, ()):
@@ -153,13 +155,26 @@ def _image_points(table, obs, new_rows) -> dict:
                                             measured, strict=True):
             if m:
                 out[str(name)] = (x, z, lam, beta)
+    interior = getattr(obs, "interior", None)
     for i in sorted(new_rows):
         try:
-            x, z = parse_number(table["x"].iat[i]), parse_number(table["z"].iat[i])
-        except ValueError:
+            x, z = _new_point_xz(table, i, interior)
+        except (ValueError, InteriorError):
             continue  # the row's problem is already in the solution's skipped list
         out.setdefault(str(table["point"].iat[i]).strip(), (x, z, math.nan, math.nan))
     return out
+
+
+def _new_point_xz(table, i: int, interior) -> tuple[float, float]:
+    """A new point's x, z in mm: as typed, or from its u, v through the plate's interior
+    orientation (§9) — a point measured on the scans only."""
+    def cell(c: str) -> object:
+        return table[c].iat[i] if c in table else ""
+
+    if _blank(cell("x")) and _blank(cell("z")) and interior is not None:
+        x, z = interior.to_mm(parse_number(cell("u")), parse_number(cell("v")))
+        return float(x), float(z)
+    return parse_number(cell("x")), parse_number(cell("z"))
 
 
 def object_points(fb, solution, observations=None, prep: Prepared | None = None,
