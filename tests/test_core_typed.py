@@ -5,7 +5,7 @@ same without mypy, names the function, and fails if the override is dropped.
 """
 
 import ast
-import re
+import tomllib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -39,10 +39,9 @@ def test_every_core_function_is_annotated():
 
 
 def test_mypy_refuses_an_unannotated_core_function():
-    text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")  # no tomllib before 3.11
-    blocks = re.split(r"^\[", text, flags=re.MULTILINE)
-    core = [b for b in blocks if b.startswith("[tool.mypy.overrides]]")
-            and re.search(r'^module = \[[^]]*"core\.\*"', b, re.MULTILINE)]
+    with open(ROOT / "pyproject.toml", "rb") as f:
+        overrides = tomllib.load(f)["tool"]["mypy"]["overrides"]
+    core = [o for o in overrides if "core.*" in o.get("module", [])]
     assert len(core) == 1
-    assert re.search(r"^disallow_untyped_defs = true$", core[0], re.MULTILINE)
-    assert re.search(r"^disallow_incomplete_defs = true$", core[0], re.MULTILINE)
+    assert core[0].get("disallow_untyped_defs") is True
+    assert core[0].get("disallow_incomplete_defs") is True
