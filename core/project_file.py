@@ -19,6 +19,7 @@ from .fieldbook import (
     parse_use,
     text_column,
 )
+from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
 from .limits import read_limited
 from .messages import message_of, msg
@@ -104,7 +105,7 @@ def _mapping(doc: dict, key: str) -> dict:
     return value
 
 
-def read_project(path) -> FieldBook:
+def read_project(path: StrPath) -> FieldBook:
     try:
         text = read_limited(path).decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -113,6 +114,6 @@ def read_project(path) -> FieldBook:
     return project_from_json(text, str(path))
 
 
-def save_project(fb: FieldBook, path) -> None:
+def save_project(fb: FieldBook, path: StrPath) -> None:
     """All or nothing (``core.atomic``): a failed save leaves the previous file whole."""
     atomic.write_text(path, project_to_json(fb))
