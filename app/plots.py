@@ -22,8 +22,8 @@ from matplotlib.patches import Patch, Rectangle
 from matplotlib.ticker import AutoLocator, ScalarFormatter
 
 from app.messages import localize
-from app.plots_text import STRINGS, phrase  # noqa: F401 - STRINGS for callers
 from core.angles import format_angle, format_dms  # noqa: F401 - format_dms for callers
+from core.messages import text
 from core.vocab import DEFAULT_PLATE, PLATE_MM, STATIONS, plate_mm
 
 PLATE_X, PLATE_Z = PLATE_MM[0] / 2, PLATE_MM[1] / 2  # half sizes of the default plate, mm
@@ -52,7 +52,7 @@ def _sample_note(r, lang) -> str:
     total = getattr(r, "sample_of", None)
     if not total:
         return ""
-    return "\n" + phrase("sample", lang, shown=len(r.columns["point"]), total=total)
+    return "\n" + text("plot.sample", lang, shown=len(r.columns["point"]), total=total)
 
 
 def _fit(fig, text: str, fontsize: float, share: float = 1.0) -> str:
@@ -157,7 +157,7 @@ def _scatter_points(ax, x, y, names, station, kinds, marker="o", label_prefix=No
         ok = sel & np.isfinite(x) & np.isfinite(y)
         if not ok.any():
             continue
-        label = phrase(kind, lang)
+        label = text(f"plot.kind.{kind}", lang)
         label = label if label_prefix is None else f"{label_prefix} ({label})"
         sc = ax.scatter(x[ok], y[ok], marker=marker, picker=5, label=label, **_STYLE[kind])
         sc.point_names = [str(n) for n in np.asarray(names)[ok]]
@@ -215,16 +215,16 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
     (v_x, v_z) exaggerated."""
     stations = _stations(solution)
     if not stations:
-        return _message(fig, phrase("no_images", lang))
+        return _message(fig, text("plot.no_images", lang))
     px, pz = plate_half(plate)
     factor = exaggeration or auto_exaggeration(solution, px)
     axes = _axes(fig, "vectors", 1, len(stations))
-    fig.suptitle(_fit(fig, phrase("vectors_title", lang), 9), fontsize=9)
+    fig.suptitle(_fit(fig, text("plot.vectors_title", lang), 9), fontsize=9)
     for ax, st in zip(axes, stations, strict=False):
         r = solution.images[st]
         # Short titles under one figure title: two plates side by side in a narrow window
         # must not run their titles into each other.
-        ax.set_title(_fit(fig, f"{phrase(st, lang)}, ×{_fmt_factor(factor)}"
+        ax.set_title(_fit(fig, f"{text(f'plot.image.{st}', lang)}, ×{_fmt_factor(factor)}"
                           + _sample_note(r, lang), 8, 1.4 * len(stations)), fontsize=8,
                      y=TITLE_Y)
         if not r.success:
@@ -254,12 +254,12 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
             ax.annotate(names[i], (x[i], z[i]), xytext=(3, 3), textcoords="offset points",
                         fontsize=7, color="#333333")
         _ring(ax, x, z, names, st, selected)
-        _scale_bar(ax, factor, hx, hz, phrase("um", lang))
+        _scale_bar(ax, factor, hx, hz, text("plot.um", lang))
         ax.set_xlim(-hx * 1.04, hx * 1.04)
         ax.set_ylim(-hz * 1.04, hz * 1.04)
         ax.set_aspect("equal")
-        ax.set_xlabel(phrase("plate_x", lang), fontsize=8)
-        ax.set_ylabel(phrase("plate_z", lang), fontsize=8)
+        ax.set_xlabel(text("plot.plate_x", lang), fontsize=8)
+        ax.set_ylabel(text("plot.plate_z", lang), fontsize=8)
         ax.tick_params(labelsize=7)
     return axes
 
@@ -280,18 +280,18 @@ def _point_axis(ax, names, lang) -> None:
     ax.set_xticks(range(0, n, step))
     ax.set_xticklabels(names[::step], rotation=90 if n > 12 else 0, fontsize=6 if n > 40 else 7)
     ax.set_xlim(-0.7, n - 0.3)
-    ax.set_xlabel(phrase("point", lang), fontsize=8)
+    ax.set_xlabel(text("plot.point", lang), fontsize=8)
 
 
 def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
     """v_x and v_z (µm) per point for each image, with the ±3σ0 band; outliers red."""
     stations = _stations(solution)
     if not stations:
-        return _message(fig, phrase("no_images", lang))
+        return _message(fig, text("plot.no_images", lang))
     axes = _axes(fig, "per_point", len(stations), 1)
     for ax, st in zip(axes, stations, strict=False):
         r = solution.images[st]
-        ax.set_title(_fit(fig, phrase("per_point", lang, image=phrase(st, lang))
+        ax.set_title(_fit(fig, text("plot.per_point", lang, image=text(f"plot.image.{st}", lang))
                           + _sample_note(r, lang), 9, 1.25), fontsize=9, y=TITLE_Y)
         if not r.success:
             _failed(ax, r, lang)
@@ -301,7 +301,7 @@ def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
         idx = np.arange(len(names), dtype=float)
         band = 3 * r.sigma0_mm * MU
         if math.isfinite(band):
-            ax.axhspan(-band, band, color="#2ca02c", alpha=0.12, label=phrase("band", lang))
+            ax.axhspan(-band, band, color="#2ca02c", alpha=0.12, label=text("plot.band", lang))
         ax.axhline(0, color="#888888", linewidth=0.7)
         vx, vz = p["v_x"].to_numpy(float) * MU, p["v_z"].to_numpy(float) * MU
         # Only finite stems: a point not measured (§9) has no residual, and a NaN stem
@@ -309,15 +309,15 @@ def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
         fx, fz = np.isfinite(vx), np.isfinite(vz)
         ax.vlines((idx - 0.12)[fx], 0, vx[fx], color="#bbbbbb", linewidth=0.8)
         ax.vlines((idx + 0.12)[fz], 0, vz[fz], color="#bbbbbb", linewidth=0.8)
-        _scatter_points(ax, idx - 0.12, vx, names, st, _kinds(p, "x"), "o", phrase("v_x", lang),
+        _scatter_points(ax, idx - 0.12, vx, names, st, _kinds(p, "x"), "o", text("plot.v_x", lang),
                         lang)
-        _scatter_points(ax, idx + 0.12, vz, names, st, _kinds(p, "z"), "s", phrase("v_z", lang),
+        _scatter_points(ax, idx + 0.12, vz, names, st, _kinds(p, "z"), "s", text("plot.v_z", lang),
                         lang)
         if selected and selected[0] == st and str(selected[1]) in names:
             i = names.index(str(selected[1]))  # both markers of the point: a column, not a ring
             ax.axvspan(i - 0.4, i + 0.4, color=COLOR_SELECTED, alpha=0.25, zorder=0)
         _point_axis(ax, names, lang)
-        ax.set_ylabel(phrase("resid_um", lang), fontsize=8)
+        ax.set_ylabel(text("plot.resid_um", lang), fontsize=8)
         ax.tick_params(axis="y", labelsize=7)
         # Beside the axes, never over the data: the layout (constrained in the window, the
         # report's margins) leaves the room.
@@ -331,13 +331,13 @@ def _legend_handles(lang, band):
     """One entry per meaning (v_x, v_z, outlier, excluded, band), not per scatter."""
     def mark(marker, markersize=5, **kw):
         return Line2D([], [], linestyle="none", marker=marker, markersize=markersize, **kw)
-    handles = [mark("o", color=COLOR_USED, label=phrase("v_x", lang)),
-               mark("s", color=COLOR_USED, label=phrase("v_z", lang)),
-               mark("o", color=COLOR_OUTLIER, markersize=7, label=phrase("outlier", lang)),
+    handles = [mark("o", color=COLOR_USED, label=text("plot.v_x", lang)),
+               mark("s", color=COLOR_USED, label=text("plot.v_z", lang)),
+               mark("o", color=COLOR_OUTLIER, markersize=7, label=text("plot.kind.outlier", lang)),
                mark("o", markerfacecolor="none", markeredgecolor=COLOR_EXCLUDED,
-                    label=phrase("excluded", lang))]
+                    label=text("plot.kind.excluded", lang))]
     if band:
-        handles.append(Patch(color="#2ca02c", alpha=0.12, label=phrase("band", lang)))
+        handles.append(Patch(color="#2ca02c", alpha=0.12, label=text("plot.band", lang)))
     return handles
 
 
@@ -350,13 +350,13 @@ def draw_angles(fig: Figure, solution, lang="en", unit: str = "dms"):
     """
     stations = _stations(solution)
     if not stations:
-        return _message(fig, phrase("no_images", lang))
+        return _message(fig, text("plot.no_images", lang))
     axes = _axes(fig, "angles", 1, len(stations), sharex=True)
-    fig.suptitle(_fit(fig, phrase("angles", lang), 9), fontsize=9)  # one title over both images
+    fig.suptitle(_fit(fig, text("plot.angles", lang), 9), fontsize=9)  # one title over both images
     # One axis label under both: the axes are narrow beside the DMS values, and a label each
     # ran into the other's.
-    fig.supxlabel(_fit(fig, phrase("deviation_cc" if unit == "gon" else "deviation", lang), 8),
-                  fontsize=8)
+    deviation = text("plot.deviation_cc" if unit == "gon" else "plot.deviation", lang)
+    fig.supxlabel(_fit(fig, deviation, 8), fontsize=8)
     scale = 1 / CC_ARCSEC if unit == "gon" else 1.0  # σ in the unit's sub-unit: ″ or cc
     mark = "cc" if unit == "gon" else "″"
     widest = max((3 * s * scale for r in solution.images.values() if r.success
@@ -366,11 +366,11 @@ def draw_angles(fig: Figure, solution, lang="en", unit: str = "dms"):
         r = solution.images[st]
         # Right-aligned: the axes are narrow beside their long DMS tick labels, and a centred
         # title would stick out of the figure on the right.
-        ax.set_title(phrase(st, lang), fontsize=9, y=TITLE_Y, loc="right")
+        ax.set_title(text(f"plot.image.{st}", lang), fontsize=9, y=TITLE_Y, loc="right")
         if not r.success:
             _failed(ax, r, lang)
             continue
-        alpha = phrase("alpha_base", lang) if getattr(r, "frame", "") == "base" else "α"
+        alpha = text("plot.alpha_base", lang) if getattr(r, "frame", "") == "base" else "α"
         rows = [(alpha, r.alpha_deg, r.sigma_arcsec.get("alpha")),
                 ("ω", r.omega_deg, r.sigma_arcsec.get("omega")),
                 ("κ", r.kappa_deg, r.sigma_arcsec.get("kappa"))]
@@ -382,7 +382,7 @@ def draw_angles(fig: Figure, solution, lang="en", unit: str = "dms"):
             if sigma is None or not math.isfinite(sigma):
                 ax.scatter([0], [y], marker="o", s=30, facecolors="none",
                            edgecolors=COLOR_EXCLUDED)
-                ax.text(widest * 0.05, y + 0.12, phrase("fixed", lang), fontsize=7,
+                ax.text(widest * 0.05, y + 0.12, text("plot.fixed", lang), fontsize=7,
                         color=COLOR_EXCLUDED)
                 continue
             ax.errorbar([0], [y], xerr=[[3 * sigma], [3 * sigma]], fmt="none",
@@ -402,10 +402,10 @@ def draw_angles(fig: Figure, solution, lang="en", unit: str = "dms"):
 def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
     """v_p = p° − p per point on both images (µm); points not used on both are hollow."""
     ax = _axes(fig, "parallax", 1, 1)[0]
-    ax.set_title(_fit(fig, phrase("parallax", lang), 9, 1.25), fontsize=9, y=TITLE_Y)
+    ax.set_title(_fit(fig, text("plot.parallax", lang), 9, 1.25), fontsize=9, y=TITLE_Y)
     par = solution.parallax
     if par is None or par.empty:
-        ax.text(0.5, 0.5, phrase("no_parallax", lang), ha="center", va="center",
+        ax.text(0.5, 0.5, text("plot.no_parallax", lang), ha="center", va="center",
                 transform=ax.transAxes, color="#555555")
         ax.set_xticks([])
         ax.set_yticks([])
@@ -430,7 +430,7 @@ def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
     if selected:
         _ring(ax, idx, vp, names, None, (None, selected[1]))
     _point_axis(ax, names, lang)
-    ax.set_ylabel(phrase("v_p_um", lang), fontsize=8)
+    ax.set_ylabel(text("plot.v_p_um", lang), fontsize=8)
     ax.tick_params(axis="y", labelsize=7)
     return [ax]
 

@@ -17,32 +17,13 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from app.plots import COLOR_SELECTED, LABEL_ALL, TITLE_Y, _axes, _message, _nice
+from core.messages import text
 from core.vocab import STATIONS
 
 COLOR_CONTROL = "#2a8a3a"
 COLOR_NEW = "#c0392b"
 COLOR_BASE = "#1f5fa8"
 COLOR_RAY = "#b8b8b8"
-
-STRINGS = {
-    "en": {"title": "Plan view: stations, rays to control points, object points",
-           "ellipses": "error ellipses 1σ ×{factor}", "E": "E, m", "N": "N, m",
-           "control": "control point", "new": "new point", "base": "base", "ray": "ray (λ)",
-           "none": "no stations: give station_L and station_R, or base_length and base_azimuth",
-           "nothing": "no points on both oriented images"},
-    "ru": {"title": "План: станции, лучи на опорные точки, точки объекта",
-           "ellipses": "эллипсы ошибок 1σ ×{factor}", "E": "E, м", "N": "N, м",
-           "control": "опорная точка", "new": "новая точка", "base": "базис",
-           "ray": "луч (λ)",
-           "none": "нет станций: задайте station_L и station_R или base_length и base_azimuth",
-           "nothing": "нет точек на обоих ориентированных снимках"},
-}
-
-
-def phrase(key: str, lang: str = "en", **kw) -> str:
-    text = STRINGS.get(lang, STRINGS["en"]).get(key, STRINGS["en"][key])
-    return text.format(**kw) if kw else text
-
 
 def auto_exaggeration(points, extent: float) -> float:
     """A round factor that makes the largest ellipse about 4% of the drawing's extent."""
@@ -57,7 +38,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
     """Draw the plan view of ``solution.objects``; ``selected`` is (station, point) or a name."""
     result = getattr(solution, "objects", None)
     if result is None:
-        return _message(fig, phrase("none", lang))
+        return _message(fig, text("plan.none", lang))
     (ax,) = _axes(fig, "plan", 1, 1)
     st = result.stations
     pts = result.points
@@ -68,7 +49,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
     ys = np.concatenate([[st.L[1], st.R[1]], n[ok]])
     extent = max(float(xs.max() - xs.min()), float(ys.max() - ys.min()), st.base)
     factor = exaggeration or auto_exaggeration(pts[ok], extent)
-    ax.set_title(f"{phrase('title', lang)}\n{phrase('ellipses', lang, factor=f'{factor:g}')}",
+    ax.set_title(f"{text('plan.title', lang)}\n{text('plan.ellipses', lang, factor=f'{factor:g}')}",
                  fontsize=9, y=TITLE_Y)
     # Rays from each station along its λ, as far as the point (or the drawing) reaches.
     reach = extent * 1.05
@@ -89,7 +70,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
         ax.annotate(s, (st[s][0], st[s][1]), xytext=(4, -10), textcoords="offset points",
                     fontsize=9, color=COLOR_BASE, fontweight="bold")
     if not ok.any():
-        ax.text(0.5, 0.9, result.message or phrase("nothing", lang), ha="center",
+        ax.text(0.5, 0.9, result.message or text("plan.nothing", lang), ha="center",
                 transform=ax.transAxes, color=COLOR_NEW, fontsize=9)
     a, b = pts["ellipse_a"].to_numpy(float), pts["ellipse_b"].to_numpy(float)
     az = pts["ellipse_azimuth_deg"].to_numpy(float)
@@ -109,7 +90,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
         if not sel.any():
             continue
         sc = ax.scatter(e[sel], n[sel], marker=marker, s=18, c=colour, picker=5, zorder=4,
-                        label=phrase(kind, lang))
+                        label=text(f"plan.kind.{kind}", lang))
         sc.point_names = [str(v) for v in names[sel]]
         sc.station = None
     chosen = selected[1] if isinstance(selected, tuple) else selected
@@ -122,19 +103,19 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
         ax.scatter([e[hit[0]]], [n[hit[0]]], s=220, facecolors="none", edgecolors=COLOR_SELECTED,
                    linewidths=2.0, zorder=5)
     handles = [Line2D([], [], color=COLOR_BASE, linewidth=2, marker="^",
-                      label=phrase("base", lang)),
-               Line2D([], [], color=COLOR_RAY, linewidth=0.8, label=phrase("ray", lang))]
+                      label=text("plan.base", lang)),
+               Line2D([], [], color=COLOR_RAY, linewidth=0.8, label=text("plan.ray", lang))]
     handles += [h for h in ax.collections if getattr(h, "point_names", None) is not None]
     handles.append(Line2D([], [], color="#555555", linewidth=0, marker="o", markersize=9,
                           markerfacecolor="none",
-                          label=phrase("ellipses", lang, factor=f"{factor:g}")))
+                          label=text("plan.ellipses", lang, factor=f"{factor:g}")))
     ax.legend(handles=handles, fontsize=7, loc="best")
     pad = extent * 0.06
     ax.set_xlim(xs.min() - pad, xs.max() + pad)
     ax.set_ylim(ys.min() - pad, ys.max() + pad)
     ax.set_aspect("equal", adjustable="box")
-    ax.set_xlabel(phrase("E", lang), fontsize=8)
-    ax.set_ylabel(phrase("N", lang), fontsize=8)
+    ax.set_xlabel(text("plan.E", lang), fontsize=8)
+    ax.set_ylabel(text("plan.N", lang), fontsize=8)
     ax.tick_params(labelsize=7)
     ax.ticklabel_format(useOffset=False, style="plain")
     ax.plan_exaggeration = factor  # what the title says, for the tests and the report

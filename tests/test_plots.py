@@ -12,6 +12,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from app import plots
+from core.messages import text
 from core.solver import solve_fieldbook
 from core.synth import synthetic_pair
 
@@ -195,7 +196,7 @@ def test_russian_labels(solution):
     assert axes[0].get_title(loc="right") == "левый снимок"
     axes = plots.draw_parallax(fig, solution, lang="ru")
     assert "продольного параллакса" in axes[0].get_title()
-    assert plots.phrase("L", "xx") == "left image"
+    assert text("plot.image.L", "xx") == "left image"  # an unknown language: English
 
 
 def test_empty_solution_draws_a_message():

@@ -22,9 +22,11 @@ import core
 from app import plots
 from app.messages import localize
 from core.angles import format_angle, format_dms
+from core.messages import text
 from core.vocab import STATIONS
+from resources.messages import CATALOGUES
 
-from .strings import METHOD, strings
+from .strings import named
 
 FIG_SIZE = (7.2, 3.9)  # inches: the text width of an A4 page with 15 mm margins
 # Real text, not glyph paths: a sixth of the PDF's size, and the plots' labels stay searchable.
@@ -86,7 +88,6 @@ class Report:
     title: str
     lang: str
     blocks: list = field(default_factory=list)
-    s: dict = field(default_factory=dict)  # the strings of the language
 
 
 def num(decimals: int) -> Callable[[Any], str]:
@@ -101,8 +102,14 @@ def _angle_fmt(unit: str) -> Callable[[Any], str]:
     return lambda v: "—" if v is None else format_angle(float(v), unit)
 
 
-def _yes_no(s):
-    return lambda v: s["yes"] if v else s["no"]
+def _yes_no(lang):
+    yes, no = text("report.yes", lang), text("report.no", lang)
+    return lambda v: yes if v else no
+
+
+def columns(lang: str, *specs: tuple) -> list[Column]:
+    """``Column``s from (code of the header, kind, format) specs: the header in ``lang``."""
+    return [Column(text(code, lang), *rest) for code, *rest in specs]
 
 
 def figure_svg(draw, solution, lang, **kw) -> bytes:
@@ -126,78 +133,91 @@ def _drop_empty_glyphs(svg: bytes) -> bytes:
     return _EMPTY_GLYPH.sub(b"", svg)
 
 
-def _header(fb, solution, s) -> KeyValues:
+def _header(fb, solution, lang) -> KeyValues:
     st = fb.settings
     meta = fb.meta or {}
-    rows = [(s["project"], str(meta.get("name", "")), None),
-            (s["operator"], str(meta.get("operator", "")), None),
-            (s["date"], str(meta.get("date", "")), None),
-            (s["camera"], str(meta.get("camera", "")), None)]
+    rows = [(text("report.project", lang), str(meta.get("name", "")), None),
+            (text("report.operator", lang), str(meta.get("operator", "")), None),
+            (text("report.date", lang), str(meta.get("date", "")), None),
+            (text("report.camera", lang), str(meta.get("camera", "")), None)]
     for key in STATIONS:
         if key in fb.focal:
             f = fb.focal[key]
-            text = num(3)(f) if isinstance(f, (int, float)) else str(f)
-            rows.append((s["focal"].format(st=key), text, f))
-    rows += [(s["model"], s.get(f"model_{solution.model}", solution.model), solution.model),
-             (s["frame"], s.get(f"frame_{solution.frame}", solution.frame), solution.frame)]
+            shown = num(3)(f) if isinstance(f, (int, float)) else str(f)
+            rows.append((text("report.focal", lang, st=key), shown, f))
+    rows += [(text("report.model", lang), named("report.model", solution.model, lang),
+              solution.model),
+             (text("report.frame", lang), named("report.frame", solution.frame, lang),
+              solution.frame)]
     if solution.frame == "base":
-        rows.append((s["base_azimuth"], format_dms(solution.base_azimuth), solution.base_azimuth))
-    rows += [(s["units"], s["units_text"].format(unit=s[f"unit_{st.angle_unit}"]), None),
-             (s["sigma_apriori"], f"{st.sigma_xz_um:g} {s['um']}, {st.sigma_dir_arcsec:g}″", None),
-             (s["version"], f"PhotoTheo {core.__version__}", core.__version__),
-             (s["generated"], _dt.datetime.now().strftime("%Y-%m-%d %H:%M"), None)]
+        rows.append((text("report.base_azimuth", lang), format_dms(solution.base_azimuth),
+                     solution.base_azimuth))
+    um = text("report.um", lang)
+    rows += [(text("report.units", lang),
+              text("report.units_text", lang, unit=text(f"report.unit.{st.angle_unit}", lang)),
+              None),
+             (text("report.sigma_apriori", lang),
+              f"{st.sigma_xz_um:g} {um}, {st.sigma_dir_arcsec:g}″", None),
+             (text("report.version", lang), f"PhotoTheo {core.__version__}", core.__version__),
+             (text("report.generated", lang), _dt.datetime.now().strftime("%Y-%m-%d %H:%M"),
+              None)]
     return KeyValues(rows)
 
 
-def _orientation(r, unit, s, st) -> list:
+def _orientation(r, unit, lang, st) -> list:
     """α, ω, κ with σ, then σ0, χ², iterations, convergence and the correlations."""
-    columns = [Column(s["angle"], "text"), Column(s["value_dms"], "angle", format_dms)]
+    columns_ = [Column(text("report.angle", lang), "text"),
+                Column(text("report.value_dms", lang), "angle", format_dms)]
     if unit != "dms":
-        columns.append(Column(s["value_unit"].format(unit=s[f"unit_{unit}"]), "angle",
-                              _angle_fmt(unit)))
-    columns.append(Column(s["sigma"], "num", num(2)))
+        shown_in = text("report.value_unit", lang, unit=text(f"report.unit.{unit}", lang))
+        columns_.append(Column(shown_in, "angle", _angle_fmt(unit)))
+    columns_.append(Column(text("report.sigma", lang), "num", num(2)))
     rows = []
     for key, value in (("alpha", r.alpha_deg), ("omega", r.omega_deg), ("kappa", r.kappa_deg)):
         sigma = r.sigma_arcsec.get(key)
-        row = [s[key], value] + ([value] if unit != "dms" else [])
-        rows.append(row + [sigma if sigma is not None else s["fixed"]])
-    columns[-1].fmt = lambda v: v if isinstance(v, str) else num(2)(v)
-    blocks: list = [Table(f"{s['orientation']}, {st}", columns, rows, role="orientation",
-                          station=r.station)]
+        row = [text(f"report.angle.{key}", lang), value] + ([value] if unit != "dms" else [])
+        rows.append(row + [sigma if sigma is not None else text("report.fixed", lang)])
+    columns_[-1].fmt = lambda v: v if isinstance(v, str) else num(2)(v)
+    blocks: list = [Table(f"{text('report.orientation', lang)}, {st}", columns_, rows,
+                          role="orientation", station=r.station)]
     if r.chi2 is not None:
-        chi = s["chi2_text"].format(t=r.chi2.statistic, lo=r.chi2.lower, hi=r.chi2.upper,
-                                    verdict=s.get(r.chi2.verdict, r.chi2.verdict))
+        chi = text("report.chi2_text", lang, t=r.chi2.statistic, lo=r.chi2.lower,
+                   hi=r.chi2.upper, verdict=named("report.verdict", r.chi2.verdict, lang))
     else:
-        chi = s["chi2_none"]
-    outl = ", ".join(r.outliers) or s["none"]
+        chi = text("report.chi2_none", lang)
+    outl = ", ".join(r.outliers) or text("report.none", lang)
+    um = text("report.um", lang)
+    status = text("report.converged" if r.converged else "report.not_converged", lang)
     blocks.append(KeyValues([
-        (s["status"], s["converged"] if r.converged else s["not_converged"], r.converged),
-        (s["iterations"], str(r.iterations), r.iterations),
-        (s["sigma0"], f"{r.sigma0_mm * 1000:.2f} {s['um']} ({r.dof})", r.sigma0_mm * 1000),
-        (s["chi2"], chi, r.chi2.statistic if r.chi2 else None),
-        (s["cond"], f"{r.cond:.3g}", r.cond),
-        (s["outliers"], outl, None)], sheet_prefix=r.station))
-    names = [s[k] for k in ("alpha", "omega", "kappa") if r.sigma_arcsec.get(k) is not None]
+        (text("report.status", lang), status, r.converged),
+        (text("report.iterations", lang), str(r.iterations), r.iterations),
+        (text("report.sigma0", lang), f"{r.sigma0_mm * 1000:.2f} {um} ({r.dof})",
+         r.sigma0_mm * 1000),
+        (text("report.chi2", lang), chi, r.chi2.statistic if r.chi2 else None),
+        (text("report.cond", lang), f"{r.cond:.3g}", r.cond),
+        (text("report.outliers", lang), outl, None)], sheet_prefix=r.station))
+    names = [text(f"report.angle.{k}", lang) for k in ("alpha", "omega", "kappa")
+             if r.sigma_arcsec.get(k) is not None]
     if r.corr.size and len(names) == r.corr.shape[0]:
         corr_cols = [Column("", "text")] + [Column(n, "num", num(3)) for n in names]
         corr_rows = [[n] + [float(v) for v in row] for n, row in zip(names, r.corr, strict=True)]
-        blocks.append(Table(f"{s['corr']}, {st}", corr_cols, corr_rows, role="corr",
-                            station=r.station))
+        blocks.append(Table(f"{text('report.corr', lang)}, {st}", corr_cols, corr_rows,
+                            role="corr", station=r.station))
     return blocks
 
 
-def _points(obs, r, st_name, s, unit) -> Table:
+def _points(obs, r, st_name, lang, unit) -> Table:
     o = obs.get(r.station)
     lam = dict(zip(o.point, o.lam, strict=True)) if o is not None else {}
     beta = dict(zip(o.point, o.beta, strict=True)) if o is not None else {}
     ang = _angle_fmt(unit)
-    cols = [Column(s["c_point"], "text"), Column(s["c_lam"], "angle", ang),
-            Column(s["c_beta"], "angle", ang), Column(s["c_x"], "num", num(4)),
-            Column(s["c_z"], "num", num(4)), Column(s["c_x0"], "num", num(4)),
-            Column(s["c_z0"], "num", num(4)), Column(s["c_vx"], "num", num(1)),
-            Column(s["c_vz"], "num", num(1)), Column(s["c_wx"], "num", num(2)),
-            Column(s["c_wz"], "num", num(2)), Column(s["c_outlier"], "bool", _yes_no(s)),
-            Column(s["c_used"], "bool", _yes_no(s))]
+    cols = columns(lang, ("report.c_point", "text"), ("report.c_lam", "angle", ang),
+                   ("report.c_beta", "angle", ang), ("report.c_x", "num", num(4)),
+                   ("report.c_z", "num", num(4)), ("report.c_x0", "num", num(4)),
+                   ("report.c_z0", "num", num(4)), ("report.c_vx", "num", num(1)),
+                   ("report.c_vz", "num", num(1)), ("report.c_wx", "num", num(2)),
+                   ("report.c_wz", "num", num(2)), ("report.c_outlier", "bool", _yes_no(lang)),
+                   ("report.c_used", "bool", _yes_no(lang)))
     rows, marks = [], []
     p = r.points
     for rec in p.itertuples(index=False):
@@ -206,76 +226,80 @@ def _points(obs, r, st_name, s, unit) -> Table:
                      rec.x0, rec.z0, rec.v_x * 1000, rec.v_z * 1000, rec.w_x, rec.w_z,
                      bool(rec.outlier), bool(rec.used)])
         marks.append("excluded" if not rec.used else "outlier" if rec.outlier else "")
-    return Table(s["points"].format(image=st_name), cols, rows,
-                 sheet=s["sheet_points"].format(st=r.station), marks=marks)
+    return Table(text("report.points", lang, image=st_name), cols, rows,
+                 sheet=text("report.sheet_points", lang, st=r.station), marks=marks)
 
 
-def _parallax(solution, s) -> Table:
-    cols = [Column(s["c_point"], "text"), Column(s["c_p"], "num", num(4)),
-            Column(s["c_p0"], "num", num(4)), Column(s["c_vp"], "num", num(1)),
-            Column(s["c_used"], "bool", _yes_no(s))]
+def _parallax(solution, lang) -> Table:
+    cols = columns(lang, ("report.c_point", "text"), ("report.c_p", "num", num(4)),
+                   ("report.c_p0", "num", num(4)), ("report.c_vp", "num", num(1)),
+                   ("report.c_used", "bool", _yes_no(lang)))
     rows, marks = [], []
     for rec in solution.parallax.itertuples(index=False):
         rows.append([str(rec.point), rec.p, rec.p0, rec.v_p * 1000, bool(rec.used)])
         marks.append("" if rec.used else "excluded")
-    return Table(s["parallax"], cols, rows, sheet=s["sheet_parallax"], marks=marks)
+    return Table(text("report.parallax", lang), cols, rows,
+                 sheet=text("report.sheet_parallax", lang), marks=marks)
 
 
-def _skipped(problems, s, lang) -> Table:
-    cols = [Column(s["c_station"], "text"), Column(s["c_row"], "text"),
-            Column(s["c_point"], "text"), Column(s["c_column"], "text"),
-            Column(s["c_message"], "text")]
+def _skipped(problems, lang) -> Table:
+    cols = columns(lang, ("report.c_station", "text"), ("report.c_row", "text"),
+                   ("report.c_point", "text"), ("report.c_column", "text"),
+                   ("report.c_message", "text"))
     rows = [[p.station, str(p.row + 1) if p.row >= 0 else "", p.point, p.column,
              localize(p.message, lang)] for p in problems]
-    return Table(s["skipped"], cols, rows, sheet=s["sheet_skipped"])
+    return Table(text("report.skipped", lang), cols, rows,
+                 sheet=text("report.sheet_skipped", lang))
+
+
+# The method in a few paragraphs; formulas are plain text so every format shows them alike.
+METHOD = (("report.method.what", "text"), ("report.method.formulas", "formula"),
+          ("report.method.start", "text"), ("report.method.misprints", "text"))
 
 
 def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report:
     """The whole report; ``figures=False`` skips the plots (the workbook has no use for them)."""
-    s = strings(lang)
-    lang = "ru" if lang == "ru" else "en"
+    lang = lang if lang in CATALOGUES else "en"
     unit = fieldbook.settings.angle_unit
     obs, _problems = fieldbook.observations()
-    rep = Report(s["title"], lang, s=s)
-    rep.blocks += [Heading(s["title"], 1), _header(fieldbook, solution, s)]
+    title = text("report.title", lang)
+    rep = Report(title, lang)
+    rep.blocks += [Heading(title, 1), _header(fieldbook, solution, lang)]
     if solution.skipped:
-        rep.blocks.append(_skipped(solution.skipped, s, lang))
+        rep.blocks.append(_skipped(solution.skipped, lang))
     for st, r in solution.images.items():
-        rep.blocks.append(Heading(s[st]))
+        image = text(f"report.image.{st}", lang)
+        rep.blocks.append(Heading(image))
         if not r.success:
-            rep.blocks.append(Para(s["failed"].format(message=localize(r.message, lang)),
-                                   "warning"))
+            rep.blocks.append(Para(text("report.failed", lang,
+                                        message=localize(r.message, lang)), "warning"))
             if r.status != 0:  # not converged still has numbers worth showing; others do not
                 continue
-        rep.blocks += _orientation(r, unit, s, s[st])
-        rep.blocks += plate_blocks(r, s[st], s)  # a scanned plate: interior, predictions
+        rep.blocks += _orientation(r, unit, lang, image)
+        rep.blocks += plate_blocks(r, image, lang)  # a scanned plate: interior, predictions
     for st, r in solution.images.items():
         if not r.points.empty:
-            rep.blocks.append(_points(obs, r, s[st], s, unit))
+            rep.blocks.append(_points(obs, r, text(f"report.image.{st}", lang), lang, unit))
     if not solution.parallax.empty:
-        rep.blocks.append(_parallax(solution, s))
+        rep.blocks.append(_parallax(solution, lang))
     from .objects import blocks as object_blocks  # §10, when the book gives both stations
 
     rep.blocks += object_blocks(solution, lang, figures)
     if figures and solution.images:
-        rep.blocks.append(Heading(s["figures"]))
+        rep.blocks.append(Heading(text("report.figures", lang)))
         shown = plots.plot_sample(solution)  # a large book: an even sample, and the plots say so
-        rep.blocks += [Figure(s["fig_vectors"],
+        rep.blocks += [Figure(text("report.fig_vectors", lang),
                               figure_svg(plots.draw_residual_vectors, shown, lang,
                                          plate=fieldbook.settings.plate)),
-                       Figure(s["fig_residuals"],
+                       Figure(text("report.fig_residuals", lang),
                               figure_svg(plots.draw_residuals_per_point, shown, lang)),
-                       Figure(s["fig_angles"], figure_svg(plots.draw_angles, shown, lang,
-                                                          unit=unit))]
+                       Figure(text("report.fig_angles", lang),
+                              figure_svg(plots.draw_angles, shown, lang, unit=unit))]
         if not solution.parallax.empty:
-            rep.blocks.append(Figure(s["fig_parallax"],
+            rep.blocks.append(Figure(text("report.fig_parallax", lang),
                                      figure_svg(plots.draw_parallax, shown, lang)))
-    rep.blocks.append(Heading(s["method"]))
-    for text in METHOD[lang]:
-        if text.startswith("FORMULA:"):
-            rep.blocks.append(Para(text[len("FORMULA:"):], "formula"))
-        else:
-            rep.blocks.append(Para(text))
+    rep.blocks.append(Heading(text("report.method", lang)))
+    rep.blocks += [Para(text(code, lang), kind) for code, kind in METHOD]
     return rep
 
 

@@ -30,6 +30,7 @@ from PySide6.QtSvg import QSvgRenderer
 import core
 from core import atomic
 from core.errors import PhotoTheoError
+from core.messages import text
 
 from .content import Figure, Heading, KeyValues, Para, Report, Table
 from .html import cell_text
@@ -229,7 +230,7 @@ def render(rep: Report) -> bytes:
             painter.drawText(foot, Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignBottom,
                              rep.title)
             painter.drawText(foot, Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignBottom,
-                             rep.s["page"].format(i=n, n=len(pages)))
+                             text("report.page", rep.lang, i=n, n=len(pages)))
     finally:
         ended = painter.end()
     data = bytes(buffer.data().data())

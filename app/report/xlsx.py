@@ -19,6 +19,7 @@ from openpyxl.utils import get_column_letter
 
 from core import atomic
 from core.errors import printable
+from core.messages import text
 
 from .content import KeyValues, Report, Table
 
@@ -88,23 +89,24 @@ def _table_sheet(wb, t: Table) -> None:
 
 def _summary_sheet(wb, rep: Report) -> None:
     """Header and every image's orientation as (station, item, value, text) rows."""
-    s = rep.s
     ws = wb.active
-    ws.title = _sheet_name(wb, s["sheet_summary"])
-    for j, h in enumerate((s["c_station"], s["c_item"], s["c_value"], ""), start=1):
+    ws.title = _sheet_name(wb, text("report.sheet_summary", rep.lang))
+    heads = (text("report.c_station", rep.lang), text("report.c_item", rep.lang),
+             text("report.c_value", rep.lang), "")
+    for j, h in enumerate(heads, start=1):
         cell = put(ws, 1, j, h)
         cell.font, cell.fill = HEAD_FONT, HEAD_FILL
     row = 2
     for b in rep.blocks:
         if isinstance(b, KeyValues):
-            for label, text, raw in b.rows:
+            for label, shown, raw in b.rows:
                 put(ws, row, 1, b.sheet_prefix)
                 put(ws, row, 2, label)
                 value = raw if isinstance(raw, (int, float)) and not isinstance(raw, bool) \
-                    else text
+                    else shown
                 put(ws, row, 3, value)
-                if value is not text:
-                    put(ws, row, 4, text)
+                if value is not shown:
+                    put(ws, row, 4, shown)
                 row += 1
         elif isinstance(b, Table) and b.role == "orientation":
             station = b.station
@@ -127,7 +129,7 @@ def _corr_sheet(wb, rep: Report) -> None:
     tables = [b for b in rep.blocks if isinstance(b, Table) and b.role == "corr"]
     if not tables:
         return
-    ws = wb.create_sheet(_sheet_name(wb, rep.s["sheet_corr"]))
+    ws = wb.create_sheet(_sheet_name(wb, text("report.sheet_corr", rep.lang)))
     row = 1
     for t in tables:
         put(ws, row, 1, t.title).font = HEAD_FONT
