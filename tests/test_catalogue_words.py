@@ -162,3 +162,25 @@ def test_a_report_says_the_words_of_its_language(solved, lang):
     formula = [b for b in build(fb, sol, lang, figures=False).blocks
                if isinstance(b, Para) and b.kind == "formula"]
     assert len(formula) == 1 and formula[0].text.startswith("N_i = ")
+
+
+def test_the_workbook_formats_numbers_alike_in_every_language(solved, tmp_path):
+    import openpyxl
+
+    from app.report import export
+
+    fb, sol = solved
+    formats = {}
+    for lang in ("en", "ru"):
+        export(tmp_path / f"{lang}.xlsx", fb, sol, lang)
+        wb = openpyxl.load_workbook(tmp_path / f"{lang}.xlsx")
+        formats[lang] = [[c.number_format for c in row] for ws in wb.worksheets
+                         for row in ws.iter_rows()]
+        points = wb.worksheets[[ws.title for ws in wb.worksheets].index(
+            text("report.sheet_points", lang, st="L"))]
+        heads = [c.value for c in points[1]]
+        x = heads.index(text("report.c_x", lang)) + 1
+        v = heads.index(text("report.c_vx", lang)) + 1
+        assert points.cell(2, x).number_format == "0.0000"  # mm: 0.1 µm kept
+        assert points.cell(2, v).number_format == "0.00"
+    assert formats["en"] == formats["ru"]

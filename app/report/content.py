@@ -95,6 +95,7 @@ def num(decimals: int) -> Callable[[Any], str]:
         if v is None or (isinstance(v, float) and not math.isfinite(v)):
             return "—"
         return f"{v:.{decimals}f}"
+    fmt.decimals = decimals  # the workbook's number format follows it, whatever the language
     return fmt
 
 

@@ -79,8 +79,9 @@ def _table_sheet(wb, t: Table) -> None:
             if col.kind == "angle" and isinstance(value, float):
                 cell.number_format = "0.000000"
             elif col.kind == "num" and isinstance(value, float):
-                cell.number_format = "0.0000" if "mm" in col.header or "мм" in col.header \
-                    else "0.00"
+                # image coordinates (mm, four decimals) keep their 0.1 µm; the rest shows two
+                fine = getattr(col.fmt, "decimals", 0) >= 4
+                cell.number_format = "0.0000" if fine else "0.00"
             if mark:
                 cell.font = OUTLIER_FONT if mark == "outlier" else EXCLUDED_FONT
     ws.freeze_panes = "A2"
