@@ -25,7 +25,7 @@ from core.vocab import PROJECT_SUFFIX, RECOVERY_PREFIX
 try:
     import fcntl
 except ImportError:  # Windows
-    fcntl = None
+    fcntl = None  # type: ignore[assignment]  # no such module here: msvcrt locks instead
     import msvcrt
 
 PREFIX = RECOVERY_PREFIX
@@ -84,6 +84,13 @@ class Copy:
         """The project file the copy belongs to (None: a field book never saved)."""
         src = self.info.get("path")
         return str(src) if src else None
+
+    @property
+    def origin(self) -> str | None:
+        """The file the field book was read from (a CSV or XLSX too): its scans are named
+        relative to it. Copies written before this was kept fall back to ``source``."""
+        src = self.info.get("source")
+        return str(src) if isinstance(src, str) and src else self.source
 
     @property
     def time(self) -> float:

@@ -34,7 +34,8 @@ class Msg(str):
         self.args = args
         return self
 
-    def __reduce__(self):  # copy, deepcopy and pickle rebuild it from the code, not the text
+    def __reduce__(self) -> tuple[object, ...]:
+        # copy, deepcopy and pickle rebuild it from the code, not the text
         return (_rebuild, (self.code, tuple(self.args.items())))
 
     def __repr__(self) -> str:

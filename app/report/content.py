@@ -90,13 +90,21 @@ class Report:
     blocks: list = field(default_factory=list)
 
 
-def num(decimals: int) -> Callable[[Any], str]:
-    def fmt(v) -> str:
+@dataclass(frozen=True)
+class Fixed:
+    """A number shown with ``decimals`` decimals, "—" for none or not finite; the workbook's
+    number format follows ``decimals`` too, whatever the language of the header."""
+
+    decimals: int
+
+    def __call__(self, v: Any) -> str:
         if v is None or (isinstance(v, float) and not math.isfinite(v)):
             return "—"
-        return f"{v:.{decimals}f}"
-    fmt.decimals = decimals  # the workbook's number format follows it, whatever the language
-    return fmt
+        return f"{v:.{self.decimals}f}"
+
+
+def num(decimals: int) -> Fixed:
+    return Fixed(decimals)
 
 
 def _angle_fmt(unit: str) -> Callable[[Any], str]:
@@ -135,6 +143,7 @@ def _drop_empty_glyphs(svg: bytes) -> bytes:
 
 
 def _header(fb, solution, lang) -> KeyValues:
+    rows: list[tuple[str, str, Any]]  # label, text, raw value (KeyValues)
     st = fb.settings
     meta = fb.meta or {}
     rows = [(text("report.project", lang), str(meta.get("name", "")), None),

@@ -21,7 +21,7 @@ from core import atomic
 from core.errors import printable
 from core.messages import text
 
-from .content import KeyValues, Report, Table
+from .content import Fixed, KeyValues, Report, Table
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 _BAD_SHEET = re.compile(r"[\[\]:*?/\\]")
@@ -80,7 +80,7 @@ def _table_sheet(wb, t: Table) -> None:
                 cell.number_format = "0.000000"
             elif col.kind == "num" and isinstance(value, float):
                 # image coordinates (mm, four decimals) keep their 0.1 µm; the rest shows two
-                fine = getattr(col.fmt, "decimals", 0) >= 4
+                fine = isinstance(col.fmt, Fixed) and col.fmt.decimals >= 4
                 cell.number_format = "0.0000" if fine else "0.00"
             if mark:
                 cell.font = OUTLIER_FONT if mark == "outlier" else EXCLUDED_FONT
