@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import geometry as g
+from .messages import msg, term
 from .vocab import Model, SolveStatus
 
 TOL = 1e-10  # rad: stop when every correction is below this (§7)
@@ -112,14 +113,14 @@ def start(blocks: list[Block], model: str) -> np.ndarray:
 def _check(blocks: list[Block], model: str) -> Fit | None:
     used = sum(len(b.x_u) for b in blocks)
     if used < MIN_POINTS[model]:
-        return Fit(TOO_FEW, f"the {model} model needs at least {MIN_POINTS[model]} used points, "
-                            f"this image has {used}")
+        return Fit(TOO_FEW, msg("solve.too_few", model=term("model", model),
+                                need=MIN_POINTS[model], used=used))
     for b in blocks:
         for arr, name in ((b.lam_u, "λ"), (b.beta_u, "β"), (b.x_u, "x"), (b.z_u, "z")):
             bad = ~np.isfinite(arr)
             if bad.any():
                 pt = str(b.point[b.use][np.argmax(bad)])
-                return Fit(NOT_FINITE, f"point {pt!r}: {name} is not a finite number",
+                return Fit(NOT_FINITE, msg("solve.not_finite", point=pt, column=name),
                            bad_point=pt)
     return None
 
@@ -154,8 +155,8 @@ def _adjust(blocks: list[Block], model: str, sigma_xz: float, sigma_dir: float |
             # some good point behind the camera, and naming that one would blame the wrong point.
             if (it == 0 or done) and not (ystar > 0).all():
                 pt = str(b.point[b.use][np.argmin(ystar)])
-                return Fit(BEHIND, f"point {pt!r} lies behind camera {b.station} (Y* ≤ 0): "
-                                   f"check its λ, β and x, z", iterations=it, bad_point=pt)
+                return Fit(BEHIND, msg("solve.behind", point=pt, station=b.station),
+                           iterations=it, bad_point=pt)
             rb = np.concatenate([x0 - b.x_u, z0 - b.z_u])
             if sigma_dir is not None:
                 s = np.concatenate(scales(b, angles, x0, z0, ystar, sigma_xz, sigma_dir))
@@ -169,22 +170,19 @@ def _adjust(blocks: list[Block], model: str, sigma_xz: float, sigma_dir: float |
         if it == 0 or done:  # at the start and at the solution: is the geometry determined?
             cond = _condition(n)
             if not math.isfinite(cond) or cond > COND_LIMIT:
-                return Fit(SINGULAR, f"the normal matrix is singular (condition {cond:.3g}): "
-                                     "the control directions are nearly all the same",
-                           iterations=it)
+                return Fit(SINGULAR, msg("solve.singular_cond", cond=cond), iterations=it)
         if done:
             break
         try:
             dtheta = np.linalg.solve(n, -(a.T @ r))  # (2): v = A dθ + (x° − x), [vv] = min
         except np.linalg.LinAlgError:  # singular on the way, though not at the start
-            return Fit(SINGULAR, "the normal matrix is singular: the control directions are "
-                                 "nearly all the same", iterations=it)
+            return Fit(SINGULAR, msg("solve.singular"), iterations=it)
         if not np.isfinite(dtheta).all():
-            return Fit(NOT_CONVERGED, "the iteration diverged", iterations=it)
+            return Fit(NOT_CONVERGED, msg("solve.diverged"), iterations=it)
         theta = theta + dtheta
         step = float(np.abs(dtheta).max())
         it += 1
     ok = step < TOL
     return Fit(CONVERGED if ok else NOT_CONVERGED,
-               f"{'converged' if ok else 'did not converge'} in {it} iterations",
+               msg("solve.converged" if ok else "solve.not_converged", n=it),
                theta, it, cond, design=a, resid=r, computed=comp)

@@ -41,6 +41,10 @@ class AngleError(PhotoTheoError, ValueError):
     """A text that is not an angle; the message quotes the text."""
 
 
+class CellError(PhotoTheoError, ValueError):
+    """A typed cell that is not a value of its column; the message quotes the text."""
+
+
 @dataclass(frozen=True)
 class Problem:
     """One invalid cell or row of a field book."""

@@ -16,10 +16,11 @@ import numpy as np
 import pandas as pd
 
 from .angles import parse_angle, zenith_to_elevation
-from .errors import FieldBookError, Problem, has_unprintable, quote
+from .errors import CellError, FieldBookError, Problem, has_unprintable, quote
 from .fastparse import parse_column
 from .interior import InteriorResult
 from .limits import FOCAL_MAX
+from .messages import message_of, msg, term
 from .plate import PlateSetup
 from .plate_rows import plate_observations
 from .stations import ObjectBook
@@ -75,22 +76,21 @@ class Settings:
     def validate(self) -> list[str]:
         errors: list[str] = []
         if self.model not in MODELS:
-            errors.append(f"model must be one of {plain(MODELS)}, not {self.model!r}")
+            errors.append(msg("settings.model", choices=plain(MODELS), value=self.model))
         if self.frame not in FRAMES:
-            errors.append(f"frame must be one of {plain(FRAMES)}, not {self.frame!r}")
+            errors.append(msg("settings.frame", choices=plain(FRAMES), value=self.frame))
         if self.angle_unit not in UNITS:
-            errors.append(f"angle unit must be one of {plain(UNITS)}, not {self.angle_unit!r}")
+            errors.append(msg("settings.angle_unit", choices=plain(UNITS), value=self.angle_unit))
         if self.vertical not in VERTICALS:
-            errors.append(f"vertical must be one of {plain(VERTICALS)}, not {self.vertical!r}")
+            errors.append(msg("settings.vertical", choices=plain(VERTICALS), value=self.vertical))
         if not _number_in(self.sigma_xz_um, 0.01, 10_000.0):
-            errors.append(f"sigma of image coordinates must be 0.01 … 10000 µm, "
-                          f"not {self.sigma_xz_um!r}")
+            errors.append(msg("settings.sigma_xz", value=self.sigma_xz_um))
         if not _number_in(self.sigma_dir_arcsec, 0.0, 3600.0):
-            errors.append(f"sigma of directions must be 0 … 3600″, not {self.sigma_dir_arcsec!r}")
+            errors.append(msg("settings.sigma_dir", value=self.sigma_dir_arcsec))
         if not _number_in(self.base_azimuth, -360.0, 720.0):
-            errors.append(f"base azimuth must be an angle of 0 … 360°, not {self.base_azimuth!r}")
+            errors.append(msg("settings.base_azimuth", value=self.base_azimuth))
         if not isinstance(self.weighted, bool):
-            errors.append(f"weighted must be true or false, not {self.weighted!r}")
+            errors.append(msg("settings.weighted", value=self.weighted))
         return errors
 
 
@@ -161,18 +161,18 @@ def empty_table(n: int = 0) -> pd.DataFrame:
 def parse_number(text) -> float:
     """A length as typed: decimal point or comma; raises ValueError quoting the text."""
     if isinstance(text, bool):
-        raise ValueError(f"{quote(text)} is not a number")
+        raise CellError(msg("cell.not_number", text=quote(text)))
     if isinstance(text, (int, float)):
         value = float(text)
     else:
         t = str(text).strip().replace("\u2212", "-").replace(",", ".").replace(" ", "")
         if not t:
-            raise ValueError("empty")
+            raise CellError(msg("cell.blank_number"))
         if not _NUMBER.match(t):
-            raise ValueError(f"{quote(text)} is not a number")
+            raise CellError(msg("cell.not_number", text=quote(text)))
         value = float(t)
     if not math.isfinite(value):
-        raise ValueError(f"{quote(text)} is not a finite number")
+        raise CellError(msg("cell.not_finite", text=quote(text)))
     return value
 
 
@@ -187,7 +187,7 @@ def parse_use(text) -> bool:
         return True
     if t in _FALSE:
         return False
-    raise ValueError(f"{quote(text)} is not yes/no")
+    raise CellError(msg("cell.not_yes_no", text=quote(text)))
 
 
 def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
@@ -195,10 +195,9 @@ def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
     if column == "point":
         name = "" if text is None else str(text).strip()
         if not name:
-            raise ValueError("the point has no name")
+            raise CellError(msg("cell.no_name"))
         if has_unprintable(name):  # it would break a message, a CSV row or a terminal
-            raise ValueError(f"the point name {quote(name)} has a control character or a line "
-                             "break")
+            raise CellError(msg("cell.control", text=quote(name)))
         return name
     if column == "lam":
         return parse_angle(text, settings.angle_unit)
@@ -206,10 +205,10 @@ def parse_cell(column: str, text, settings: Settings) -> float | str | bool:
         value = parse_angle(text, settings.angle_unit)
         if settings.vertical == "zenith":
             if not 0.0 < value < 180.0:
-                raise ValueError(f"zenith distance {quote(text)} is not between 0° and 180°")
+                raise CellError(msg("cell.zenith", text=quote(text)))
             return zenith_to_elevation(value)
         if not -90.0 < value < 90.0:
-            raise ValueError(f"vertical angle {quote(text)} is not between −90° and +90°")
+            raise CellError(msg("cell.vertical", text=quote(text)))
         return value
     if column in ("x", "z", "u", "v"):
         return parse_number(text)
@@ -274,7 +273,7 @@ class FieldBook:
         if problems:
             raise FieldBookError(str(problems[0]), problems, source)
         if not obs:
-            raise FieldBookError("the field book has no station with points", [], source)
+            raise FieldBookError(msg("book.no_station"), [], source)
         return obs
 
 
@@ -286,22 +285,21 @@ def plate_limit(settings: Settings, f: float) -> tuple[float, str]:
     longer side of the plate (in cm, "13x18") with a quarter more, else 3·f."""
     size = plate_mm(settings.plate)
     if size is not None:
-        return size[0] / 2 * 1.25, f"the {settings.plate} plate"
-    return PLATE_LIMIT * f, "any plate (3·f)"
+        return size[0] / 2 * 1.25, msg("book.plate_named", plate=settings.plate)
+    return PLATE_LIMIT * f, msg("book.plate_any")
 
 
 def _station_observations(st, table, f, settings, lines=None):
     problems = []
-    label = {"lam": "λ", "beta": "β"}
     focal_ok = (isinstance(f, (int, float)) and not isinstance(f, bool)
                 and math.isfinite(f) and f > 0)
     if not focal_ok:
         problems.append(Problem(st, -1, "", f"focal_{st}", str(f),
-                                "the focal length must be a positive number of mm"))
+                                msg("book.focal_positive")))
     elif f > FOCAL_MAX:
         focal_ok = False
         problems.append(Problem(st, -1, "", f"focal_{st}", str(f),
-                                f"the focal length {f:g} mm is more than {FOCAL_MAX:g} mm"))
+                                msg("book.focal_max", f=f, most=FOCAL_MAX)))
     n = len(table)
     cols = {c: table[c].tolist() if c in table else [""] * n for c in COLUMNS}
     if "use" not in table:
@@ -343,19 +341,19 @@ def _station_observations(st, table, f, settings, lines=None):
             exc = parsed[c][1].get(i)
             if exc is not None:
                 text = "" if _blank(texts[c]) else str(texts[c])
-                msg = str(exc) if text else f"{label.get(c, c)} is empty"
-                problems.append(Problem(st, i, point, c, text, msg, line(i)))
+                why = message_of(exc) if text else msg("cell.empty", column=term("column", c))
+                problems.append(Problem(st, i, point, c, text, why, line(i)))
         if focal_ok and not bad[i]:
             for c in ("x", "z"):
                 if abs(parsed[c][0][i]) > limit:
                     problems.append(Problem(st, i, point, c, str(texts[c]),
-                                            f"{c} = {texts[c]} mm is off {what} "
-                                            f"(|{c}| ≤ {limit:g} mm): a misplaced decimal point?",
+                                            msg("book.off_plate", axis=c, value=texts[c],
+                                                plate=what, limit=limit),
                                             line(i)))
         if repeated[i]:
-            where = f"line {line(seen[point])}" if lines else f"row {seen[point] + 1}"
-            problems.append(Problem(st, i, point, "point", point,
-                                    f"point {point!r} is already in {where}", line(i)))
+            where = (msg("book.repeated_line", point=point, line=line(seen[point])) if lines
+                     else msg("book.repeated_row", point=point, row=seen[point] + 1))
+            problems.append(Problem(st, i, point, "point", point, where, line(i)))
     rows = np.flatnonzero(~(blank | bad | off | repeated))
     if not focal_ok or not len(rows):
         return None, problems

@@ -24,6 +24,7 @@ import numpy as np
 
 from .adjust import CONVERGED, NOT_CONVERGED, SINGULAR
 from .errors import PhotoTheoError
+from .messages import msg, term
 
 MODELS = ("pitch", "similarity", "affine", "projective")
 PARAMETERS = {"pitch": 0, "similarity": 4, "affine": 6, "projective": 8}
@@ -106,7 +107,8 @@ class InteriorResult:
 
     def _check(self):
         if not self.success:
-            raise InteriorError(f"the {self.model} interior orientation failed: {self.message}")
+            raise InteriorError(msg("interior.failed", model=term("interior", self.model),
+                                    reason=self.message))
 
     def to_mm(self, u, v):
         """(x, z) in mm of pixel positions (u, v); arrays of any one shape."""
@@ -159,11 +161,11 @@ def _marks(fiducials):
         if not f.measured:
             continue  # a calibrated mark not yet found on the scan
         if name in seen:
-            raise DuplicateMarkError(f"fiducial mark {name!r} is measured twice")
+            raise DuplicateMarkError(msg("interior.repeated_mark", name=name))
         seen.add(name)
         row = [float(f.x_mm), float(f.z_mm), float(f.u_px), float(f.v_px)]
         if not all(math.isfinite(c) for c in row):
-            raise InteriorError(f"fiducial mark {name!r}: a coordinate is not a finite number")
+            raise InteriorError(msg("interior.mark_not_finite", name=name))
         names.append(name)
         rows.append(row)
     return names, np.array(rows, dtype=float).reshape(-1, 4)
@@ -185,29 +187,26 @@ def fit_interior(model: str, fiducials=(), pixel_mm: float | None = None,
     cannot give the model (never a silent fallback to a simpler one).
     """
     if model not in MODELS:
-        raise InteriorError(f"interior orientation must be one of {', '.join(MODELS)}, "
-                            f"not {model!r}")
+        raise InteriorError(msg("interior.model", choices=", ".join(MODELS), model=model))
     if pixel_mm is not None and not (isinstance(pixel_mm, (int, float)) and math.isfinite(pixel_mm)
                                      and pixel_mm > 0):
-        raise InteriorError(f"the pixel pitch must be a positive number of mm, not {pixel_mm!r}")
+        raise InteriorError(msg("interior.pitch_value", pitch=pixel_mm))
     names, m = _marks(fiducials)
     if model == "pitch":
         if pixel_mm is None or principal_px is None:
-            raise InteriorError("the pitch interior orientation needs the pixel pitch (pixel_mm) "
-                                "and the principal point (principal_px)")
+            raise InteriorError(msg("interior.pitch_needs"))
         u0, v0 = (float(c) for c in principal_px)
         if not (math.isfinite(u0) and math.isfinite(v0)):
-            raise InteriorError("the principal point is not a pair of finite numbers")
+            raise InteriorError(msg("interior.principal"))
         p = float(pixel_mm)
         h = np.array([[p, 0.0, -u0 * p], [0.0, -p, v0 * p], [0.0, 0.0, 1.0]])
         return _finish(model, h, np.array([p, u0, v0]), names, m, 0, pixel_mm)
     need = MIN_MARKS[model]
     if len(names) < need:
-        raise TooFewMarksError(f"the {model} interior orientation needs at least {need} measured "
-                               f"fiducial marks, there are {len(names)}")
+        raise TooFewMarksError(msg("interior.too_few", model=term("interior", model), need=need,
+                                   count=len(names)))
     if model != "similarity" and _on_a_line(m[:, 2], m[:, 3]):
-        return InteriorResult(model, SINGULAR, "the fiducial marks lie nearly on a line: they do "
-                              "not determine the map", names=names)
+        return InteriorResult(model, SINGULAR, msg("interior.on_a_line"), names=names)
     if model in ("similarity", "affine"):
         return _fit_linear(model, names, m, pixel_mm)
     x, z, u, v = m.T
@@ -233,8 +232,7 @@ def _fit_linear(model, names, m, pixel_mm) -> InteriorResult:
                             np.column_stack([zero, zero, zero, du, dv, one])])
     obs = np.concatenate([x, z])
     if _singular(a):
-        return InteriorResult(model, SINGULAR, "the fiducial marks do not determine the map "
-                              "(they lie on a line or coincide)", names=names)
+        return InteriorResult(model, SINGULAR, msg("interior.undetermined"), names=names)
     p, *_ = np.linalg.lstsq(a, obs, rcond=None)
     if model == "similarity":
         ha = np.array([[p[0], p[1], p[2]], [p[1], -p[0], p[3]], [0, 0, 1.0]])
@@ -270,8 +268,7 @@ def _fit_projective(names, x, z, u, v, pixel_mm) -> InteriorResult:
         np.column_stack([un, vn, one, zero, zero, zero, -xn * un, -xn * vn]),
         np.column_stack([zero, zero, zero, un, vn, one, -zn * un, -zn * vn])])
     if _singular(a):
-        return InteriorResult("projective", SINGULAR, "the fiducial marks do not determine the "
-                              "projective map (three of them on a line, or coincident)",
+        return InteriorResult("projective", SINGULAR, msg("interior.undetermined_projective"),
                               names=names)
     h, *_ = np.linalg.lstsq(a, np.concatenate([xn, zn]), rcond=None)
     it, ok = 0, False
@@ -286,8 +283,8 @@ def _fit_projective(names, x, z, u, v, pixel_mm) -> InteriorResult:
                              -pz * vn / w])])
         r = np.concatenate([px - xn, pz - zn])
         if _singular(j):
-            return InteriorResult("projective", SINGULAR, "the projective map is singular at "
-                                  "the marks", names=names, iterations=it)
+            return InteriorResult("projective", SINGULAR, msg("interior.singular_projective"),
+                                  names=names, iterations=it)
         dh, *_ = np.linalg.lstsq(j, -r, rcond=None)
         h = h + dh
         if np.abs(dh).max() < TOL * (1.0 + np.abs(h).max()):
@@ -299,7 +296,7 @@ def _fit_projective(names, x, z, u, v, pixel_mm) -> InteriorResult:
     m = np.column_stack([x, z, u, v])
     res = _finish("projective", hm, hm.ravel()[:8].copy(), names, m, 8, pixel_mm, it)
     if not ok:
-        res.status, res.message = NOT_CONVERGED, f"did not converge in {it} iterations"
+        res.status, res.message = NOT_CONVERGED, msg("interior.not_converged", n=it)
     return res
 
 
@@ -310,10 +307,9 @@ def _finish(model, h, params, names, m, u_count, pixel_mm, iterations=0) -> Inte
     dof = 2 * len(names) - u_count
     vtv = float((resid ** 2).sum())
     sigma0 = math.sqrt(vtv / dof) if dof > 0 else math.nan
-    kind = "fitted" if u_count else "given"
-    msg = (f"{model} from {len(names)} marks, dof {dof}" if u_count
-           else f"pitch {params[0]:g} mm, {len(names)} marks checked")
-    res = InteriorResult(model, CONVERGED, f"{msg} ({kind})", h, params, names, resid,
+    said = (msg("interior.fitted", model=term("interior", model), marks=len(names), dof=dof)
+            if u_count else msg("interior.given", pitch=float(params[0]), marks=len(names)))
+    res = InteriorResult(model, CONVERGED, said, h, params, names, resid,
                          sigma0, dof, iterations, pixel_mm)
     # Axes of the scan as the plate sees them: the images of +u and of −v (z runs up).
     ex, ez = h[:2, 0], -h[:2, 1]

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 from .errors import FieldBookError
 from .interior import MODELS, Fiducial, InteriorError, InteriorResult, fit_interior
+from .messages import message_of, msg, term
 
 __all__ = ["PlateSetup", "Fiducial", "plate_key", "apply_plate_lines", "plate_lines",
            "plate_to_dict", "plate_from_dict"]
@@ -80,23 +81,22 @@ def apply_plate_line(plates: dict, key: str, value: str) -> None:
     elif kind == "interior":
         model = value.lower()
         if model not in MODELS:
-            raise ValueError(f"the interior orientation is one of {', '.join(MODELS)}")
+            raise ValueError(msg("plate.interior_model", choices=", ".join(MODELS)))
         setup.interior = model
     elif kind == "pixel_mm":
         p = _number(value)
         if not p > 0:
-            raise ValueError("the pixel pitch must be a positive number of mm")
+            raise ValueError(msg("plate.pitch"))
         setup.pixel_mm = p
     elif kind == "principal_px":
         nums = _numbers(value)
         if len(nums) != 2:
-            raise ValueError("the principal point is two numbers: U0 V0 (px)")
+            raise ValueError(msg("plate.principal"))
         setup.principal_px = (nums[0], nums[1])
     else:
         parts = value.split()
         if len(parts) not in (3, 5):
-            raise ValueError("a fiducial mark is NAME X_MM Z_MM U_PX V_PX (or NAME X_MM Z_MM "
-                             "while not measured)")
+            raise ValueError(msg("plate.fiducial"))
         nums = [_number(t) for t in parts[1:]]
         u, v = (nums[2], nums[3]) if len(nums) == 4 else (None, None)
         setup.fiducials.append(Fiducial(parts[0], nums[0], nums[1], u, v))
@@ -109,10 +109,10 @@ def apply_plate_lines(lines, source: str = "") -> dict[str, PlateSetup]:
         try:
             apply_plate_line(plates, key, value)
         except ValueError as exc:
-            where = f"line {number}, " if number else ""
-            why = f": {exc}" if str(exc) and str(exc) != value else ""
-            raise FieldBookError(f"{where}header {key.strip()!r}: {value.strip()!r} is not "
-                                 f"valid{why}", source=source) from None
+            why = message_of(exc) if str(exc) and str(exc) != value else ""
+            code = "plate.header" + ("_line" if number else "") + ("_why" if why else "")
+            raise FieldBookError(msg(code, line=number, key=key.strip(), value=value.strip(),
+                                     reason=why), source=source) from None
     return plates
 
 
@@ -191,7 +191,8 @@ def fit_or_problem(setup: PlateSetup | None) -> tuple[InteriorResult | None, str
     try:
         res = setup.fit()
     except InteriorError as exc:
-        return None, str(exc)
+        return None, message_of(exc)
     if res is not None and not res.success:
-        return None, f"the {res.model} interior orientation failed: {res.message}"
+        return None, msg("interior.failed", model=term("interior", res.model),
+                         reason=res.message)
     return res, ""

@@ -16,6 +16,7 @@ import pandas as pd
 
 from .angles import AngleError
 from .errors import Problem
+from .messages import message_of, msg, term
 from .plate import fit_or_problem
 from .vocab import is_blank as _blank
 
@@ -59,24 +60,23 @@ def plate_observations(st, table, f, settings, lines, plate, base):
             continue  # unmeasured
         if mm[i]:
             drop[i] = True
-            own.append(Problem(st, i, name, "u", str(u[i]), "give x, z or u, v, not both",
-                               line(i)))
+            own.append(Problem(st, i, name, "u", str(u[i]), msg("plate.both"), line(i)))
             continue
         for c, texts, out in (("u", u, uu), ("v", v, vv)):
             try:
                 out[i] = parse_cell(c, texts[i], settings)
             except (ValueError, AngleError) as exc:
                 drop[i] = True
-                msg = f"{c} is empty" if _blank(texts[i]) else str(exc)
+                why = (msg("cell.empty", column=term("column", c)) if _blank(texts[i])
+                       else message_of(exc))
                 own.append(Problem(st, i, name, c, "" if _blank(texts[i]) else str(texts[i]),
-                                   msg, line(i)))
+                                   why, line(i)))
         if drop[i]:
             continue
         if interior is None:
             drop[i] = True
             own.append(Problem(st, i, name, "u", str(u[i]),
-                               f"u, v need the interior orientation of plate {st} "
-                               f"(interior_{st} and its marks or pitch)", line(i)))
+                               msg("plate.needs_interior", station=st), line(i)))
             continue
         xi, zi = interior.to_mm(uu[i], vv[i])
         # to the picometre: exact for any use, and a message quoting it stays readable

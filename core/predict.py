@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import geometry as g
+from .messages import msg
 
 if TYPE_CHECKING:  # the solver imports this module: its result types only for the checker
     from .fieldbook import Observations
@@ -75,7 +76,7 @@ def predict(angles: Sequence[float], lam: ArrayLike, beta: ArrayLike, f: float,
     beta = np.atleast_1d(np.asarray(beta, dtype=float))
     cov_theta = np.asarray(cov_theta, dtype=float)
     if cov_theta.shape != (3, 3):
-        raise ValueError(f"cov_theta must be 3×3 (α, ω, κ), not {cov_theta.shape}")
+        raise ValueError(msg("solve.cov_shape", shape=cov_theta.shape))
     with np.errstate(divide="ignore", invalid="ignore"):
         x0, z0, ystar = g.project(angles, lam, beta, f)
         ahead = ystar > 0
@@ -118,7 +119,7 @@ def predict_image(result: ImageResult, lam_deg: ArrayLike, beta_deg: ArrayLike, 
     result). ``interior`` defaults to the image's own."""
     interior = result.interior if interior is None else interior
     if result.cov is None:
-        raise ValueError(f"image {result.station} has no solution to predict from")
+        raise ValueError(msg("solve.no_solution", station=result.station))
     return predict(angles_rad(result, base_azimuth), np.radians(lam_deg), np.radians(beta_deg),
                    result.f, result.cov, interior)
 

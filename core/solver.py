@@ -35,6 +35,7 @@ from .angles import wrap180, wrap360
 from .errors import Problem
 from .fieldbook import FieldBook, Observations, Settings
 from .interior import InteriorResult
+from .messages import msg
 from .vocab import MODELS, RHO, STATIONS, Frame, Model, coerce
 
 
@@ -201,10 +202,10 @@ def solve(observations: dict[str, Observations], settings: Settings | None = Non
     settings = settings or Settings()
     errors = settings.validate()
     if errors:
-        raise ValueError(f"settings: {errors[0]}")
+        raise ValueError(msg("solve.settings", error=errors[0]))
     for key, obs in observations.items():
         if key not in STATIONS or not isinstance(obs, Observations):
-            raise ValueError(f"observations: {key!r} must be 'L' or 'R' with Observations")
+            raise ValueError(msg("solve.observations", key=key))
     sigma_xz = settings.sigma_xz_um / 1000.0
     sigma_dir = (settings.sigma_dir_arcsec / RHO if settings.weighted
                  and settings.sigma_dir_arcsec > 0 else None)
@@ -238,19 +239,19 @@ def solve_image(lam: ArrayLike, beta: ArrayLike, x: ArrayLike, z: ArrayLike, f: 
     """Orient one image from arrays of n points each (shape (n,)): λ, β in degrees, x, z and f
     in mm; ``use`` (n,) bool, ``points`` (n,) names. ``sigma_dir_arcsec`` None or 0: no weights."""
     if model not in ("general", "convergent"):
-        raise ValueError(f"model must be 'general' or 'convergent' for one image, not {model!r}")
+        raise ValueError(msg("solve.image_model", model=model))
     arrays = {}
     for name, arr in (("lam", lam), ("beta", beta), ("x", x), ("z", z)):
         arrays[name] = np.asarray(arr, dtype=float).ravel()
     n = len(arrays["lam"])
     for name, arr in arrays.items():
         if len(arr) != n:
-            raise ValueError(f"{name} has {len(arr)} values, lam has {n}")
+            raise ValueError(msg("solve.length", name=name, count=len(arr), n=n))
     if not (isinstance(f, (int, float)) and f > 0 and math.isfinite(f)):
-        raise ValueError(f"f must be a positive focal length in mm, not {f!r}")
+        raise ValueError(msg("solve.focal", f=f))
     use = np.ones(n, bool) if use is None else np.asarray(use, bool)
     if len(use) != n:
-        raise ValueError(f"use has {len(use)} values, lam has {n}")
+        raise ValueError(msg("solve.length", name="use", count=len(use), n=n))
     points = np.arange(1, n + 1).astype(str) if points is None else np.asarray(points, object)
     obs = Observations("L", points, arrays["lam"], arrays["beta"], arrays["x"], arrays["z"],
                        use, float(f))
