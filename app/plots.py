@@ -21,9 +21,9 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 from matplotlib.ticker import AutoLocator, ScalarFormatter
 
-from app.messages import localize
 from app.plots_text import STRINGS, phrase  # noqa: F401 - STRINGS for callers
 from core.angles import format_angle, format_dms  # noqa: F401 - format_dms for callers
+from core.messages import render
 from core.vocab import DEFAULT_PLATE, PLATE_MM, STATIONS, plate_mm
 
 PLATE_X, PLATE_Z = PLATE_MM[0] / 2, PLATE_MM[1] / 2  # half sizes of the default plate, mm
@@ -82,7 +82,7 @@ def _fmt_factor(factor: float) -> str:
 
 def _failed(ax, result, lang="en") -> None:
     """The image's message in place of the data, so a failure is read, not hidden."""
-    text = "\n".join(textwrap.wrap(localize(result.message, lang) or "failed", 42)) or "?"
+    text = "\n".join(textwrap.wrap(render(result.message, lang) or "failed", 42)) or "?"
     ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes,
             color=COLOR_OUTLIER, fontsize=10, wrap=True)
     ax.set_xticks([])

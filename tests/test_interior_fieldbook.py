@@ -140,6 +140,7 @@ def test_plate_setup_copy_is_independent():
 
 def _plate_messages(tmp_path):
     from core.interior import InteriorError, fit_interior
+    from core.messages import message_of
 
     out = []
     fb = _book(tmp_path, ["1,10,1,1.0,2.0,4500,3500", "2,12,2,,,4500,"], head="# focal_L: 190\n")
@@ -153,7 +154,7 @@ def _plate_messages(tmp_path):
         try:
             fit_interior(model, fids, **kw)
         except InteriorError as exc:
-            out.append(str(exc))
+            out.append(message_of(exc))
     line = [Fiducial(f"F{i}", 10.0 * i, 0.0, 100.0 * i, 5.0) for i in range(4)]
     for model in ("affine", "projective", "similarity"):
         setup = PlateSetup(None, model, None, None, line if model != "similarity" else line[:1])
@@ -166,12 +167,13 @@ def _plate_messages(tmp_path):
 def test_every_plate_message_reads_in_russian(tmp_path):
     import re
 
-    from app.messages import localize
+    from core.messages import Msg, render
 
     messages = set(_plate_messages(tmp_path))
     assert len(messages) >= 12
     for text in messages:
-        ru = localize(text, "ru")
+        assert isinstance(text, Msg), text
+        ru = render(text, "ru")
         assert re.search("[а-яА-Я]", ru), text
         words = re.findall(r"\b[a-zA-Z]{4,}\b", ru.replace("“", " ").replace("”", " "))
         allowed = {"interior", "pixel", "principal", "helmert", "pitch", "similarity", "affine",

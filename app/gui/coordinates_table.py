@@ -6,13 +6,13 @@ from __future__ import annotations
 from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt
 from PySide6.QtWidgets import QHBoxLayout, QPushButton, QTableView, QVBoxLayout, QWidget
 
-from app.messages import localize
 from app.objects_model import (
     COORD_COLUMNS,
     InsertCoordinateRows,
     RemoveCoordinateRows,
     SetCoordinate,
 )
+from core.messages import render
 from core.stations import parse_coordinates
 
 from .fieldbook_table import INVALID
@@ -37,7 +37,7 @@ class CoordinatesModel(QAbstractTableModel):
 
     def _check(self) -> None:
         _, problems = parse_coordinates(self.table)
-        self.problems = {(p.row, p.column): localize(p.message, self.language) for p in problems}
+        self.problems = {(p.row, p.column): render(p.message, self.language) for p in problems}
 
     def rowCount(self, parent=ROOT):
         return 0 if parent.isValid() else len(self.table)

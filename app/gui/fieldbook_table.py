@@ -7,10 +7,10 @@ from PySide6.QtGui import QColor, QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QApplication, QHeaderView, QMenu, QTableView
 
 from app.i18n import current_language
-from app.messages import localize
 from app.model import SetCells
 from core.errors import AngleError
 from core.fieldbook import COLUMNS, PIXEL_COLUMNS, TEXT_COLUMNS, parse_cell, parse_use
+from core.messages import message_of, render
 from core.vocab import is_blank as _blank
 
 from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tests read them
@@ -266,13 +266,13 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         except (ValueError, AngleError) as exc:
             if _blank(value):
                 return self.tr("this cell is empty")
-            return localize(str(exc), current_language())
+            return render(message_of(exc), current_language())
         return self._found(row, col)
 
     def _found(self, row: int, col: str) -> str | None:
         """The last solution's reason for skipping the row at this cell, in today's language."""
         problem = self.problems.get((row, col))
-        return None if problem is None else localize(problem, current_language())
+        return None if problem is None else render(problem, current_language())
 
     def row_of_point(self, point: str) -> int:
         names = self.table["point"].astype(str).str.strip()

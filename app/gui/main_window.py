@@ -20,7 +20,6 @@ from PySide6.QtWidgets import (
 )
 
 from app import i18n
-from app.messages import localize
 from app.model import (
     DEFAULTS,
     Document,
@@ -32,6 +31,7 @@ from app.model import (
 )
 from app.objects_model import COMMANDS as COORDINATE_COMMANDS
 from core.fieldbook import COLUMNS, STATIONS, parse_use
+from core.messages import render
 
 from .actions import build_actions, retranslate_actions, update_undo_texts
 from .commands import DocumentCommand, GroupCommand, describe, retext_stack, table_name
@@ -413,13 +413,13 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
             model.set_findings(problems, outlier_flags(solution.images.get(st)))
         # A station's own problem (its focal length) skips all its rows: said on its field.
         self.project_panel.show_problems({
-            f"focal.{p.station}": localize(p.message, self.language) for p in solution.skipped
+            f"focal.{p.station}": render(p.message, self.language) for p in solution.skipped
             if p.row < 0 and p.column == f"focal_{p.station}"})
         rows = {(p.station, p.row) for p in solution.skipped if p.row >= 0}
         text = self.tr("Solved in %1 ms").replace("%1", f"{seconds * 1000:.0f}")
         if rows:
             text += "; " + self.tr("%1 row(s) skipped").replace("%1", str(len(rows)))
-        failed = [localize(r.message, self.language) for r in solution.images.values()
+        failed = [render(r.message, self.language) for r in solution.images.values()
                   if not r.success]
         if failed:
             text += "; " + "; ".join(failed)

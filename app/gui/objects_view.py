@@ -15,10 +15,10 @@ from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QLabel, QTabWidget, QVBoxLayout, QWidget
 
 from app import plots_plan
-from app.messages import localize
+from core.messages import render
 from core.stations import KEYS
 
-from .results_view import FrameTableModel, _sorted_view
+from .results_view import FrameTableModel, _sorted_view, problem_text
 
 CATALOGUE_COLUMNS = [
     ("point", "Point", None), ("kind_text", "Kind", None), ("E", "E, m", 3), ("N", "N, m", 3),
@@ -98,7 +98,7 @@ class ObjectsView(QTabWidget):
                     if not p.station and p.column in (*KEYS, "E", "N", "H")]
             if said:  # what is wrong with the stations, in the book's own words
                 self.note.setText(self.tr("No object points: %1").replace(
-                    "%1", localize(str(said[0]), self.lang)))
+                    "%1", problem_text(said[0], self.lang)))
             else:
                 self.note.setText(self.tr("No object points: give the stations (station_L and "
                                           "station_R, or base_length and base_azimuth) to "
@@ -107,7 +107,7 @@ class ObjectsView(QTabWidget):
         else:
             frame = result.points.copy()
             frame["kind_text"] = [self._kind(k) for k in frame["kind"]]
-            frame["message"] = [localize(m, self.lang) for m in frame["message"]]
+            frame["message"] = [render(m, self.lang) for m in frame["message"]]
             frame["used"] = frame["status"].to_numpy() == "ok"  # failed rows greyed
             self.model.set_frame(frame)
             n_ok = int(np.count_nonzero(frame["used"]))
@@ -115,7 +115,7 @@ class ObjectsView(QTabWidget):
             text = self.tr("%1 of %2 points intersected; base %3 m").replace(
                 "%1", str(n_ok)).replace("%2", str(len(frame))).replace("%3", f"{st.base:.3f}")
             if result.message:
-                text += "; " + localize(result.message, self.lang)
+                text += "; " + render(result.message, self.lang)
             self.note.setText(text)
         if self.solution is not None:
             plots_plan.draw_plan(self.figure, self.solution, self.selected, self.lang)

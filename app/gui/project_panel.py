@@ -14,11 +14,11 @@ from PySide6.QtWidgets import (
 )
 
 from app.i18n import current_language
-from app.messages import localize
 from app.model import project_value
 from app.plots import is_plate
 from core.angles import format_angle, parse_angle
 from core.errors import AngleError
+from core.messages import message_of, msg, render
 from core.vocab import FRAMES, MODELS, PLATES, STATIONS, UNITS, VERTICALS, plain
 
 from .spinbox import NumberBox
@@ -167,9 +167,9 @@ class ProjectPanel(QWidget):
             try:
                 value = parse_angle(text, unit)
                 if not -360.0 <= value <= 720.0:
-                    raise AngleError(f"{text!r} is not a direction angle of 0 … 360°")
+                    raise AngleError(msg("settings.direction", text=text))
             except (AngleError, ValueError) as exc:
-                _refuse(edit, localize(str(exc), current_language()))
+                _refuse(edit, render(message_of(exc), current_language()))
                 return
             _refuse(edit, None)
             # As on the command line: a direction angle of 400 is 40°.

@@ -22,8 +22,8 @@ from PySide6.QtWidgets import (
 )
 
 from app.i18n import current_language
-from app.messages import localize
 from core.angles import format_angle
+from core.messages import render
 from core.stats import OUTLIER_W
 
 from .fieldbook_table import OUTLIER, SKIPPED
@@ -170,6 +170,12 @@ class ResultsTable(QTableView):
             QApplication.clipboard().setText("\n".join(lines))
 
 
+def problem_text(problem, lang: str) -> str:
+    """A problem as ``str(problem)`` says it, its message in ``lang`` (where it is stays as the
+    core writes it: station, row, point, column)."""
+    return str(problem).removesuffix(str.__str__(problem.message)) + render(problem.message, lang)
+
+
 def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
     proxy = QSortFilterProxyModel()
     proxy.setSourceModel(model)
@@ -276,7 +282,7 @@ class ResultsView(QWidget):
             listed = ", ".join(f"{s}{r}" for s, r in rows[:20]) + (" …" if len(rows) > 20 else "")
             self.skipped.setText(self.tr("Rows skipped (invalid cells): %1").replace("%1", listed))
         else:
-            other = [localize(str(p), current_language()) for p in solution.skipped]
+            other = [problem_text(p, current_language()) for p in solution.skipped]
             self.skipped.setText("; ".join(other))
 
     def _summary_html(self, st, r) -> str:
@@ -286,7 +292,7 @@ class ResultsView(QWidget):
             return f"<b>{name}</b>: {none}"
         if not r.success:
             return (f"<b>{name}</b>: <span style='color:#b00000'>"
-                    f"{html.escape(localize(r.message, current_language()) or str(r.status))}"
+                    f"{html.escape(render(r.message, current_language()) or str(r.status))}"
                     "</span>")
 
         def angle(sym, value, key):

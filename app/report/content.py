@@ -20,8 +20,8 @@ from matplotlib.figure import Figure as MplFigure
 
 import core
 from app import plots
-from app.messages import localize
 from core.angles import format_angle, format_dms
+from core.messages import render
 from core.vocab import STATIONS
 
 from .strings import METHOD, strings
@@ -226,7 +226,7 @@ def _skipped(problems, s, lang) -> Table:
             Column(s["c_point"], "text"), Column(s["c_column"], "text"),
             Column(s["c_message"], "text")]
     rows = [[p.station, str(p.row + 1) if p.row >= 0 else "", p.point, p.column,
-             localize(p.message, lang)] for p in problems]
+             render(p.message, lang)] for p in problems]
     return Table(s["skipped"], cols, rows, sheet=s["sheet_skipped"])
 
 
@@ -243,7 +243,7 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
     for st, r in solution.images.items():
         rep.blocks.append(Heading(s[st]))
         if not r.success:
-            rep.blocks.append(Para(s["failed"].format(message=localize(r.message, lang)),
+            rep.blocks.append(Para(s["failed"].format(message=render(r.message, lang)),
                                    "warning"))
             if r.status != 0:  # not converged still has numbers worth showing; others do not
                 continue

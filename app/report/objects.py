@@ -10,8 +10,8 @@ import matplotlib
 from matplotlib.figure import Figure as MplFigure
 
 from app import plots_plan
-from app.messages import localize
 from core.angles import format_dms
+from core.messages import render
 from core.vocab import STATIONS
 
 from .content import SVG_FONTTYPE, Column, Figure, Heading, KeyValues, Para, Table, num
@@ -89,7 +89,7 @@ def blocks(solution, lang: str = "en", figures: bool = True) -> list:
               None)]
     out.append(KeyValues(rows, sheet_prefix=s["heading"]))
     if result.message:
-        out.append(Para(localize(result.message, lang), "warning"))
+        out.append(Para(render(result.message, lang), "warning"))
     out.append(Para(s["sigma_note"]))
     m3, m1 = num(3), num(1)
     cols = [Column(s["c_point"], "text"), Column(s["c_kind"], "text"),
@@ -107,7 +107,7 @@ def blocks(solution, lang: str = "en", figures: bool = True) -> list:
         cat.append([name, s.get(r["kind"], r["kind"])]
                    + [float(r[c]) for c in ("E", "N", "H", "sigma_E", "sigma_N", "sigma_H",
                                             "gamma_deg")]
-                   + [localize(r["message"], lang)])
+                   + [render(r["message"], lang)])
         prec.append([name] + [float(r[c]) for c in ("sigma_image_E", "sigma_image_N",
                                                     "sigma_image_H", "ellipse_a", "ellipse_b",
                                                     "ellipse_azimuth_deg")])

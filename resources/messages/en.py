@@ -32,6 +32,7 @@ MESSAGES: dict[str, str] = {
     "settings.sigma_dir": "sigma of directions must be 0 … 3600″, not {value!r}",
     "settings.base_azimuth": "base azimuth must be an angle of 0 … 360°, not {value!r}",
     "settings.weighted": "weighted must be true or false, not {value!r}",
+    "settings.direction": "{text!r} is not a direction angle of 0 … 360°",
     # the field book (core/fieldbook.py)
     "book.no_station": "the field book has no station with points",
     "book.focal_positive": "the focal length must be a positive number of mm",

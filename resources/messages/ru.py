@@ -33,6 +33,7 @@ MESSAGES: dict[str, str] = {
     "settings.sigma_dir": "СКО направлений должна быть от 0 до 3600″, а не {value!r}",
     "settings.base_azimuth": "дирекционный угол базиса — угол от 0 до 360°, а не {value!r}",
     "settings.weighted": "«с весами» — да или нет (true или false), а не {value!r}",
+    "settings.direction": "{text!r} — не дирекционный угол (0 … 360°)",
     # the field book (core/fieldbook.py)
     "book.no_station": "в полевом журнале нет станции с точками",
     "book.focal_positive": "фокусное расстояние должно быть положительным числом миллиметров",
