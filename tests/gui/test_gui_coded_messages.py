@@ -1,0 +1,30 @@
+"""The window says the solve path's coded messages in its language (core.messages.render)."""
+
+from PySide6.QtCore import Qt
+
+TIP = Qt.ItemDataRole.ToolTipRole
+
+
+def test_a_typed_cell_and_a_solver_failure_are_said_in_russian(window):
+    window.set_language("ru")
+    model = window.table_models["L"]
+    model.setData(model.index(1, 3), "abc")  # x of a point: not a number
+    assert model.data(model.index(1, 3), TIP) == "“abc” — не число"
+    for row in range(2, model.rowCount()):  # one point left: too few for the general model
+        model.setData(model.index(row, 5), Qt.CheckState.Unchecked.value,
+                      Qt.ItemDataRole.CheckStateRole)
+    window.solve_now()
+    status = window.status.text()
+    assert "для модели «общий случай» нужно не меньше 2 используемых точек" in status, status
+    assert "needs at least" not in status
+
+
+def test_a_direction_angle_out_of_range_is_refused_in_russian(window):
+    window.set_language("ru")
+    panel = window.project_panel
+    edit = panel.widgets["settings.base_azimuth"]
+    panel._line_done("settings.base_azimuth", "800")
+    assert edit.toolTip() == "'800' — не дирекционный угол (0 … 360°)"
+    window.set_language("en")
+    panel._line_done("settings.base_azimuth", "800")
+    assert edit.toolTip() == "'800' is not a direction angle of 0 … 360°"
