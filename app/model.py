@@ -10,13 +10,14 @@ import math
 import os
 import re
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
 
 from core.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
-from core.vocab import PROJECT_SUFFIX  # noqa: F401 - the window imports it from here
+from core.vocab import PROJECT_SUFFIX  # the window imports it from here too
 
 #: The one place for defaults of what the window remembers (QSettings keys).
 DEFAULTS = {
@@ -39,7 +40,7 @@ class SetCells:
     """Typed cells of one station: ``changes`` are (row, column, old, new)."""
 
     station: str
-    changes: list[tuple[int, str, object, object]]
+    changes: Sequence[tuple[int, str, object, object]]  # read only: a list or a tuple
 
     def do(self, fb: FieldBook) -> None:
         self._put(fb, 3)
@@ -170,7 +171,7 @@ def example_fieldbook() -> FieldBook:
 
         from core import io
 
-        sample = files("resources.samples") / "example.phototheo"
+        sample = files("resources.samples") / f"example{PROJECT_SUFFIX}"
         if sample.is_file():
             return io.project_from_json(sample.read_text(encoding="utf-8"), str(sample))
     except (ImportError, AttributeError, OSError):
