@@ -20,9 +20,8 @@ from matplotlib.figure import Figure as MplFigure
 
 import core
 from app import plots
-from app.messages import localize
 from core.angles import format_angle, format_dms
-from core.messages import text
+from core.messages import render, text
 from core.vocab import STATIONS
 from resources.messages import CATALOGUES
 
@@ -257,7 +256,7 @@ def _skipped(problems, lang) -> Table:
                    ("report.c_point", "text"), ("report.c_column", "text"),
                    ("report.c_message", "text"))
     rows = [[p.station, str(p.row + 1) if p.row >= 0 else "", p.point, p.column,
-             localize(p.message, lang)] for p in problems]
+             render(p.message, lang)] for p in problems]
     return Table(text("report.skipped", lang), cols, rows,
                  sheet=text("report.sheet_skipped", lang))
 
@@ -282,7 +281,7 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
         rep.blocks.append(Heading(image))
         if not r.success:
             rep.blocks.append(Para(text("report.failed", lang,
-                                        message=localize(r.message, lang)), "warning"))
+                                        message=render(r.message, lang)), "warning"))
             if r.status != 0:  # not converged still has numbers worth showing; others do not
                 continue
         rep.blocks += _orientation(r, unit, lang, image)

@@ -10,9 +10,8 @@ import matplotlib
 from matplotlib.figure import Figure as MplFigure
 
 from app import plots_plan
-from app.messages import localize
 from core.angles import format_dms
-from core.messages import text
+from core.messages import render, text
 from core.vocab import STATIONS
 
 from .content import SVG_FONTTYPE, Figure, Heading, KeyValues, Para, Table, columns, num
@@ -53,7 +52,7 @@ def blocks(solution, lang: str = "en", figures: bool = True) -> list:
              (text("report.objects.curvature", lang), curvature, None)]
     out.append(KeyValues(rows, sheet_prefix=heading))
     if result.message:
-        out.append(Para(localize(result.message, lang), "warning"))
+        out.append(Para(render(result.message, lang), "warning"))
     out.append(Para(text("report.objects.sigma_note", lang)))
     m3, m1 = num(3), num(1)
     cols = columns(lang, ("report.objects.c_point", "text"), ("report.objects.c_kind", "text"),
@@ -72,7 +71,7 @@ def blocks(solution, lang: str = "en", figures: bool = True) -> list:
         cat.append([name, named("report.objects.kind", r["kind"], lang)]
                    + [float(r[c]) for c in ("E", "N", "H", "sigma_E", "sigma_N", "sigma_H",
                                             "gamma_deg")]
-                   + [localize(r["message"], lang)])
+                   + [render(r["message"], lang)])
         prec.append([name] + [float(r[c]) for c in ("sigma_image_E", "sigma_image_N",
                                                     "sigma_image_H", "ellipse_a", "ellipse_b",
                                                     "ellipse_azimuth_deg")])
