@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-from typing import Any
 
 import numpy as np
 
@@ -15,22 +14,58 @@ def _num(v):
     return v if math.isfinite(v) else None
 
 
-def plate_point(row: dict, oriented: bool) -> dict:
-    """The §9 keys of one point: measured; u, v when measured on the scan; the prediction's σ;
-    u°, v° and the 1σ ellipse in px with an interior orientation."""
-    out: dict[str, Any] = {"measured": bool(row.get("measured", True))}
-    u, v = _num(row.get("u")), _num(row.get("v"))
-    if u is not None and v is not None:
-        out["u"], out["v"] = u, v
-    out["sigma_x0_mm"] = _num(row.get("sigma_x0"))
-    out["sigma_z0_mm"] = _num(row.get("sigma_z0"))
+def _floats(table, name: str, required: bool = True) -> list:
+    """A column as JSON numbers: Python floats, None where missing or not finite (``_num`` of
+    every cell, column by column: 100 000 points made 3 million ``_num`` calls)."""
+    if not required and name not in table:
+        return [None] * len(table)
+    a = np.asarray(table[name], dtype=float)  # None becomes NaN, which _num makes None too
+    out = a.tolist()
+    for i in np.flatnonzero(~np.isfinite(a)).tolist():
+        out[i] = None
+    return out
+
+
+def _bools(table, name: str, default: bool | None = None) -> list:
+    if default is not None and name not in table:
+        return [default] * len(table)
+    return np.asarray(table[name], dtype=bool).tolist()
+
+
+def _names(table) -> list[str]:
+    return [str(v) for v in table["point"].tolist()]
+
+
+def _records(keys: tuple[str, ...], columns: list[list]) -> list[dict]:
+    return [dict(zip(keys, row, strict=True)) for row in zip(*columns, strict=True)]
+
+
+_POINT_KEYS = ("point", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
+
+
+def _points(p, oriented: bool) -> list[dict]:
+    """The §9 points of one image, each key in the order ``plate_point`` gives it."""
+    head = [_names(p), *(_floats(p, c) for c in _POINT_KEYS[1:]),
+            _bools(p, "outlier"), _bools(p, "used"), _bools(p, "measured", True)]
+    head_keys = (*_POINT_KEYS, "outlier", "used", "measured")
+    tail_keys: tuple[str, ...] = ("sigma_x0_mm", "sigma_z0_mm")
+    tail = [_floats(p, "sigma_x0", False), _floats(p, "sigma_z0", False)]
     if oriented:
-        out["u0"], out["v0"] = _num(row.get("u0")), _num(row.get("v0"))
-        out["sigma_u0_px"] = _num(row.get("sigma_u0"))
-        out["sigma_v0_px"] = _num(row.get("sigma_v0"))
-        out["ellipse_px"] = {"a": _num(row.get("ellipse_a_px")),
-                             "b": _num(row.get("ellipse_b_px")),
-                             "angle_deg": _num(row.get("ellipse_angle_deg"))}
+        a, b, angle = (_floats(p, c, False)
+                       for c in ("ellipse_a_px", "ellipse_b_px", "ellipse_angle_deg"))
+        tail += [*(_floats(p, c, False) for c in ("u0", "v0", "sigma_u0", "sigma_v0")),
+                 [{"a": x, "b": y, "angle_deg": z} for x, y, z in zip(a, b, angle, strict=True)]]
+        tail_keys += ("u0", "v0", "sigma_u0_px", "sigma_v0_px", "ellipse_px")
+    u, v = _floats(p, "u", False), _floats(p, "v", False)
+    if all(x is None or y is None for x, y in zip(u, v, strict=True)):
+        return _records(head_keys + tail_keys, head + tail)
+    with_uv = (*head_keys, "u", "v", *tail_keys)
+    out = []
+    for h, x, y, t in zip(zip(*head, strict=True), u, v, zip(*tail, strict=True), strict=True):
+        if x is None or y is None:
+            out.append(dict(zip(head_keys + tail_keys, h + t, strict=True)))
+        else:
+            out.append(dict(zip(with_uv, (*h, x, y, *t), strict=True)))
     return out
 
 
@@ -51,15 +86,7 @@ def interior_to_dict(ior) -> dict:
 
 
 def image_to_dict(r) -> dict:
-    pts = []
-    for row in r.points.to_dict("records"):
-        pts.append({"point": str(row["point"]), "x": _num(row["x"]), "z": _num(row["z"]),
-                    "x0": _num(row["x0"]), "z0": _num(row["z0"]),
-                    "v_x": _num(row["v_x"]), "v_z": _num(row["v_z"]),
-                    "r_x": _num(row["r_x"]), "r_z": _num(row["r_z"]),
-                    "w_x": _num(row["w_x"]), "w_z": _num(row["w_z"]),
-                    "outlier": bool(row["outlier"]), "used": bool(row["used"]),
-                    **plate_point(row, r.interior is not None)})
+    pts = _points(r.points, r.interior is not None)
     chi2 = None
     if r.chi2 is not None:
         chi2 = {"statistic": r.chi2.statistic, "dof": r.chi2.dof, "lower": r.chi2.lower,
@@ -87,9 +114,10 @@ def solution_to_dict(sol, source: str = "") -> dict:
     if sol.frame == "base":
         out["base_azimuth_deg"] = _num(sol.base_azimuth)
     out["images"] = {st: image_to_dict(r) for st, r in sol.images.items()}
-    out["parallax"] = [{"point": str(row["point"]), "p": _num(row["p"]), "p0": _num(row["p0"]),
-                        "v_p": _num(row["v_p"]), "used": bool(row["used"])}
-                       for row in sol.parallax.to_dict("records")]
+    t = sol.parallax
+    out["parallax"] = _records(("point", "p", "p0", "v_p", "used"),
+                               [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
+                                _bools(t, "used")])
     out["skipped"] = [str(p) for p in sol.skipped]
     if getattr(sol, "objects", None) is not None:  # §10: whenever both stations are known
         from .objects import to_dict
