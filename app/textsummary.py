@@ -35,12 +35,12 @@ def _table(names, columns, flags) -> list[str]:
     finite = np.isfinite(raw).all(axis=1).tolist()
     fmt = "  %8s " + " ".join(spec for *_, spec in columns) + "%s"
     out = []
-    for name, row, values, ok, flag in zip(names, scaled.tolist(), raw.tolist(), finite, flags,
-                                           strict=True):
+    for i, (name, row, ok, flag) in enumerate(zip(names, scaled.tolist(), finite, flags,
+                                                  strict=True)):
         if ok:
             out.append(fmt % (name, *row, flag))
-        else:
-            cells = [one(v) for v, (_, one, _, _) in zip(values, columns, strict=True)]
+        else:  # the unscaled values only here: a second tolist() of all rows cost 0.4 s
+            cells = [one(v) for v, (_, one, _, _) in zip(raw[i].tolist(), columns, strict=True)]
             out.append(f"  {name:>8} " + " ".join(cells) + flag)
     return out
 
