@@ -1,25 +1,37 @@
-"""Read, check and solve a big field book, against a peer doing only the reading.
+"""Read, check, solve and print a big field book, each stage against a peer in this process.
 
 Run: .venv/bin/python benchmarks/bench_read.py [N_POINTS]   (default 100 000, two stations)
-Times are CPU seconds of this process (the machine is shared); the peer is pandas.read_csv of
-the same file as text, which is the least any reader of it must do.
+Times are CPU seconds (the machine is shared: compare the ratios, not the seconds). Peers, the
+least any program writing the same must do: pandas.read_csv of the file as text (reading),
+numpy.savetxt of the points' numbers (the text table), json.dumps of the very dict that
+``--json`` prints (the JSON). Then ``phototheo solve big.csv`` and ``… --json`` as the command
+line runs them, in a child each: CPU time (user + system) and peak RSS (issue 7: < 5 s, 800 MB).
 """
 
 from __future__ import annotations
 
+import io as stdio
+import json
+import os
+import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from app.textsummary import summary  # noqa: E402
 from core import io  # noqa: E402
+from core.serialize import solution_to_dict  # noqa: E402
 from core.solver import solve  # noqa: E402
 from core.synth import synthetic_pair  # noqa: E402
+
+TABLE = ("x", "z", "x0", "z0", "v_x", "v_z", "w_x", "w_z")
 
 
 def _cpu(fn):
@@ -28,25 +40,73 @@ def _cpu(fn):
     return out, time.process_time() - t
 
 
+#: The child's own peak RSS: VmHWM of its address space after exec (ru_maxrss would count the
+#: memory of this process, which the child had before exec).
+_RUN = """import atexit, sys
+def hwm():
+    with open("/proc/self/status") as f:
+        kb = [line.split()[1] for line in f if line.startswith("VmHWM:")][0]
+    sys.stderr.write(f"VmHWM {kb}\\n")
+atexit.register(hwm)
+from app.cli import main
+sys.exit(main(sys.argv[1:]))
+"""
+
+
+def _child(args: list[str]) -> tuple[float, float]:
+    """CPU seconds (user + system) and peak RSS (MB) of one command-line run."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    proc = subprocess.Popen([sys.executable, "-c", _RUN, *args], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, env=env, text=True)
+    err = proc.stderr.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode not in (0, 1) or "VmHWM" not in err:
+        raise SystemExit(f"phototheo {' '.join(args)} exited with {proc.returncode}: {err}")
+    kb = int(err.rsplit("VmHWM", 1)[1].split()[0])
+    return usage.ru_utime + usage.ru_stime, kb / 1024
+
+
+def _row(name: str, t: float, peer: float | None = None) -> None:
+    ratio = f"   ratio {t / peer:5.1f}x" if peer else ""
+    print(f"  {name:34s} {t:6.2f}{ratio}")
+
+
 def main() -> int:
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 100_000
     fb, _ = synthetic_pair(0, n)
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "big.csv"
         io.write_csv(fb, path)
-        _, peer = _cpu(lambda: pd.read_csv(path, comment="#", dtype=str))
+        _, peer_read = _cpu(lambda: pd.read_csv(path, comment="#", dtype=str))
         book, read = _cpu(lambda: io.load(path))
-    obs, check = _cpu(book.checked_observations)
-    sol, solved = _cpu(lambda: solve(obs, book.settings))
-    _, text = _cpu(lambda: summary(book, sol, "big.csv"))
+        obs, check = _cpu(book.checked_observations)
+        sol, solved = _cpu(lambda: solve(obs, book.settings))
+        _, text = _cpu(lambda: summary(book, sol, "big.csv"))
+        numbers = [r.points[list(TABLE)].to_numpy(float) for r in sol.images.values()]
+        _, peer_text = _cpu(lambda: [np.savetxt(stdio.StringIO(), a, fmt="%10.4f")
+                                     for a in numbers])
+        doc, as_dict = _cpu(lambda: solution_to_dict(sol, "big.csv"))
+        _, dumps = _cpu(lambda: json.dumps(doc, ensure_ascii=False, allow_nan=False))
+        doc = None  # its memory back before the children run
+        cli_text = _child(["solve", str(path)])
+        cli_json = _child(["solve", str(path), "--json"])
     rows = sum(len(t) for t in book.stations.values())
     print(f"{rows} rows ({n} points, two stations), CPU seconds")
-    print(f"  peer pandas.read_csv (text) {peer:6.2f}")
-    print(f"  read  (io.load)             {read:6.2f}   ratio {read / peer:5.1f}x")
-    print(f"  check (observations)        {check:6.2f}   ratio {check / peer:5.1f}x")
-    print(f"  solve                       {solved:6.2f}")
-    print(f"  text summary                {text:6.2f}")
-    print(f"  total                       {read + check + solved + text:6.2f}")
+    _row("peer pandas.read_csv (text)", peer_read)
+    _row("read  (io.load)", read, peer_read)
+    _row("check (observations)", check, peer_read)
+    _row("solve", solved)
+    _row("peer numpy.savetxt of the points", peer_text)
+    _row("text summary", text, peer_text)
+    _row("--json: the dict (core.serialize)", as_dict)
+    _row("--json: peer json.dumps of it", dumps)
+    _row("--json: dict + dumps", as_dict + dumps, dumps)
+    _row("total, text", read + check + solved + text)
+    _row("total, --json", read + check + solved + as_dict + dumps)
+    for name, (cpu, rss) in (("phototheo solve big.csv", cli_text),
+                             ("phototheo solve big.csv --json", cli_json)):
+        print(f"  {name:34s} {cpu:6.2f} s CPU, peak RSS {rss:5.0f} MB")
     return 0
 
 
