@@ -1,7 +1,10 @@
 """Window benchmarks (not timed tests): edit → re-solve → redraw at 50 points, and cold start
 to a solved window against a bare PySide6 + matplotlib window, measured in the same run.
 
-    QT_QPA_PLATFORM=offscreen .venv/bin/python benchmarks/bench_gui.py
+    QT_QPA_PLATFORM=offscreen .venv/bin/python benchmarks/bench_gui.py [--cold]
+
+``--cold`` measures the cold start only. CPU time is printed beside wall time: on a shared
+machine it moves less with the load of others.
 """
 
 from __future__ import annotations
@@ -57,20 +60,42 @@ print(time.perf_counter() - t0)
 """
 
 
-def cold(code: str) -> float:
-    """Wall time of a fresh interpreter running ``code`` to its end."""
+def cold(code: str) -> tuple[float, float]:
+    """Wall time and CPU time (user + system) of a fresh interpreter running ``code``."""
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True, capture_output=True)
-    return time.perf_counter() - t0
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(proc.pid, 0)
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit(f"the cold-start script failed:\n{code}")
+    return time.perf_counter() - t0, usage.ru_utime + usage.ru_stime
 
 
-def bench_cold_start(repeats: int = 5) -> tuple[float, float]:
+def compile_program() -> None:
+    """Byte-compile app/ and core/ first. An installed PhotoTheo (wheel, PyInstaller) starts
+    from .pyc like the libraries it is compared with; a checkout run with
+    PYTHONDONTWRITEBYTECODE=1 would otherwise compile its 60 modules on every start (0.1 s)."""
+    import compileall
+
+    for package in ("app", "core", "resources"):
+        compileall.compile_dir(str(ROOT / package), quiet=1)
+
+
+def bench_cold_start(repeats: int = 7) -> dict[str, float]:
+    """Medians of wall and CPU seconds, and the median of the per-pair ratios."""
+    compile_program()
     tmp = tempfile.mkdtemp(prefix="phototheo-bench-")
     bare, ours = [], []
     for _ in range(repeats):  # interleaved, so load on the machine hits both alike
         bare.append(cold(BARE))
         ours.append(cold(OURS.format(tmp=tmp)))
-    return statistics.median(bare), statistics.median(ours)
+    out = {}
+    for i, what in enumerate(("wall", "cpu")):
+        out[f"bare_{what}"] = statistics.median(b[i] for b in bare)
+        out[f"ours_{what}"] = statistics.median(o[i] for o in ours)
+        out[f"ratio_{what}"] = statistics.median(o[i] / b[i] for b, o in zip(bare, ours,
+                                                                             strict=True))
+    return out
 
 
 def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
@@ -136,7 +161,7 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
     return {k: statistics.median(v) * 1000 for k, v in times.items()}
 
 
-def main() -> int:
+def edit_cycle() -> None:
     edit = bench_edit_cycle()
     floor = edit.pop("bare_draw")
     counts = f"({edit.pop('blits'):.0f} blits, {edit.pop('full_draws'):.0f} full draws)"
@@ -145,9 +170,16 @@ def main() -> int:
           + counts)
     print(f"  peer: a bare two-axes figure of the same size draws in {floor:.1f} ms; "
           f"the whole edit cycle takes {edit['total'] / floor:.2f}x that")
-    bare, ours = bench_cold_start()
-    print(f"cold start: bare PySide6 + matplotlib window {bare:.2f} s, PhotoTheo solved window "
-          f"{ours:.2f} s, ratio {ours / bare:.2f} (target ≤ 1.3)")
+
+
+def main() -> int:
+    if "--cold" not in sys.argv:
+        edit_cycle()
+    c = bench_cold_start()
+    print(f"cold start (median of 7, interleaved): bare PySide6 + matplotlib window "
+          f"{c['bare_wall']:.2f} s wall / {c['bare_cpu']:.2f} s CPU, PhotoTheo solved window "
+          f"{c['ours_wall']:.2f} s / {c['ours_cpu']:.2f} s; ratio {c['ratio_wall']:.2f} wall, "
+          f"{c['ratio_cpu']:.2f} CPU (target ≤ 1.3)")
     return 0
 
 
