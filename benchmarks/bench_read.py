@@ -3,9 +3,10 @@
 Run: .venv/bin/python benchmarks/bench_read.py [N_POINTS]   (default 100 000, two stations)
 Times are CPU seconds (the machine is shared: compare the ratios, not the seconds). Peers, the
 least any program writing the same must do: pandas.read_csv of the file as text (reading),
-numpy.savetxt of the points' numbers (the text table), json.dumps of the very dict that
-``--json`` prints (the JSON). Then ``phototheo solve big.csv`` and ``… --json`` as the command
-line runs them, in a child each: CPU time (user + system) and peak RSS (issue 7: < 5 s, 800 MB).
+numpy.savetxt of the numbers in the summary's tables, points and parallaxes (the text),
+json.dumps of the very dict that ``--json`` prints (the JSON). Then ``phototheo solve big.csv``
+and ``… --json`` as the command line runs them, in a child each: CPU time (user + system) and
+peak RSS (issue 7: < 5 s, 800 MB).
 """
 
 from __future__ import annotations
@@ -84,6 +85,7 @@ def main() -> int:
         sol, solved = _cpu(lambda: solve(obs, book.settings))
         _, text = _cpu(lambda: summary(book, sol, "big.csv"))
         numbers = [r.points[list(TABLE)].to_numpy(float) for r in sol.images.values()]
+        numbers.append(sol.parallax[["p", "p0", "v_p"]].to_numpy(float))  # its table too
         _, peer_text = _cpu(lambda: [np.savetxt(stdio.StringIO(), a, fmt="%10.4f")
                                      for a in numbers])
         doc, as_dict = _cpu(lambda: solution_to_dict(sol, "big.csv"))
@@ -97,7 +99,7 @@ def main() -> int:
     _row("read  (io.load)", read, peer_read)
     _row("check (observations)", check, peer_read)
     _row("solve", solved)
-    _row("peer numpy.savetxt of the points", peer_text)
+    _row("peer numpy.savetxt of its numbers", peer_text)
     _row("text summary", text, peer_text)
     _row("--json: the dict (core.serialize)", as_dict)
     _row("--json: peer json.dumps of it", dumps)
