@@ -3,18 +3,25 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING, Any, SupportsFloat
 
 import numpy as np
 
+if TYPE_CHECKING:
+    import pandas as pd
 
-def _num(v):
+    from .interior import InteriorResult
+    from .solver import ImageResult, Solution
+
+
+def _num(v: SupportsFloat | None) -> float | None:
     if v is None:
         return None
     v = float(v)
     return v if math.isfinite(v) else None
 
 
-def _floats(table, name: str, required: bool = True) -> list:
+def _floats(table: pd.DataFrame, name: str, required: bool = True) -> list:
     """A column as JSON numbers: Python floats, None where missing or not finite (``_num`` of
     every cell, column by column: 100 000 points made 3 million ``_num`` calls)."""
     if not required and name not in table:
@@ -26,13 +33,13 @@ def _floats(table, name: str, required: bool = True) -> list:
     return out
 
 
-def _bools(table, name: str, default: bool | None = None) -> list:
+def _bools(table: pd.DataFrame, name: str, default: bool | None = None) -> list:
     if default is not None and name not in table:
         return [default] * len(table)
     return np.asarray(table[name], dtype=bool).tolist()
 
 
-def _names(table) -> list[str]:
+def _names(table: pd.DataFrame) -> list[str]:
     return [str(v) for v in table["point"].tolist()]
 
 
@@ -43,7 +50,7 @@ def _records(keys: tuple[str, ...], columns: list[list]) -> list[dict]:
 _POINT_KEYS = ("point", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
 
 
-def _points(p, oriented: bool) -> list[dict]:
+def _points(p: pd.DataFrame, oriented: bool) -> list[dict]:
     """The §9 points of one image, each key in the order ``plate_point`` gives it."""
     head = [_names(p), *(_floats(p, c) for c in _POINT_KEYS[1:]),
             _bools(p, "outlier"), _bools(p, "used"), _bools(p, "measured", True)]
@@ -69,7 +76,7 @@ def _points(p, oriented: bool) -> list[dict]:
     return out
 
 
-def interior_to_dict(ior) -> dict:
+def interior_to_dict(ior: InteriorResult) -> dict:
     """An ``InteriorResult`` as §9's ``"interior"`` object (residuals in µm)."""
     res = [{"name": n, "v_x_um": _num(vx), "v_z_um": _num(vz)}
            for n, (vx, vz) in zip(ior.names, ior.residuals_um, strict=True)]
@@ -85,7 +92,7 @@ def interior_to_dict(ior) -> dict:
     return out
 
 
-def image_to_dict(r) -> dict:
+def image_to_dict(r: ImageResult) -> dict:
     pts = _points(r.points, r.interior is not None)
     chi2 = None
     if r.chi2 is not None:
@@ -107,8 +114,8 @@ def image_to_dict(r) -> dict:
     }
 
 
-def solution_to_dict(sol, source: str = "") -> dict:
-    out = {"model": sol.model, "frame": sol.frame}
+def solution_to_dict(sol: Solution, source: str = "") -> dict:
+    out: dict[str, Any] = {"model": sol.model, "frame": sol.frame}
     if source:
         out["file"] = source
     if sol.frame == "base":
@@ -119,7 +126,7 @@ def solution_to_dict(sol, source: str = "") -> dict:
                                [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
                                 _bools(t, "used")])
     out["skipped"] = [str(p) for p in sol.skipped]
-    if getattr(sol, "objects", None) is not None:  # §10: whenever both stations are known
+    if sol.objects is not None:  # §10: whenever both stations are known
         from .objects import to_dict
 
         out.update(to_dict(sol.objects))
