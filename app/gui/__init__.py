@@ -58,7 +58,7 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     window.set_language(language)
     hook = ExceptHook(lambda: window)
     if file:
-        if not window.open_file(file) and screenshot:
+        if not window.files.open_file(file) and screenshot:
             return 2
     if screenshot:
         return save_screenshot(window, screenshot, view)
@@ -67,7 +67,7 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     from .about_dialog import show_home_note
 
     show_home_note(window)
-    window.offer_recovery()
+    window.files.offer_recovery()
     try:
         return app.exec()
     finally:

@@ -24,13 +24,14 @@ def _action(window, key, slot, shortcut=None, icon=None):
 
 def build_actions(window) -> dict:
     K = QKeySequence.StandardKey
+    files, reports = window.files, window.reports
     a = {
-        "new": _action(window, "new", window.new_file, K.New, SP.SP_FileIcon),
-        "open": _action(window, "open", window.open_file, K.Open, SP.SP_DialogOpenButton),
-        "save": _action(window, "save", window.save, K.Save, SP.SP_DialogSaveButton),
-        "save_as": _action(window, "save_as", window.save_as, K.SaveAs),
-        "import": _action(window, "import", window.import_file),
-        "export_report": _action(window, "export_report", window.export_report, "Ctrl+E"),
+        "new": _action(window, "new", files.new_file, K.New, SP.SP_FileIcon),
+        "open": _action(window, "open", files.open_file, K.Open, SP.SP_DialogOpenButton),
+        "save": _action(window, "save", files.save, K.Save, SP.SP_DialogSaveButton),
+        "save_as": _action(window, "save_as", files.save_as, K.SaveAs),
+        "import": _action(window, "import", files.import_file),
+        "export_report": _action(window, "export_report", reports.export_report, "Ctrl+E"),
         "quit": _action(window, "quit", window.close, K.Quit),
         "insert_row": _action(window, "insert_row", window.insert_row, "Ctrl+Ins"),
         "delete_rows": _action(window, "delete_rows", window.delete_rows, "Ctrl+Del"),
@@ -54,7 +55,8 @@ def build_actions(window) -> dict:
     for key in ("new", "open", "save", "save_as", "import", "export_report"):
         m["file"].addAction(a[key])
     m["file"].insertAction(a["export_report"], a["import_gsi"])
-    window.recent_menu = m["file"].addMenu("")
+    window.recent_menu = window.files.recent_menu
+    m["file"].addMenu(window.recent_menu)
     m["file"].addSeparator()
     m["file"].addAction(a["quit"])
     for key in ("undo", "redo", "insert_row", "delete_rows", "add_new_point"):

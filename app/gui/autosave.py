@@ -12,22 +12,32 @@ from __future__ import annotations
 
 import os
 import time
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QCoreApplication
 
+from core.fieldbook import FieldBook
+
 from .background import _Task, pool
 
+if TYPE_CHECKING:
+    from app.model import Document
 
-def _serialise(fieldbook) -> str:
+
+def _serialise(fieldbook: FieldBook) -> str:
     from core import io
 
     return io.project_to_json(fieldbook)
 
 
 class BackgroundAutosave:
-    def __init__(self, window):
-        self.window = window
-        self.task = None  # the running serialisation, kept alive until it reports
+    """``document()`` gives the window's document now; ``report(text)`` says a failure."""
+
+    def __init__(self, document: Callable[[], Document], report: Callable[[str], None]) -> None:
+        self.document = document
+        self.report = report
+        self.task: _Task | None = None  # the running serialisation, kept until it reports
         self.epoch = 0  # raised by every save: a copy taken before it is stale
         self.written = 0  # copies written (for the window's tests and status)
 
@@ -41,7 +51,7 @@ class BackgroundAutosave:
 
     def start(self) -> bool:
         """The timer's slot: True if a serialisation was started."""
-        doc = self.window.document
+        doc = self.document()
         if self.task is not None or not doc.modified:
             return False
         fieldbook = doc.fieldbook
@@ -53,9 +63,9 @@ class BackgroundAutosave:
         pool().start(task)
         return True
 
-    def _done(self, text: str, stamp) -> None:
+    def _done(self, text: str, stamp: tuple[object, ...]) -> None:
         self.task = None
-        doc = self.window.document
+        doc = self.document()
         if stamp != (doc, doc.fieldbook, self.epoch) or not doc.modified:
             return
         try:
@@ -66,11 +76,10 @@ class BackgroundAutosave:
             return
         self.written += 1
 
-    def _failed(self, exc) -> None:
+    def _failed(self, exc: BaseException) -> None:
         self.task = None
-        self.window.status.setText(
-            QCoreApplication.translate("MainWindow", "Autosave failed: %1").replace(
-                "%1", str(exc)))
+        self.report(QCoreApplication.translate("MainWindow", "Autosave failed: %1").replace(
+            "%1", str(exc)))
 
     def wait(self, msecs: int = 10000) -> None:
         """Let a serialisation under way finish (closing, tests)."""

@@ -3,7 +3,7 @@ invalid cells tinted with the problem as tooltip."""
 
 from __future__ import annotations
 
-from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt
+from PySide6.QtCore import SIGNAL, QAbstractTableModel, QModelIndex, Qt, Signal
 from PySide6.QtWidgets import QHBoxLayout, QPushButton, QTableView, QVBoxLayout, QWidget
 
 from app.messages import localize
@@ -21,12 +21,14 @@ ROOT = QModelIndex()
 
 
 class CoordinatesModel(QAbstractTableModel):
-    """``editor(command)`` is the window's push; without one, commands apply at once."""
+    """Edits are emitted as commands (``edit_requested``: the window pushes them on its undo
+    stack); with nothing connected, they apply at once."""
+
+    edit_requested = Signal(object)
 
     def __init__(self, document, parent=None):
         super().__init__(parent)
         self.document = document
-        self.editor = None
         self.language = "en"
         self.problems: dict[tuple[int, str], str] = {}
         self._check()
@@ -101,8 +103,8 @@ class CoordinatesModel(QAbstractTableModel):
             self._submit(cmd)
 
     def _submit(self, cmd) -> None:
-        if self.editor is not None:
-            self.editor(cmd)
+        if self.receivers(SIGNAL("edit_requested(PyObject)")):
+            self.edit_requested.emit(cmd)
         else:
             self.document.apply(cmd)
             self.refresh()

@@ -1,6 +1,7 @@
 """File → Export report…, off the GUI thread (a 1000-point PDF took 13–25 s on it).
 
-Mixed into MainWindow before ``FileActions``, whose ``export_report`` it replaces. The report is
+``ReportExport`` is a collaborator the window owns, given the document, the settings, a parent
+widget for its dialogs, and callables for the solution now and the language. The report is
 written to a scratch file beside the target by the report writers' public ``export``; only a
 finished, not cancelled report is put in place, by the one atomic writer (``core.atomic``:
 fsynced, renamed, the folder fsynced, never over a device), so Cancel leaves no file and an
@@ -11,10 +12,12 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QCoreApplication, QStandardPaths
-from PySide6.QtWidgets import QFileDialog
+from PySide6.QtCore import QCoreApplication, QObject, QSettings, QStandardPaths, Signal
+from PySide6.QtWidgets import QFileDialog, QWidget
 
 from core import atomic
 from core.errors import PhotoTheoError
@@ -22,6 +25,11 @@ from core.vocab import PROJECT_SUFFIX
 
 from .background import Cancelled, run_long
 from .errors import known_error
+
+if TYPE_CHECKING:
+    from app.model import Document
+    from core.fieldbook import FieldBook
+    from core.solver import Solution
 
 REPORT_SUFFIXES = (".pdf", ".html", ".xlsx")
 SHORT_NAME = 32  # characters of a suggested file name, before the suffix
@@ -40,7 +48,7 @@ def documents_folder() -> str:
     return QStandardPaths.writableLocation(loc) or str(Path.home())
 
 
-def _write(path: str, fieldbook, solution, lang: str) -> str:
+def _write(path: str, fieldbook: FieldBook, solution: Solution, lang: str) -> str:
     """On the worker: the report into a scratch file next to ``path`` (same suffix, so the
     format is the same); returns the scratch file."""
     from app.report import export
@@ -54,15 +62,26 @@ def _write(path: str, fieldbook, solution, lang: str) -> str:
     return str(scratch)
 
 
-def _remove(path) -> None:
+def _remove(path: str | os.PathLike[str]) -> None:
     try:
         os.unlink(path)
     except OSError:
         pass
 
 
-class ExportActions:
-    """Uses ``self.document``, ``self.settings``, ``self.solve_now``, ``self.status``."""
+class ReportExport(QObject):
+    """File → Export report… of one document; ``message`` is a line for the status bar."""
+
+    message = Signal(str)
+
+    def __init__(self, document: Document, settings: QSettings, parent: QWidget,
+                 solve_now: Callable[[], Solution], language: Callable[[], str]) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.settings = settings
+        self.parent_widget = parent
+        self.solve_now = solve_now
+        self.language = language
 
     def suggested_report_path(self) -> str:
         folder = str(self.settings.value("report_folder", "") or documents_folder())
@@ -73,7 +92,7 @@ class ExportActions:
         title = QCoreApplication.translate("MainWindow", "Cannot export the report")
         if path is None:
             path, chosen = QFileDialog.getSaveFileName(
-                self,
+                self.parent_widget,
                 QCoreApplication.translate("MainWindow", "Export report"),
                 self.suggested_report_path(),
                 QCoreApplication.translate(
@@ -86,7 +105,7 @@ class ExportActions:
             if Path(path).suffix.lower() not in REPORT_SUFFIXES:  # typed without one
                 path += next((s for s in REPORT_SUFFIXES if s in chosen), ".pdf")
         if Path(path).suffix.lower() not in (*REPORT_SUFFIXES, ".htm"):
-            known_error(self, PhotoTheoError(
+            known_error(self.parent_widget, PhotoTheoError(
                 f"{path}: unknown report format {Path(path).suffix or '(none)'!r}; "
                 "use .pdf, .html or .xlsx"), title)
             return False
@@ -95,19 +114,20 @@ class ExportActions:
         label = QCoreApplication.translate("MainWindow", "Writing the report %1…").replace(
             "%1", Path(path).name)
         try:
-            scratch = run_long(self, _write, str(path), fieldbook, solution, self.language,
-                               label=label, discard=_remove)
+            scratch = run_long(self.parent_widget, _write, str(path), fieldbook, solution,
+                               self.language(), label=label, discard=_remove)
             atomic.replace_with(path, scratch)
         except Cancelled:
-            self.status.setText(QCoreApplication.translate("MainWindow", "Export cancelled"))
+            self.message.emit(QCoreApplication.translate("MainWindow", "Export cancelled"))
             return False
         except PhotoTheoError as exc:
-            known_error(self, exc, title)
+            known_error(self.parent_widget, exc, title)
             return False
         except OSError as exc:
-            known_error(self, PhotoTheoError(f"{path}: {exc.strerror or exc}"), title)
+            error = PhotoTheoError(f"{path}: {exc.strerror or exc}")
+            known_error(self.parent_widget, error, title)
             return False
         self.settings.setValue("report_folder", str(Path(path).parent))
         done = QCoreApplication.translate("MainWindow", "Report written to %1")
-        self.status.setText(done.replace("%1", str(path)))
+        self.message.emit(done.replace("%1", str(path)))
         return True

@@ -1,85 +1,117 @@
-"""Files of the main window: open, save atomically, import, recent files, autosave, recovery.
+"""Files of the main window: open, save atomically off the GUI thread, import, recent files,
+autosave, recovery.
 
-Questions to the person go through ``ask_save`` and ``ask_recover`` (attributes holding callables)
-so tests can answer them without a modal dialog.
+``FileActions`` is a collaborator the window owns: it is given the document, the settings, a
+parent widget for its dialogs and a callable that commits what is being typed; it tells the
+window through signals (``replaced``, ``saved``, ``message``). Questions to the person go through
+``ask_save`` and ``ask_recover`` (attributes holding callables) so tests can answer them without
+a modal dialog.
 """
 
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QCoreApplication, QTimer
-from PySide6.QtWidgets import QFileDialog, QMessageBox
+from PySide6.QtCore import QCoreApplication, QObject, QSettings, QTimer, Signal
+from PySide6.QtWidgets import QFileDialog, QMenu, QMessageBox, QWidget
 
-from app.model import DEFAULTS, PROJECT_SUFFIX, normalised
+from app.model import DEFAULTS, Document, normalised
 from core import atomic
 from core.errors import PhotoTheoError
 from core.fieldbook import FieldBook, Settings, empty_table
+from core.vocab import DEFAULT_FOCAL, PROJECT_SUFFIX, STATIONS
 
 from .autosave import BackgroundAutosave
 from .background import Cancelled, read_long
 from .errors import known_error
+from .saving import save_in_background
+
+if TYPE_CHECKING:
+    from app.recovery import Copy as RecoveryCopy
 
 NEW_ROWS = 20
-REPORT_SUFFIXES = (".pdf", ".html", ".xlsx")
+translate = QCoreApplication.translate  # lupdate reads translate("MainWindow", "…")
 
 
-def write_atomic(path: str | os.PathLike, text: str) -> None:
+def write_atomic(path: str | os.PathLike[str], text: str) -> None:
     """All or nothing (``core.atomic``; QSaveFile ignored a short write on a full disk)."""
     atomic.write_text(path, text)
 
 
-class FileActions:
-    """Mixed into MainWindow; uses ``self.document``, ``self.settings``, ``self.load_document``."""
+class FileActions(QObject):
+    """New, Open, Import, Save, Save As, recent files, autosave and recovery of one document."""
 
-    def setup_files(self) -> None:
-        self.ask_save = self._ask_save
-        self.ask_recover = self._ask_recover
+    #: the document holds another book (New, Open, recovery): show it afresh
+    replaced = Signal()
+    #: written to the path; True if nothing was edited meanwhile (the window marks its undo
+    #: stack clean), False if edits made during the save keep the document modified
+    saved = Signal(str, bool)
+    #: a line for the status bar
+    message = Signal(str)
+
+    def __init__(self, document: Document, settings: QSettings, parent: QWidget,
+                 commit_edits: Callable[[], None]) -> None:
+        super().__init__(parent)
+        self.document = document
+        self.settings = settings
+        self.parent_widget = parent
+        self.commit_edits = commit_edits
+        self.ask_save: Callable[[], str] = self._ask_save
+        self.ask_recover: Callable[[RecoveryCopy], bool] = self._ask_recover
+        self.edits = 0  # raised by ``note_edit``: an edit while a save runs keeps it unsaved
+        self.saving = False
+        self.close_after_save = False  # the window was closed while a save ran
+        self.recent_menu = QMenu(parent)
         self.autosave_timer = QTimer(self)
         seconds = int(self.settings.value("autosave_seconds", DEFAULTS["autosave_seconds"]))
         self.autosave_timer.setInterval(max(1, seconds) * 1000)
         # the timer's copy is serialised off the GUI thread (autosave.py); ``autosave()``
         # stays synchronous for the callers that need its answer
-        self.autosaver = BackgroundAutosave(self)
+        self.autosaver = BackgroundAutosave(lambda: self.document, self.message.emit)
         self.autosave_timer.timeout.connect(self.autosaver.start)
         self.autosave_timer.start()
         self.update_recent_menu()
+
+    def note_edit(self) -> None:
+        """The window calls this after every do and undo of an edit."""
+        self.edits += 1
 
     # -- questions (replaceable in tests) ---------------------------------------------------
 
     def _ask_save(self) -> str:
         B = QMessageBox.StandardButton
         answer = QMessageBox.question(
-            self,
-            QCoreApplication.translate("MainWindow", "Unsaved changes"),
-            QCoreApplication.translate(
-                "MainWindow", "The field book has changes that are not saved. Save them?"
-            ),
-            B.Save | B.Discard | B.Cancel,
-            B.Save,
+            self.parent_widget, translate("MainWindow", "Unsaved changes"),
+            translate("MainWindow", "The field book has changes that are not saved. Save them?"),
+            B.Save | B.Discard | B.Cancel, B.Save,
         )
         return {B.Save: "save", B.Discard: "discard"}.get(answer, "cancel")
 
-    def _ask_recover(self, copy) -> bool:
+    def _ask_recover(self, copy: RecoveryCopy) -> bool:
         from PySide6.QtCore import QDateTime, QLocale
 
         B = QMessageBox.StandardButton
         when = QLocale().toString(
             QDateTime.fromSecsSinceEpoch(int(copy.time)), QLocale.FormatType.ShortFormat
         )
-        what = copy.source or QCoreApplication.translate("MainWindow", "an unsaved field book")
-        text = QCoreApplication.translate(
-            "MainWindow",
+        what = copy.source or translate("MainWindow", "an unsaved field book")
+        text = translate("MainWindow",
             "A PhotoTheo window was not closed properly. Its recovery copy of %1, made at %2, "
             "is in %3. Restore the field book as it was then?",
         )
         text = text.replace("%1", what).replace("%2", when).replace("%3", str(copy.path))
-        title = QCoreApplication.translate("MainWindow", "Recover unsaved work")
-        return QMessageBox.question(self, title, text, B.Yes | B.No, B.Yes) == B.Yes
+        title = translate("MainWindow", "Recover unsaved work")
+        return QMessageBox.question(self.parent_widget, title, text, B.Yes | B.No,
+                                    B.Yes) == B.Yes
 
     def maybe_save(self) -> bool:
         """True when it is safe to drop the current field book."""
+        if self.saving:  # e.g. a recent file chosen while the save's dialog is up
+            self.message.emit(translate("MainWindow", "A save is under way"))
+            return False
         self.commit_edits()
         if not self.document.modified:
             return True
@@ -98,44 +130,37 @@ class FileActions:
             return
         unit = str(self.settings.value("angle_unit", DEFAULTS["angle_unit"]))
         fb = FieldBook(
-            {st: empty_table(NEW_ROWS) for st in ("L", "R")},
-            {"L": 190.0, "R": 190.0},
+            {st: empty_table(NEW_ROWS) for st in STATIONS},
+            dict.fromkeys(STATIONS, DEFAULT_FOCAL),
             Settings(angle_unit=unit),
             {"name": ""},
         )
         self.document.replace(fb, None)
-        self.load_document()
+        self.replaced.emit()
 
     def open_file(self, path: str | None = None) -> bool:
         if path is None:
             if not self.maybe_save():
                 return False
             path, _f = QFileDialog.getOpenFileName(
-                self,
-                QCoreApplication.translate("MainWindow", "Open"),
-                self._folder(),
-                QCoreApplication.translate(
-                    "MainWindow",
-                    "PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)",
-                ),
+                self.parent_widget, translate("MainWindow", "Open"), self._folder(),
+                translate("MainWindow", "PhotoTheo projects and field books "
+                          "(*.phototheo *.csv *.xlsx);;All files (*)"),
             )
             if not path:
                 return False
         from core import io
 
+        title = translate("MainWindow", "Cannot open the file")
         try:
-            fb = read_long(self, io.load, path)  # a big book is read off the GUI thread
+            fb = read_long(self.parent_widget, io.load, path)  # off the GUI thread
         except Cancelled:
             return False
         except PhotoTheoError as exc:
-            known_error(self, exc, QCoreApplication.translate("MainWindow", "Cannot open the file"))
+            known_error(self.parent_widget, exc, title)
             return False
         except OSError as exc:
-            known_error(
-                self,
-                PhotoTheoError(f"{path}: {exc.strerror or exc}"),
-                QCoreApplication.translate("MainWindow", "Cannot open the file"),
-            )
+            known_error(self.parent_widget, PhotoTheoError(f"{path}: {exc.strerror or exc}"), title)
             return False
         is_project = Path(path).suffix.lower() == PROJECT_SUFFIX
         # A field book just read is what is on disk: not an unsaved change (Save asks for a
@@ -143,17 +168,15 @@ class FileActions:
         self.document.replace(fb, path if is_project else None, source=path)
         self.settings.setValue("last_folder", str(Path(path).parent))
         self.add_recent(path)
-        self.load_document()
+        self.replaced.emit()
         return True
 
     def import_file(self) -> bool:
         if not self.maybe_save():
             return False
         path, _f = QFileDialog.getOpenFileName(
-            self,
-            QCoreApplication.translate("MainWindow", "Import a field book"),
-            self._folder(),
-            QCoreApplication.translate("MainWindow", "Field books (*.csv *.xlsx);;All files (*)"),
+            self.parent_widget, translate("MainWindow", "Import a field book"), self._folder(),
+            translate("MainWindow", "Field books (*.csv *.xlsx);;All files (*)"),
         )
         return self.open_file(path) if path else False
 
@@ -168,10 +191,8 @@ class FileActions:
                 Path(self._folder()) / (self.document.title.rsplit(".", 1)[0] + PROJECT_SUFFIX)
             )
             path, _f = QFileDialog.getSaveFileName(
-                self,
-                QCoreApplication.translate("MainWindow", "Save project"),
-                start,
-                QCoreApplication.translate("MainWindow", "PhotoTheo projects (*.phototheo)"),
+                self.parent_widget, translate("MainWindow", "Save project"), start,
+                translate("MainWindow", "PhotoTheo projects (*.phototheo)"),
             )
             if not path:
                 return False
@@ -180,62 +201,54 @@ class FileActions:
         return self.save_to(path)
 
     def save_to(self, path: str) -> bool:
+        """The text is made and written on a worker; the document counts as saved only when the
+        write succeeded and it was neither edited nor replaced meanwhile."""
+        if self.saving:
+            self.message.emit(translate("MainWindow", "A save is under way"))
+            return False
         self.commit_edits()
+        doc = self.document
+        book, edits = doc.fieldbook, self.edits  # what is saved, to tell later edits
+        self.saving = True
         try:
-            write_atomic(path, self.document.project_text())
+            save_in_background(self.parent_widget, doc.fieldbook.copy(), path)
+        except Cancelled:
+            self.message.emit(translate("MainWindow",
+                                        "Save cancelled; the changes are not saved yet"))
+            return False
         except atomic.WriteError as exc:
-            text = QCoreApplication.translate(
-                "MainWindow",
-                "Could not save %1: %2.\n\nThe previous file is intact; "
-                "the changes are not saved yet.",
-            )
+            text = translate("MainWindow", "Could not save %1: %2.\n\nThe previous file is intact; "
+                       "the changes are not saved yet.")
             error = PhotoTheoError(text.replace("%1", exc.path).replace("%2", exc.reason))
-            known_error(self, error, QCoreApplication.translate("MainWindow", "Cannot save"))
+            known_error(self.parent_widget, error, translate("MainWindow", "Cannot save"))
             return False
         except PhotoTheoError as exc:
-            known_error(self, exc, QCoreApplication.translate("MainWindow", "Cannot save"))
+            known_error(self.parent_widget, exc, translate("MainWindow", "Cannot save"))
             return False
-        self.document.saved(path)
+        finally:
+            self.saving = False
+            if self.close_after_save:  # the window waited for this save to close
+                self.close_after_save = False
+                QTimer.singleShot(0, self.parent_widget.close)
         self.autosaver.invalidate()  # a copy being serialised predates this save
-        self.undo_stack.setClean()
         self.settings.setValue("last_folder", str(Path(path).parent))
         self.add_recent(path)
-        self.update_title()
-        self.status.setText(
-            QCoreApplication.translate("MainWindow", "Saved %1").replace("%1", path)
-        )
-        return True
-
-    # -- the report ---------------------------------------------------------------------------
-
-    def export_report(self, path: str | None = None) -> bool:
-        """File → Export report…: the solution of the book as it is now, as PDF, HTML or XLSX."""
-        if path is None:
-            stem = self.document.title.rsplit(".", 1)[0]
-            path, chosen = QFileDialog.getSaveFileName(
-                self,
-                QCoreApplication.translate("MainWindow", "Export report"),
-                str(Path(self._folder()) / f"{stem}.pdf"),
-                QCoreApplication.translate(
-                    "MainWindow",
-                    "PDF report (*.pdf);;HTML report (*.html);;Excel workbook (*.xlsx)",
-                ),
-            )
-            if not path:
-                return False
-            if Path(path).suffix.lower() not in REPORT_SUFFIXES:  # typed without one
-                path += next((s for s in REPORT_SUFFIXES if s in chosen), ".pdf")
-        from app.report import export
-
-        solution = self.solve_now()  # a pending re-solve must not leave the report a step behind
-        try:
-            export(path, self.document.fieldbook, solution, lang=self.language)
-        except PhotoTheoError as exc:
-            title = QCoreApplication.translate("MainWindow", "Cannot export the report")
-            known_error(self, exc, title)
-            return False
-        done = QCoreApplication.translate("MainWindow", "Report written to %1")
-        self.status.setText(done.replace("%1", str(path)))
+        if doc.fieldbook is not book:  # replaced meanwhile: the file is not this book's
+            self.message.emit(translate("MainWindow", "Saved %1").replace("%1", path))
+            return True
+        if self.edits != edits:
+            # edited while the text was made: the file holds the book as it was; the edits
+            # after it stay unsaved (and in the recovery copy)
+            doc.path = doc.source = path
+            doc.modified = True
+            self.saved.emit(path, False)
+            self.message.emit(translate(
+                "MainWindow", "Saved %1; changes made during the save are not saved yet")
+                              .replace("%1", path))
+            return True
+        doc.saved(path)
+        self.saved.emit(path, True)
+        self.message.emit(translate("MainWindow", "Saved %1").replace("%1", path))
         return True
 
     # -- recent files -----------------------------------------------------------------------
@@ -249,7 +262,7 @@ class FileActions:
     def add_recent(self, path: str) -> None:
         path = str(Path(path).resolve())
         files = [path] + [p for p in self.recent_files() if p != path]
-        self.settings.setValue("recent_files", files[: DEFAULTS["recent_max"]])
+        self.settings.setValue("recent_files", files[: int(DEFAULTS["recent_max"])])
         self.update_recent_menu()
 
     def update_recent_menu(self) -> None:
@@ -269,11 +282,8 @@ class FileActions:
         try:
             self.document.write_recovery()
         except (OSError, PhotoTheoError) as exc:
-            self.status.setText(
-                QCoreApplication.translate("MainWindow", "Autosave failed: %1").replace(
-                    "%1", str(exc)
-                )
-            )
+            text = translate("MainWindow", "Autosave failed: %1")
+            self.message.emit(text.replace("%1", str(exc)))
             return False
         return True
 
@@ -282,7 +292,7 @@ class FileActions:
         named with its file and time); True if one was restored. A declined copy is removed; a
         live window's copy is never seen here (``app.recovery``)."""
         copies = self.document.orphaned_recovery()
-        restored = False
+        restored = None
         try:
             while copies:
                 copy = copies.pop(0)
@@ -294,51 +304,42 @@ class FileActions:
                 except (OSError, PhotoTheoError) as exc:
                     error = exc if isinstance(exc, PhotoTheoError) else PhotoTheoError(
                         f"{copy.path}: {exc.strerror or exc}")
-                    known_error(
-                        self, error, QCoreApplication.translate("MainWindow", "Cannot recover")
-                    )
+                    title = translate("MainWindow", "Cannot recover")
+                    known_error(self.parent_widget, error, title)
                     copy.release()  # kept: perhaps a later version reads it
                     continue
-                restored = True
+                restored = copy
                 break
         finally:
             for c in copies:
                 c.release()  # not asked about now: offered again next time
-        if not restored:
+        if restored is None:
             return False
         self.document.fieldbook = normalised(self.document.fieldbook)
-        self.load_document()
-        self.document.modified = True
-        self.update_title()
+        self.document.modified = True  # kept by the window's reload
+        self.replaced.emit()
         if self.autosave():  # it is this window's copy now; the orphan can go
-            copy.delete()
+            restored.delete()
         else:
-            copy.release()
+            restored.release()
         return True
 
     # -- closing ----------------------------------------------------------------------------
 
-    def restore_window(self) -> None:
-        geometry = self.settings.value("geometry")
-        if geometry is not None:
-            self.restoreGeometry(geometry)
-        state = self.settings.value("window_state")
-        if state is not None:
-            self.restoreState(state)
+    def may_close(self) -> bool:
+        """The window's closeEvent: False keeps it open (the person cancelled, or a save is
+        under way, after which the window closes by itself)."""
+        if self.saving:
+            self.close_after_save = True
+            self.message.emit(translate("MainWindow", "The window closes when the save is done"))
+            return False
+        return self.maybe_save()
 
-    def closeEvent(self, event):
-        if not self.maybe_save():
-            event.ignore()
-            return
-        self.settings.setValue("geometry", self.saveGeometry())
-        self.settings.setValue("window_state", self.saveState())
-        self.settings.setValue("angle_unit", self.document.fieldbook.settings.angle_unit)
+    def closing(self) -> None:
+        """The window is going: no copy may be written after the discard below."""
         self.autosave_timer.stop()
-        self.autosaver.invalidate()  # nothing may write a copy after the discard below
+        self.autosaver.invalidate()
         # a small book's copy finishes; a huge one (20 s for 2 × 100 000 rows) is not waited
         # for long: invalidated, its text is dropped when it comes
         self.autosaver.wait(2000)
-        self.runner.timer.stop()
-        self.runner.wait(5000)
         self.document.discard_recovery()
-        event.accept()

@@ -1,18 +1,25 @@
-"""The main window: field-book tables, project panel, results and plots, kept in step."""
+"""The main window: field-book tables, project panel, results and plots, kept in step.
+
+Files (New, Open, Save…) are ``self.files`` (FileActions) and the report is ``self.reports``
+(ReportExport): collaborators given what they need, speaking back by signals. Every edit arrives
+as a command by a signal (``edit_requested`` of the table models, ``changed`` of the panels)
+and goes on the undo stack.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Sequence
 from importlib.resources import files
+from typing import Any
 
-from PySide6.QtCore import QEvent, QSettings, Qt, QTimer
-from PySide6.QtGui import QIcon, QUndoStack
+from PySide6.QtCore import QEvent, QSettings, QSignalBlocker, Qt, QTimer
+from PySide6.QtGui import QCloseEvent, QIcon, QUndoStack
 from PySide6.QtWidgets import (
     QApplication,
     QDockWidget,
     QGroupBox,
     QLabel,
     QLineEdit,
-    QMainWindow,
     QScrollArea,
     QSplitter,
     QVBoxLayout,
@@ -31,15 +38,18 @@ from app.model import (
     angle_unit_changes,
 )
 from app.objects_model import COMMANDS as COORDINATE_COMMANDS
-from core.fieldbook import COLUMNS, STATIONS, parse_use
+from core.fieldbook import STATIONS
+from core.solver import Solution
 
+from . import table_edits
 from .actions import build_actions, retranslate_actions, update_undo_texts
+from .book_model import BookTableModel
 from .commands import DocumentCommand, GroupCommand, describe, retext_stack, table_name
 from .coordinates_table import CoordinatesModel, CoordinatesView
 from .drop import DropOpen
 from .errors import unexpected_error
-from .export import ExportActions
-from .fieldbook_table import BOOK_COLUMNS, MODEL_COLUMNS, FieldBookTableModel, FieldBookView
+from .export import ReportExport
+from .fieldbook_table import MODEL_COLUMNS, FieldBookView
 from .files import FileActions
 from .objects_view import ObjectsView
 from .plates import install as install_plates
@@ -50,7 +60,7 @@ from .solve_runner import SolveRunner, outlier_flags
 from .stations_panel import StationsPanel
 
 
-class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
+class MainWindow(DropOpen):
     """``MainWindow(document)``; ``settings`` (a QSettings) is injectable for tests."""
 
     def __init__(self, document: Document | None = None, settings: QSettings | None = None):
@@ -59,47 +69,52 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         self.settings = settings or QSettings("PhotoTheo", "PhotoTheo")
         # First start: the system's language (if we have it); afterwards the one chosen.
         self.language = str(self.settings.value("language", "") or i18n.system_language())
-        self.solution = None
+        self.solution: Solution | None = None
         self.solve_seconds = 0.0
-        self.selected = None
+        self.selected: tuple[str, str] | None = None
         self.undo_stack = QUndoStack(self)
-        self.undo_stack.cleanChanged.connect(self._clean_changed)
-
         self.last_station = "L"  # the table last used: Insert and Delete rows act on it
-        self.table_models: dict[str, FieldBookTableModel] = {}
+        tables = self._build_tables()
+        self._build_docks()
+        self._build_central(tables)
+        self._build_solver()
+        self._build_collaborators()
+        self.plates = install_plates(self)  # the scans: tabs "Plate L", "Plate R" by the plots
+        icon = files("resources.icons") / "phototheo.svg"
+        if icon.is_file():
+            self.setWindowIcon(QIcon(str(icon)))
+        self.actions = build_actions(self)
+        self._connect()
+        self.setup_drop()
+        self.retranslate()
+        self.load_document()
+        self.restore_window()
+
+    # -- building ---------------------------------------------------------------------------
+
+    def _build_tables(self) -> QSplitter:
+        """The two field-book tables, one above the other, each in its titled box."""
+        self.table_models: dict[str, BookTableModel] = {}
         self.table_views: dict[str, FieldBookView] = {}
         self.table_boxes: dict[str, QGroupBox] = {}
         tables = QSplitter(Qt.Orientation.Vertical)
         for st in STATIONS:
-            model = FieldBookTableModel(self.document, st, self)
-            model.editor = self.push
+            model = BookTableModel(self.document, st, self)
             view = FieldBookView()
             view.setModel(model)
             view.set_column_widths()
-            view.paste_requested.connect(lambda top, left, text, s=st: self.paste(s, top, left,
-                                                                                   text))
-            view.clear_requested.connect(lambda cells, s=st: self.clear_cells(s, cells))
-            view.append_requested.connect(
-                lambda s=st: self.push(InsertRows(s, len(self.table_models[s].table), 1)))
-            view.selectionModel().currentRowChanged.connect(
-                lambda cur, _prev, s=st: self._table_row_changed(s, cur.row()))
-            view.focused.connect(lambda s=st: setattr(self, "last_station", s))
-            view.fill_requested.connect(lambda cells, text, s=st: self.fill_cells(s, cells, text))
-            view.use_requested.connect(lambda rows, on, s=st: self.set_use(s, rows, on))
-            view.insert_requested.connect(lambda s=st: self._on_table(s, self.insert_row))
-            view.delete_requested.connect(lambda s=st: self._on_table(s, self.delete_rows))
             box = QGroupBox()
             lay = QVBoxLayout(box)
             lay.setContentsMargins(2, 2, 2, 2)
             lay.addWidget(view)
             tables.addWidget(box)
             self.table_models[st], self.table_views[st], self.table_boxes[st] = model, view, box
+        return tables
 
+    def _build_docks(self) -> None:
+        """The project dock (project and station fields) and the object points' dock."""
         self.project_panel = ProjectPanel()
-        self.project_panel.changed.connect(self.project_changed)
         self.stations_panel = StationsPanel()  # §10: under the project's own fields
-        self.stations_panel.changed.connect(lambda k, old, new: self.push(SetProject(k, old,
-                                                                                     new)))
         panels = QWidget()
         panels_lay = QVBoxLayout(panels)
         panels_lay.setContentsMargins(0, 0, 0, 0)
@@ -117,11 +132,20 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, self.project_dock)
         self.resizeDocks([self.project_dock], [240], Qt.Orientation.Horizontal)
 
+        self.objects_view = ObjectsView()  # catalogue and plan of the object points, §10
+        self.coordinates_model = CoordinatesModel(self.document, self)
+        self.objects_view.add_coordinates(CoordinatesView(self.coordinates_model))
+        self.objects_dock = QDockWidget(self)
+        self.objects_dock.setObjectName("objects")
+        self.objects_dock.setWidget(self.objects_view)
+        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.objects_dock)
+        self.resizeDocks([self.objects_dock], [420], Qt.Orientation.Horizontal)
+        self.objects_dock.setVisible(bool(self.document.fieldbook.objects))
+
+    def _build_central(self, tables: QSplitter) -> None:
+        """Tables on the left; plots above results on the right; the status line."""
         self.plots = PlotsView()
-        self.plots.point_picked.connect(self.select_point)
         self.results = ResultsView()
-        self.results.point_selected.connect(self.select_point)
-        self.results.points_view.use_requested.connect(self.use_points)
         right = QSplitter(Qt.Orientation.Vertical)
         right.addWidget(self.plots)
         right.addWidget(self.results)
@@ -133,37 +157,80 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         main.setStretchFactor(1, 1)
         main.setSizes([440, 700])
         self.setCentralWidget(main)
-        self.objects_view = ObjectsView()  # catalogue and plan of the object points, §10
-        self.objects_view.point_picked.connect(self.select_point)
-        self.coordinates_model = CoordinatesModel(self.document, self)
-        self.coordinates_model.editor = self.push
-        self.objects_view.add_coordinates(CoordinatesView(self.coordinates_model))
-        self.objects_dock = QDockWidget(self)
-        self.objects_dock.setObjectName("objects")
-        self.objects_dock.setWidget(self.objects_view)
-        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.objects_dock)
-        self.resizeDocks([self.objects_dock], [420], Qt.Orientation.Horizontal)
-        self.objects_dock.setVisible(bool(self.document.fieldbook.objects))
         self.status = QLabel()
         self.statusBar().addWidget(self.status, 1)
 
-        self.runner = SolveRunner(lambda: self.document.fieldbook,
-                                  int(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])),
-                                  self)
+    def _build_solver(self) -> None:
+        debounce = int(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"]))
+        self.runner = SolveRunner(lambda: self.document.fieldbook, debounce, self)
+
+    def _build_collaborators(self) -> None:
+        """Files and the report: given what they need, they answer by signals."""
+        self.files = FileActions(self.document, self.settings, self, self.commit_edits)
+        self.reports = ReportExport(self.document, self.settings, self, self.solve_now,
+                                    lambda: self.language)
+
+    def _connect(self) -> None:
+        """Edits to the undo stack; selection between tables, results and plots; the solver."""
+        self.undo_stack.cleanChanged.connect(self._clean_changed)
+        for st in STATIONS:
+            self._connect_table(st)
+        self.coordinates_model.edit_requested.connect(self.push)
+        self.project_panel.changed.connect(self.project_changed)
+        self.stations_panel.changed.connect(lambda k, old, new: self.push(SetProject(k, old,
+                                                                                     new)))
+        self.plots.point_picked.connect(self.select_point)
+        self.results.point_selected.connect(self.select_point)
+        self.results.points_view.use_requested.connect(self.use_points)
+        self.objects_view.point_picked.connect(self.select_point)
         self.runner.solved.connect(self.show_solution)
         self.runner.failed.connect(lambda text: unexpected_error(self, text))
         self.runner.busy.connect(self._busy)
-        self.plates = install_plates(self)  # the scans: tabs "Plate L", "Plate R" by the plots
-        icon = files("resources.icons") / "phototheo.svg"
-        if icon.is_file():
-            self.setWindowIcon(QIcon(str(icon)))
-        self.actions = build_actions(self)
-        self.setup_files()
-        self.setup_drop()
-        self.retranslate()
-        self.load_document()
-        self.restore_window()
+        self.files.replaced.connect(self.load_document)
+        self.files.saved.connect(self._saved)
+        self.files.message.connect(self.status.setText)
+        self.reports.message.connect(self.status.setText)
 
+    def _connect_table(self, st: str) -> None:
+        model, view = self.table_models[st], self.table_views[st]
+        model.edit_requested.connect(self.push)
+        view.paste_requested.connect(lambda top, left, text: self.paste(st, top, left, text))
+        view.clear_requested.connect(lambda cells: self.clear_cells(st, cells))
+        view.append_requested.connect(lambda: self.push(InsertRows(st, len(model.table), 1)))
+        view.selectionModel().currentRowChanged.connect(
+            lambda cur, _prev: self._table_row_changed(st, cur.row()))
+        view.focused.connect(lambda: setattr(self, "last_station", st))
+        view.fill_requested.connect(lambda cells, text: self.fill_cells(st, cells, text))
+        view.use_requested.connect(lambda rows, on: self.set_use(st, rows, on))
+        view.insert_requested.connect(lambda: self._on_table(st, self.insert_row))
+        view.delete_requested.connect(lambda: self._on_table(st, self.delete_rows))
+
+    # -- the window's own state: geometry, closing -----------------------------------------
+
+    def restore_window(self) -> None:
+        geometry = self.settings.value("geometry")
+        if geometry is not None:
+            self.restoreGeometry(geometry)
+        state = self.settings.value("window_state")
+        if state is not None:
+            self.restoreState(state)
+
+    def closeEvent(self, event: QCloseEvent) -> None:
+        if not self.files.may_close():  # asked and cancelled, or a save still running
+            event.ignore()
+            return
+        self.settings.setValue("geometry", self.saveGeometry())
+        self.settings.setValue("window_state", self.saveState())
+        self.settings.setValue("angle_unit", self.document.fieldbook.settings.angle_unit)
+        self.files.closing()
+        self.runner.timer.stop()
+        self.runner.wait(5000)
+        event.accept()
+
+    def _saved(self, _path: str, clean: bool) -> None:
+        if clean:
+            self.undo_stack.setClean()
+        self.update_title()
     # -- language ---------------------------------------------------------------------------
 
     def set_language(self, lang: str) -> None:
@@ -173,7 +240,7 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         if self.solution is not None:
             self.show_solution(self.solution, self.solve_seconds)  # the status bar too
 
-    def changeEvent(self, event):
+    def changeEvent(self, event: QEvent) -> None:
         if event.type() == QEvent.Type.LanguageChange:
             self.retranslate()
         super().changeEvent(event)
@@ -219,10 +286,10 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         self.update_title()
         self.runner.schedule()
 
-    def push(self, command) -> None:
+    def push(self, command: Any) -> None:
         self.undo_stack.push(DocumentCommand(command, self))
 
-    def push_group(self, describe_text, commands) -> None:
+    def push_group(self, describe_text: Callable[[], str], commands: Sequence[Any]) -> None:
         """``commands`` as one undo step named by ``describe_text()`` (called again on a change
         of language)."""
         if len(commands) == 1:
@@ -230,7 +297,7 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         elif commands:
             self.undo_stack.push(GroupCommand(describe_text, commands, self))
 
-    def project_changed(self, key: str, old, new) -> None:
+    def project_changed(self, key: str, old: object, new: object) -> None:
         command = SetProject(key, old, new)
         if key != "settings.angle_unit":
             self.push(command)
@@ -238,12 +305,13 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         # A bare number means degrees in deg and dms, gon in gon: switching between them
         # converts the bare numbers so every angle keeps its meaning (and is shown in the new
         # unit); DMS text says its unit and stays. One undo step.
-        cells = angle_unit_changes(self.document.fieldbook, old, new)
+        cells = angle_unit_changes(self.document.fieldbook, str(old), str(new))
         self.push_group(lambda: describe(command), [command, *cells])
 
-    def document_changed(self, command) -> None:
+    def document_changed(self, command: Any) -> None:
         """After every do/undo: show project values again, re-tint, re-solve (debounced)."""
         self.document.modified = True
+        self.files.note_edit()  # a save under way then leaves the document modified
         if isinstance(command, COORDINATE_COMMANDS):
             self.coordinates_model.refresh()
         if getattr(command, "station", None) is None:
@@ -268,59 +336,36 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         self.push_group(lambda: self.tr("paste into %1").replace("%1", table_name(station)),
                         [*commands, cells])
 
-    def clear_cells(self, station: str, cells) -> None:
-        table = self.table_models[station].table
-        changes = [(r, BOOK_COLUMNS[c], table.iat[r, c], "") for r, c in cells
-                   if c < len(BOOK_COLUMNS) and BOOK_COLUMNS[c] != "use"
-                   and table.iat[r, c] != ""]
+    def clear_cells(self, station: str, cells: Iterable[tuple[int, int]]) -> None:
+        changes = table_edits.clear_changes(self.table_models[station].table, cells)
         if changes:
             self.push(SetCells(station, changes))
 
-    def fill_cells(self, station: str, cells, text: str) -> None:
+    def fill_cells(self, station: str, cells: Iterable[tuple[int, int]], text: str) -> None:
         """One pasted value into every selected cell: one undo step."""
-        model = self.table_models[station]
-        table = model.table
-        changes = []
-        for r, c in cells:
-            if c >= len(BOOK_COLUMNS):
-                continue  # the kind is read off the row
-            col = BOOK_COLUMNS[c]
-            if col == "use":
-                try:
-                    new = parse_use(text)
-                except ValueError:
-                    continue
-            else:
-                new = text.strip()
-            if table.iat[r, c] != new:
-                changes.append((r, col, table.iat[r, c], new))
+        changes = table_edits.fill_changes(self.table_models[station].table, cells, text)
         if changes:
             self.push(SetCells(station, changes))
 
-    def set_use(self, station: str, rows, use: bool) -> None:
-        table = self.table_models[station].table
-        c = COLUMNS.index("use")
-        changes = [(r, "use", bool(table.iat[r, c]), use) for r in rows
-                   if bool(table.iat[r, c]) != use]
+    def set_use(self, station: str, rows: Iterable[int], use: bool) -> None:
+        changes = table_edits.use_changes(self.table_models[station].table, rows, use)
         if changes:
             self.push(SetCells(station, changes))
 
-    def use_points(self, points, use: bool) -> None:
+    def use_points(self, points: Iterable[tuple[str, str]], use: bool) -> None:
         """(Un)use points named in the results, in their field books: one undo step."""
+        points = list(points)
         commands = []
         for st in STATIONS:
             model = self.table_models[st]
             rows = [model.row_of_point(p) for s, p in points if s == st]
-            table = model.table
-            c = COLUMNS.index("use")
-            changes = [(r, "use", bool(table.iat[r, c]), use) for r in rows
-                       if r >= 0 and bool(table.iat[r, c]) != use]
+            changes = table_edits.use_changes(model.table, rows, use)
             if changes:
                 commands.append(SetCells(st, changes))
         self.push_group(lambda: self.tr("use of %1 point(s)").replace(
             "%1", str(sum(len(c.changes) for c in commands))), commands)
 
-    def _on_table(self, station: str, action) -> None:
+    def _on_table(self, station: str, action: Callable[[str], None]) -> None:
         self.last_station = station
         action(station)
 
@@ -349,29 +394,23 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
     def delete_rows(self, station: str | None = None) -> None:
         st = station or self._focused_station()
         view = self.table_views[st]
-        rows = sorted({i.row() for i in view.selectedIndexes()} or
-                      ({view.currentIndex().row()} if view.currentIndex().isValid() else set()))
+        rows = {i.row() for i in view.selectedIndexes()} or (
+            {view.currentIndex().row()} if view.currentIndex().isValid() else set())
         if not rows:
             return
-        ranges = []  # contiguous blocks, deleted from the bottom so row numbers stay right
-        for r in rows:
-            if ranges and r == ranges[-1][0] + ranges[-1][1]:
-                ranges[-1][1] += 1
-            else:
-                ranges.append([r, 1])
         n = len(rows)
         self.push_group(
             lambda: self.tr("%1 row(s) deleted from %2").replace("%1", str(n))
             .replace("%2", table_name(st)),
-            [RemoveRows(st, start, count) for start, count in reversed(ranges)])
+            [RemoveRows(st, start, count) for start, count in table_edits.row_blocks(rows)])
 
     # -- solving ----------------------------------------------------------------------------
 
-    def solve_now(self):
+    def solve_now(self) -> Solution:
         self.commit_edits()
         return self.runner.solve_now()
 
-    def refresh_undo_texts(self, *_args) -> None:
+    def refresh_undo_texts(self, *_args: object) -> None:
         if getattr(self, "actions", None):
             update_undo_texts(self)
 
@@ -392,7 +431,7 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
         if busy:
             self.status.setText(self.tr("Solving…"))
 
-    def show_solution(self, solution, seconds: float) -> None:
+    def show_solution(self, solution: Solution, seconds: float) -> None:
         self.solution, self.solve_seconds = solution, seconds
         settings = self.document.fieldbook.settings
         self.results.set_solution(solution, settings.angle_unit)
@@ -437,18 +476,17 @@ class MainWindow(DropOpen, ExportActions, FileActions, QMainWindow):
                 self.plots.set_selected(self.selected)
                 self.results.select_point(station, point)
 
-    def select_point(self, station, point: str) -> None:
+    def select_point(self, station: str | None, point: str) -> None:
         """From a plot pick or a results row: select the point everywhere."""
         station = station or (self.selected[0] if self.selected else "L")
         self.selected = (station, point)
         view, model = self.table_views[station], self.table_models[station]
         row = model.row_of_point(point)
         if row >= 0:
-            view.selectionModel().blockSignals(True)
-            view.selectRow(row)
-            view.setCurrentIndex(model.index(row, 0))
-            view.scrollTo(model.index(row, 0))
-            view.selectionModel().blockSignals(False)
+            with QSignalBlocker(view.selectionModel()):
+                view.selectRow(row)
+                view.setCurrentIndex(model.index(row, 0))
+                view.scrollTo(model.index(row, 0))
         self.results.select_point(station, point)
         self.objects_view.select_point(point)
         QTimer.singleShot(0, lambda: self.plots.set_selected(self.selected))

@@ -14,20 +14,62 @@
         <translation>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;&lt;p&gt;Для сообщения об ошибке скопируйте версии и папки, приведённые ниже:&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../../app/gui/about_dialog.py" line="38"/>
+        <location filename="../../app/gui/about_dialog.py" line="39"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/about_dialog.py" line="62"/>
+        <location filename="../../app/gui/about_dialog.py" line="65"/>
         <source>No usable home folder: PhotoTheo keeps its data under %1</source>
         <translation>Нет доступной домашней папки: PhotoTheo хранит свои данные в %1</translation>
     </message>
 </context>
 <context>
+    <name>CoordinatesModel</name>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="57"/>
+        <location filename="../../app/gui/coordinates_table.py" line="90"/>
+        <source>Point</source>
+        <translation>Точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="57"/>
+        <source>%1, m</source>
+        <translation>%1, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="89"/>
+        <source>%1 in row %2 of the coordinates</source>
+        <translation>%1 в строке %2 координат</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="96"/>
+        <source>row inserted into the coordinates</source>
+        <translation>строка вставлена в координаты</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="102"/>
+        <source>row deleted from the coordinates</source>
+        <translation>строка удалена из координат</translation>
+    </message>
+</context>
+<context>
+    <name>CoordinatesView</name>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="146"/>
+        <source>Add control point</source>
+        <translation>Добавить опорную точку</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="147"/>
+        <source>Delete row</source>
+        <translation>Удалить строку</translation>
+    </message>
+</context>
+<context>
     <name>DropOpen</name>
     <message>
-        <location filename="../../app/gui/drop.py" line="55"/>
+        <location filename="../../app/gui/drop.py" line="62"/>
         <source>Opened %1; one file is opened at a time, the other %2 were not</source>
         <translation>Открыт %1; файлы открываются по одному, остальные (%2) не открыты</translation>
     </message>
@@ -35,83 +77,83 @@
 <context>
     <name>FieldBookTableModel</name>
     <message>
+        <location filename="../../app/gui/fieldbook_table.py" line="67"/>
         <source>Kind</source>
         <translation>Вид</translation>
     </message>
     <message>
         <source>control</source>
-        <translation>опорная</translation>
+        <translation type="vanished">опорная</translation>
     </message>
     <message>
         <source>new</source>
-        <translation>новая</translation>
+        <translation type="vanished">новая</translation>
     </message>
     <message>
         <source>A control point: λ, β measured or computed from E, N, H</source>
-        <translation>Опорная точка: λ, β измерены или вычислены по E, N, H</translation>
+        <translation type="vanished">Опорная точка: λ, β измерены или вычислены по E, N, H</translation>
     </message>
     <message>
         <source>A new point: intersected from its image coordinates</source>
-        <translation>Новая точка: определяется засечкой по её координатам на снимках</translation>
+        <translation type="vanished">Новая точка: определяется засечкой по её координатам на снимках</translation>
     </message>
     <message>
+        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
         <source>u (px)</source>
         <translation>u (пикс.)</translation>
     </message>
     <message>
+        <location filename="../../app/gui/fieldbook_table.py" line="67"/>
         <source>v (px)</source>
         <translation>v (пикс.)</translation>
     </message>
     <message>
         <source>from u, v through the interior orientation</source>
-        <translation>из u, v через элементы внутреннего ориентирования</translation>
+        <translation type="vanished">из u, v через элементы внутреннего ориентирования</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="42"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="50"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="65"/>
         <source>Point</source>
+        <extracomment>row → (λ, β) computed from the point&apos;s coordinates (§10): shown, not editable</extracomment>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="43"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="50"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="65"/>
         <source>x (mm)</source>
         <translation>x (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="43"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="50"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
         <source>z (mm)</source>
         <translation>z (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="43"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="51"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="88"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="115"/>
         <source>Use this point in the solution</source>
         <translation>Использовать точку в решении</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="103"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="136"/>
         <source>outlier: |w| = %1 &gt; 3.29</source>
         <translation>грубая ошибка: |w| = %1 &gt; 3,29</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="200"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="268"/>
         <source>this cell is empty</source>
         <translation>ячейка пуста</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="121"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="164"/>
         <source>Computed from the point&apos;s coordinates E, N, H</source>
         <translation>Вычислено по координатам точки E, N, H</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="108"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="134"/>
         <source>A new point: intersected from x, z on both images</source>
         <translation>Новая точка: засекается по x, z на обоих снимках</translation>
     </message>
@@ -119,32 +161,32 @@
 <context>
     <name>FieldBookView</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="263"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="334"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="264"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="335"/>
         <source>Paste</source>
         <translation>Вставить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="266"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="337"/>
         <source>Insert row</source>
         <translation>Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="267"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="338"/>
         <source>Delete rows</source>
         <translation>Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="269"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="340"/>
         <source>Use</source>
         <translation>Использовать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="270"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="341"/>
         <source>Do not use</source>
         <translation>Не использовать</translation>
     </message>
@@ -277,150 +319,157 @@
 <context>
     <name>MainWindow</name>
     <message>
+        <location filename="../../app/gui/actions.py" line="118"/>
         <source>Add &amp;new point</source>
         <translation>Добавить &amp;новую точку</translation>
     </message>
     <message>
+        <location filename="../../app/gui/new_point.py" line="46"/>
         <source>new point %1</source>
         <translation>новая точка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="95"/>
+        <location filename="../../app/gui/actions.py" line="98"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Отменить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="97"/>
+        <location filename="../../app/gui/actions.py" line="100"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Повторить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="105"/>
+        <location filename="../../app/gui/actions.py" line="108"/>
         <source>&amp;New</source>
         <translation>&amp;Создать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="106"/>
+        <location filename="../../app/gui/actions.py" line="109"/>
         <source>&amp;Open…</source>
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="107"/>
+        <location filename="../../app/gui/actions.py" line="110"/>
         <source>&amp;Save</source>
         <translation>&amp;Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="108"/>
+        <location filename="../../app/gui/actions.py" line="111"/>
         <source>Save &amp;As…</source>
         <translation>Сохранить &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="109"/>
+        <location filename="../../app/gui/actions.py" line="112"/>
         <source>&amp;Import CSV/XLSX…</source>
         <translation>&amp;Импорт CSV/XLSX…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="110"/>
+        <location filename="../../app/gui/actions.py" line="113"/>
         <source>Export &amp;report…</source>
         <translation>Экспорт &amp;отчёта…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="111"/>
+        <location filename="../../app/gui/actions.py" line="114"/>
         <source>Import &amp;directions…</source>
         <translation>Импорт &amp;направлений…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="112"/>
+        <location filename="../../app/gui/actions.py" line="115"/>
         <source>&amp;Quit</source>
         <translation>&amp;Выход</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="113"/>
+        <location filename="../../app/gui/actions.py" line="116"/>
         <source>&amp;Insert row</source>
         <translation>&amp;Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="114"/>
+        <location filename="../../app/gui/actions.py" line="117"/>
         <source>&amp;Delete rows</source>
         <translation>&amp;Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="115"/>
+        <location filename="../../app/gui/actions.py" line="119"/>
         <source>&amp;Solve now</source>
         <translation>&amp;Решить сейчас</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="116"/>
+        <location filename="../../app/gui/actions.py" line="120"/>
         <source>&amp;About PhotoTheo</source>
         <translation>&amp;О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="121"/>
+        <location filename="../../app/gui/actions.py" line="125"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="122"/>
+        <location filename="../../app/gui/actions.py" line="126"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="123"/>
+        <location filename="../../app/gui/actions.py" line="127"/>
         <source>&amp;Solution</source>
         <translation>&amp;Решение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="124"/>
+        <location filename="../../app/gui/actions.py" line="128"/>
         <source>&amp;Language</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="125"/>
+        <location filename="../../app/gui/actions.py" line="129"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="129"/>
+        <location filename="../../app/gui/actions.py" line="133"/>
         <source>Recent &amp;files</source>
         <translation>Последние &amp;файлы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="130"/>
+        <location filename="../../app/gui/actions.py" line="134"/>
         <source>Main toolbar</source>
         <translation>Основная панель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="141"/>
         <source>About PhotoTheo</source>
-        <translation>О программе PhotoTheo</translation>
+        <translation type="vanished">О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="142"/>
         <source>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Angular elements of exterior orientation (α, ω, κ) of phototheodolite images from measured control directions, by iterative least squares (after E. I. Smirnov, 1987).&lt;/p&gt;</source>
-        <translation>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;</translation>
+        <translation type="vanished">&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="55"/>
+        <location filename="../../app/gui/files.py" line="87"/>
         <source>Unsaved changes</source>
+        <extracomment>the document holds another book (New, Open, recovery): show it afresh written to the path; True if nothing was edited meanwhile (the window marks its undo stack clean), False if edits made during the save keep the document modified a line for the status bar</extracomment>
         <translation>Несохранённые изменения</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="56"/>
+        <location filename="../../app/gui/files.py" line="88"/>
         <source>The field book has changes that are not saved. Save them?</source>
         <translation>В полевом журнале есть несохранённые изменения. Сохранить их?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="66"/>
+        <location filename="../../app/gui/files.py" line="100"/>
         <source>an unsaved field book</source>
         <translation>несохранённого полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="67"/>
+        <location filename="../../app/gui/files.py" line="101"/>
         <source>A PhotoTheo window was not closed properly. Its recovery copy of %1, made at %2, is in %3. Restore the field book as it was then?</source>
         <translation>Окно PhotoTheo было закрыто некорректно. Его резервная копия %1, сделанная %2, находится в %3. Восстановить полевой журнал в том виде?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="180"/>
+        <location filename="../../app/gui/files.py" line="113"/>
+        <location filename="../../app/gui/files.py" line="207"/>
+        <source>A save is under way</source>
+        <translation>Идёт сохранение</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="220"/>
         <source>Could not save %1: %2.
 
 The previous file is intact; the changes are not saved yet.</source>
@@ -429,147 +478,159 @@ The previous file is intact; the changes are not saved yet.</source>
 Прежний файл не повреждён; изменения пока не сохранены.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="68"/>
+        <location filename="../../app/gui/files.py" line="106"/>
         <source>Recover unsaved work</source>
         <translation>Восстановление несохранённой работы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="70"/>
         <source>PhotoTheo was not closed properly last time. Restore the field book as it was then?</source>
-        <translation>В прошлый раз PhotoTheo был закрыт некорректно. Восстановить полевой журнал в том виде, в каком он был?</translation>
+        <translation type="vanished">В прошлый раз PhotoTheo был закрыт некорректно. Восстановить полевой журнал в том виде, в каком он был?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="115"/>
+        <location filename="../../app/gui/files.py" line="146"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="117"/>
+        <location filename="../../app/gui/files.py" line="147"/>
         <source>PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)</source>
         <translation>Проекты и полевые журналы PhotoTheo (*.phototheo *.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="131"/>
-        <location filename="../../app/gui/files.py" line="137"/>
+        <location filename="../../app/gui/files.py" line="154"/>
         <source>Cannot open the file</source>
         <translation>Не удаётся открыть файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="154"/>
+        <location filename="../../app/gui/files.py" line="178"/>
         <source>Import a field book</source>
         <translation>Импорт полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="156"/>
+        <location filename="../../app/gui/files.py" line="179"/>
         <source>Field books (*.csv *.xlsx);;All files (*)</source>
         <translation>Полевые журналы (*.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="172"/>
+        <location filename="../../app/gui/files.py" line="194"/>
         <source>Save project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="174"/>
+        <location filename="../../app/gui/files.py" line="195"/>
         <source>PhotoTheo projects (*.phototheo)</source>
         <translation>Проекты PhotoTheo (*.phototheo)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="187"/>
+        <location filename="../../app/gui/files.py" line="216"/>
+        <source>Save cancelled; the changes are not saved yet</source>
+        <translation>Сохранение отменено; изменения пока не сохранены</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="223"/>
+        <location filename="../../app/gui/files.py" line="226"/>
         <source>Cannot save</source>
         <translation>Не удаётся сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="195"/>
+        <location filename="../../app/gui/files.py" line="237"/>
+        <location filename="../../app/gui/files.py" line="251"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="75"/>
-        <location filename="../../app/gui/files.py" line="207"/>
+        <location filename="../../app/gui/files.py" line="245"/>
+        <source>Saved %1; changes made during the save are not saved yet</source>
+        <translation>Сохранено в %1; изменения, сделанные во время сохранения, пока не сохранены</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="334"/>
+        <source>The window closes when the save is done</source>
+        <translation>Окно закроется, когда сохранение завершится</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/export.py" line="96"/>
         <source>Export report</source>
         <translation>Экспорт отчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="77"/>
-        <location filename="../../app/gui/files.py" line="209"/>
+        <location filename="../../app/gui/export.py" line="98"/>
         <source>PDF report (*.pdf);;HTML report (*.html);;Excel workbook (*.xlsx)</source>
         <translation>Отчёт PDF (*.pdf);;Отчёт HTML (*.html);;Книга Excel (*.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="71"/>
-        <location filename="../../app/gui/files.py" line="224"/>
+        <location filename="../../app/gui/export.py" line="92"/>
         <source>Cannot export the report</source>
         <translation>Не удалось записать отчёт</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="93"/>
+        <location filename="../../app/gui/export.py" line="114"/>
         <source>Writing the report %1…</source>
         <translation>Запись отчёта %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="100"/>
+        <location filename="../../app/gui/export.py" line="121"/>
         <source>Export cancelled</source>
         <translation>Экспорт отменён</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="109"/>
-        <location filename="../../app/gui/files.py" line="227"/>
+        <location filename="../../app/gui/export.py" line="131"/>
         <source>Report written to %1</source>
         <translation>Отчёт записан: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="266"/>
+        <location filename="../../app/gui/autosave.py" line="81"/>
+        <location filename="../../app/gui/files.py" line="285"/>
         <source>Autosave failed: %1</source>
         <translation>Автосохранение не удалось: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="283"/>
+        <location filename="../../app/gui/files.py" line="307"/>
         <source>Cannot recover</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="157"/>
+        <location filename="../../app/gui/main_window.py" line="251"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="158"/>
+        <location filename="../../app/gui/main_window.py" line="252"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="159"/>
+        <location filename="../../app/gui/main_window.py" line="253"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="229"/>
+        <location filename="../../app/gui/main_window.py" line="336"/>
         <source>paste into %1</source>
         <translation>вставка (%1)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="278"/>
+        <location filename="../../app/gui/main_window.py" line="365"/>
         <source>use of %1 point(s)</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="314"/>
+        <location filename="../../app/gui/main_window.py" line="403"/>
         <source>%1 row(s) deleted from %2</source>
         <translation>удалено строк: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="343"/>
+        <location filename="../../app/gui/main_window.py" line="432"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="363"/>
+        <location filename="../../app/gui/main_window.py" line="458"/>
         <source>Solved in %1 ms</source>
         <translation>Решено за %1 мс</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="365"/>
+        <location filename="../../app/gui/main_window.py" line="460"/>
         <source>%1 row(s) skipped</source>
         <translation>пропущено строк: %1</translation>
     </message>
@@ -584,101 +645,209 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Чтение %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="163"/>
+        <location filename="../../app/gui/main_window.py" line="258"/>
         <source>Object points</source>
         <translation>Точки объекта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/saving.py" line="43"/>
+        <source>Saving %1…</source>
+        <translation>Сохранение %1…</translation>
+    </message>
+</context>
+<context>
+    <name>ObjectsView</name>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="71"/>
+        <source>Coordinate catalogue</source>
+        <translation>Каталог координат</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="72"/>
+        <source>Plan view</source>
+        <translation>План</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="74"/>
+        <source>Control coordinates</source>
+        <translation>Координаты опорных точек</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="76"/>
+        <source>Point</source>
+        <translation>Точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="76"/>
+        <source>Kind</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="77"/>
+        <source>σE image</source>
+        <translation>σE снимки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="77"/>
+        <source>σN image</source>
+        <translation>σN снимки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="78"/>
+        <source>σH image</source>
+        <translation>σH снимки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="78"/>
+        <source>az. a, °</source>
+        <translation>д. у. a, °</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="79"/>
+        <source>theod. d, m</source>
+        <translation>расх. с теод., м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="79"/>
+        <source>Note</source>
+        <translation>Примечание</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="81"/>
+        <source>%1, m</source>
+        <translation>%1, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="82"/>
+        <source>σ%1, m</source>
+        <translation>σ%1, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="83"/>
+        <source>a, m</source>
+        <translation>a, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="83"/>
+        <source>b, m</source>
+        <translation>b, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="88"/>
+        <source>control</source>
+        <translation>опорная</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="88"/>
+        <source>new</source>
+        <translation>новая</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="100"/>
+        <source>No object points: %1</source>
+        <translation>Нет точек объекта: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="103"/>
+        <source>No object points: give the stations (station_L and station_R, or base_length and base_azimuth) to intersect the points seen on both images.</source>
+        <translation>Нет точек объекта: задайте станции (station_L и station_R или base_length и base_azimuth), чтобы засечь точки, видимые на обоих снимках.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/objects_view.py" line="115"/>
+        <source>%1 of %2 points intersected; base %3 m</source>
+        <translation>засечено точек: %1 из %2; базис %3 м</translation>
     </message>
 </context>
 <context>
     <name>PlatePanel</name>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="163"/>
+        <location filename="../../app/gui/plate_panel.py" line="165"/>
         <source>Open scan…</source>
         <translation>Открыть скан…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="164"/>
+        <location filename="../../app/gui/plate_panel.py" line="166"/>
         <source>Fit</source>
         <translation>Целиком</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="165"/>
+        <location filename="../../app/gui/plate_panel.py" line="167"/>
         <source>Loupe</source>
         <translation>Лупа</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="166"/>
+        <location filename="../../app/gui/plate_panel.py" line="168"/>
         <source>Centre on the mark</source>
         <translation>Центрировать на марке</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="167"/>
+        <location filename="../../app/gui/plate_panel.py" line="169"/>
         <source>A click finds the centre of the mark near it (sub-pixel)</source>
         <translation>Щелчок находит центр ближайшей марки (с субпиксельной точностью)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="169"/>
+        <location filename="../../app/gui/plate_panel.py" line="171"/>
         <source>Next unmeasured</source>
         <translation>Следующая неизмеренная</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="170"/>
+        <location filename="../../app/gui/plate_panel.py" line="172"/>
         <source>Contrast</source>
         <translation>Контраст</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="171"/>
+        <location filename="../../app/gui/plate_panel.py" line="173"/>
         <source>Per cent of the values clipped at each end</source>
         <translation>Процент значений, отсекаемых с каждого края</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="172"/>
+        <location filename="../../app/gui/plate_panel.py" line="174"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="173"/>
+        <location filename="../../app/gui/plate_panel.py" line="175"/>
         <source>What a click on the scan measures</source>
         <translation>Что измеряет щелчок по скану</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="175"/>
+        <location filename="../../app/gui/plate_panel.py" line="177"/>
         <source>Point of the selected row</source>
         <translation>Точка выбранной строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="177"/>
+        <location filename="../../app/gui/plate_panel.py" line="179"/>
         <source>Fiducial %1</source>
         <translation>Координатная метка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="181"/>
+        <location filename="../../app/gui/plate_panel.py" line="183"/>
         <source>Plate %1</source>
         <translation>Снимок %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="183"/>
+        <location filename="../../app/gui/plate_panel.py" line="185"/>
         <source>No scan for station %1.</source>
         <translation>Для станции %1 нет скана.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="201"/>
+        <location filename="../../app/gui/plate_panel.py" line="203"/>
         <source>Open scan</source>
         <translation>Открыть скан</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="202"/>
+        <location filename="../../app/gui/plate_panel.py" line="204"/>
         <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
         <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="217"/>
+        <location filename="../../app/gui/plate_panel.py" line="219"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="229"/>
-        <location filename="../../app/gui/plate_panel.py" line="246"/>
+        <location filename="../../app/gui/plate_panel.py" line="231"/>
+        <location filename="../../app/gui/plate_panel.py" line="248"/>
         <source>Opening was cancelled.</source>
         <translation>Открытие отменено.</translation>
     </message>
@@ -717,22 +886,22 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>PlotsView</name>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="117"/>
+        <location filename="../../app/gui/plots_view.py" line="118"/>
         <source>Residual vectors</source>
         <translation>Векторы поправок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="117"/>
+        <location filename="../../app/gui/plots_view.py" line="118"/>
         <source>v per point</source>
         <translation>Поправки v по точкам</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="118"/>
+        <location filename="../../app/gui/plots_view.py" line="119"/>
         <source>Angles α, ω, κ</source>
         <translation>Углы α, ω, κ</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plots_view.py" line="118"/>
+        <location filename="../../app/gui/plots_view.py" line="119"/>
         <source>Parallax</source>
         <translation>Параллаксы</translation>
     </message>
@@ -778,152 +947,152 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ProjectPanel</name>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="96"/>
+        <location filename="../../app/gui/project_panel.py" line="95"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="96"/>
+        <location filename="../../app/gui/project_panel.py" line="95"/>
         <source>Operator</source>
         <translation>Исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="97"/>
+        <location filename="../../app/gui/project_panel.py" line="96"/>
         <source>Date</source>
         <translation>Дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="97"/>
+        <location filename="../../app/gui/project_panel.py" line="96"/>
         <source>Camera</source>
         <translation>Камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="98"/>
+        <location filename="../../app/gui/project_panel.py" line="97"/>
         <source>Focal length, left</source>
         <translation>Фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="98"/>
+        <location filename="../../app/gui/project_panel.py" line="97"/>
         <source>Focal length, right</source>
         <translation>Фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="99"/>
+        <location filename="../../app/gui/project_panel.py" line="98"/>
         <source>Plate format</source>
         <translation>Формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="99"/>
+        <location filename="../../app/gui/project_panel.py" line="98"/>
         <source>Angle unit</source>
         <translation>Единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="100"/>
+        <location filename="../../app/gui/project_panel.py" line="99"/>
         <source>Vertical angles</source>
         <translation>Вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="100"/>
+        <location filename="../../app/gui/project_panel.py" line="99"/>
         <source>Frame</source>
         <translation>Система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="101"/>
+        <location filename="../../app/gui/project_panel.py" line="100"/>
         <source>Base azimuth</source>
         <translation>Дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="101"/>
+        <location filename="../../app/gui/project_panel.py" line="100"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="102"/>
+        <location filename="../../app/gui/project_panel.py" line="101"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="103"/>
+        <location filename="../../app/gui/project_panel.py" line="102"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="104"/>
+        <location filename="../../app/gui/project_panel.py" line="103"/>
         <source>Weighting</source>
         <translation>Веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="106"/>
+        <location filename="../../app/gui/project_panel.py" line="105"/>
         <source> mm</source>
         <translation> мм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <location filename="../../app/gui/project_panel.py" line="106"/>
         <source> µm</source>
         <translation> мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="111"/>
+        <location filename="../../app/gui/project_panel.py" line="110"/>
         <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
         <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="114"/>
+        <location filename="../../app/gui/project_panel.py" line="113"/>
         <source>DMS</source>
         <translation>° ′ ″</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="114"/>
+        <location filename="../../app/gui/project_panel.py" line="113"/>
         <source>degrees</source>
         <translation>градусы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="115"/>
+        <location filename="../../app/gui/project_panel.py" line="114"/>
         <source>gon</source>
         <translation>гоны</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="116"/>
+        <location filename="../../app/gui/project_panel.py" line="115"/>
         <source>elevation β</source>
         <translation>угол наклона β</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="117"/>
+        <location filename="../../app/gui/project_panel.py" line="116"/>
         <source>zenith distance Z</source>
         <translation>зенитное расстояние Z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="118"/>
+        <location filename="../../app/gui/project_panel.py" line="117"/>
         <source>azimuth</source>
         <translation>дирекционные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="118"/>
+        <location filename="../../app/gui/project_panel.py" line="117"/>
         <source>base</source>
         <translation>от базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="119"/>
+        <location filename="../../app/gui/project_panel.py" line="118"/>
         <source>general (α, ω, κ)</source>
         <translation>общий случай (α, ω, κ)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="120"/>
+        <location filename="../../app/gui/project_panel.py" line="119"/>
         <source>convergent (α)</source>
         <translation>конвергентный (α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="121"/>
+        <location filename="../../app/gui/project_panel.py" line="120"/>
         <source>uniformly deviated (one α)</source>
         <translation>равномерно отклонённый (один α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="131"/>
+        <location filename="../../app/gui/project_panel.py" line="130"/>
         <source>propagate direction σ</source>
         <translation>учитывать σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="187"/>
+        <location filename="../../app/gui/project_panel.py" line="186"/>
         <source>%1 is not a plate format: write its size in cm, like 18x24</source>
         <translation>%1 — не формат пластинки: укажите размер в см, например 18x24</translation>
     </message>
@@ -1095,6 +1264,54 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
 </context>
 <context>
+    <name>StationsPanel</name>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="39"/>
+        <source>Stations (object points)</source>
+        <translation>Станции (точки объекта)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="40"/>
+        <source>Station L: E N H, m</source>
+        <translation>Станция L: E N H, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="41"/>
+        <source>Station R: E N H, m</source>
+        <translation>Станция R: E N H, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="42"/>
+        <source>or base length, m</source>
+        <translation>или длина базиса, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="43"/>
+        <source>base height difference, m</source>
+        <translation>превышение по базису, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="44"/>
+        <source>Refraction coefficient k</source>
+        <translation>Коэффициент рефракции k</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="47"/>
+        <source>0.13</source>
+        <translation>0,13</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="48"/>
+        <source>Earth curvature</source>
+        <translation>Кривизна Земли</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stations_panel.py" line="50"/>
+        <source>With a base length (and the base azimuth of the project) station L stands at 0, 0, 0 and station R follows from them</source>
+        <translation>С длиной базиса (и дирекционным углом базиса проекта) станция L стоит в точке 0, 0, 0, а станция R вычисляется по ним</translation>
+    </message>
+</context>
+<context>
     <name>commands</name>
     <message>
         <location filename="../../app/gui/commands.py" line="14"/>
@@ -1192,22 +1409,22 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="55"/>
+        <location filename="../../app/gui/commands.py" line="57"/>
         <source>%1 in row %2 of %3</source>
         <translation>%1 в строке %2 %3</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="57"/>
+        <location filename="../../app/gui/commands.py" line="59"/>
         <source>%1 cells of %2</source>
         <translation>%1 ячеек %2</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="59"/>
+        <location filename="../../app/gui/commands.py" line="61"/>
         <source>%1 row(s) inserted into %2</source>
         <translation>вставлено строк: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="62"/>
+        <location filename="../../app/gui/commands.py" line="64"/>
         <source>%1 row(s) deleted from %2</source>
         <translation>удалено строк: %1 (%2)</translation>
     </message>
@@ -1336,199 +1553,6 @@ The previous file is intact; the changes are not saved yet.</source>
         <location filename="../../app/gui/gsi_import.py" line="366"/>
         <source>import directions</source>
         <translation>импорт направлений</translation>
-    </message>
-</context>
-<context>
-    <name>ObjectsView</name>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="71"/>
-        <source>Coordinate catalogue</source>
-        <translation>Каталог координат</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="72"/>
-        <source>Plan view</source>
-        <translation>План</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="74"/>
-        <source>Control coordinates</source>
-        <translation>Координаты опорных точек</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="76"/>
-        <source>Point</source>
-        <translation>Точка</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="76"/>
-        <source>Kind</source>
-        <translation>Тип</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="77"/>
-        <source>σE image</source>
-        <translation>σE снимки</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="77"/>
-        <source>σN image</source>
-        <translation>σN снимки</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="78"/>
-        <source>σH image</source>
-        <translation>σH снимки</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="78"/>
-        <source>az. a, °</source>
-        <translation>д. у. a, °</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="79"/>
-        <source>theod. d, m</source>
-        <translation>расх. с теод., м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="79"/>
-        <source>Note</source>
-        <translation>Примечание</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="81"/>
-        <source>%1, m</source>
-        <translation>%1, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="82"/>
-        <source>σ%1, m</source>
-        <translation>σ%1, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="83"/>
-        <source>a, m</source>
-        <translation>a, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="83"/>
-        <source>b, m</source>
-        <translation>b, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="88"/>
-        <source>control</source>
-        <translation>опорная</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="88"/>
-        <source>new</source>
-        <translation>новая</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="100"/>
-        <source>No object points: %1</source>
-        <translation>Нет точек объекта: %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="103"/>
-        <source>No object points: give the stations (station_L and station_R, or base_length and base_azimuth) to intersect the points seen on both images.</source>
-        <translation>Нет точек объекта: задайте станции (station_L и station_R или base_length и base_azimuth), чтобы засечь точки, видимые на обоих снимках.</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/objects_view.py" line="115"/>
-        <source>%1 of %2 points intersected; base %3 m</source>
-        <translation>засечено точек: %1 из %2; базис %3 м</translation>
-    </message>
-</context>
-<context>
-    <name>StationsPanel</name>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="39"/>
-        <source>Stations (object points)</source>
-        <translation>Станции (точки объекта)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="40"/>
-        <source>Station L: E N H, m</source>
-        <translation>Станция L: E N H, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="41"/>
-        <source>Station R: E N H, m</source>
-        <translation>Станция R: E N H, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="42"/>
-        <source>or base length, m</source>
-        <translation>или длина базиса, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="43"/>
-        <source>base height difference, m</source>
-        <translation>превышение по базису, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="44"/>
-        <source>Refraction coefficient k</source>
-        <translation>Коэффициент рефракции k</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="47"/>
-        <source>0.13</source>
-        <translation>0,13</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="48"/>
-        <source>Earth curvature</source>
-        <translation>Кривизна Земли</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/stations_panel.py" line="50"/>
-        <source>With a base length (and the base azimuth of the project) station L stands at 0, 0, 0 and station R follows from them</source>
-        <translation>С длиной базиса (и дирекционным углом базиса проекта) станция L стоит в точке 0, 0, 0, а станция R вычисляется по ним</translation>
-    </message>
-</context>
-<context>
-    <name>CoordinatesModel</name>
-    <message>
-        <location filename="../../app/gui/coordinates_table.py" line="55"/>
-        <location filename="../../app/gui/coordinates_table.py" line="88"/>
-        <source>Point</source>
-        <translation>Точка</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/coordinates_table.py" line="55"/>
-        <source>%1, m</source>
-        <translation>%1, м</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/coordinates_table.py" line="87"/>
-        <source>%1 in row %2 of the coordinates</source>
-        <translation>%1 в строке %2 координат</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/coordinates_table.py" line="94"/>
-        <source>row inserted into the coordinates</source>
-        <translation>строка вставлена в координаты</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/coordinates_table.py" line="100"/>
-        <source>row deleted from the coordinates</source>
-        <translation>строка удалена из координат</translation>
-    </message>
-</context>
-<context>
-    <name>CoordinatesView</name>
-    <message>
-        <location filename="../../app/gui/coordinates_table.py" line="144"/>
-        <source>Add control point</source>
-        <translation>Добавить опорную точку</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/coordinates_table.py" line="145"/>
-        <source>Delete row</source>
-        <translation>Удалить строку</translation>
     </message>
 </context>
 </TS>

@@ -47,7 +47,7 @@ def make_window(qtbot, tmp_path, settings):
         fb = example_fieldbook() if fieldbook is None else fieldbook
         doc = Document(fb, None, recovery_dir=recovery_dir or tmp_path / "recovery")
         window = MainWindow(doc, settings)
-        window.ask_save = lambda: "discard"
+        window.files.ask_save = lambda: "discard"
         qtbot.addWidget(window)
         window.solve_now()
         return window

@@ -25,7 +25,7 @@ def test_the_report_is_written_off_the_gui_thread(window, tmp_path, monkeypatch)
     timer.timeout.connect(lambda: ticks.append(1))
     timer.start(20)
     path = tmp_path / "r.pdf"
-    assert window.export_report(str(path))
+    assert window.reports.export_report(str(path))
     timer.stop()
     assert threads and threads[0] is not threading.main_thread()
     assert len(ticks) >= 5  # the window kept handling events meanwhile
@@ -48,7 +48,7 @@ def test_cancelling_the_export_leaves_no_file_and_the_old_one_intact(window, tmp
     from PySide6.QtWidgets import QPushButton
 
     QTimer.singleShot(100, lambda: window.progress_dialog.findChild(QPushButton).click())
-    assert not window.export_report(str(path))
+    assert not window.reports.export_report(str(path))
     assert path.read_text() == "old report"
     assert "cancelled" in window.status.text()
     release.set()
@@ -65,7 +65,7 @@ def test_export_suggests_the_documents_folder_and_a_short_name(window):
     from app.gui.export import documents_folder
 
     window.document.fieldbook.meta["name"] = "Survey of the north façade (2026), block 7 " * 3
-    suggested = Path(window.suggested_report_path())
+    suggested = Path(window.reports.suggested_report_path())
     assert str(suggested.parent) == documents_folder()
     assert suggested.suffix == ".pdf" and len(suggested.stem) <= 32
     assert " " not in suggested.name and "(" not in suggested.name
@@ -129,5 +129,5 @@ def test_opening_a_file_reads_it_off_the_gui_thread(window, tmp_path, monkeypatc
     threads, real = [], io.load
     monkeypatch.setattr(io, "load", lambda p: threads.append(threading.current_thread())
                         or real(p))
-    assert window.open_file(str(path))
+    assert window.files.open_file(str(path))
     assert threads and threads[0] is not threading.main_thread()

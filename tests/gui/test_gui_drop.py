@@ -57,7 +57,7 @@ def test_dropped_project_opens(window, qtbot, tmp_path):
     project = tmp_path / "Карьер 2" / "base one.phototheo"
     project.parent.mkdir()
     shutil.copy(SAMPLES / "example.phototheo", project)
-    window.new_file()
+    window.files.new_file()
     assert window.document.path is None
     assert _drop(window, _mime(project)).isAccepted()
     qtbot.waitUntil(lambda: window.document.path == str(project), timeout=3000)
@@ -67,7 +67,7 @@ def test_dropped_project_opens(window, qtbot, tmp_path):
 
 
 def test_dropped_field_book_opens_with_no_project_name_and_no_unsaved_change(window, qtbot):
-    window.new_file()
+    window.files.new_file()
     _drop(window, _mime(SAMPLES / "convergent_pair.csv"))
     qtbot.waitUntil(lambda: window.table_models["L"].rowCount() == 10, timeout=3000)
     # as File → Open: a field book just read is what is on disk (issue 7, item 11)
@@ -75,15 +75,15 @@ def test_dropped_field_book_opens_with_no_project_name_and_no_unsaved_change(win
 
 
 def test_drop_asks_about_unsaved_changes_and_cancel_keeps_the_book(window, qtbot, tmp_path):
-    window.new_file()
+    window.files.new_file()
     window.document.modified = True
     asked = []
-    window.ask_save = lambda: asked.append(1) or "cancel"
+    window.files.ask_save = lambda: asked.append(1) or "cancel"
     _drop(window, _mime(SAMPLES / "example.phototheo"))
     qtbot.waitUntil(lambda: asked == [1], timeout=3000)
     QApplication.processEvents()
     assert window.document.path is None and window.document.modified
-    window.ask_save = lambda: asked.append(2) or "discard"
+    window.files.ask_save = lambda: asked.append(2) or "discard"
     _drop(window, _mime(SAMPLES / "example.phototheo"))
     qtbot.waitUntil(lambda: window.document.path is not None, timeout=3000)
     assert asked == [1, 2]

@@ -20,7 +20,7 @@ def test_a_report_is_committed_through_core_atomic(window, tmp_path, monkeypatch
     path = tmp_path / "r.html"
     path.write_text("old")
     path.chmod(0o640)
-    assert window.export_report(str(path))
+    assert window.reports.export_report(str(path))
     assert path.read_text(encoding="utf-8").startswith("<!DOCTYPE")
     assert synced and folders and folders[-1] == tmp_path.resolve()
     assert stat.S_IMODE(path.stat().st_mode) == 0o640  # the report keeps its permissions
@@ -31,7 +31,7 @@ def test_a_report_is_committed_through_core_atomic(window, tmp_path, monkeypatch
 def test_a_report_never_replaces_a_device(window, tmp_path, messages):
     link = tmp_path / "r.html"
     link.symlink_to("/dev/null")
-    assert not window.export_report(str(link))
+    assert not window.reports.export_report(str(link))
     assert messages and messages[-1][0] == "Cannot export the report"
     assert "not a regular file" in messages[-1][1]
     assert link.is_symlink() and stat.S_ISCHR(os.stat("/dev/null").st_mode)

@@ -21,17 +21,17 @@ def test_save_and_open_round_trip(window, tmp_path, make_window):
     model.setData(model.index(0, 1), "12,5")  # typed text with a decimal comma
     model.setData(model.index(1, 3), "not a number")  # invalid text is saved as typed too
     path = tmp_path / "pair"
-    assert window.save_as(str(path))
+    assert window.files.save_as(str(path))
     saved = tmp_path / "pair.phototheo"
     assert saved.is_file() and not window.document.modified
     assert window.document.path == str(saved)
     assert not window.windowTitle().split(" — ")[0].endswith("*")
     other = make_window()
-    assert other.open_file(str(saved))
+    assert other.files.open_file(str(saved))
     table = other.document.fieldbook.stations["L"]
     assert table.iat[0, 1] == "12,5" and table.iat[1, 3] == "not a number"
     assert other.document.path == str(saved) and not other.document.modified
-    assert str(saved.resolve()) in other.recent_files()
+    assert str(saved.resolve()) in other.files.recent_files()
 
 
 @pytest.mark.parametrize("kind", ["csv", "xlsx"])
@@ -51,12 +51,12 @@ def test_opening_a_field_book_is_not_an_unsaved_change(window, qtbot, tmp_path, 
             wb.active.append(list(row))
         path = str(tmp_path / "book.xlsx")
         wb.save(path)
-    assert window.open_file(path)
+    assert window.files.open_file(path)
     qtbot.wait(50)  # the fields and the solve that follow the load change nothing
     assert window.document.path is None and not window.document.modified
     assert not window.windowTitle().split(" — ")[0].endswith("*")
     assert window.solve_now().images["L"].success
-    window.ask_save = lambda: pytest.fail("asked to save a book that was only opened")
+    window.files.ask_save = lambda: pytest.fail("asked to save a book that was only opened")
     assert window.close()
 
 
@@ -64,7 +64,7 @@ def test_opening_a_broken_file_shows_a_titled_message(window, tmp_path, messages
     bad = tmp_path / "bad.phototheo"
     bad.write_text("{ not json", encoding="utf-8")
     before = window.document.fieldbook
-    assert not window.open_file(str(bad))
+    assert not window.files.open_file(str(bad))
     assert messages and messages[-1][0] == "Cannot open the file"
     assert "bad.phototheo" in messages[-1][1]
     assert window.document.fieldbook is before  # nothing was lost
@@ -74,21 +74,21 @@ def test_unsaved_changes_are_asked_about_before_closing(window):
     model = window.table_models["L"]
     model.setData(model.index(0, 0), "P1")
     asked = []
-    window.ask_save = lambda: asked.append(1) or "cancel"
+    window.files.ask_save = lambda: asked.append(1) or "cancel"
     assert not window.close()
     assert asked
-    window.ask_save = lambda: "discard"
+    window.files.ask_save = lambda: "discard"
     assert window.close()
 
 
 def test_new_asks_and_gives_an_empty_book(window):
     model = window.table_models["L"]
     model.setData(model.index(0, 0), "P1")
-    window.ask_save = lambda: "cancel"
-    window.new_file()
+    window.files.ask_save = lambda: "cancel"
+    window.files.new_file()
     assert model.table.iat[0, 0] == "P1"
-    window.ask_save = lambda: "discard"
-    window.new_file()
+    window.files.ask_save = lambda: "discard"
+    window.files.new_file()
     assert (model.table["point"] == "").all() and not window.document.modified
 
 
@@ -130,7 +130,7 @@ def test_recovery_after_a_real_crash_names_the_file_and_the_time(make_window, tm
     monkeypatch.setattr(QMessageBox, "question",
                         lambda *a: asked.append(a[2]) or QMessageBox.StandardButton.Yes)
     before = time.time()
-    assert window.offer_recovery()  # through the real question, answered Yes
+    assert window.files.offer_recovery()  # through the real question, answered Yes
     assert len(asked) == 1 and source in asked[0] and "rec" in asked[0]
     stamp = QLocale().toString(QDateTime.fromSecsSinceEpoch(int(before)),
                                QLocale.FormatType.ShortFormat)
@@ -149,19 +149,20 @@ def test_a_live_window_s_copy_is_never_offered_deleted_or_overwritten(make_windo
         first = make_window(recovery_dir=rec)
         model = first.table_models["L"]
         model.setData(model.index(0, 0), "first-window")
-        assert first.autosave()
+        assert first.files.autosave()
         second = make_window(recovery_dir=rec)
-        second.ask_recover = lambda copy: pytest.fail(f"offered a live window's copy {copy.path}")
-        assert not second.offer_recovery()
+        second.files.ask_recover = lambda copy: pytest.fail(
+            f"offered a live window's copy {copy.path}")
+        assert not second.files.offer_recovery()
         model = second.table_models["L"]
         model.setData(model.index(0, 0), "second-window")
-        assert second.autosave()
+        assert second.files.autosave()
         copies = {p.name: p.read_text(encoding="utf-8") for p in rec.glob("*.phototheo")}
         assert len(copies) == 3
         assert sum("other-window" in t for t in copies.values()) == 1
         assert sum("first-window" in t for t in copies.values()) == 1
         assert sum("second-window" in t for t in copies.values()) == 1
-        second.ask_save = lambda: "discard"
+        second.files.ask_save = lambda: "discard"
         assert second.close()  # a clean close removes its own copy only
         left = {p.name for p in rec.glob("*.phototheo")}
         assert first.document.recovery_path.name in left and len(left) == 2
@@ -171,8 +172,8 @@ def test_a_live_window_s_copy_is_never_offered_deleted_or_overwritten(make_windo
     # The other process ended without cleaning up: now it is an orphan and is offered.
     third = make_window(recovery_dir=rec)
     seen = []
-    third.ask_recover = lambda copy: seen.append(copy.read_text()) or False
-    assert not third.offer_recovery()
+    third.files.ask_recover = lambda copy: seen.append(copy.read_text()) or False
+    assert not third.files.offer_recovery()
     assert len(seen) == 1 and "other-window" in seen[0]
     assert first.document.recovery_path.is_file()  # the first window still lives
 
@@ -181,8 +182,8 @@ def test_declined_recovery_is_discarded(make_window, tmp_path):
     rec = tmp_path / "rec2"
     _other_process(rec, "crash-point", "crash")
     window = make_window(recovery_dir=rec)
-    window.ask_recover = lambda copy: False
-    assert not window.offer_recovery()
+    window.files.ask_recover = lambda copy: False
+    assert not window.files.offer_recovery()
     assert list(rec.glob("*.phototheo")) == [] and list(rec.glob("*.json")) == []
 
 
@@ -200,8 +201,8 @@ def test_no_recovery_offered_when_the_save_is_newer(tmp_path):
 def test_a_clean_close_leaves_no_recovery_copy(window):
     model = window.table_models["L"]
     model.setData(model.index(0, 0), "P1")
-    assert window.autosave()
-    window.ask_save = lambda: "discard"
+    assert window.files.autosave()
+    window.files.ask_save = lambda: "discard"
     assert window.close()
     assert not window.document.recovery_path.exists()
 
@@ -209,13 +210,13 @@ def test_a_clean_close_leaves_no_recovery_copy(window):
 def test_a_save_on_a_full_disk_says_so_and_keeps_the_previous_file(window, tiny_disk, messages):
     """Issue 7 item 9: QSaveFile ignored the short write and said "Saved" over a truncated file."""
     target = tiny_disk / "p.phototheo"
-    assert window.save_to(str(target))
+    assert window.files.save_to(str(target))
     before = target.read_bytes()
     (tiny_disk / "filler").write_bytes(b"\0" * (64 * 1024 - len(before) - 4096))
     model = window.table_models["L"]
     model.setData(model.index(0, 0), "renamed " + "x" * 8000)  # the new text does not fit
     assert window.document.modified
-    assert not window.save()
+    assert not window.files.save()
     title, text, _ = messages[-1]
     assert title == "Cannot save"
     assert str(target) in text and "no space left" in text and "previous file is intact" in text

@@ -28,7 +28,7 @@ def test_settings_out_of_their_sets_are_a_titled_message(window, tmp_path, messa
     hook = sys.excepthook
     sys.excepthook = lambda *a: seen.append(a)
     try:
-        assert not window.open_file(str(path))
+        assert not window.files.open_file(str(path))
     finally:
         sys.excepthook = hook
     assert not seen
@@ -41,7 +41,7 @@ def test_settings_out_of_their_sets_are_a_titled_message(window, tmp_path, messa
 def test_a_fifo_does_not_hang_the_window(window, tmp_path, messages):
     fifo = tmp_path / "pipe.csv"
     os.mkfifo(fifo)
-    assert not window.open_file(str(fifo))
+    assert not window.files.open_file(str(fifo))
     assert "not a regular file" in messages[-1][1]
 
 
@@ -49,5 +49,5 @@ def test_a_project_nested_too_deeply_is_refused(window, tmp_path, messages):
     deep = tmp_path / "deep.phototheo"
     deep.write_text('{"format": "phototheo-project", "meta": ' + "[" * 3000 + "]" * 3000 + "}",
                     encoding="utf-8")
-    assert not window.open_file(str(deep))
+    assert not window.files.open_file(str(deep))
     assert "nested too deeply" in messages[-1][1]

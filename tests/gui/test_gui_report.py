@@ -18,7 +18,7 @@ def test_export_report_from_the_window(window, tmp_path, suffix, magic):
     model = window.table_models["L"]
     model.setData(model.index(0, 0), "Tower")  # an edit still waiting for its re-solve
     path = tmp_path / f"report{suffix}"
-    assert window.export_report(str(path))
+    assert window.reports.export_report(str(path))
     data = path.read_bytes()
     assert data[:len(magic)].upper() == magic.upper()
     if suffix == ".html":
@@ -27,7 +27,7 @@ def test_export_report_from_the_window(window, tmp_path, suffix, magic):
 
 
 def test_export_report_to_an_unknown_kind_is_a_titled_message(window, tmp_path, messages):
-    assert not window.export_report(str(tmp_path / "report.docx"))
+    assert not window.reports.export_report(str(tmp_path / "report.docx"))
     assert messages and messages[-1][0] == "Cannot export the report"
 
 

@@ -29,13 +29,13 @@ def _type_without_enter(window, qtbot, row, col, text):
 def test_save_commits_the_cell_being_typed(window, qtbot, tmp_path):
     path = tmp_path / "p.phototheo"
     _type_without_enter(window, qtbot, 0, 3, "-56.9999")
-    assert window.save_as(str(path))
+    assert window.files.save_as(str(path))
     assert io.load(path).stations["L"].loc[0, "x"] == "-56.9999"
 
 
 def test_closing_asks_about_the_cell_being_typed(window, qtbot):
     asked = []
-    window.ask_save = lambda: asked.append(1) or "cancel"
+    window.files.ask_save = lambda: asked.append(1) or "cancel"
     _type_without_enter(window, qtbot, 0, 3, "-56.9999")
     assert not window.close()
     assert asked and window.document.fieldbook.stations["L"].loc[0, "x"] == "-56.9999"
