@@ -12,13 +12,22 @@ from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
 LANGUAGES = {"en": "English", "ru": "Русский"}
 
-_installed: list[QTranslator] = []
-_current = ["en"]
+
+class _Languages:
+    """The language in force and the translators installed for it: read through
+    ``current_language()``, changed only by ``set_language()``."""
+
+    def __init__(self) -> None:
+        self.current = "en"
+        self.installed: list[QTranslator] = []
+
+
+_STATE = _Languages()
 
 
 def current_language() -> str:
     """The language last set (for texts made outside Qt's catalogue: the core's messages)."""
-    return _current[0]
+    return _STATE.current
 
 
 def translations_dir() -> str:
@@ -31,21 +40,24 @@ def system_language() -> str:
 
 
 def set_language(lang: str) -> str:
-    """Install the translators of ``lang`` ('en' removes them); returns the language in force."""
+    """Install the translators of ``lang`` ('en' removes them); returns the language in force.
+    Without a Qt application (the command line) only the language is remembered."""
     app = QCoreApplication.instance()
     lang = lang if lang in LANGUAGES else "en"
-    _current[0] = lang
-    for tr in _installed:
+    _STATE.current = lang
+    if app is None:
+        return lang
+    for tr in _STATE.installed:
         app.removeTranslator(tr)
-    _installed.clear()
+    _STATE.installed.clear()
     if lang == "en":
         return lang
     ours = QTranslator(app)
     if ours.load(f"phototheo_{lang}", translations_dir()):
         app.installTranslator(ours)
-        _installed.append(ours)
+        _STATE.installed.append(ours)
     qt = QTranslator(app)
     if qt.load(f"qtbase_{lang}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
         app.installTranslator(qt)
-        _installed.append(qt)
+        _STATE.installed.append(qt)
     return lang

@@ -38,7 +38,8 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     from .errors import ExceptHook
     from .main_window import MainWindow
 
-    app = QApplication.instance() or QApplication(sys.argv[:1])
+    existing = QApplication.instance()
+    app = existing if isinstance(existing, QApplication) else QApplication(sys.argv[:1])
     app.setOrganizationName("PhotoTheo")
     app.setApplicationName("PhotoTheo")
     app.setDesktopFileName("phototheo")  # Wayland: the window belongs to install-desktop's entry

@@ -2,16 +2,24 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import QStyle
 
 from app.i18n import LANGUAGES
 
+if TYPE_CHECKING:
+    from .main_window import MainWindow
+
 SP = QStyle.StandardPixmap
 
 
-def _action(window, key, slot, shortcut=None, icon=None):
+def _action(window: MainWindow, key: str, slot: Callable[[], object],
+            shortcut: QKeySequence.StandardKey | str | None = None,
+            icon: QStyle.StandardPixmap | None = None) -> QAction:
     action = QAction(window)
     action.setObjectName(key)
     if shortcut is not None:
@@ -22,7 +30,7 @@ def _action(window, key, slot, shortcut=None, icon=None):
     return action
 
 
-def build_actions(window) -> dict:
+def build_actions(window: MainWindow) -> dict[str, QAction]:
     K = QKeySequence.StandardKey
     files, reports = window.files, window.reports
     a = {
@@ -76,23 +84,23 @@ def build_actions(window) -> dict:
 
     tb = window.addToolBar("main")
     tb.setObjectName("main_toolbar")
-    for key in ("new", "open", "save", None, "undo", "redo", None, "solve"):
-        if key is None:
+    for item in ("new", "open", "save", None, "undo", "redo", None, "solve"):
+        if item is None:
             tb.addSeparator()
         else:
-            tb.addAction(a[key])
+            tb.addAction(a[item])
     window.toolbar = tb
     return a
 
 
-def _import_gsi(window) -> None:
+def _import_gsi(window: MainWindow) -> None:
     from .gsi_import import import_directions  # the dialog loads only when asked for
 
     import_directions(window)
 
 
-def update_undo_texts(window) -> None:
-    stack, a = window.undo_stack, window.actions
+def update_undo_texts(window: MainWindow) -> None:
+    stack, a = window.undo_stack, window.menu_actions
     for key, can, what, text in (
         ("undo", stack.canUndo(), stack.undoText(),
          QCoreApplication.translate("MainWindow", "&Undo %1")),
@@ -103,7 +111,7 @@ def update_undo_texts(window) -> None:
         a[key].setText(text.replace("%1", what).strip())
 
 
-def retranslate_actions(window) -> None:
+def retranslate_actions(window: MainWindow) -> None:
     texts = {
         "new": QCoreApplication.translate("MainWindow", "&New"),
         "open": QCoreApplication.translate("MainWindow", "&Open…"),
@@ -120,7 +128,7 @@ def retranslate_actions(window) -> None:
         "about": QCoreApplication.translate("MainWindow", "&About PhotoTheo"),
     }
     for key, text in texts.items():
-        window.actions[key].setText(text)
+        window.menu_actions[key].setText(text)
     menus = {
         "file": QCoreApplication.translate("MainWindow", "&File"),
         "edit": QCoreApplication.translate("MainWindow", "&Edit"),
@@ -137,7 +145,7 @@ def retranslate_actions(window) -> None:
     update_undo_texts(window)
 
 
-def about(window) -> None:
+def about(window: MainWindow) -> None:
     from .about_dialog import show_about
 
     show_about(window)

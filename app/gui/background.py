@@ -8,11 +8,14 @@ Cancel raises ``Cancelled`` at once; the worker's late result is given to ``disc
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QRunnable, Qt, QThreadPool, Signal
-from PySide6.QtWidgets import QProgressDialog
+from PySide6.QtWidgets import QProgressDialog, QWidget
 
 _POOL: list[QThreadPool] = []
-_LIVE: set = set()  # tasks whose signals must outlive a cancelled wait
+_LIVE: set[_Task] = set()  # tasks whose signals must outlive a cancelled wait
 
 
 class Cancelled(Exception):
@@ -25,13 +28,13 @@ class _Signals(QObject):
 
 
 class _Task(QRunnable):
-    def __init__(self, fn, args):
+    def __init__(self, fn: Callable[..., Any], args: tuple[Any, ...]) -> None:
         super().__init__()
         self.setAutoDelete(False)
         self.fn, self.args = fn, args
         self.signals = _Signals()
 
-    def run(self):
+    def run(self) -> None:
         try:
             result = self.fn(*self.args)
         except BaseException as exc:  # noqa: BLE001 - handed to the GUI thread, raised there
@@ -49,9 +52,10 @@ def pool() -> QThreadPool:
     return _POOL[0]
 
 
-def run_long(parent, fn, *args, label: str = "", discard=None, delay_ms: int = 400):
+def run_long(parent: QWidget | None, fn: Callable[..., Any], *args: Any, label: str = "",
+             discard: Callable[[Any], object] | None = None, delay_ms: int = 400) -> Any:
     task = _Task(fn, args)
-    outcome: dict = {}
+    outcome: dict[str, Any] = {}
     loop = QEventLoop()
     dialog = QProgressDialog(label, QCoreApplication.translate("MainWindow", "Cancel"), 0, 0,
                              parent)
@@ -60,7 +64,7 @@ def run_long(parent, fn, *args, label: str = "", discard=None, delay_ms: int = 4
     dialog.setAutoClose(False)
     dialog.setAutoReset(False)
 
-    def finished(kind, value):
+    def finished(kind: str, value: Any) -> None:
         if outcome.get("kind") == "cancelled":
             _LIVE.discard(task)
             if kind == "done" and discard is not None:
@@ -69,7 +73,7 @@ def run_long(parent, fn, *args, label: str = "", discard=None, delay_ms: int = 4
         outcome.update(kind=kind, value=value)
         loop.quit()
 
-    def cancelled():
+    def cancelled() -> None:
         if "kind" not in outcome:
             outcome["kind"] = "cancelled"
             loop.quit()
@@ -79,7 +83,8 @@ def run_long(parent, fn, *args, label: str = "", discard=None, delay_ms: int = 4
     dialog.canceled.connect(cancelled)
     parent_dialog = getattr(parent, "progress_dialog", None)
     if parent is not None:
-        parent.progress_dialog = dialog  # tests reach the dialog to press Cancel
+        # any parent widget: a plain attribute, so tests reach the dialog to press Cancel
+        setattr(parent, "progress_dialog", dialog)  # noqa: B010
     _LIVE.add(task)
     pool().start(task)
     try:
@@ -90,7 +95,7 @@ def run_long(parent, fn, *args, label: str = "", discard=None, delay_ms: int = 4
         dialog.close()
         dialog.deleteLater()
         if parent is not None:
-            parent.progress_dialog = parent_dialog
+            setattr(parent, "progress_dialog", parent_dialog)  # noqa: B010
     kind = outcome["kind"]
     if kind == "cancelled":
         raise Cancelled()
@@ -100,7 +105,7 @@ def run_long(parent, fn, *args, label: str = "", discard=None, delay_ms: int = 4
     return outcome["value"]
 
 
-def read_long(parent, load, path):
+def read_long(parent: QWidget | None, load: Callable[[str], Any], path: str) -> Any:
     """``load(path)`` off the GUI thread, the dialog naming the file (Open, Import)."""
     from pathlib import Path
 

@@ -20,7 +20,9 @@ class BookTableModel(FieldBookTableModel):
 
     def __init__(self, document: Document, station: str, parent: QObject | None = None) -> None:
         super().__init__(document, station, parent)
-        self.editor = self._submit
+        # FieldBookTableModel declares ``editor = None`` untyped (fieldbook_table.py, not
+        # annotated yet): mypy takes the attribute's type as None
+        self.editor = self._submit  # type: ignore[assignment]
 
     def _submit(self, command: object) -> None:
         if self.receivers(SIGNAL("edit_requested(PyObject)")):

@@ -4,14 +4,16 @@ from __future__ import annotations
 
 import sys
 import traceback
+from collections.abc import Callable
+from types import TracebackType
 
 from PySide6.QtCore import QCoreApplication
-from PySide6.QtWidgets import QMessageBox
+from PySide6.QtWidgets import QMessageBox, QWidget
 
 from core.errors import FieldBookError, PhotoTheoError
 
 
-def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
+def known_error(parent: QWidget | None, exc: PhotoTheoError, title: str | None = None) -> None:
     """A PhotoTheoError as a warning box titled by what failed."""
     text = exc.one_line() if isinstance(exc, FieldBookError) else str(exc)
     box = QMessageBox(
@@ -27,7 +29,7 @@ def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
     box.exec()
 
 
-def unexpected_error(parent, text: str) -> None:
+def unexpected_error(parent: QWidget | None, text: str) -> None:
     box = QMessageBox(
         QMessageBox.Icon.Critical,
         QCoreApplication.translate("errors", "Unexpected error"),
@@ -46,7 +48,7 @@ def unexpected_error(parent, text: str) -> None:
 class ExceptHook:
     """sys.excepthook while the window lives: a dialog instead of a dead program."""
 
-    def __init__(self, parent_getter):
+    def __init__(self, parent_getter: Callable[[], QWidget | None]) -> None:
         self.parent_getter = parent_getter
         self.previous = sys.excepthook
         self.showing = False
@@ -59,7 +61,8 @@ class ExceptHook:
         if sys.excepthook is self:
             sys.excepthook = self.previous
 
-    def __call__(self, etype, value, tb):
+    def __call__(self, etype: type[BaseException], value: BaseException,
+                 tb: TracebackType | None) -> None:
         text = "".join(traceback.format_exception(etype, value, tb))
         self.seen.append(text)
         sys.stderr.write(text)

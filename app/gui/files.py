@@ -22,7 +22,7 @@ from app.model import DEFAULTS, Document, normalised
 from core import atomic
 from core.errors import PhotoTheoError
 from core.fieldbook import FieldBook, Settings, empty_table
-from core.vocab import DEFAULT_FOCAL, PROJECT_SUFFIX, STATIONS
+from core.vocab import DEFAULT_FOCAL, PROJECT_SUFFIX, STATIONS, AngleUnit
 
 from .autosave import BackgroundAutosave
 from .background import Cancelled, read_long
@@ -66,7 +66,8 @@ class FileActions(QObject):
         self.close_after_save = False  # the window was closed while a save ran
         self.recent_menu = QMenu(parent)
         self.autosave_timer = QTimer(self)
-        seconds = int(self.settings.value("autosave_seconds", DEFAULTS["autosave_seconds"]))
+        seconds = int(str(self.settings.value("autosave_seconds",
+                                              DEFAULTS["autosave_seconds"])))
         self.autosave_timer.setInterval(max(1, seconds) * 1000)
         # the timer's copy is serialised off the GUI thread (autosave.py); ``autosave()``
         # stays synchronous for the callers that need its answer
@@ -128,7 +129,10 @@ class FileActions(QObject):
     def new_file(self) -> None:
         if not self.maybe_save():
             return
-        unit = str(self.settings.value("angle_unit", DEFAULTS["angle_unit"]))
+        try:
+            unit = AngleUnit(str(self.settings.value("angle_unit", DEFAULTS["angle_unit"])))
+        except ValueError:  # a settings file from elsewhere
+            unit = AngleUnit(str(DEFAULTS["angle_unit"]))
         fb = FieldBook(
             {st: empty_table(NEW_ROWS) for st in STATIONS},
             dict.fromkeys(STATIONS, DEFAULT_FOCAL),
@@ -255,14 +259,14 @@ class FileActions(QObject):
 
     def recent_files(self) -> list[str]:
         value = self.settings.value("recent_files", [])
-        if isinstance(value, str):
+        if isinstance(value, str):  # QSettings gives a list of one as its one string
             value = [value]
-        return [str(v) for v in (value or [])]
+        return [str(v) for v in value] if isinstance(value, (list, tuple)) else []
 
     def add_recent(self, path: str) -> None:
         path = str(Path(path).resolve())
         files = [path] + [p for p in self.recent_files() if p != path]
-        self.settings.setValue("recent_files", files[: int(DEFAULTS["recent_max"])])
+        self.settings.setValue("recent_files", files[: int(str(DEFAULTS["recent_max"]))])
         self.update_recent_menu()
 
     def update_recent_menu(self) -> None:
@@ -270,8 +274,14 @@ class FileActions(QObject):
         menu.clear()
         files = self.recent_files()
         for path in files:
-            menu.addAction(path, lambda p=path: self.maybe_save() and self.open_file(p))
+            menu.addAction(path, self._opener(path))
         menu.setEnabled(bool(files))
+
+    def _opener(self, path: str) -> Callable[[], None]:
+        def open_recent() -> None:
+            if self.maybe_save():
+                self.open_file(path)
+        return open_recent
 
     # -- autosave and recovery --------------------------------------------------------------
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QAbstractTableModel, QCoreApplication, QModelIndex, Qt
+from PySide6.QtCore import QAbstractTableModel, QCoreApplication, QModelIndex, QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QComboBox,
     QDialog,
@@ -255,12 +255,11 @@ class GsiImportDialog(QDialog):
         except OSError as exc:
             self.gsi = None
             self.error = self.tr("Cannot read the file: %1").replace("%1", str(exc.strerror))
-        self.ref_combo.blockSignals(True)
-        self.ref_combo.clear()
-        if self.gsi is not None:
-            self.ref_combo.addItems(self.gsi.points())
-        self.ref_combo.setCurrentIndex(self.ref_combo.findText(OTHER_STATION[self.station]))
-        self.ref_combo.blockSignals(False)
+        with QSignalBlocker(self.ref_combo):
+            self.ref_combo.clear()
+            if self.gsi is not None:
+                self.ref_combo.addItems(self.gsi.points())
+            self.ref_combo.setCurrentIndex(self.ref_combo.findText(OTHER_STATION[self.station]))
         self.problems.clear()
         if self.gsi is not None:
             self.problems.addItems([problem_text(p) for p in self.gsi.problems])

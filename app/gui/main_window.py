@@ -13,21 +13,22 @@ from importlib.resources import files
 from typing import Any
 
 from PySide6.QtCore import QEvent, QSettings, QSignalBlocker, Qt, QTimer
-from PySide6.QtGui import QCloseEvent, QIcon, QUndoStack
+from PySide6.QtGui import QAction, QCloseEvent, QIcon, QUndoStack
 from PySide6.QtWidgets import (
     QApplication,
     QDockWidget,
     QGroupBox,
     QLabel,
     QLineEdit,
+    QMenu,
     QScrollArea,
     QSplitter,
+    QToolBar,
     QVBoxLayout,
     QWidget,
 )
 
 from app import i18n
-from app.messages import localize
 from app.model import (
     DEFAULTS,
     Document,
@@ -39,6 +40,7 @@ from app.model import (
 )
 from app.objects_model import COMMANDS as COORDINATE_COMMANDS
 from core.fieldbook import STATIONS
+from core.objects import ObjectResult
 from core.solver import Solution
 
 from . import table_edits
@@ -49,19 +51,27 @@ from .coordinates_table import CoordinatesModel, CoordinatesView
 from .drop import DropOpen
 from .errors import unexpected_error
 from .export import ReportExport
-from .fieldbook_table import MODEL_COLUMNS, FieldBookView
+from .fieldbook_table import FieldBookView
 from .files import FileActions
 from .objects_view import ObjectsView
 from .plates import install as install_plates
 from .plots_view import PlotsView
 from .project_panel import ProjectPanel
 from .results_view import ResultsView
+from .solution_text import cell_problems, focal_problems, solved_status
 from .solve_runner import SolveRunner, outlier_flags
 from .stations_panel import StationsPanel
 
 
 class MainWindow(DropOpen):
     """``MainWindow(document)``; ``settings`` (a QSettings) is injectable for tests."""
+
+    # made by ``build_actions`` (actions.py)
+    menu_actions: dict[str, QAction]
+    menus: dict[str, QMenu]
+    recent_menu: QMenu
+    language_actions: dict[str, QAction]
+    toolbar: QToolBar
 
     def __init__(self, document: Document | None = None, settings: QSettings | None = None):
         super().__init__()
@@ -83,7 +93,7 @@ class MainWindow(DropOpen):
         icon = files("resources.icons") / "phototheo.svg"
         if icon.is_file():
             self.setWindowIcon(QIcon(str(icon)))
-        self.actions = build_actions(self)
+        self.menu_actions = build_actions(self)
         self._connect()
         self.setup_drop()
         self.retranslate()
@@ -161,7 +171,7 @@ class MainWindow(DropOpen):
         self.statusBar().addWidget(self.status, 1)
 
     def _build_solver(self) -> None:
-        debounce = int(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"]))
+        debounce = int(str(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])))
         self.runner = SolveRunner(lambda: self.document.fieldbook, debounce, self)
 
     def _build_collaborators(self) -> None:
@@ -411,7 +421,7 @@ class MainWindow(DropOpen):
         return self.runner.solve_now()
 
     def refresh_undo_texts(self, *_args: object) -> None:
-        if getattr(self, "actions", None):
+        if getattr(self, "menu_actions", None):
             update_undo_texts(self)
 
     def solve_action(self) -> None:
@@ -440,29 +450,13 @@ class MainWindow(DropOpen):
         # Shown while the book says anything of stations or coordinates: an orientation-only
         # book keeps the window as it was.
         self.objects_dock.setVisible(bool(self.document.fieldbook.objects))
-        objects = solution.objects
+        objects = solution.objects if isinstance(solution.objects, ObjectResult) else None
         for st, model in self.table_models.items():
             model.set_computed(objects.computed.get(st, {}) if objects else {},
                                objects.new_rows.get(st, ()) if objects else ())
-            # Every reason a row was skipped goes on its cell: parsing problems the model finds
-            # itself, the solution's own (duplicate names, off the plate) are kept here.
-            problems = {(p.row, p.column): p.message
-                        for p in solution.skipped if p.station == st and p.row >= 0
-                        and p.column in MODEL_COLUMNS}
-            model.set_findings(problems, outlier_flags(solution.images.get(st)))
-        # A station's own problem (its focal length) skips all its rows: said on its field.
-        self.project_panel.show_problems({
-            f"focal.{p.station}": localize(p.message, self.language) for p in solution.skipped
-            if p.row < 0 and p.column == f"focal_{p.station}"})
-        rows = {(p.station, p.row) for p in solution.skipped if p.row >= 0}
-        text = self.tr("Solved in %1 ms").replace("%1", f"{seconds * 1000:.0f}")
-        if rows:
-            text += "; " + self.tr("%1 row(s) skipped").replace("%1", str(len(rows)))
-        failed = [localize(r.message, self.language) for r in solution.images.values()
-                  if not r.success]
-        if failed:
-            text += "; " + "; ".join(failed)
-        self.status.setText(text)
+            model.set_findings(cell_problems(solution, st), outlier_flags(solution.images.get(st)))
+        self.project_panel.show_problems(focal_problems(solution, self.language))
+        self.status.setText(solved_status(solution, seconds, self.language))
 
     # -- selection between tables, results and plots -----------------------------------------
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 import threading
 from pathlib import Path
 
-from PySide6.QtCore import QEvent, QStandardPaths, Qt, QThread, Signal
+from PySide6.QtCore import QEvent, QSignalBlocker, QStandardPaths, Qt, QThread, Signal
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -263,9 +263,8 @@ class PlatePanel(QWidget):
 
     def _loaded(self, pyramid) -> None:
         self.view.set_pyramid(pyramid)
-        self.contrast.blockSignals(True)  # the view may start stretched (16-bit): show it
-        self.contrast.setValue(round(self.view.clip_percent * 10))
-        self.contrast.blockSignals(False)
+        with QSignalBlocker(self.contrast):  # the view may start stretched (16-bit): show it
+            self.contrast.setValue(round(self.view.clip_percent * 10))
         self._finish(None)
         self.loaded.emit()
 
@@ -281,13 +280,12 @@ class PlatePanel(QWidget):
         keep = self.fiducial_target()
         if [self.target.itemData(i) for i in range(1, self.target.count())] == names:
             return
-        self.target.blockSignals(True)
-        self.target.clear()
-        self.target.addItem("", None)
-        for n in names:
-            self.target.addItem("", n)
-        self.target.setCurrentIndex(max(self.target.findData(keep), 0) if keep else 0)
-        self.target.blockSignals(False)
+        with QSignalBlocker(self.target):
+            self.target.clear()
+            self.target.addItem("", None)
+            for n in names:
+                self.target.addItem("", n)
+            self.target.setCurrentIndex(max(self.target.findData(keep), 0) if keep else 0)
         self.target.setVisible(bool(names))
         self.retranslate()
 

@@ -4,7 +4,7 @@ language (``5,7`` is 5.7, never 57 read with a thousands separator)."""
 
 from __future__ import annotations
 
-from PySide6.QtCore import QLocale, Signal
+from PySide6.QtCore import QLocale, QSignalBlocker, Signal
 from PySide6.QtWidgets import QDoubleSpinBox
 
 
@@ -49,11 +49,8 @@ class NumberBox(QDoubleSpinBox):
         where it would overwrite what is being typed."""
         if self.hasFocus() and abs(self.value() - value) < 0.5 * 10 ** -self.decimals():
             return
-        self.blockSignals(True)
-        try:
+        with QSignalBlocker(self):
             self.setValue(value)
-        finally:
-            self.blockSignals(False)
 
     def _changed(self, value: float) -> None:
         self.committed.emit(float(value))

@@ -15,6 +15,13 @@ from core.errors import PhotoTheoError
 FORMATS = {".pdf": "pdf", ".html": "html", ".htm": "html", ".xlsx": "xlsx"}
 
 
+class _QtApp:
+    """The QGuiApplication this module made for a PDF on the command line, kept here so it
+    lives as long as the process; only ``_ensure_qt_app`` sets it."""
+
+    app: object = None
+
+
 def _ensure_qt_app() -> None:
     """A PDF needs a QGuiApplication (fonts, painter); the command line has none and no display."""
     from PySide6.QtCore import QCoreApplication
@@ -23,10 +30,8 @@ def _ensure_qt_app() -> None:
     from app.quiet import route_qt_messages
 
     route_qt_messages()  # before the app: its own start-up notes would go to stderr
-    if QCoreApplication.instance() is None:
-        # Kept on the module so it lives as long as the process; offscreen: no display needed.
-        global _APP
-        _APP = QGuiApplication(["phototheo", "-platform", "offscreen"])
+    if QCoreApplication.instance() is None:  # offscreen: no display needed
+        _QtApp.app = QGuiApplication(["phototheo", "-platform", "offscreen"])
 
 
 def export(path: str | os.PathLike, fieldbook, solution, lang: str = "en") -> None:

@@ -94,7 +94,8 @@ def test_a_language_switch_retranslates_everything_at_once(window, lang, words):
     window.set_language(lang)
     tip = model.data(model.index(4, 3), 3)
     assert words[0] in window.status.text()
-    assert words[1] in window.actions["undo"].text() and words[3] in window.actions["undo"].text()
+    undo = window.menu_actions["undo"].text()
+    assert words[1] in undo and words[3] in undo
     assert "off the" not in tip
 
 

@@ -102,7 +102,7 @@ def test_dropped_file_that_cannot_be_read_is_reported(window, qtbot, messages, t
 def test_about_dialog_shows_versions_and_data_folders(window):
     from PySide6.QtCore import qVersion
 
-    window.actions["about"].trigger()
+    window.menu_actions["about"].trigger()
     dialog = window.about_dialog
     text = dialog.details.toPlainText()
     assert qVersion() in text and "numpy" in text and "matplotlib" in text

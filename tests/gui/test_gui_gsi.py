@@ -152,7 +152,7 @@ def test_keep_typed_or_cancel(qtbot, make_window, book_and_file, monkeypatch, an
 
 
 def test_the_file_menu_action_opens_the_import(qtbot, window, monkeypatch, tmp_path):
-    action = window.actions["import_gsi"]
+    action = window.menu_actions["import_gsi"]
     assert action in window.menus["file"].actions() and action.text() == "Import &directions…"
     path = _gsi_of(window.document.fieldbook.stations["L"], tmp_path / "l.gsi")
     window.document.fieldbook.stations["R"] = window.document.fieldbook.stations["R"].iloc[:0]

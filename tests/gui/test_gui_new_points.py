@@ -34,7 +34,7 @@ def test_ctrl_shift_n_adds_a_new_point_to_both_tables_in_one_step(window, qtbot)
     view = window.table_views["R"]
     view.setFocus()
     qtbot.waitUntil(lambda: window._focused_station() == "R")
-    action = window.actions["add_new_point"]
+    action = window.menu_actions["add_new_point"]
     assert action.shortcut().toString() == "Ctrl+Shift+N"
     assert action in window.menus["edit"].actions()
     action.trigger()

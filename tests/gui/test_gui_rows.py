@@ -16,9 +16,9 @@ def test_ctrl_del_deletes_in_the_table_last_used_and_names_it(window, qtbot):
     view.selectRow(2)
     window.project_panel.widgets["meta.name"].setFocus()  # then elsewhere: R was last used
     qtbot.waitUntil(lambda: not view.hasFocus(), timeout=2000)
-    window.actions["delete_rows"].trigger()
+    window.menu_actions["delete_rows"].trigger()
     assert (left.rowCount(), right.rowCount()) == (nl, nr - 1)
-    assert "right table" in window.actions["undo"].text()
+    assert "right table" in window.menu_actions["undo"].text()
 
 
 def test_ctrl_del_with_focus_in_the_right_table(window, qtbot):
@@ -32,4 +32,4 @@ def test_ctrl_del_with_focus_in_the_right_table(window, qtbot):
     QTest.keyClick(view, Qt.Key.Key_Delete, Qt.KeyboardModifier.ControlModifier)
     assert right.rowCount() == n - 1 and window.table_models["L"].rowCount() == n
     window.set_language("ru")
-    assert "правой таблицы" in window.actions["undo"].text()
+    assert "правой таблицы" in window.menu_actions["undo"].text()

@@ -64,7 +64,7 @@ def test_every_table_has_a_right_click_menu(window):
     assert not window.document.fieldbook.stations["R"].loc[3, "use"]
     view.selectRow(3)
     _actions(view.context_menu())["Delete rows"].trigger()
-    assert model.rowCount() == n - 1 and "right table" in window.actions["undo"].text()
+    assert model.rowCount() == n - 1 and "right table" in window.menu_actions["undo"].text()
     _actions(view.context_menu())["Insert row"].trigger()
     assert model.rowCount() == n
     results = window.results.points_view

@@ -45,7 +45,7 @@ def test_f5_solves_with_the_cell_being_typed(window, qtbot):
     before = window.solution.images["L"].alpha_deg
     _type_without_enter(window, qtbot, 0, 3, "-50.0")
     with qtbot.waitSignal(window.runner.solved, timeout=10_000):
-        window.actions["solve"].trigger()
+        window.menu_actions["solve"].trigger()
     assert window.solution.images["L"].alpha_deg != before
 
 
@@ -68,7 +68,7 @@ def test_undo_says_what_it_undoes_in_the_language(window, lang, words):
     window.set_language(lang)
     model = window.table_models["L"]
     model.setData(model.index(0, 3), "-56.8")
-    text = window.actions["undo"].text()
+    text = window.menu_actions["undo"].text()
     assert all(w in text for w in words), text
 
 

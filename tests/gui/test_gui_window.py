@@ -16,7 +16,7 @@ def test_switching_language_changes_menu_texts(window):
     assert window.menus["file"].title() == "&File"
     window.set_language("ru")
     assert window.menus["file"].title() == "&Файл"
-    assert window.actions["save"].text() == "&Сохранить"
+    assert window.menu_actions["save"].text() == "&Сохранить"
     assert window.table_models["L"].headerData(0, Qt.Orientation.Horizontal) == "Точка"
     assert "Левая станция" in window.table_boxes["L"].title()
     assert window.settings.value("language") == "ru"
