@@ -373,7 +373,8 @@ def import_directions(window, path: str | None = None) -> bool:
     """The menu action: the dialog on the focused station's table, then the merge."""
     window.commit_edits()
     folder = str(window.settings.value("last_folder", ""))
-    dialog = GsiImportDialog(window.document.fieldbook, window._focused_station(), path, window,
+    station = window.gestures.focused_station()
+    dialog = GsiImportDialog(window.document.fieldbook, station, path, window,
                              folder)
     if dialog.exec() != QDialog.DialogCode.Accepted:
         return False

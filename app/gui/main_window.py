@@ -8,7 +8,7 @@ and goes on the undo stack.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from importlib.resources import files
 from typing import Any
 
@@ -32,9 +32,6 @@ from app import i18n
 from app.model import (
     DEFAULTS,
     Document,
-    InsertRows,
-    RemoveRows,
-    SetCells,
     SetProject,
     angle_unit_changes,
 )
@@ -43,10 +40,9 @@ from core.fieldbook import STATIONS
 from core.objects import ObjectResult
 from core.solver import Solution
 
-from . import table_edits
 from .actions import build_actions, retranslate_actions, update_undo_texts
 from .book_model import BookTableModel
-from .commands import DocumentCommand, GroupCommand, describe, retext_stack, table_name
+from .commands import DocumentCommand, GroupCommand, describe, retext_stack
 from .coordinates_table import CoordinatesModel, CoordinatesView
 from .drop import DropOpen
 from .errors import unexpected_error
@@ -61,6 +57,7 @@ from .results_view import ResultsView
 from .solution_text import cell_problems, focal_problems, solved_status
 from .solve_runner import SolveRunner, outlier_flags
 from .stations_panel import StationsPanel
+from .table_gestures import TableGestures
 
 
 class MainWindow(DropOpen):
@@ -83,7 +80,6 @@ class MainWindow(DropOpen):
         self.solve_seconds = 0.0
         self.selected: tuple[str, str] | None = None
         self.undo_stack = QUndoStack(self)
-        self.last_station = "L"  # the table last used: Insert and Delete rows act on it
         tables = self._build_tables()
         self._build_docks()
         self._build_central(tables)
@@ -179,6 +175,8 @@ class MainWindow(DropOpen):
         self.files = FileActions(self.document, self.settings, self, self.commit_edits)
         self.reports = ReportExport(self.document, self.settings, self, self.solve_now,
                                     lambda: self.language)
+        self.gestures = TableGestures(self.table_models, self.table_views, self.push,
+                                      self.push_group, self.focusWidget)
 
     def _connect(self) -> None:
         """Edits to the undo stack; selection between tables, results and plots; the solver."""
@@ -191,7 +189,7 @@ class MainWindow(DropOpen):
                                                                                      new)))
         self.plots.point_picked.connect(self.select_point)
         self.results.point_selected.connect(self.select_point)
-        self.results.points_view.use_requested.connect(self.use_points)
+        self.results.points_view.use_requested.connect(self.gestures.use_points)
         self.objects_view.point_picked.connect(self.select_point)
         self.runner.solved.connect(self.show_solution)
         self.runner.failed.connect(lambda text: unexpected_error(self, text))
@@ -202,18 +200,10 @@ class MainWindow(DropOpen):
         self.reports.message.connect(self.status.setText)
 
     def _connect_table(self, st: str) -> None:
-        model, view = self.table_models[st], self.table_views[st]
-        model.edit_requested.connect(self.push)
-        view.paste_requested.connect(lambda top, left, text: self.paste(st, top, left, text))
-        view.clear_requested.connect(lambda cells: self.clear_cells(st, cells))
-        view.append_requested.connect(lambda: self.push(InsertRows(st, len(model.table), 1)))
-        view.selectionModel().currentRowChanged.connect(
+        self.table_models[st].edit_requested.connect(self.push)
+        self.gestures.connect(st)
+        self.table_views[st].selectionModel().currentRowChanged.connect(
             lambda cur, _prev: self._table_row_changed(st, cur.row()))
-        view.focused.connect(lambda: setattr(self, "last_station", st))
-        view.fill_requested.connect(lambda cells, text: self.fill_cells(st, cells, text))
-        view.use_requested.connect(lambda rows, on: self.set_use(st, rows, on))
-        view.insert_requested.connect(lambda: self._on_table(st, self.insert_row))
-        view.delete_requested.connect(lambda: self._on_table(st, self.delete_rows))
 
     # -- the window's own state: geometry, closing -----------------------------------------
 
@@ -337,62 +327,6 @@ class MainWindow(DropOpen):
         self.update_title()
         self.runner.schedule()
 
-    def paste(self, station: str, top: int, left: int, text: str) -> None:
-        model = self.table_models[station]
-        cells, extra = model.paste_changes(top, left, text)
-        if not cells.changes and not extra:
-            return
-        commands = [InsertRows(station, len(model.table), extra)] if extra else []
-        self.push_group(lambda: self.tr("paste into %1").replace("%1", table_name(station)),
-                        [*commands, cells])
-
-    def clear_cells(self, station: str, cells: Iterable[tuple[int, int]]) -> None:
-        changes = table_edits.clear_changes(self.table_models[station].table, cells)
-        if changes:
-            self.push(SetCells(station, changes))
-
-    def fill_cells(self, station: str, cells: Iterable[tuple[int, int]], text: str) -> None:
-        """One pasted value into every selected cell: one undo step."""
-        changes = table_edits.fill_changes(self.table_models[station].table, cells, text)
-        if changes:
-            self.push(SetCells(station, changes))
-
-    def set_use(self, station: str, rows: Iterable[int], use: bool) -> None:
-        changes = table_edits.use_changes(self.table_models[station].table, rows, use)
-        if changes:
-            self.push(SetCells(station, changes))
-
-    def use_points(self, points: Iterable[tuple[str, str]], use: bool) -> None:
-        """(Un)use points named in the results, in their field books: one undo step."""
-        points = list(points)
-        commands = []
-        for st in STATIONS:
-            model = self.table_models[st]
-            rows = [model.row_of_point(p) for s, p in points if s == st]
-            changes = table_edits.use_changes(model.table, rows, use)
-            if changes:
-                commands.append(SetCells(st, changes))
-        self.push_group(lambda: self.tr("use of %1 point(s)").replace(
-            "%1", str(sum(len(c.changes) for c in commands))), commands)
-
-    def _on_table(self, station: str, action: Callable[[str], None]) -> None:
-        self.last_station = station
-        action(station)
-
-    def _focused_station(self) -> str:
-        """The table that has focus (its cell editor too), else the one last used."""
-        focus = self.focusWidget()
-        for st, view in self.table_views.items():
-            if focus is not None and (focus is view or view.isAncestorOf(focus)):
-                return st
-        return self.last_station
-
-    def insert_row(self, station: str | None = None) -> None:
-        st = station or self._focused_station()
-        cur = self.table_views[st].currentIndex()
-        row = cur.row() if cur.isValid() else len(self.table_models[st].table)
-        self.push(InsertRows(st, row, 1))
-
     def add_new_point(self) -> None:
         """Edit → Add new point: a row with a fresh name at the end of both station tables, one
         undo step; the cursor goes to its x in the table last used, to type the image
@@ -400,19 +334,6 @@ class MainWindow(DropOpen):
         from .new_point import add_new_point
 
         add_new_point(self)
-
-    def delete_rows(self, station: str | None = None) -> None:
-        st = station or self._focused_station()
-        view = self.table_views[st]
-        rows = {i.row() for i in view.selectedIndexes()} or (
-            {view.currentIndex().row()} if view.currentIndex().isValid() else set())
-        if not rows:
-            return
-        n = len(rows)
-        self.push_group(
-            lambda: self.tr("%1 row(s) deleted from %2").replace("%1", str(n))
-            .replace("%2", table_name(st)),
-            [RemoveRows(st, start, count) for start, count in table_edits.row_blocks(rows)])
 
     # -- solving ----------------------------------------------------------------------------
 
@@ -461,7 +382,7 @@ class MainWindow(DropOpen):
     # -- selection between tables, results and plots -----------------------------------------
 
     def _table_row_changed(self, station: str, row: int) -> None:
-        self.last_station = station
+        self.gestures.last_station = station
         model = self.table_models[station]
         if 0 <= row < len(model.table):
             point = str(model.table.iat[row, 0]).strip()

@@ -45,7 +45,7 @@ def add_new_point(window) -> str:
         commands += [InsertRows(st, row, 1), SetCells(st, [(row, "point", "", name)])]
     window.push_group(lambda: QCoreApplication.translate("MainWindow", "new point %1")
                       .replace("%1", name), commands)
-    st = window._focused_station()
+    st = window.gestures.focused_station()
     view, model = window.table_views[st], window.table_models[st]
     index = model.index(model.rowCount() - 1, MODEL_COLUMNS.index("x"))
     view.setCurrentIndex(index)

@@ -69,7 +69,7 @@
 <context>
     <name>DropOpen</name>
     <message>
-        <location filename="../../app/gui/drop.py" line="62"/>
+        <location filename="../../app/gui/drop.py" line="66"/>
         <source>Opened %1; one file is opened at a time, the other %2 were not</source>
         <translation>Открыт %1; файлы открываются по одному, остальные (%2) не открыты</translation>
     </message>
@@ -194,7 +194,7 @@
 <context>
     <name>GsiImportDialog</name>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="291"/>
+        <location filename="../../app/gui/gsi_import.py" line="290"/>
         <source>For direction angles like the book&apos;s (base azimuth %1), enter %2.</source>
         <translation>Для дирекционных углов, как в журнале (азимут базиса %1), введите %2.</translation>
     </message>
@@ -264,54 +264,54 @@
         <translation>Не удаётся прочитать файл: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="283"/>
+        <location filename="../../app/gui/gsi_import.py" line="282"/>
         <source>Not an angle</source>
         <translation>Это не угол</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="285"/>
+        <location filename="../../app/gui/gsi_import.py" line="284"/>
         <source>Base frame: λ counted from the normal to the base; the reference sight must be the other station.</source>
         <translation>Система базиса: λ отсчитываются от перпендикуляра к базису; начальным направлением должна быть другая станция.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="296"/>
+        <location filename="../../app/gui/gsi_import.py" line="295"/>
         <source>Direction angles: λ = Hz − Hz_ref + the reference&apos;s direction angle.</source>
         <translation>Дирекционные углы: λ = Hz − Hz_нач + дирекционный угол начального направления.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="307"/>
+        <location filename="../../app/gui/gsi_import.py" line="306"/>
         <source>Pick the reference sight: the file has no sighting of %1.</source>
         <translation>Выберите начальное направление: в файле нет наведения на %1.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="310"/>
+        <location filename="../../app/gui/gsi_import.py" line="309"/>
         <source>Nothing to import.</source>
         <translation>Импортировать нечего.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="314"/>
+        <location filename="../../app/gui/gsi_import.py" line="313"/>
         <source>%1 points: %2 new to the book, %3 differ from typed values.</source>
         <translation>Точек: %1; новых для журнала: %2; отличаются от введённых: %3.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="316"/>
-        <location filename="../../app/gui/gsi_import.py" line="325"/>
+        <location filename="../../app/gui/gsi_import.py" line="315"/>
+        <location filename="../../app/gui/gsi_import.py" line="324"/>
         <source>new</source>
         <translation>новая</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="317"/>
-        <location filename="../../app/gui/gsi_import.py" line="329"/>
+        <location filename="../../app/gui/gsi_import.py" line="316"/>
+        <location filename="../../app/gui/gsi_import.py" line="328"/>
         <source>differs</source>
         <translation>отличается</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="326"/>
+        <location filename="../../app/gui/gsi_import.py" line="325"/>
         <source>same</source>
         <translation>совпадает</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="328"/>
+        <location filename="../../app/gui/gsi_import.py" line="327"/>
         <source>to fill</source>
         <translation>заполнить</translation>
     </message>
@@ -319,7 +319,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../../app/gui/actions.py" line="118"/>
+        <location filename="../../app/gui/actions.py" line="126"/>
         <source>Add &amp;new point</source>
         <translation>Добавить &amp;новую точку</translation>
     </message>
@@ -329,107 +329,107 @@
         <translation>новая точка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="98"/>
+        <location filename="../../app/gui/actions.py" line="106"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Отменить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="100"/>
+        <location filename="../../app/gui/actions.py" line="108"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Повторить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="108"/>
+        <location filename="../../app/gui/actions.py" line="116"/>
         <source>&amp;New</source>
         <translation>&amp;Создать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="109"/>
+        <location filename="../../app/gui/actions.py" line="117"/>
         <source>&amp;Open…</source>
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="110"/>
+        <location filename="../../app/gui/actions.py" line="118"/>
         <source>&amp;Save</source>
         <translation>&amp;Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="111"/>
+        <location filename="../../app/gui/actions.py" line="119"/>
         <source>Save &amp;As…</source>
         <translation>Сохранить &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="112"/>
+        <location filename="../../app/gui/actions.py" line="120"/>
         <source>&amp;Import CSV/XLSX…</source>
         <translation>&amp;Импорт CSV/XLSX…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="113"/>
+        <location filename="../../app/gui/actions.py" line="121"/>
         <source>Export &amp;report…</source>
         <translation>Экспорт &amp;отчёта…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="114"/>
+        <location filename="../../app/gui/actions.py" line="122"/>
         <source>Import &amp;directions…</source>
         <translation>Импорт &amp;направлений…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="115"/>
+        <location filename="../../app/gui/actions.py" line="123"/>
         <source>&amp;Quit</source>
         <translation>&amp;Выход</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="116"/>
+        <location filename="../../app/gui/actions.py" line="124"/>
         <source>&amp;Insert row</source>
         <translation>&amp;Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="117"/>
+        <location filename="../../app/gui/actions.py" line="125"/>
         <source>&amp;Delete rows</source>
         <translation>&amp;Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="119"/>
+        <location filename="../../app/gui/actions.py" line="127"/>
         <source>&amp;Solve now</source>
         <translation>&amp;Решить сейчас</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="120"/>
+        <location filename="../../app/gui/actions.py" line="128"/>
         <source>&amp;About PhotoTheo</source>
         <translation>&amp;О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="125"/>
+        <location filename="../../app/gui/actions.py" line="133"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="126"/>
+        <location filename="../../app/gui/actions.py" line="134"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="127"/>
+        <location filename="../../app/gui/actions.py" line="135"/>
         <source>&amp;Solution</source>
         <translation>&amp;Решение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="128"/>
+        <location filename="../../app/gui/actions.py" line="136"/>
         <source>&amp;Language</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="129"/>
+        <location filename="../../app/gui/actions.py" line="137"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="133"/>
+        <location filename="../../app/gui/actions.py" line="141"/>
         <source>Recent &amp;files</source>
         <translation>Последние &amp;файлы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="134"/>
+        <location filename="../../app/gui/actions.py" line="142"/>
         <source>Main toolbar</source>
         <translation>Основная панель</translation>
     </message>
@@ -442,34 +442,34 @@
         <translation type="vanished">&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="87"/>
+        <location filename="../../app/gui/files.py" line="88"/>
         <source>Unsaved changes</source>
         <extracomment>the document holds another book (New, Open, recovery): show it afresh written to the path; True if nothing was edited meanwhile (the window marks its undo stack clean), False if edits made during the save keep the document modified a line for the status bar</extracomment>
         <translation>Несохранённые изменения</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="88"/>
+        <location filename="../../app/gui/files.py" line="89"/>
         <source>The field book has changes that are not saved. Save them?</source>
         <translation>В полевом журнале есть несохранённые изменения. Сохранить их?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="100"/>
+        <location filename="../../app/gui/files.py" line="101"/>
         <source>an unsaved field book</source>
         <translation>несохранённого полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="101"/>
+        <location filename="../../app/gui/files.py" line="102"/>
         <source>A PhotoTheo window was not closed properly. Its recovery copy of %1, made at %2, is in %3. Restore the field book as it was then?</source>
         <translation>Окно PhotoTheo было закрыто некорректно. Его резервная копия %1, сделанная %2, находится в %3. Восстановить полевой журнал в том виде?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="113"/>
-        <location filename="../../app/gui/files.py" line="207"/>
+        <location filename="../../app/gui/files.py" line="114"/>
+        <location filename="../../app/gui/files.py" line="211"/>
         <source>A save is under way</source>
         <translation>Идёт сохранение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="220"/>
+        <location filename="../../app/gui/files.py" line="224"/>
         <source>Could not save %1: %2.
 
 The previous file is intact; the changes are not saved yet.</source>
@@ -478,7 +478,7 @@ The previous file is intact; the changes are not saved yet.</source>
 Прежний файл не повреждён; изменения пока не сохранены.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="106"/>
+        <location filename="../../app/gui/files.py" line="107"/>
         <source>Recover unsaved work</source>
         <translation>Восстановление несохранённой работы</translation>
     </message>
@@ -487,64 +487,64 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation type="vanished">В прошлый раз PhotoTheo был закрыт некорректно. Восстановить полевой журнал в том виде, в каком он был?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="146"/>
+        <location filename="../../app/gui/files.py" line="150"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="147"/>
+        <location filename="../../app/gui/files.py" line="151"/>
         <source>PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)</source>
         <translation>Проекты и полевые журналы PhotoTheo (*.phototheo *.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="154"/>
+        <location filename="../../app/gui/files.py" line="158"/>
         <source>Cannot open the file</source>
         <translation>Не удаётся открыть файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="178"/>
+        <location filename="../../app/gui/files.py" line="182"/>
         <source>Import a field book</source>
         <translation>Импорт полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="179"/>
+        <location filename="../../app/gui/files.py" line="183"/>
         <source>Field books (*.csv *.xlsx);;All files (*)</source>
         <translation>Полевые журналы (*.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="194"/>
+        <location filename="../../app/gui/files.py" line="198"/>
         <source>Save project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="195"/>
+        <location filename="../../app/gui/files.py" line="199"/>
         <source>PhotoTheo projects (*.phototheo)</source>
         <translation>Проекты PhotoTheo (*.phototheo)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="216"/>
+        <location filename="../../app/gui/files.py" line="220"/>
         <source>Save cancelled; the changes are not saved yet</source>
         <translation>Сохранение отменено; изменения пока не сохранены</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="223"/>
-        <location filename="../../app/gui/files.py" line="226"/>
+        <location filename="../../app/gui/files.py" line="227"/>
+        <location filename="../../app/gui/files.py" line="230"/>
         <source>Cannot save</source>
         <translation>Не удаётся сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="237"/>
-        <location filename="../../app/gui/files.py" line="251"/>
+        <location filename="../../app/gui/files.py" line="241"/>
+        <location filename="../../app/gui/files.py" line="255"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="245"/>
+        <location filename="../../app/gui/files.py" line="249"/>
         <source>Saved %1; changes made during the save are not saved yet</source>
         <translation>Сохранено в %1; изменения, сделанные во время сохранения, пока не сохранены</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="334"/>
+        <location filename="../../app/gui/files.py" line="344"/>
         <source>The window closes when the save is done</source>
         <translation>Окно закроется, когда сохранение завершится</translation>
     </message>
@@ -580,12 +580,12 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
     <message>
         <location filename="../../app/gui/autosave.py" line="81"/>
-        <location filename="../../app/gui/files.py" line="285"/>
+        <location filename="../../app/gui/files.py" line="295"/>
         <source>Autosave failed: %1</source>
         <translation>Автосохранение не удалось: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="307"/>
+        <location filename="../../app/gui/files.py" line="317"/>
         <source>Cannot recover</source>
         <translation>Не удаётся восстановить</translation>
     </message>
@@ -605,42 +605,42 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="336"/>
+        <location filename="../../app/gui/table_gestures.py" line="66"/>
         <source>paste into %1</source>
         <translation>вставка (%1)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="365"/>
+        <location filename="../../app/gui/table_gestures.py" line="95"/>
         <source>use of %1 point(s)</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="403"/>
+        <location filename="../../app/gui/table_gestures.py" line="113"/>
         <source>%1 row(s) deleted from %2</source>
         <translation>удалено строк: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="432"/>
+        <location filename="../../app/gui/main_window.py" line="363"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="458"/>
+        <location filename="../../app/gui/solution_text.py" line="31"/>
         <source>Solved in %1 ms</source>
         <translation>Решено за %1 мс</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="460"/>
+        <location filename="../../app/gui/solution_text.py" line="33"/>
         <source>%1 row(s) skipped</source>
         <translation>пропущено строк: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/background.py" line="56"/>
+        <location filename="../../app/gui/background.py" line="60"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/gui/background.py" line="107"/>
+        <location filename="../../app/gui/background.py" line="112"/>
         <source>Reading %1…</source>
         <translation>Чтение %1…</translation>
     </message>
@@ -1432,17 +1432,17 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>errors</name>
     <message>
-        <location filename="../../app/gui/errors.py" line="19"/>
+        <location filename="../../app/gui/errors.py" line="21"/>
         <source>PhotoTheo</source>
         <translation>PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/errors.py" line="33"/>
+        <location filename="../../app/gui/errors.py" line="35"/>
         <source>Unexpected error</source>
         <translation>Непредвиденная ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/errors.py" line="34"/>
+        <location filename="../../app/gui/errors.py" line="36"/>
         <source>Something went wrong inside PhotoTheo. Your data is kept; you can go on working and save. Please report the details below.</source>
         <translation>Внутренняя ошибка PhotoTheo. Ваши данные сохранены в окне; можно продолжать работу и сохранить их. Пожалуйста, сообщите подробности, приведённые ниже.</translation>
     </message>
@@ -1525,32 +1525,32 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>строка %1: </translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="337"/>
+        <location filename="../../app/gui/gsi_import.py" line="336"/>
         <source>Typed values differ</source>
         <translation>Введённые значения отличаются</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="341"/>
+        <location filename="../../app/gui/gsi_import.py" line="340"/>
         <source>%1 typed value(s) differ from the file:</source>
         <translation>Введённых значений, отличающихся от файла: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="344"/>
+        <location filename="../../app/gui/gsi_import.py" line="343"/>
         <source>Overwrite</source>
         <translation>Заменить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="346"/>
+        <location filename="../../app/gui/gsi_import.py" line="345"/>
         <source>Keep typed</source>
         <translation>Оставить введённые</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="364"/>
+        <location filename="../../app/gui/gsi_import.py" line="363"/>
         <source>The book already holds these directions.</source>
         <translation>Эти направления уже есть в журнале.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="366"/>
+        <location filename="../../app/gui/gsi_import.py" line="365"/>
         <source>import directions</source>
         <translation>импорт направлений</translation>
     </message>

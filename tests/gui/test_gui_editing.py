@@ -41,7 +41,7 @@ def test_paste_a_block_with_decimal_commas_is_one_undo_step(window):
     n = len(model.table)
     rows_before = model.table.copy()
     block = "A1\t350°10'00\"\t1 30 00\t12,5\t-3,25\r\nA2\t351.5\t-2,25\t-20,125\t8,5\r\n"
-    window.paste("R", n - 1, 0, block)  # the last row and one past it
+    window.gestures.paste("R", n - 1, 0, block)  # the last row and one past it
     assert len(model.table) == n + 1
     assert model.table.iloc[n - 1].tolist()[:5] == ["A1", "350°10'00\"", "1 30 00", "12,5",
                                                      "-3,25"]
@@ -102,11 +102,11 @@ def test_insert_and_delete_rows_with_undo(window):
     first = model.table.iat[0, 0]
     view.setFocus()
     view.setCurrentIndex(model.index(0, 0))
-    window.insert_row()
+    window.gestures.insert_row()
     assert len(model.table) == n + 1 and model.table.iat[0, 0] == ""
     assert window.solve_now().images["L"].success  # a blank row is not a mistake
     view.selectRow(1)
-    window.delete_rows()
+    window.gestures.delete_rows()
     assert len(model.table) == n and model.table.iat[1, 0] != first
     window.undo_stack.undo()
     window.undo_stack.undo()

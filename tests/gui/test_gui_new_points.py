@@ -33,7 +33,7 @@ def test_ctrl_shift_n_adds_a_new_point_to_both_tables_in_one_step(window, qtbot)
     steps = window.undo_stack.count()
     view = window.table_views["R"]
     view.setFocus()
-    qtbot.waitUntil(lambda: window._focused_station() == "R")
+    qtbot.waitUntil(lambda: window.gestures.focused_station() == "R")
     action = window.menu_actions["add_new_point"]
     assert action.shortcut().toString() == "Ctrl+Shift+N"
     assert action in window.menus["edit"].actions()
