@@ -25,6 +25,7 @@ from app.i18n import current_language
 from app.messages import localize
 from core.angles import format_angle
 from core.stats import OUTLIER_W
+from core.vocab import STATIONS, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
 
@@ -145,8 +146,9 @@ class ResultsTable(QTableView):
     def context_menu(self) -> QMenu:
         menu = QMenu(self)
         menu.addAction(self.tr("Copy"), self.copy_rows).setEnabled(bool(self.selected_rows()))
-        source = self.model().sourceModel()
-        if "station" in source.frame:  # the points table: the rows name their image
+        source = self._proxy().sourceModel()
+        # the points table: the rows name their image
+        if isinstance(source, FrameTableModel) and "station" in source.frame:
             points = [(str(source.frame.at[r, "station"]), str(source.frame.at[r, "point"]))
                       for r in self.selected_source_rows()]
             menu.addSeparator()
@@ -157,8 +159,15 @@ class ResultsTable(QTableView):
     def selected_rows(self) -> list[int]:
         return sorted({i.row() for i in self.selectionModel().selectedIndexes()})
 
-    def selected_source_rows(self) -> list[int]:
+    def _proxy(self) -> QSortFilterProxyModel:
+        """The sorting proxy this table shows (over a ``FrameTableModel``)."""
         proxy = self.model()
+        if not isinstance(proxy, QSortFilterProxyModel):
+            raise TypeError(f"a results table shows a sorting proxy, not {type(proxy).__name__}")
+        return proxy
+
+    def selected_source_rows(self) -> list[int]:
+        proxy = self._proxy()
         return [proxy.mapToSource(proxy.index(r, 0)).row() for r in self.selected_rows()]
 
     def copy_rows(self) -> None:
@@ -198,7 +207,7 @@ class ResultsView(QWidget):
         self.unit = "dms"
         self.solution = None
         self._sized = False
-        self.summary = {st: QLabel() for st in ("L", "R")}
+        self.summary = {st: QLabel() for st in STATIONS}
         top = QHBoxLayout()
         for label in self.summary.values():
             label.setTextFormat(Qt.TextFormat.RichText)
@@ -242,7 +251,7 @@ class ResultsView(QWidget):
         if same:
             return  # a change of language: the tables' numbers are what they were
         frames = []
-        for st in ("L", "R"):
+        for st in STATIONS:
             r = solution.images.get(st)
             if r is not None and not r.points.empty:
                 p = r.points.copy()
@@ -268,7 +277,7 @@ class ResultsView(QWidget):
     def _texts(self) -> None:
         """The summaries and the skipped rows, in the language of the moment."""
         solution = self.solution
-        for st in ("L", "R"):
+        for st in STATIONS:
             self.summary[st].setText(self._summary_html(st, solution.images.get(st)))
         skipped = [p for p in solution.skipped if p.row >= 0]
         if skipped:
@@ -280,7 +289,7 @@ class ResultsView(QWidget):
             self.skipped.setText("; ".join(other))
 
     def _summary_html(self, st, r) -> str:
-        name = self.tr("Left image") if st == "L" else self.tr("Right image")
+        name = self.tr("Left image") if st == Station.L else self.tr("Right image")
         if r is None:
             none = self.tr("no points")
             return f"<b>{name}</b>: {none}"
