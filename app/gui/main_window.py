@@ -230,6 +230,10 @@ class MainWindow(DropOpen):
     def _saved(self, _path: str, clean: bool) -> None:
         if clean:
             self.undo_stack.setClean()
+        else:
+            # the file holds a state between undo steps: no step may claim to match it, not
+            # even the one saved before (undoing back to it would look saved)
+            self.undo_stack.resetClean()
         self.update_title()
     # -- language ---------------------------------------------------------------------------
 

@@ -69,6 +69,11 @@ def test_an_edit_during_the_save_leaves_the_document_modified(window, tmp_path, 
     assert window.document.modified and not window.undo_stack.isClean()
     assert window.windowTitle().split(" — ")[0] == "p.phototheo *"
     assert window.document.path == str(path)
+    window.undo_stack.undo()
+    window.undo_stack.undo()  # back to the step saved before: the file holds "before" now
+    assert window.document.modified and window.windowTitle().endswith("* — PhotoTheo")
+    window.undo_stack.redo()
+    window.undo_stack.redo()
     # saved again with nothing edited meanwhile: now it is clean
     gate.set()
     assert window.files.save()
