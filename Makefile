@@ -31,12 +31,12 @@ run: $(STAMP_RUN)
 
 test: $(STAMP_TEST)
 	$(BIN)/ruff check .
-	$(BIN)/mypy core
+	$(BIN)/mypy core app
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest
 
 lint: $(STAMP_TEST)
 	$(BIN)/ruff check .
-	$(BIN)/mypy core
+	$(BIN)/mypy core app
 
 bench: $(STAMP_TEST)
 	$(BIN)/python benchmarks/bench_solver.py

@@ -4,16 +4,18 @@ from __future__ import annotations
 
 import sys
 import traceback
+from collections.abc import Callable
+from types import TracebackType
 
 from PySide6.QtCore import QCoreApplication
-from PySide6.QtWidgets import QMessageBox
+from PySide6.QtWidgets import QMessageBox, QWidget
 
 from app.i18n import current_language
 from core.errors import FieldBookError, PhotoTheoError
 from core.messages import message_of, render
 
 
-def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
+def known_error(parent: QWidget | None, exc: PhotoTheoError, title: str | None = None) -> None:
     """A PhotoTheoError as a warning box titled by what failed."""
     lang = current_language()  # the core's message in the window's language
     text = exc.one_line(lang) if isinstance(exc, FieldBookError) else render(message_of(exc), lang)
@@ -31,7 +33,7 @@ def known_error(parent, exc: PhotoTheoError, title: str | None = None) -> None:
     box.exec()
 
 
-def unexpected_error(parent, text: str) -> None:
+def unexpected_error(parent: QWidget | None, text: str) -> None:
     box = QMessageBox(
         QMessageBox.Icon.Critical,
         QCoreApplication.translate("errors", "Unexpected error"),
@@ -50,7 +52,7 @@ def unexpected_error(parent, text: str) -> None:
 class ExceptHook:
     """sys.excepthook while the window lives: a dialog instead of a dead program."""
 
-    def __init__(self, parent_getter):
+    def __init__(self, parent_getter: Callable[[], QWidget | None]) -> None:
         self.parent_getter = parent_getter
         self.previous = sys.excepthook
         self.showing = False
@@ -63,7 +65,8 @@ class ExceptHook:
         if sys.excepthook is self:
             sys.excepthook = self.previous
 
-    def __call__(self, etype, value, tb):
+    def __call__(self, etype: type[BaseException], value: BaseException,
+                 tb: TracebackType | None) -> None:
         text = "".join(traceback.format_exception(etype, value, tb))
         self.seen.append(text)
         sys.stderr.write(text)

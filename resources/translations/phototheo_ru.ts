@@ -14,20 +14,62 @@
         <translation>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;&lt;p&gt;Для сообщения об ошибке скопируйте версии и папки, приведённые ниже:&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../../app/gui/about_dialog.py" line="38"/>
+        <location filename="../../app/gui/about_dialog.py" line="39"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/about_dialog.py" line="62"/>
+        <location filename="../../app/gui/about_dialog.py" line="65"/>
         <source>No usable home folder: PhotoTheo keeps its data under %1</source>
         <translation>Нет доступной домашней папки: PhotoTheo хранит свои данные в %1</translation>
     </message>
 </context>
 <context>
+    <name>CoordinatesModel</name>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="57"/>
+        <location filename="../../app/gui/coordinates_table.py" line="90"/>
+        <source>Point</source>
+        <translation>Точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="57"/>
+        <source>%1, m</source>
+        <translation>%1, м</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="89"/>
+        <source>%1 in row %2 of the coordinates</source>
+        <translation>%1 в строке %2 координат</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="96"/>
+        <source>row inserted into the coordinates</source>
+        <translation>строка вставлена в координаты</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="102"/>
+        <source>row deleted from the coordinates</source>
+        <translation>строка удалена из координат</translation>
+    </message>
+</context>
+<context>
+    <name>CoordinatesView</name>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="146"/>
+        <source>Add control point</source>
+        <translation>Добавить опорную точку</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="147"/>
+        <source>Delete row</source>
+        <translation>Удалить строку</translation>
+    </message>
+</context>
+<context>
     <name>DropOpen</name>
     <message>
-        <location filename="../../app/gui/drop.py" line="55"/>
+        <location filename="../../app/gui/drop.py" line="66"/>
         <source>Opened %1; one file is opened at a time, the other %2 were not</source>
         <translation>Открыт %1; файлы открываются по одному, остальные (%2) не открыты</translation>
     </message>
@@ -35,83 +77,63 @@
 <context>
     <name>FieldBookTableModel</name>
     <message>
+        <location filename="../../app/gui/fieldbook_table.py" line="67"/>
         <source>Kind</source>
         <translation>Вид</translation>
     </message>
     <message>
-        <source>control</source>
-        <translation>опорная</translation>
-    </message>
-    <message>
-        <source>new</source>
-        <translation>новая</translation>
-    </message>
-    <message>
-        <source>A control point: λ, β measured or computed from E, N, H</source>
-        <translation>Опорная точка: λ, β измерены или вычислены по E, N, H</translation>
-    </message>
-    <message>
-        <source>A new point: intersected from its image coordinates</source>
-        <translation>Новая точка: определяется засечкой по её координатам на снимках</translation>
-    </message>
-    <message>
+        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
         <source>u (px)</source>
         <translation>u (пикс.)</translation>
     </message>
     <message>
+        <location filename="../../app/gui/fieldbook_table.py" line="67"/>
         <source>v (px)</source>
         <translation>v (пикс.)</translation>
     </message>
     <message>
-        <source>from u, v through the interior orientation</source>
-        <translation>из u, v через элементы внутреннего ориентирования</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="42"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="50"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="65"/>
         <source>Point</source>
+        <extracomment>row → (λ, β) computed from the point&apos;s coordinates (§10): shown, not editable</extracomment>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="43"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="50"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="65"/>
         <source>x (mm)</source>
         <translation>x (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="43"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="50"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
         <source>z (mm)</source>
         <translation>z (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="43"/>
-        <location filename="../../app/gui/fieldbook_table.py" line="51"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="88"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="115"/>
         <source>Use this point in the solution</source>
         <translation>Использовать точку в решении</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="103"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="136"/>
         <source>outlier: |w| = %1 &gt; 3.29</source>
         <translation>грубая ошибка: |w| = %1 &gt; 3,29</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="200"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="268"/>
         <source>this cell is empty</source>
         <translation>ячейка пуста</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="121"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="164"/>
         <source>Computed from the point&apos;s coordinates E, N, H</source>
         <translation>Вычислено по координатам точки E, N, H</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="108"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="134"/>
         <source>A new point: intersected from x, z on both images</source>
         <translation>Новая точка: засекается по x, z на обоих снимках</translation>
     </message>
@@ -119,32 +141,32 @@
 <context>
     <name>FieldBookView</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="263"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="335"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="264"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="336"/>
         <source>Paste</source>
         <translation>Вставить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="266"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="338"/>
         <source>Insert row</source>
         <translation>Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="267"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="339"/>
         <source>Delete rows</source>
         <translation>Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="269"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="341"/>
         <source>Use</source>
         <translation>Использовать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="270"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="342"/>
         <source>Do not use</source>
         <translation>Не использовать</translation>
     </message>
@@ -157,67 +179,67 @@
         <translation>Для дирекционных углов, как в журнале (азимут базиса %1), введите %2.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="211"/>
+        <location filename="../../app/gui/gsi_import.py" line="212"/>
         <source>Import directions from a Leica GSI file</source>
         <translation>Импорт направлений из файла Leica GSI</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="212"/>
+        <location filename="../../app/gui/gsi_import.py" line="213"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="213"/>
+        <location filename="../../app/gui/gsi_import.py" line="214"/>
         <source>Left station (L)</source>
         <translation>Левая станция (L)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="214"/>
+        <location filename="../../app/gui/gsi_import.py" line="215"/>
         <source>Right station (R)</source>
         <translation>Правая станция (R)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="215"/>
+        <location filename="../../app/gui/gsi_import.py" line="216"/>
         <source>GSI file:</source>
         <translation>Файл GSI:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="215"/>
+        <location filename="../../app/gui/gsi_import.py" line="216"/>
         <source>Station:</source>
         <translation>Станция:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="215"/>
+        <location filename="../../app/gui/gsi_import.py" line="216"/>
         <source>Reference sight:</source>
         <translation>Начальное направление:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="216"/>
+        <location filename="../../app/gui/gsi_import.py" line="217"/>
         <source>Its direction angle:</source>
         <translation>Его дирекционный угол:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="219"/>
+        <location filename="../../app/gui/gsi_import.py" line="220"/>
         <source>empty: the base frame</source>
         <translation>пусто: система базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="220"/>
+        <location filename="../../app/gui/gsi_import.py" line="221"/>
         <source>Lines that were not read:</source>
         <translation>Непрочитанные строки:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="245"/>
+        <location filename="../../app/gui/gsi_import.py" line="246"/>
         <source>Open a GSI file</source>
         <translation>Открыть файл GSI</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="246"/>
+        <location filename="../../app/gui/gsi_import.py" line="247"/>
         <source>Leica GSI (*.gsi *.GSI *.txt);;All files (*)</source>
         <translation>Leica GSI (*.gsi *.GSI *.txt);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="257"/>
+        <location filename="../../app/gui/gsi_import.py" line="258"/>
         <source>Cannot read the file: %1</source>
         <translation>Не удаётся прочитать файл: %1</translation>
     </message>
@@ -277,150 +299,149 @@
 <context>
     <name>MainWindow</name>
     <message>
+        <location filename="../../app/gui/actions.py" line="126"/>
         <source>Add &amp;new point</source>
         <translation>Добавить &amp;новую точку</translation>
     </message>
     <message>
+        <location filename="../../app/gui/new_point.py" line="46"/>
         <source>new point %1</source>
         <translation>новая точка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="95"/>
+        <location filename="../../app/gui/actions.py" line="106"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Отменить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="97"/>
+        <location filename="../../app/gui/actions.py" line="108"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Повторить %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="105"/>
+        <location filename="../../app/gui/actions.py" line="116"/>
         <source>&amp;New</source>
         <translation>&amp;Создать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="106"/>
+        <location filename="../../app/gui/actions.py" line="117"/>
         <source>&amp;Open…</source>
         <translation>&amp;Открыть…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="107"/>
+        <location filename="../../app/gui/actions.py" line="118"/>
         <source>&amp;Save</source>
         <translation>&amp;Сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="108"/>
+        <location filename="../../app/gui/actions.py" line="119"/>
         <source>Save &amp;As…</source>
         <translation>Сохранить &amp;как…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="109"/>
+        <location filename="../../app/gui/actions.py" line="120"/>
         <source>&amp;Import CSV/XLSX…</source>
         <translation>&amp;Импорт CSV/XLSX…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="110"/>
+        <location filename="../../app/gui/actions.py" line="121"/>
         <source>Export &amp;report…</source>
         <translation>Экспорт &amp;отчёта…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="111"/>
+        <location filename="../../app/gui/actions.py" line="122"/>
         <source>Import &amp;directions…</source>
         <translation>Импорт &amp;направлений…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="112"/>
+        <location filename="../../app/gui/actions.py" line="123"/>
         <source>&amp;Quit</source>
         <translation>&amp;Выход</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="113"/>
+        <location filename="../../app/gui/actions.py" line="124"/>
         <source>&amp;Insert row</source>
         <translation>&amp;Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="114"/>
+        <location filename="../../app/gui/actions.py" line="125"/>
         <source>&amp;Delete rows</source>
         <translation>&amp;Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="115"/>
+        <location filename="../../app/gui/actions.py" line="127"/>
         <source>&amp;Solve now</source>
         <translation>&amp;Решить сейчас</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="116"/>
+        <location filename="../../app/gui/actions.py" line="128"/>
         <source>&amp;About PhotoTheo</source>
         <translation>&amp;О программе PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="121"/>
+        <location filename="../../app/gui/actions.py" line="133"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="122"/>
+        <location filename="../../app/gui/actions.py" line="134"/>
         <source>&amp;Edit</source>
         <translation>&amp;Правка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="123"/>
+        <location filename="../../app/gui/actions.py" line="135"/>
         <source>&amp;Solution</source>
         <translation>&amp;Решение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="124"/>
+        <location filename="../../app/gui/actions.py" line="136"/>
         <source>&amp;Language</source>
         <translation>&amp;Язык</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="125"/>
+        <location filename="../../app/gui/actions.py" line="137"/>
         <source>&amp;Help</source>
         <translation>&amp;Справка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="129"/>
+        <location filename="../../app/gui/actions.py" line="141"/>
         <source>Recent &amp;files</source>
         <translation>Последние &amp;файлы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="130"/>
+        <location filename="../../app/gui/actions.py" line="142"/>
         <source>Main toolbar</source>
         <translation>Основная панель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/actions.py" line="141"/>
-        <source>About PhotoTheo</source>
-        <translation>О программе PhotoTheo</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/actions.py" line="142"/>
-        <source>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Angular elements of exterior orientation (α, ω, κ) of phototheodolite images from measured control directions, by iterative least squares (after E. I. Smirnov, 1987).&lt;/p&gt;</source>
-        <translation>&lt;b&gt;PhotoTheo %1&lt;/b&gt;&lt;p&gt;Угловые элементы внешнего ориентирования (α, ω, κ) фототеодолитных снимков по измеренным корректурным направлениям, итеративным методом наименьших квадратов (по Е. И. Смирнову, 1987).&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/files.py" line="55"/>
+        <location filename="../../app/gui/files.py" line="90"/>
         <source>Unsaved changes</source>
+        <extracomment>the document holds another book (New, Open, recovery): show it afresh written to the path; True if nothing was edited meanwhile (the window marks its undo stack clean), False if edits made during the save keep the document modified a line for the status bar</extracomment>
         <translation>Несохранённые изменения</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="56"/>
+        <location filename="../../app/gui/files.py" line="91"/>
         <source>The field book has changes that are not saved. Save them?</source>
         <translation>В полевом журнале есть несохранённые изменения. Сохранить их?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="66"/>
+        <location filename="../../app/gui/files.py" line="103"/>
         <source>an unsaved field book</source>
         <translation>несохранённого полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="67"/>
+        <location filename="../../app/gui/files.py" line="104"/>
         <source>A PhotoTheo window was not closed properly. Its recovery copy of %1, made at %2, is in %3. Restore the field book as it was then?</source>
         <translation>Окно PhotoTheo было закрыто некорректно. Его резервная копия %1, сделанная %2, находится в %3. Восстановить полевой журнал в том виде?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="180"/>
+        <location filename="../../app/gui/files.py" line="116"/>
+        <location filename="../../app/gui/files.py" line="213"/>
+        <source>A save is under way</source>
+        <translation>Идёт сохранение</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="226"/>
         <source>Could not save %1: %2.
 
 The previous file is intact; the changes are not saved yet.</source>
@@ -429,913 +450,177 @@ The previous file is intact; the changes are not saved yet.</source>
 Прежний файл не повреждён; изменения пока не сохранены.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="68"/>
+        <location filename="../../app/gui/files.py" line="109"/>
         <source>Recover unsaved work</source>
         <translation>Восстановление несохранённой работы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="70"/>
-        <source>PhotoTheo was not closed properly last time. Restore the field book as it was then?</source>
-        <translation>В прошлый раз PhotoTheo был закрыт некорректно. Восстановить полевой журнал в том виде, в каком он был?</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/files.py" line="115"/>
+        <location filename="../../app/gui/files.py" line="152"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="117"/>
+        <location filename="../../app/gui/files.py" line="153"/>
         <source>PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)</source>
         <translation>Проекты и полевые журналы PhotoTheo (*.phototheo *.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="131"/>
-        <location filename="../../app/gui/files.py" line="137"/>
+        <location filename="../../app/gui/files.py" line="160"/>
         <source>Cannot open the file</source>
         <translation>Не удаётся открыть файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="154"/>
+        <location filename="../../app/gui/files.py" line="184"/>
         <source>Import a field book</source>
         <translation>Импорт полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="156"/>
+        <location filename="../../app/gui/files.py" line="185"/>
         <source>Field books (*.csv *.xlsx);;All files (*)</source>
         <translation>Полевые журналы (*.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="172"/>
+        <location filename="../../app/gui/files.py" line="200"/>
         <source>Save project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="174"/>
+        <location filename="../../app/gui/files.py" line="201"/>
         <source>PhotoTheo projects (*.phototheo)</source>
         <translation>Проекты PhotoTheo (*.phototheo)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="187"/>
+        <location filename="../../app/gui/files.py" line="222"/>
+        <source>Save cancelled; the changes are not saved yet</source>
+        <translation>Сохранение отменено; изменения пока не сохранены</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="230"/>
+        <location filename="../../app/gui/files.py" line="233"/>
         <source>Cannot save</source>
         <translation>Не удаётся сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="195"/>
+        <location filename="../../app/gui/files.py" line="244"/>
+        <location filename="../../app/gui/files.py" line="258"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="75"/>
-        <location filename="../../app/gui/files.py" line="207"/>
+        <location filename="../../app/gui/files.py" line="252"/>
+        <source>Saved %1; changes made during the save are not saved yet</source>
+        <translation>Сохранено в %1; изменения, сделанные во время сохранения, пока не сохранены</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="347"/>
+        <source>The window closes when the save is done</source>
+        <translation>Окно закроется, когда сохранение завершится</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/export.py" line="96"/>
         <source>Export report</source>
         <translation>Экспорт отчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="77"/>
-        <location filename="../../app/gui/files.py" line="209"/>
+        <location filename="../../app/gui/export.py" line="98"/>
         <source>PDF report (*.pdf);;HTML report (*.html);;Excel workbook (*.xlsx)</source>
         <translation>Отчёт PDF (*.pdf);;Отчёт HTML (*.html);;Книга Excel (*.xlsx)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="71"/>
-        <location filename="../../app/gui/files.py" line="224"/>
+        <location filename="../../app/gui/export.py" line="92"/>
         <source>Cannot export the report</source>
         <translation>Не удалось записать отчёт</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="93"/>
+        <location filename="../../app/gui/export.py" line="114"/>
         <source>Writing the report %1…</source>
         <translation>Запись отчёта %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="100"/>
+        <location filename="../../app/gui/export.py" line="121"/>
         <source>Export cancelled</source>
         <translation>Экспорт отменён</translation>
     </message>
     <message>
-        <location filename="../../app/gui/export.py" line="109"/>
-        <location filename="../../app/gui/files.py" line="227"/>
+        <location filename="../../app/gui/export.py" line="131"/>
         <source>Report written to %1</source>
         <translation>Отчёт записан: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="266"/>
+        <location filename="../../app/gui/autosave.py" line="83"/>
+        <location filename="../../app/gui/files.py" line="298"/>
         <source>Autosave failed: %1</source>
         <translation>Автосохранение не удалось: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="283"/>
+        <location filename="../../app/gui/files.py" line="320"/>
         <source>Cannot recover</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="157"/>
+        <location filename="../../app/gui/main_window.py" line="255"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="158"/>
+        <location filename="../../app/gui/main_window.py" line="256"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="159"/>
+        <location filename="../../app/gui/main_window.py" line="257"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="229"/>
+        <location filename="../../app/gui/table_gestures.py" line="66"/>
         <source>paste into %1</source>
         <translation>вставка (%1)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="278"/>
+        <location filename="../../app/gui/table_gestures.py" line="95"/>
         <source>use of %1 point(s)</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="314"/>
+        <location filename="../../app/gui/table_gestures.py" line="113"/>
         <source>%1 row(s) deleted from %2</source>
         <translation>удалено строк: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="343"/>
+        <location filename="../../app/gui/main_window.py" line="367"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="363"/>
+        <location filename="../../app/gui/solution_text.py" line="31"/>
         <source>Solved in %1 ms</source>
         <translation>Решено за %1 мс</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="365"/>
+        <location filename="../../app/gui/solution_text.py" line="33"/>
         <source>%1 row(s) skipped</source>
         <translation>пропущено строк: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/background.py" line="56"/>
+        <location filename="../../app/gui/background.py" line="60"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/gui/background.py" line="107"/>
+        <location filename="../../app/gui/background.py" line="112"/>
         <source>Reading %1…</source>
         <translation>Чтение %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="163"/>
+        <location filename="../../app/gui/main_window.py" line="262"/>
         <source>Object points</source>
         <translation>Точки объекта</translation>
     </message>
-</context>
-<context>
-    <name>PlatePanel</name>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="163"/>
-        <source>Open scan…</source>
-        <translation>Открыть скан…</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="164"/>
-        <source>Fit</source>
-        <translation>Целиком</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="165"/>
-        <source>Loupe</source>
-        <translation>Лупа</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="166"/>
-        <source>Centre on the mark</source>
-        <translation>Центрировать на марке</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="167"/>
-        <source>A click finds the centre of the mark near it (sub-pixel)</source>
-        <translation>Щелчок находит центр ближайшей марки (с субпиксельной точностью)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="169"/>
-        <source>Next unmeasured</source>
-        <translation>Следующая неизмеренная</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="170"/>
-        <source>Contrast</source>
-        <translation>Контраст</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="171"/>
-        <source>Per cent of the values clipped at each end</source>
-        <translation>Процент значений, отсекаемых с каждого края</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="172"/>
-        <source>Cancel</source>
-        <translation>Отмена</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="173"/>
-        <source>What a click on the scan measures</source>
-        <translation>Что измеряет щелчок по скану</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="175"/>
-        <source>Point of the selected row</source>
-        <translation>Точка выбранной строки</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="177"/>
-        <source>Fiducial %1</source>
-        <translation>Координатная метка %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="181"/>
-        <source>Plate %1</source>
-        <translation>Снимок %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="183"/>
-        <source>No scan for station %1.</source>
-        <translation>Для станции %1 нет скана.</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="201"/>
-        <source>Open scan</source>
-        <translation>Открыть скан</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="202"/>
-        <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
-        <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="217"/>
-        <source>Opening %1…</source>
-        <translation>Открывается %1…</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="229"/>
-        <location filename="../../app/gui/plate_panel.py" line="246"/>
-        <source>Opening was cancelled.</source>
-        <translation>Открытие отменено.</translation>
-    </message>
-</context>
-<context>
-    <name>PlateView</name>
-    <message>
-        <location filename="../../app/gui/plate_view.py" line="256"/>
-        <source>residual vectors × %1</source>
-        <translation>векторы поправок × %1</translation>
-    </message>
-</context>
-<context>
-    <name>Plates</name>
-    <message>
-        <location filename="../../app/gui/plates.py" line="42"/>
-        <source>fiducial %1 of plate %2</source>
-        <translation>координатная метка %1 снимка %2</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plates.py" line="185"/>
-        <source>The scan %1 lies outside the folder of the field book: keep them together, or the path breaks when they move.</source>
-        <translation>Скан %1 лежит вне папки полевого журнала: храните их вместе, иначе путь нарушится при переносе.</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plates.py" line="219"/>
-        <source>u %1, v %2 px (this field book keeps no pixel coordinates)</source>
-        <translation>u %1, v %2 пикс. (в этом журнале нет пиксельных координат)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plates.py" line="224"/>
-        <source>Select the row of the point in the table first.</source>
-        <translation>Сначала выберите строку точки в таблице.</translation>
-    </message>
-</context>
-<context>
-    <name>PlotsView</name>
-    <message>
-        <location filename="../../app/gui/plots_view.py" line="117"/>
-        <source>Residual vectors</source>
-        <translation>Векторы поправок</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plots_view.py" line="117"/>
-        <source>v per point</source>
-        <translation>Поправки v по точкам</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plots_view.py" line="118"/>
-        <source>Angles α, ω, κ</source>
-        <translation>Углы α, ω, κ</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plots_view.py" line="118"/>
-        <source>Parallax</source>
-        <translation>Параллаксы</translation>
-    </message>
-</context>
-<context>
-    <name>PreviewModel</name>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="100"/>
-        <source>Point</source>
-        <translation>Точка</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="100"/>
-        <source>Faces</source>
-        <translation>Круги</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="100"/>
-        <source>Spread Hz (″)</source>
-        <translation>Расхождение Hz (″)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="101"/>
-        <source>Spread V (″)</source>
-        <translation>Расхождение V (″)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="101"/>
-        <source>In the book</source>
-        <translation>В журнале</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="134"/>
-        <source>Seen in one face only: the collimation and index errors are not cancelled</source>
-        <translation>Наблюдена при одном круге: коллимационная ошибка и место нуля не исключены</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="136"/>
-        <source>Face I − face II: Hz %1″, V index %2″</source>
-        <translation>КЛ − КП: Hz %1″, место нуля V %2″</translation>
-    </message>
-</context>
-<context>
-    <name>ProjectPanel</name>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="96"/>
-        <source>Project</source>
-        <translation>Проект</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="96"/>
-        <source>Operator</source>
-        <translation>Исполнитель</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="97"/>
-        <source>Date</source>
-        <translation>Дата</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="97"/>
-        <source>Camera</source>
-        <translation>Камера</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="98"/>
-        <source>Focal length, left</source>
-        <translation>Фокусное расстояние, левый</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="98"/>
-        <source>Focal length, right</source>
-        <translation>Фокусное расстояние, правый</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="99"/>
-        <source>Plate format</source>
-        <translation>Формат пластинки</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="99"/>
-        <source>Angle unit</source>
-        <translation>Единица углов</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="100"/>
-        <source>Vertical angles</source>
-        <translation>Вертикальные углы</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="100"/>
-        <source>Frame</source>
-        <translation>Система отсчёта</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="101"/>
-        <source>Base azimuth</source>
-        <translation>Дирекционный угол базиса</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="101"/>
-        <source>Model</source>
-        <translation>Модель</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="102"/>
-        <source>σ of x, z</source>
-        <translation>σ координат x, z</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="103"/>
-        <source>σ of directions</source>
-        <translation>σ направлений</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="104"/>
-        <source>Weighting</source>
-        <translation>Веса</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="106"/>
-        <source> mm</source>
-        <translation> мм</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="107"/>
-        <source> µm</source>
-        <translation> мкм</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="111"/>
-        <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
-        <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="114"/>
-        <source>DMS</source>
-        <translation>° ′ ″</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="114"/>
-        <source>degrees</source>
-        <translation>градусы</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="115"/>
-        <source>gon</source>
-        <translation>гоны</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="116"/>
-        <source>elevation β</source>
-        <translation>угол наклона β</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="117"/>
-        <source>zenith distance Z</source>
-        <translation>зенитное расстояние Z</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="118"/>
-        <source>azimuth</source>
-        <translation>дирекционные углы</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="118"/>
-        <source>base</source>
-        <translation>от базиса</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="119"/>
-        <source>general (α, ω, κ)</source>
-        <translation>общий случай (α, ω, κ)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="120"/>
-        <source>convergent (α)</source>
-        <translation>конвергентный (α)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="121"/>
-        <source>uniformly deviated (one α)</source>
-        <translation>равномерно отклонённый (один α)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="131"/>
-        <source>propagate direction σ</source>
-        <translation>учитывать σ направлений</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/project_panel.py" line="187"/>
-        <source>%1 is not a plate format: write its size in cm, like 18x24</source>
-        <translation>%1 — не формат пластинки: укажите размер в см, например 18x24</translation>
-    </message>
-</context>
-<context>
-    <name>ResultsTable</name>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="147"/>
-        <source>Copy</source>
-        <translation>Копировать</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="153"/>
-        <source>Use</source>
-        <translation>Использовать</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="154"/>
-        <source>Do not use</source>
-        <translation>Не использовать</translation>
-    </message>
-</context>
-<context>
-    <name>ResultsView</name>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="229"/>
-        <source>µm</source>
-        <translation>мкм</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="230"/>
-        <source>Image</source>
-        <translation>Снимок</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="230"/>
-        <location filename="../../app/gui/results_view.py" line="233"/>
-        <source>Point</source>
-        <translation>Точка</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="231"/>
-        <location filename="../../app/gui/results_view.py" line="233"/>
-        <source>Used</source>
-        <translation>Исп.</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="231"/>
-        <source>Outlier</source>
-        <translation>Грубая ошибка</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="277"/>
-        <source>Rows skipped (invalid cells): %1</source>
-        <translation>Пропущены строки (ошибочные ячейки): %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="283"/>
-        <source>Left image</source>
-        <translation>Левый снимок</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="283"/>
-        <source>Right image</source>
-        <translation>Правый снимок</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="285"/>
-        <source>no points</source>
-        <translation>нет точек</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="294"/>
-        <source>fixed</source>
-        <translation>фиксирован</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="300"/>
-        <source>no redundancy</source>
-        <translation>нет избыточных измерений</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="302"/>
-        <source>accepted</source>
-        <translation>принята</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="302"/>
-        <source>σ0 too small</source>
-        <translation>σ0 слишком мала</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="303"/>
-        <source>σ0 too large</source>
-        <translation>σ0 слишком велика</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="307"/>
-        <source>converged, %1 iterations</source>
-        <translation>сошлось, итераций: %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="308"/>
-        <source>dof</source>
-        <translation>число избыточных</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="308"/>
-        <source>global χ² test</source>
-        <translation>глобальный тест χ²</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="308"/>
-        <source>Outliers</source>
-        <translation>Грубые ошибки</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/results_view.py" line="309"/>
-        <source>α from the base normal</source>
-        <translation>α от нормали к базису</translation>
-    </message>
-</context>
-<context>
-    <name>ScanMessages</name>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="16"/>
-        <source>{path}: the scan is not there</source>
-        <translation>{path}: скана нет на месте</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="17"/>
-        <source>{path}: not an image this program reads (TIFF, JPEG or PNG)</source>
-        <translation>{path}: это не изображение, которое читает программа (TIFF, JPEG или PNG)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="18"/>
-        <source>{path}: the file is truncated or damaged</source>
-        <translation>{path}: файл обрезан или повреждён</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="19"/>
-        <source>{path}: the image has no pixels ({width} × {height})</source>
-        <translation>{path}: в изображении нет пикселей ({width} × {height})</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="20"/>
-        <source>{path}: a 1-bit (black and white) scan cannot be measured; scan in 8- or 16-bit</source>
-        <translation>{path}: по 1-битному (чёрно-белому) скану измерять нельзя; сканируйте в 8 или 16 бит</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="21"/>
-        <source>{path}: CMYK colour is not supported; save the scan as grey or RGB</source>
-        <translation>{path}: цвет CMYK не поддерживается; сохраните скан в оттенках серого или RGB</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="22"/>
-        <source>{path}: floating-point samples ({bits}-bit) are not supported; save as 8- or 16-bit</source>
-        <translation>{path}: отсчёты с плавающей точкой ({bits} бит) не поддерживаются; сохраните в 8 или 16 бит</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="23"/>
-        <source>{path}: {width} × {height} = {mpx} Mpx is more than the {limit} Mpx this program opens</source>
-        <translation>{path}: {width} × {height} = {mpx} Мпикс — больше {limit} Мпикс, которые открывает программа</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/scan_messages.py" line="24"/>
-        <source>{path}: {detail} is not supported</source>
-        <translation>{path}: не поддерживается: {detail}</translation>
-    </message>
-</context>
-<context>
-    <name>commands</name>
-    <message>
-        <location filename="../../app/gui/commands.py" line="14"/>
-        <source>point</source>
-        <translation>точка</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="14"/>
-        <source>Use</source>
-        <translation>Исп.</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="21"/>
-        <source>the left table</source>
-        <translation>левой таблицы</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="22"/>
-        <source>the right table</source>
-        <translation>правой таблицы</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="27"/>
-        <source>model</source>
-        <translation>модель</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="28"/>
-        <source>frame</source>
-        <translation>система отсчёта</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="29"/>
-        <source>base azimuth</source>
-        <translation>дирекционный угол базиса</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="30"/>
-        <source>angle unit</source>
-        <translation>единица углов</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="31"/>
-        <source>vertical angles</source>
-        <translation>вертикальные углы</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="32"/>
-        <source>σ of x, z</source>
-        <translation>σ координат x, z</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="33"/>
-        <source>σ of directions</source>
-        <translation>σ направлений</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="34"/>
-        <source>weighting</source>
-        <translation>веса</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="35"/>
-        <source>plate format</source>
-        <translation>формат пластинки</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="36"/>
-        <source>focal length, left</source>
-        <translation>фокусное расстояние, левый</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="37"/>
-        <source>focal length, right</source>
-        <translation>фокусное расстояние, правый</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="38"/>
-        <source>project name</source>
-        <translation>название проекта</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="39"/>
-        <source>operator</source>
-        <translation>исполнитель</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="40"/>
-        <source>date</source>
-        <translation>дата</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="41"/>
-        <source>camera</source>
-        <translation>камера</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="55"/>
-        <source>%1 in row %2 of %3</source>
-        <translation>%1 в строке %2 %3</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="57"/>
-        <source>%1 cells of %2</source>
-        <translation>%1 ячеек %2</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="59"/>
-        <source>%1 row(s) inserted into %2</source>
-        <translation>вставлено строк: %1 (%2)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="62"/>
-        <source>%1 row(s) deleted from %2</source>
-        <translation>удалено строк: %1 (%2)</translation>
-    </message>
-</context>
-<context>
-    <name>errors</name>
-    <message>
-        <location filename="../../app/gui/errors.py" line="19"/>
-        <source>PhotoTheo</source>
-        <translation>PhotoTheo</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/errors.py" line="33"/>
-        <source>Unexpected error</source>
-        <translation>Непредвиденная ошибка</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/errors.py" line="34"/>
-        <source>Something went wrong inside PhotoTheo. Your data is kept; you can go on working and save. Please report the details below.</source>
-        <translation>Внутренняя ошибка PhotoTheo. Ваши данные сохранены в окне; можно продолжать работу и сохранить их. Пожалуйста, сообщите подробности, приведённые ниже.</translation>
-    </message>
-</context>
-<context>
-    <name>gsi_import</name>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="55"/>
-        <source>“%2” is not a %3 word (word index, 4 information characters, sign, data)</source>
-        <translation>«%2» — не слово %3 (индекс слова, 4 знака информации, знак, данные)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="57"/>
-        <source>“%2”: the word index is twice in one block</source>
-        <translation>«%2»: индекс слова дважды в одном блоке</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="58"/>
-        <source>the block has no point number (WI 11)</source>
-        <translation>в блоке нет номера точки (WI 11)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="59"/>
-        <source>the block has no horizontal circle reading Hz (WI 21)</source>
-        <translation>в блоке нет отсчёта по горизонтальному кругу Hz (WI 21)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="60"/>
-        <source>the block has no vertical circle reading V (WI 22)</source>
-        <translation>в блоке нет отсчёта по вертикальному кругу V (WI 22)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="61"/>
-        <source>“%2”: unknown angle unit digit (2 gon, 3 degrees, 4 DMS, 5 mil)</source>
-        <translation>«%2»: неизвестный код единиц угла (2 — гоны, 3 — градусы, 4 — градусы, минуты, секунды, 5 — тысячные)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="63"/>
-        <source>“%2”: another angle unit than line %4 (one unit per file)</source>
-        <translation>«%2»: единицы углов не те, что в строке %4 (в файле должны быть одни единицы)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="65"/>
-        <source>GSI-8 and GSI-16 blocks mixed in one file</source>
-        <translation>в одном файле смешаны блоки GSI-8 и GSI-16</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="66"/>
-        <source>“%2” is not an angle</source>
-        <translation>«%2» — не угол</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="67"/>
-        <source>“%2” is not a circle reading of 0…360° (zenith angles are needed)</source>
-        <translation>«%2» — не отсчёт по кругу 0…360° (нужны зенитные расстояния)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="69"/>
-        <source>“%2”: V points to the zenith or the nadir</source>
-        <translation>«%2»: V направлен в зенит или надир</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="70"/>
-        <source>the file is empty (no GSI blocks)</source>
-        <translation>файл пуст (нет блоков GSI)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="71"/>
-        <source>the file has no sightings (blocks with WI 21 and 22)</source>
-        <translation>в файле нет наведений (блоков с WI 21 и 22)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="73"/>
-        <source>no sighting of the reference point %5</source>
-        <translation>нет наведения на начальную точку %5</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="80"/>
-        <source>line %1: </source>
-        <translation>строка %1: </translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="337"/>
-        <source>Typed values differ</source>
-        <translation>Введённые значения отличаются</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="341"/>
-        <source>%1 typed value(s) differ from the file:</source>
-        <translation>Введённых значений, отличающихся от файла: %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="344"/>
-        <source>Overwrite</source>
-        <translation>Заменить</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="346"/>
-        <source>Keep typed</source>
-        <translation>Оставить введённые</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="364"/>
-        <source>The book already holds these directions.</source>
-        <translation>Эти направления уже есть в журнале.</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="366"/>
-        <source>import directions</source>
-        <translation>импорт направлений</translation>
+        <location filename="../../app/gui/saving.py" line="43"/>
+        <source>Saving %1…</source>
+        <translation>Сохранение %1…</translation>
     </message>
 </context>
 <context>
@@ -1442,6 +727,464 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
 </context>
 <context>
+    <name>PlatePanel</name>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="166"/>
+        <source>Open scan…</source>
+        <translation>Открыть скан…</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="167"/>
+        <source>Fit</source>
+        <translation>Целиком</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="168"/>
+        <source>Loupe</source>
+        <translation>Лупа</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="169"/>
+        <source>Centre on the mark</source>
+        <translation>Центрировать на марке</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="170"/>
+        <source>A click finds the centre of the mark near it (sub-pixel)</source>
+        <translation>Щелчок находит центр ближайшей марки (с субпиксельной точностью)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="172"/>
+        <source>Next unmeasured</source>
+        <translation>Следующая неизмеренная</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="173"/>
+        <source>Contrast</source>
+        <translation>Контраст</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="174"/>
+        <source>Per cent of the values clipped at each end</source>
+        <translation>Процент значений, отсекаемых с каждого края</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="175"/>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="176"/>
+        <source>What a click on the scan measures</source>
+        <translation>Что измеряет щелчок по скану</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="178"/>
+        <source>Point of the selected row</source>
+        <translation>Точка выбранной строки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="180"/>
+        <source>Fiducial %1</source>
+        <translation>Координатная метка %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="184"/>
+        <source>Plate %1</source>
+        <translation>Снимок %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="186"/>
+        <source>No scan for station %1.</source>
+        <translation>Для станции %1 нет скана.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="204"/>
+        <source>Open scan</source>
+        <translation>Открыть скан</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="205"/>
+        <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
+        <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="220"/>
+        <source>Opening %1…</source>
+        <translation>Открывается %1…</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plate_panel.py" line="232"/>
+        <location filename="../../app/gui/plate_panel.py" line="249"/>
+        <source>Opening was cancelled.</source>
+        <translation>Открытие отменено.</translation>
+    </message>
+</context>
+<context>
+    <name>PlateView</name>
+    <message>
+        <location filename="../../app/gui/plate_view.py" line="269"/>
+        <source>residual vectors × %1</source>
+        <extracomment>the scan was changed on disk under its memory map (a ScanError): the view lets it go</extracomment>
+        <translation>векторы поправок × %1</translation>
+    </message>
+</context>
+<context>
+    <name>Plates</name>
+    <message>
+        <location filename="../../app/gui/plates.py" line="42"/>
+        <source>fiducial %1 of plate %2</source>
+        <translation>координатная метка %1 снимка %2</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plates.py" line="185"/>
+        <source>The scan %1 lies outside the folder of the field book: keep them together, or the path breaks when they move.</source>
+        <translation>Скан %1 лежит вне папки полевого журнала: храните их вместе, иначе путь нарушится при переносе.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plates.py" line="219"/>
+        <source>u %1, v %2 px (this field book keeps no pixel coordinates)</source>
+        <translation>u %1, v %2 пикс. (в этом журнале нет пиксельных координат)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plates.py" line="224"/>
+        <source>Select the row of the point in the table first.</source>
+        <translation>Сначала выберите строку точки в таблице.</translation>
+    </message>
+</context>
+<context>
+    <name>PlotsView</name>
+    <message>
+        <location filename="../../app/gui/plots_view.py" line="122"/>
+        <source>Residual vectors</source>
+        <translation>Векторы поправок</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plots_view.py" line="122"/>
+        <source>v per point</source>
+        <translation>Поправки v по точкам</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plots_view.py" line="123"/>
+        <source>Angles α, ω, κ</source>
+        <translation>Углы α, ω, κ</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plots_view.py" line="123"/>
+        <source>Parallax</source>
+        <translation>Параллаксы</translation>
+    </message>
+</context>
+<context>
+    <name>PreviewModel</name>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="101"/>
+        <source>Point</source>
+        <translation>Точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="101"/>
+        <source>Faces</source>
+        <translation>Круги</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="101"/>
+        <source>Spread Hz (″)</source>
+        <translation>Расхождение Hz (″)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="102"/>
+        <source>Spread V (″)</source>
+        <translation>Расхождение V (″)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="102"/>
+        <source>In the book</source>
+        <translation>В журнале</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="135"/>
+        <source>Seen in one face only: the collimation and index errors are not cancelled</source>
+        <translation>Наблюдена при одном круге: коллимационная ошибка и место нуля не исключены</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="137"/>
+        <source>Face I − face II: Hz %1″, V index %2″</source>
+        <translation>КЛ − КП: Hz %1″, место нуля V %2″</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectPanel</name>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="105"/>
+        <source>Project</source>
+        <translation>Проект</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="105"/>
+        <source>Operator</source>
+        <translation>Исполнитель</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="106"/>
+        <source>Date</source>
+        <translation>Дата</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="106"/>
+        <source>Camera</source>
+        <translation>Камера</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <source>Focal length, left</source>
+        <translation>Фокусное расстояние, левый</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <source>Focal length, right</source>
+        <translation>Фокусное расстояние, правый</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="108"/>
+        <source>Plate format</source>
+        <translation>Формат пластинки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="108"/>
+        <source>Angle unit</source>
+        <translation>Единица углов</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="109"/>
+        <source>Vertical angles</source>
+        <translation>Вертикальные углы</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="109"/>
+        <source>Frame</source>
+        <translation>Система отсчёта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="110"/>
+        <source>Base azimuth</source>
+        <translation>Дирекционный угол базиса</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="110"/>
+        <source>Model</source>
+        <translation>Модель</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="111"/>
+        <source>σ of x, z</source>
+        <translation>σ координат x, z</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="112"/>
+        <source>σ of directions</source>
+        <translation>σ направлений</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="113"/>
+        <source>Weighting</source>
+        <translation>Веса</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="115"/>
+        <source> mm</source>
+        <translation> мм</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="116"/>
+        <source> µm</source>
+        <translation> мкм</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="120"/>
+        <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
+        <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="123"/>
+        <source>DMS</source>
+        <translation>° ′ ″</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="123"/>
+        <source>degrees</source>
+        <translation>градусы</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="124"/>
+        <source>gon</source>
+        <translation>гоны</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="125"/>
+        <source>elevation β</source>
+        <translation>угол наклона β</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="126"/>
+        <source>zenith distance Z</source>
+        <translation>зенитное расстояние Z</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <source>azimuth</source>
+        <translation>дирекционные углы</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <source>base</source>
+        <translation>от базиса</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="128"/>
+        <source>general (α, ω, κ)</source>
+        <translation>общий случай (α, ω, κ)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="129"/>
+        <source>convergent (α)</source>
+        <translation>конвергентный (α)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="130"/>
+        <source>uniformly deviated (one α)</source>
+        <translation>равномерно отклонённый (один α)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="140"/>
+        <source>propagate direction σ</source>
+        <translation>учитывать σ направлений</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/project_panel.py" line="196"/>
+        <source>%1 is not a plate format: write its size in cm, like 18x24</source>
+        <translation>%1 — не формат пластинки: укажите размер в см, например 18x24</translation>
+    </message>
+</context>
+<context>
+    <name>ResultsTable</name>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="148"/>
+        <source>Copy</source>
+        <translation>Копировать</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="155"/>
+        <source>Use</source>
+        <translation>Использовать</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="156"/>
+        <source>Do not use</source>
+        <translation>Не использовать</translation>
+    </message>
+</context>
+<context>
+    <name>ResultsView</name>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="244"/>
+        <source>µm</source>
+        <translation>мкм</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="245"/>
+        <source>Image</source>
+        <translation>Снимок</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="245"/>
+        <location filename="../../app/gui/results_view.py" line="248"/>
+        <source>Point</source>
+        <translation>Точка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="246"/>
+        <location filename="../../app/gui/results_view.py" line="248"/>
+        <source>Used</source>
+        <translation>Исп.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="246"/>
+        <source>Outlier</source>
+        <translation>Грубая ошибка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="292"/>
+        <source>Rows skipped (invalid cells): %1</source>
+        <translation>Пропущены строки (ошибочные ячейки): %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="298"/>
+        <source>Left image</source>
+        <translation>Левый снимок</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="298"/>
+        <source>Right image</source>
+        <translation>Правый снимок</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="300"/>
+        <source>no points</source>
+        <translation>нет точек</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="309"/>
+        <source>fixed</source>
+        <translation>фиксирован</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="315"/>
+        <source>no redundancy</source>
+        <translation>нет избыточных измерений</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="317"/>
+        <source>accepted</source>
+        <translation>принята</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="317"/>
+        <source>σ0 too small</source>
+        <translation>σ0 слишком мала</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="318"/>
+        <source>σ0 too large</source>
+        <translation>σ0 слишком велика</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="322"/>
+        <source>converged, %1 iterations</source>
+        <translation>сошлось, итераций: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="323"/>
+        <source>dof</source>
+        <translation>число избыточных</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="323"/>
+        <source>global χ² test</source>
+        <translation>глобальный тест χ²</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="323"/>
+        <source>Outliers</source>
+        <translation>Грубые ошибки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/results_view.py" line="324"/>
+        <source>α from the base normal</source>
+        <translation>α от нормали к базису</translation>
+    </message>
+</context>
+<context>
     <name>StationsPanel</name>
     <message>
         <location filename="../../app/gui/stations_panel.py" line="39"/>
@@ -1490,45 +1233,247 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
 </context>
 <context>
-    <name>CoordinatesModel</name>
+    <name>commands</name>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="55"/>
-        <location filename="../../app/gui/coordinates_table.py" line="88"/>
-        <source>Point</source>
-        <translation>Точка</translation>
+        <location filename="../../app/gui/commands.py" line="15"/>
+        <source>point</source>
+        <translation>точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="55"/>
-        <source>%1, m</source>
-        <translation>%1, м</translation>
+        <location filename="../../app/gui/commands.py" line="15"/>
+        <source>Use</source>
+        <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="87"/>
-        <source>%1 in row %2 of the coordinates</source>
-        <translation>%1 в строке %2 координат</translation>
+        <location filename="../../app/gui/commands.py" line="22"/>
+        <source>the left table</source>
+        <translation>левой таблицы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="94"/>
-        <source>row inserted into the coordinates</source>
-        <translation>строка вставлена в координаты</translation>
+        <location filename="../../app/gui/commands.py" line="23"/>
+        <source>the right table</source>
+        <translation>правой таблицы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="100"/>
-        <source>row deleted from the coordinates</source>
-        <translation>строка удалена из координат</translation>
+        <location filename="../../app/gui/commands.py" line="28"/>
+        <source>model</source>
+        <translation>модель</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="29"/>
+        <source>frame</source>
+        <translation>система отсчёта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="30"/>
+        <source>base azimuth</source>
+        <translation>дирекционный угол базиса</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="31"/>
+        <source>angle unit</source>
+        <translation>единица углов</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="32"/>
+        <source>vertical angles</source>
+        <translation>вертикальные углы</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="33"/>
+        <source>σ of x, z</source>
+        <translation>σ координат x, z</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="34"/>
+        <source>σ of directions</source>
+        <translation>σ направлений</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="35"/>
+        <source>weighting</source>
+        <translation>веса</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="36"/>
+        <source>plate format</source>
+        <translation>формат пластинки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="37"/>
+        <source>focal length, left</source>
+        <translation>фокусное расстояние, левый</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="38"/>
+        <source>focal length, right</source>
+        <translation>фокусное расстояние, правый</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="39"/>
+        <source>project name</source>
+        <translation>название проекта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="40"/>
+        <source>operator</source>
+        <translation>исполнитель</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="41"/>
+        <source>date</source>
+        <translation>дата</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="42"/>
+        <source>camera</source>
+        <translation>камера</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="58"/>
+        <source>%1 in row %2 of %3</source>
+        <translation>%1 в строке %2 %3</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="60"/>
+        <source>%1 cells of %2</source>
+        <translation>%1 ячеек %2</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="62"/>
+        <source>%1 row(s) inserted into %2</source>
+        <translation>вставлено строк: %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/commands.py" line="65"/>
+        <source>%1 row(s) deleted from %2</source>
+        <translation>удалено строк: %1 (%2)</translation>
     </message>
 </context>
 <context>
-    <name>CoordinatesView</name>
+    <name>errors</name>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="144"/>
-        <source>Add control point</source>
-        <translation>Добавить опорную точку</translation>
+        <location filename="../../app/gui/errors.py" line="24"/>
+        <source>PhotoTheo</source>
+        <translation>PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="145"/>
-        <source>Delete row</source>
-        <translation>Удалить строку</translation>
+        <location filename="../../app/gui/errors.py" line="39"/>
+        <source>Unexpected error</source>
+        <translation>Непредвиденная ошибка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/errors.py" line="40"/>
+        <source>Something went wrong inside PhotoTheo. Your data is kept; you can go on working and save. Please report the details below.</source>
+        <translation>Внутренняя ошибка PhotoTheo. Ваши данные сохранены в окне; можно продолжать работу и сохранить их. Пожалуйста, сообщите подробности, приведённые ниже.</translation>
+    </message>
+</context>
+<context>
+    <name>gsi_import</name>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="56"/>
+        <source>“%2” is not a %3 word (word index, 4 information characters, sign, data)</source>
+        <translation>«%2» — не слово %3 (индекс слова, 4 знака информации, знак, данные)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="58"/>
+        <source>“%2”: the word index is twice in one block</source>
+        <translation>«%2»: индекс слова дважды в одном блоке</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="59"/>
+        <source>the block has no point number (WI 11)</source>
+        <translation>в блоке нет номера точки (WI 11)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="60"/>
+        <source>the block has no horizontal circle reading Hz (WI 21)</source>
+        <translation>в блоке нет отсчёта по горизонтальному кругу Hz (WI 21)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="61"/>
+        <source>the block has no vertical circle reading V (WI 22)</source>
+        <translation>в блоке нет отсчёта по вертикальному кругу V (WI 22)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="62"/>
+        <source>“%2”: unknown angle unit digit (2 gon, 3 degrees, 4 DMS, 5 mil)</source>
+        <translation>«%2»: неизвестный код единиц угла (2 — гоны, 3 — градусы, 4 — градусы, минуты, секунды, 5 — тысячные)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="64"/>
+        <source>“%2”: another angle unit than line %4 (one unit per file)</source>
+        <translation>«%2»: единицы углов не те, что в строке %4 (в файле должны быть одни единицы)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="66"/>
+        <source>GSI-8 and GSI-16 blocks mixed in one file</source>
+        <translation>в одном файле смешаны блоки GSI-8 и GSI-16</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="67"/>
+        <source>“%2” is not an angle</source>
+        <translation>«%2» — не угол</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="68"/>
+        <source>“%2” is not a circle reading of 0…360° (zenith angles are needed)</source>
+        <translation>«%2» — не отсчёт по кругу 0…360° (нужны зенитные расстояния)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="70"/>
+        <source>“%2”: V points to the zenith or the nadir</source>
+        <translation>«%2»: V направлен в зенит или надир</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="71"/>
+        <source>the file is empty (no GSI blocks)</source>
+        <translation>файл пуст (нет блоков GSI)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="72"/>
+        <source>the file has no sightings (blocks with WI 21 and 22)</source>
+        <translation>в файле нет наведений (блоков с WI 21 и 22)</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="74"/>
+        <source>no sighting of the reference point %5</source>
+        <translation>нет наведения на начальную точку %5</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="81"/>
+        <source>line %1: </source>
+        <translation>строка %1: </translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="337"/>
+        <source>Typed values differ</source>
+        <translation>Введённые значения отличаются</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="341"/>
+        <source>%1 typed value(s) differ from the file:</source>
+        <translation>Введённых значений, отличающихся от файла: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="344"/>
+        <source>Overwrite</source>
+        <translation>Заменить</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="346"/>
+        <source>Keep typed</source>
+        <translation>Оставить введённые</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="364"/>
+        <source>The book already holds these directions.</source>
+        <translation>Эти направления уже есть в журнале.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/gsi_import.py" line="366"/>
+        <source>import directions</source>
+        <translation>импорт направлений</translation>
     </message>
 </context>
 </TS>

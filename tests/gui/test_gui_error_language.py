@@ -9,7 +9,7 @@ from pathlib import Path
 def _open_broken(window, tmp_path: Path) -> Path:
     bad = tmp_path / "bad.csv"
     bad.write_text("a,b\n1,2\n", encoding="utf-8")
-    assert window.open_file(str(bad)) is False
+    assert window.files.open_file(str(bad)) is False
     return bad
 
 
@@ -31,7 +31,7 @@ def test_a_failed_save_names_the_reason_in_russian(window, messages, tmp_path):
     window.set_language("ru")
     folder = tmp_path / "folder.phototheo"
     folder.mkdir()  # not a regular file: the atomic writer refuses it
-    assert window.save_to(str(folder)) is False
+    assert window.files.save_to(str(folder)) is False
     text = messages[-1][1]
     assert "не обычный файл" in text and "not a regular file" not in text
 
