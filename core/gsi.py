@@ -26,7 +26,6 @@ from .messages import message_of, msg, render
 #: unit digit (position 6) → (name, degrees per unit, implied decimals)
 ANGLE_UNITS = {"2": ("gon", 0.9, 5), "3": ("deg", 1.0, 5), "4": ("dms", 1.0, 5),
                "5": ("mil", 360.0 / 6400.0, 4)}
-UNIT_NAMES = {"gon": "gon", "deg": "decimal degrees", "dms": "DMS", "mil": "mil"}
 WI_POINT, WI_HZ, WI_V = "11", "21", "22"
 #: words that say a block is a station set-up or coordinates, not a sighting (WI 81–88)
 COORDINATE_WORDS = {"81", "82", "83", "84", "85", "86", "87", "88"}

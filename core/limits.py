@@ -34,10 +34,11 @@ def read_limited(path: str | os.PathLike, limit: int | None = None) -> bytes:
     except OSError as exc:
         raise FieldBookError(msg("read.cannot", reason=str(exc.strerror or exc)),
                              source=str(path)) from None
+    info = os.fstat(fd)
+    if stat.S_ISDIR(info.st_mode):  # before fdopen, which refuses a folder with its own error
+        os.close(fd)
+        raise FieldBookError(msg("read.folder"), source=str(path))
     with os.fdopen(fd, "rb") as fh:
-        info = os.fstat(fh.fileno())
-        if stat.S_ISDIR(info.st_mode):
-            raise FieldBookError(msg("read.folder"), source=str(path))
         if not stat.S_ISREG(info.st_mode):
             raise FieldBookError(msg("read.not_regular"),
                                  source=str(path))

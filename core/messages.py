@@ -2,7 +2,7 @@
 
 Like scipy's ``status`` plus ``TERMINATION_MESSAGES``, the core never builds a sentence for a
 person by hand: it makes ``msg("angle.minutes", text=…)`` and the catalogue of the language
-(``resources/messages/<lang>.py``, one per language, for the core, the plots and the report alike)
+(``resources/messages/<lang>/``, one per language, for the core, the plots and the report alike)
 turns the code into words. A ``Msg`` *is* a ``str`` — its English text — so the command line, the
 JSON output, logs and older callers need nothing; the window and the report render the same
 object in their language with ``render(m, lang)``.
@@ -28,7 +28,7 @@ class Msg(str):
 
     def __new__(cls, code: str, **args: object) -> Msg:
         if code not in ENGLISH:
-            raise KeyError(f"no message code {code!r} in resources/messages/en.py")
+            raise KeyError(f"no message code {code!r} in resources/messages/en/")
         self = super().__new__(cls, _fill(ENGLISH[code], args, "en"))
         self.code = code
         self.args = args

@@ -87,3 +87,14 @@ def test_nested_messages_and_terms_render_in_the_language():
     assert render("not a message", "ru") == "not a message"
     with pytest.raises(KeyError):
         msg("no.such.code")
+
+
+@pytest.mark.parametrize("lang", LANGS)
+def test_a_code_is_in_one_part_of_a_catalogue_only(lang):
+    import importlib
+
+    parts = importlib.import_module(f"resources.messages.{lang}").PARTS
+    assert sorted(parts) == sorted(importlib.import_module("resources.messages.en").PARTS)
+    for name, part in parts.items():
+        other = {c for n, p in parts.items() if n != name for c in p}
+        assert sorted(set(part) & other) == [], (lang, name)

@@ -143,3 +143,14 @@ def test_too_many_columns_are_refused(tmp_path):
     text = "point," + ",".join(f"c{i}" for i in range(limits.MAX_COLUMNS + 1)) + "\n1\n"
     with pytest.raises(FieldBookError, match="columns, more than"):
         io.read_csv_text(text, "wide.csv")
+
+
+def test_a_folder_named_like_a_field_book_is_said_to_be_a_folder(tmp_path):
+    from core.limits import read_limited
+
+    folder = tmp_path / "book.csv"
+    folder.mkdir()
+    with pytest.raises(FieldBookError) as info:
+        read_limited(folder)
+    assert info.value.args[0].code == "read.folder"
+    assert info.value.one_line() == f"{folder}: this is a folder, not a file"

@@ -3,7 +3,7 @@ and reads in Russian.
 
 The cases below make the messages the way a person meets them (a cell typed, a book solved, a
 plate fitted, a function called with a wrong argument); the list of codes they must cover is
-section A of resources/messages/en.py itself, read from the file, not a list kept here.
+section A of resources/messages/en/solve.py itself, read from the file, not a list kept here.
 """
 
 import re
@@ -175,7 +175,7 @@ def _values(m) -> list[str]:
 
 
 def _section_a() -> list[str]:
-    text = (ROOT / "resources/messages/en.py").read_text(encoding="utf-8")
+    text = (ROOT / "resources/messages/en/solve.py").read_text(encoding="utf-8")
     part = text.split("(section A) ---")[1].split("# --- end of section A ---")[0]
     return re.findall(r'^\s*"([a-z_]+\.[\w.]+)":', part, re.MULTILINE)
 

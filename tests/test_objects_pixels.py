@@ -4,6 +4,7 @@ measured in x, z: its u, v go through the plate's interior orientation first."""
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 
 from core.plate import PlateSetup
 from core.solver import solve_fieldbook
@@ -19,6 +20,8 @@ def _scanned(fb):
     for st, table in out.stations.items():
         out.plates[st] = PlateSetup(interior="pitch", pixel_mm=PITCH, principal_px=CENTRE)
         interior = out.plates[st].fit()
+        for c in ("u", "v"):  # the pixel columns, empty, as a scanned book has them
+            table[c] = pd.Series([""] * len(table), index=table.index, dtype=object)
         new = [i for i, p in enumerate(table["point"]) if str(p).startswith("P")]
         for i in new:
             u, v = interior.to_px(float(table.at[i, "x"]), float(table.at[i, "z"]))

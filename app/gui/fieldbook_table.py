@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt, Signal
+from PySide6.QtCore import SIGNAL, QAbstractTableModel, QModelIndex, Qt, Signal
 from PySide6.QtGui import QColor, QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QApplication, QHeaderView, QMenu, QTableView
 
@@ -33,15 +33,18 @@ COMPUTED = QColor(40, 90, 170)  # text of λ, β computed from coordinates
 class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
     """The typed cells of station ``station``: shown and edited as text, never converted.
 
-    Edits do not change the table directly: they go to ``editor`` (the window's undo stack) as
-    ``SetCells`` commands, so every change can be undone. Without an editor they apply at once.
+    Edits do not change the table directly: they leave as ``edit_requested(command)``
+    (``SetCells``, ``InsertRows``, …) for the window to push on its undo stack, so every change
+    can be undone. While nothing is connected they apply at once.
     """
+
+    #: an edit of this station's table, as an undoable command
+    edit_requested = Signal(object)
 
     def __init__(self, document, station: str, parent=None):
         super().__init__(parent)
         self.document = document
         self.station = station
-        self.editor = None  # callable(command) -> None
         # From the last solution: why a row was skipped where parsing alone cannot tell (a
         # duplicate name, off the plate), as the core's message; and per outlier point the
         # flagged components with their w ({"7": {"x": 4.1}}).
@@ -194,9 +197,9 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
     # -- helpers for the window ------------------------------------------------------------
 
     def submit_command(self, command) -> None:
-        if self.editor is not None:
-            self.editor(command)
-        else:
+        if self.receivers(SIGNAL("edit_requested(PyObject)")):
+            self.edit_requested.emit(command)
+        else:  # no undo stack listens (a model on its own, in tests): applied at once
             self.run(command)
 
     def run(self, command, undo: bool = False) -> None:

@@ -41,13 +41,12 @@ from core.objects import ObjectResult
 from core.solver import Solution
 
 from .actions import build_actions, retranslate_actions, update_undo_texts
-from .book_model import BookTableModel
 from .commands import DocumentCommand, GroupCommand, describe, retext_stack
 from .coordinates_table import CoordinatesModel, CoordinatesView
 from .drop import DropOpen
 from .errors import unexpected_error
 from .export import ReportExport
-from .fieldbook_table import FieldBookView
+from .fieldbook_table import FieldBookTableModel, FieldBookView
 from .files import FileActions
 from .objects_view import ObjectsView
 from .plates import install as install_plates
@@ -100,12 +99,12 @@ class MainWindow(DropOpen):
 
     def _build_tables(self) -> QSplitter:
         """The two field-book tables, one above the other, each in its titled box."""
-        self.table_models: dict[str, BookTableModel] = {}
+        self.table_models: dict[str, FieldBookTableModel] = {}
         self.table_views: dict[str, FieldBookView] = {}
         self.table_boxes: dict[str, QGroupBox] = {}
         tables = QSplitter(Qt.Orientation.Vertical)
         for st in STATIONS:
-            model = BookTableModel(self.document, st, self)
+            model = FieldBookTableModel(self.document, st, self)
             view = FieldBookView()
             view.setModel(model)
             view.set_column_widths()

@@ -7,7 +7,14 @@ import math
 
 import numpy as np
 import pandas as pd
-from PySide6.QtCore import QAbstractTableModel, QModelIndex, QSortFilterProxyModel, Qt, Signal
+from PySide6.QtCore import (
+    QAbstractTableModel,
+    QModelIndex,
+    QSignalBlocker,
+    QSortFilterProxyModel,
+    Qt,
+    Signal,
+)
 from PySide6.QtGui import QKeySequence
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -341,12 +348,10 @@ class ResultsView(QWidget):
         idx = self.points_proxy.mapFromSource(src)
         if self.points_view.selectionModel().isRowSelected(idx.row(), ROOT):
             return  # already among the selected rows: keep a multi-row selection as it is
-        self.points_view.blockSignals(True)
-        self.points_view.selectionModel().blockSignals(True)
-        self.points_view.selectRow(idx.row())
-        self.points_view.scrollTo(idx)
-        self.points_view.selectionModel().blockSignals(False)
-        self.points_view.blockSignals(False)
+        with QSignalBlocker(self.points_view), \
+                QSignalBlocker(self.points_view.selectionModel()):
+            self.points_view.selectRow(idx.row())
+            self.points_view.scrollTo(idx)
 
     def _row_selected(self, *_):
         rows = self.points_view.selectionModel().selectedRows()

@@ -17,15 +17,14 @@ from app.model import InsertRows, RemoveRows, SetCells
 from core.vocab import STATIONS
 
 from . import table_edits
-from .book_model import BookTableModel
 from .commands import table_name
-from .fieldbook_table import FieldBookView
+from .fieldbook_table import FieldBookTableModel, FieldBookView
 
 translate = QCoreApplication.translate
 
 
 class TableGestures:
-    def __init__(self, models: dict[str, BookTableModel], views: dict[str, FieldBookView],
+    def __init__(self, models: dict[str, FieldBookTableModel], views: dict[str, FieldBookView],
                  push: Callable[[Any], None],
                  push_group: Callable[[Callable[[], str], Sequence[Any]], None],
                  focus: Callable[[], QWidget | None]) -> None:

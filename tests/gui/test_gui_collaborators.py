@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from PySide6.QtWidgets import QWidget
 
-from app.gui.book_model import BookTableModel
+from app.gui.fieldbook_table import FieldBookTableModel
 from app.gui.files import FileActions
 from app.model import Document, SetCells, example_fieldbook
 
@@ -47,6 +47,6 @@ def test_table_edits_reach_the_undo_stack_by_a_signal(window, qtbot):
 
 def test_a_model_nobody_listens_to_applies_its_edits_at_once(tmp_path):
     doc = Document(example_fieldbook(), None, recovery_dir=tmp_path / "rec")
-    model = BookTableModel(doc, "R")
+    model = FieldBookTableModel(doc, "R")
     assert model.setData(model.index(1, 0), "alone")
     assert doc.fieldbook.stations["R"].iat[1, 0] == "alone"
