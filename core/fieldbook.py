@@ -27,9 +27,12 @@ from .plate import PlateSetup
 from .plate_rows import plate_observations
 from .stations import ObjectBook
 from .vocab import (
+    BASE_AZIMUTH_DEG,
     DEFAULT_PLATE,
     FRAMES,
     MODELS,
+    SIGMA_DIR_ARCSEC,
+    SIGMA_XZ_UM,
     STATIONS,
     UNITS,
     VERTICALS,
@@ -85,11 +88,13 @@ class Settings:
             errors.append(msg("settings.angle_unit", choices=plain(UNITS), value=self.angle_unit))
         if self.vertical not in VERTICALS:
             errors.append(msg("settings.vertical", choices=plain(VERTICALS), value=self.vertical))
-        if not _number_in(self.sigma_xz_um, 0.01, 10_000.0):
-            errors.append(msg("settings.sigma_xz", value=self.sigma_xz_um))
-        if not _number_in(self.sigma_dir_arcsec, 0.0, 3600.0):
-            errors.append(msg("settings.sigma_dir", value=self.sigma_dir_arcsec))
-        if not _number_in(self.base_azimuth, -360.0, 720.0):
+        if not _number_in(self.sigma_xz_um, *SIGMA_XZ_UM):
+            errors.append(msg("settings.sigma_xz", value=self.sigma_xz_um, lo=SIGMA_XZ_UM[0],
+                              hi=SIGMA_XZ_UM[1]))
+        if not _number_in(self.sigma_dir_arcsec, *SIGMA_DIR_ARCSEC):
+            errors.append(msg("settings.sigma_dir", value=self.sigma_dir_arcsec,
+                              lo=SIGMA_DIR_ARCSEC[0], hi=SIGMA_DIR_ARCSEC[1]))
+        if not _number_in(self.base_azimuth, *BASE_AZIMUTH_DEG):
             errors.append(msg("settings.base_azimuth", value=self.base_azimuth))
         if not isinstance(self.weighted, bool):
             errors.append(msg("settings.weighted", value=self.weighted))

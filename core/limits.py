@@ -14,13 +14,14 @@ from pathlib import Path
 
 from .errors import FieldBookError
 from .messages import Msg, msg
+from .vocab import FOCAL_MM
 
 #: Bounds on what a file may make the program do (hostile or broken files must not eat memory).
 MAX_INPUT_BYTES = 64 * 1024 * 1024  # a CSV or project (100 000 points, two stations: 11 MB)
 MAX_XLSX_INFLATED = 128 * 1024 * 1024  # all parts of a workbook together, unpacked
 MAX_ROWS = 1_000_000
 MAX_COLUMNS = 256
-FOCAL_MAX = 10_000.0  # mm; 1e308 made the solver overflow (LinAlgError)
+FOCAL_MAX = FOCAL_MM[1]  # mm; 1e308 made the solver overflow (LinAlgError)
 
 def read_limited(path: str | os.PathLike, limit: int | None = None) -> bytes:
     """The bytes of a regular file of at most ``limit`` bytes. A FIFO or a device is refused

@@ -78,6 +78,14 @@ PLATE_MM: tuple[float, float] = (180.0, 130.0)  # the default plate, x by z, mm
 _PLATE = re.compile(r"^\s*(\d+(?:[.,]\d+)?)\s*[x×хХ*]\s*(\d+(?:[.,]\d+)?)\s*(?:cm|см)?\s*$",
                     re.IGNORECASE)
 
+#: The ranges a number setting may take, inclusive; Settings.validate, its messages and the
+#: window's fields all take them from here (a field narrower than the file would show a clamped,
+#: wrong number).
+SIGMA_XZ_UM: tuple[float, float] = (0.01, 10_000.0)
+SIGMA_DIR_ARCSEC: tuple[float, float] = (0.0, 3600.0)
+BASE_AZIMUTH_DEG: tuple[float, float] = (-360.0, 720.0)  # read as a direction: 400 is 40°
+FOCAL_MM: tuple[float, float] = (0.001, 10_000.0)  # > 0; 1e308 made the solver overflow
+
 RHO = 180.0 / math.pi * 3600.0  # arc-seconds per radian
 DEFAULT_FOCAL = 190.0  # mm: Zeiss Photheo 19/1318, used when a table says nothing of its camera
 PROJECT_SUFFIX = ".phototheo"

@@ -20,7 +20,18 @@ from app.plots import is_plate
 from core.angles import format_angle, parse_angle
 from core.errors import AngleError
 from core.messages import message_of, msg, render
-from core.vocab import FRAMES, MODELS, PLATES, STATIONS, UNITS, VERTICALS, plain
+from core.vocab import (
+    FOCAL_MM,
+    FRAMES,
+    MODELS,
+    PLATES,
+    SIGMA_DIR_ARCSEC,
+    SIGMA_XZ_UM,
+    STATIONS,
+    UNITS,
+    VERTICALS,
+    plain,
+)
 
 from .spinbox import NumberBox
 
@@ -48,7 +59,7 @@ class ProjectPanel(QWidget):
             self._line(key)
         for st in STATIONS:
             box = NumberBox()
-            box.setRange(1.0, 2000.0)
+            box.setRange(*FOCAL_MM)
             box.setDecimals(3)
             box.setSuffix(" mm")
             box.committed.connect(lambda v, k=f"focal.{st}": self._emit(k, v))
@@ -59,10 +70,10 @@ class ProjectPanel(QWidget):
         self._combo("settings.frame", plain(FRAMES))
         self._line("settings.base_azimuth")
         self._combo("settings.model", plain(MODELS))
-        for key, top, suffix in (("settings.sigma_xz_um", 1000.0, " µm"),
-                                 ("settings.sigma_dir_arcsec", 600.0, " ″")):
+        for key, limits, suffix in (("settings.sigma_xz_um", SIGMA_XZ_UM, " µm"),
+                                    ("settings.sigma_dir_arcsec", SIGMA_DIR_ARCSEC, " ″")):
             box = NumberBox()
-            box.setRange(0.0 if "dir" in key else 0.01, top)
+            box.setRange(*limits)
             box.setDecimals(2)
             box.setSuffix(suffix)
             box.committed.connect(lambda v, k=key: self._emit(k, v))

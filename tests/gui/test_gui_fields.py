@@ -57,3 +57,23 @@ def test_both_separators_in_a_russian_locale(window, qtbot, typed):
     window.project_panel.widgets["settings.sigma_xz_um"].setLocale(QLocale("ru_RU"))
     _type(window, qtbot, "settings.sigma_xz_um", typed)
     assert window.document.fieldbook.settings.sigma_xz_um == pytest.approx(5.7)
+
+
+def test_fields_show_every_value_the_core_accepts_unclamped(make_window):
+    """The σ fields stopped at 1000 µm and 600″ and the focal field at 2000 mm while the core
+    accepts up to 10000 µm, 3600″ and 10 m: a book with larger values showed wrong numbers."""
+    from app.model import example_fieldbook
+    from core.vocab import FOCAL_MM, SIGMA_DIR_ARCSEC, SIGMA_XZ_UM
+
+    fb = example_fieldbook()
+    fb.settings.sigma_xz_um, fb.settings.sigma_dir_arcsec = 5000.0, 1200.0
+    fb.focal["L"] = 3000.0
+    window = make_window(fb)
+    w = window.project_panel.widgets
+    assert w["settings.sigma_xz_um"].value() == 5000.0
+    assert w["settings.sigma_dir_arcsec"].value() == 1200.0
+    assert w["focal.L"].value() == 3000.0
+    assert (w["settings.sigma_xz_um"].minimum(), w["settings.sigma_xz_um"].maximum()) == SIGMA_XZ_UM
+    assert (w["settings.sigma_dir_arcsec"].minimum(),
+            w["settings.sigma_dir_arcsec"].maximum()) == SIGMA_DIR_ARCSEC
+    assert (w["focal.R"].minimum(), w["focal.R"].maximum()) == FOCAL_MM

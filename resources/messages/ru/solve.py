@@ -29,9 +29,9 @@ MESSAGES: dict[str, str] = {
     "settings.frame": "система отсчёта — одна из {choices}, а не {value!r}",
     "settings.angle_unit": "единица углов — одна из {choices}, а не {value!r}",
     "settings.vertical": "вертикальный угол — один из {choices}, а не {value!r}",
-    "settings.sigma_xz": "СКО координат на снимке должна быть от 0,01 до 10000 мкм, "
+    "settings.sigma_xz": "СКО координат на снимке должна быть от {lo:g} до {hi:g} мкм, "
                          "а не {value!r}",
-    "settings.sigma_dir": "СКО направлений должна быть от 0 до 3600″, а не {value!r}",
+    "settings.sigma_dir": "СКО направлений должна быть от {lo:g} до {hi:g}″, а не {value!r}",
     "settings.base_azimuth": "дирекционный угол базиса — угол от 0 до 360°, а не {value!r}",
     "settings.weighted": "«с весами» — да или нет (true или false), а не {value!r}",
     "settings.direction": "{text!r} — не дирекционный угол (0 … 360°)",
