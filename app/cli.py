@@ -17,6 +17,7 @@ from core import __version__
 from core.angles import parse_angle
 from core.errors import AngleError, PhotoTheoError, printable
 from core.vocab import FRAMES, MODELS, UNITS, VERTICALS, plain
+from resources.messages import LANGUAGES
 
 EXIT_OK, EXIT_NOT_CONVERGED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 JSON_INDENT_POINTS = 10_000
@@ -98,13 +99,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--json", action="store_true", help="print one JSON object (array for several)")
     s.add_argument("--report", metavar="OUT", help="write an orientation report (.pdf or .html)")
     s.add_argument("--xlsx", metavar="OUT", help="write the tables to an .xlsx workbook")
-    s.add_argument("--lang", choices=("en", "ru"), default="en", help="language of the report")
+    s.add_argument("--lang", choices=tuple(LANGUAGES), default="en",
+                   help="language of the report")
     s.add_argument("--points", metavar="OUT", help="write the coordinate catalogue of the object "
                    "points (.csv or .dxf; needs both stations, docs/method.md §10)")
     g = sub.add_parser("gui", help="open the window")
     g.add_argument("file", nargs="?", metavar="FILE")
     g.add_argument("--screenshot", metavar="OUT.png", help="save the solved window and exit")
-    g.add_argument("--lang", choices=("en", "ru"))
+    g.add_argument("--lang", choices=tuple(LANGUAGES))
     g.add_argument("--view", choices=("plate-L", "plate-R"),
                    help="with --screenshot: that station's scan, fitted, in front")
     from app import cli_gsi  # its own module: `phototheo gsi`, §11

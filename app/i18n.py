@@ -10,7 +10,7 @@ from importlib.resources import files
 
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
-LANGUAGES = {"en": "English", "ru": "Русский"}
+from resources.messages import LANGUAGES  # noqa: F401 - the menu reads it from here
 
 
 class _Languages:

@@ -98,3 +98,15 @@ def test_a_code_is_in_one_part_of_a_catalogue_only(lang):
     for name, part in parts.items():
         other = {c for n, p in parts.items() if n != name for c in p}
         assert sorted(set(part) & other) == [], (lang, name)
+
+
+def test_every_language_offered_has_both_catalogues():
+    """A language is offered (window menu, ``--lang``) when it has a message catalogue; the
+    window's own texts need its Qt catalogue too — a language added half-way fails here."""
+    from resources.messages import LANGUAGES
+
+    assert set(LANGUAGES) == set(CATALOGUES) and "en" in LANGUAGES
+    assert len(set(LANGUAGES.values())) == len(LANGUAGES)  # each named in its own words
+    for lang in set(LANGUAGES) - {"en"}:
+        assert (ROOT / "resources" / "translations" / f"phototheo_{lang}.qm").is_file(), lang
+        assert (ROOT / "resources" / "translations" / f"phototheo_{lang}.ts").is_file(), lang

@@ -13,3 +13,5 @@ from . import en, ru
 
 ENGLISH: dict[str, str] = en.MESSAGES
 CATALOGUES: dict[str, dict[str, str]] = {"en": en.MESSAGES, "ru": ru.MESSAGES}
+#: the languages offered (menus, ``--lang``), each named in its own words
+LANGUAGES: dict[str, str] = {lang: cat["language.name"] for lang, cat in CATALOGUES.items()}

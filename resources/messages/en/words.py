@@ -1,6 +1,9 @@
 """English: the plots' and the report's own words."""
 
 MESSAGES: dict[str, str] = {
+    # --- the language itself, in its own words (menus, --lang) ---
+    "language.name": "English",
+
     # --- plots (app/plots*.py) ---
     "plot.image.L": "left image",
     "plot.image.R": "right image",

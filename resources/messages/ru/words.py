@@ -1,6 +1,9 @@
 """Русский: the plots' and the report's own words (the same codes and arguments as en/words.py)."""
 
 MESSAGES: dict[str, str] = {
+    # --- the language itself, in its own words (menus, --lang) ---
+    "language.name": "Русский",
+
     # --- plots (app/plots*.py) ---
     "plot.image.L": "левый снимок",
     "plot.image.R": "правый снимок",
