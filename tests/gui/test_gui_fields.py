@@ -77,3 +77,13 @@ def test_fields_show_every_value_the_core_accepts_unclamped(make_window):
     assert (w["settings.sigma_dir_arcsec"].minimum(),
             w["settings.sigma_dir_arcsec"].maximum()) == SIGMA_DIR_ARCSEC
     assert (w["focal.R"].minimum(), w["focal.R"].maximum()) == FOCAL_MM
+
+
+def test_every_setting_has_a_field_in_the_project_panel(window):
+    """A setting added to core.fieldbook.Settings without its widget fails here."""
+    from dataclasses import fields
+
+    from core.fieldbook import Settings
+
+    wanted = {f"settings.{f.name}" for f in fields(Settings)}
+    assert wanted <= set(window.project_panel.widgets)
