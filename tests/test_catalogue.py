@@ -110,3 +110,23 @@ def test_every_language_offered_has_both_catalogues():
     for lang in set(LANGUAGES) - {"en"}:
         assert (ROOT / "resources" / "translations" / f"phototheo_{lang}.qm").is_file(), lang
         assert (ROOT / "resources" / "translations" / f"phototheo_{lang}.ts").is_file(), lang
+
+
+def test_the_gsi_dialog_words_every_problem_the_reader_makes():
+    """The import dialog says the file's problems in its own words (gsi.dialog.<kind>): a kind
+    the reader can make without its dialog text would fall back to the command line's advice."""
+    import ast
+
+    tree = ast.parse((ROOT / "core" / "gsi.py").read_text(encoding="utf-8"))
+    kinds = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call) and getattr(node.func, "id", "") == "_problem":
+            kind = node.args[2]
+            if isinstance(kind, ast.Constant):
+                kinds.add(kind.value)
+        if isinstance(node, ast.Tuple) and len(node.elts) == 2 \
+                and isinstance(node.elts[1], ast.Constant) and str(node.elts[1].value) \
+                .startswith("no_"):  # the (WI, kind) pairs of the missing words
+            kinds.add(node.elts[1].value)
+    assert len(kinds) >= 14
+    assert sorted(k for k in kinds if f"gsi.dialog.{k}" not in ENGLISH) == []

@@ -29,6 +29,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.gsi_merge import plan_merge
+from app.i18n import current_language
 from core.angles import format_angle, parse_angle
 from core.errors import AngleError
 from core.gsi import (
@@ -42,7 +43,9 @@ from core.gsi import (
     parse_gsi,
     station_directions,
 )
+from core.messages import msg, render
 from core.vocab import STATIONS, Station
+from resources.messages import ENGLISH
 
 from .fieldbook_table import INVALID
 
@@ -51,35 +54,15 @@ translate = QCoreApplication.translate
 
 
 def problem_text(p: GsiProblem) -> str:
-    """A problem of the file in the interface language (by its kind; the core speaks English)."""
-    t = {
-        "bad_word": translate("gsi_import", "“%2” is not a %3 word (word index, 4 information "
-                              "characters, sign, data)"),
-        "twice": translate("gsi_import", "“%2”: the word index is twice in one block"),
-        "no_point": translate("gsi_import", "the block has no point number (WI 11)"),
-        "no_hz": translate("gsi_import", "the block has no horizontal circle reading Hz (WI 21)"),
-        "no_v": translate("gsi_import", "the block has no vertical circle reading V (WI 22)"),
-        "unit": translate("gsi_import", "“%2”: unknown angle unit digit (2 gon, 3 degrees, "
-                          "4 DMS, 5 mil)"),
-        "mixed_units": translate("gsi_import", "“%2”: another angle unit than line %4 (one unit "
-                                 "per file)"),
-        "mixed_format": translate("gsi_import", "GSI-8 and GSI-16 blocks mixed in one file"),
-        "bad_angle": translate("gsi_import", "“%2” is not an angle"),
-        "range": translate("gsi_import", "“%2” is not a circle reading of 0…360° (zenith angles "
-                           "are needed)"),
-        "vertical": translate("gsi_import", "“%2”: V points to the zenith or the nadir"),
-        "empty": translate("gsi_import", "the file is empty (no GSI blocks)"),
-        "no_sightings": translate("gsi_import", "the file has no sightings (blocks with WI 21 "
-                                  "and 22)"),
-        "no_ref": translate("gsi_import", "no sighting of the reference point %5"),
-    }.get(p.kind)
-    if t is None:
-        return str(p)
-    text = (t.replace("%2", p.word).replace("%3", str(p.args.get("format", "")))
-            .replace("%4", str(p.args.get("first", ""))).replace("%5", str(p.args.get("ref", ""))))
-    if p.line:
-        return translate("gsi_import", "line %1: ").replace("%1", str(p.line)) + text
-    return text
+    """A problem of the file in the interface language, in the dialog's words (codes
+    ``gsi.dialog.<kind>``; the core's own message, meant for the command line, otherwise)."""
+    code = f"gsi.dialog.{p.kind}"
+    lang = current_language()
+    if code not in ENGLISH:
+        return p.render(lang)
+    text = render(msg(code, word=p.word, format=p.args.get("format", ""),
+                      first=p.args.get("first", ""), ref=p.args.get("ref", "")), lang)
+    return render(msg("gsi.dialog.line", line=p.line, text=text), lang) if p.line else text
 
 
 def _seconds(value: float | None) -> str:

@@ -77,63 +77,63 @@
 <context>
     <name>FieldBookTableModel</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="67"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
         <source>Kind</source>
         <translation>Вид</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
         <source>u (px)</source>
         <translation>u (пикс.)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="67"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
         <source>v (px)</source>
         <translation>v (пикс.)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="65"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="68"/>
         <source>Point</source>
-        <extracomment>row → (λ, β) computed from the point&apos;s coordinates (§10): shown, not editable</extracomment>
+        <extracomment>an edit of this station&apos;s table, as an undoable command row → (λ, β) computed from the point&apos;s coordinates (§10): shown, not editable</extracomment>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="65"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="68"/>
         <source>x (mm)</source>
         <translation>x (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
         <source>z (mm)</source>
         <translation>z (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="66"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="115"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="118"/>
         <source>Use this point in the solution</source>
         <translation>Использовать точку в решении</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="136"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="139"/>
         <source>outlier: |w| = %1 &gt; 3.29</source>
         <translation>грубая ошибка: |w| = %1 &gt; 3,29</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="268"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="271"/>
         <source>this cell is empty</source>
         <translation>ячейка пуста</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="164"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="167"/>
         <source>Computed from the point&apos;s coordinates E, N, H</source>
         <translation>Вычислено по координатам точки E, N, H</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="134"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="137"/>
         <source>A new point: intersected from x, z on both images</source>
         <translation>Новая точка: засекается по x, z на обоих снимках</translation>
     </message>
@@ -141,32 +141,32 @@
 <context>
     <name>FieldBookView</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="335"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="338"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="336"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="339"/>
         <source>Paste</source>
         <translation>Вставить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="338"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="341"/>
         <source>Insert row</source>
         <translation>Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="339"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="342"/>
         <source>Delete rows</source>
         <translation>Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="341"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="344"/>
         <source>Use</source>
         <translation>Использовать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="342"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="345"/>
         <source>Do not use</source>
         <translation>Не использовать</translation>
     </message>
@@ -174,124 +174,124 @@
 <context>
     <name>GsiImportDialog</name>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="291"/>
+        <location filename="../../app/gui/gsi_import.py" line="274"/>
         <source>For direction angles like the book&apos;s (base azimuth %1), enter %2.</source>
         <translation>Для дирекционных углов, как в журнале (азимут базиса %1), введите %2.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="212"/>
+        <location filename="../../app/gui/gsi_import.py" line="195"/>
         <source>Import directions from a Leica GSI file</source>
         <translation>Импорт направлений из файла Leica GSI</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="213"/>
+        <location filename="../../app/gui/gsi_import.py" line="196"/>
         <source>Browse…</source>
         <translation>Обзор…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="214"/>
+        <location filename="../../app/gui/gsi_import.py" line="197"/>
         <source>Left station (L)</source>
         <translation>Левая станция (L)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="215"/>
+        <location filename="../../app/gui/gsi_import.py" line="198"/>
         <source>Right station (R)</source>
         <translation>Правая станция (R)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="216"/>
+        <location filename="../../app/gui/gsi_import.py" line="199"/>
         <source>GSI file:</source>
         <translation>Файл GSI:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="216"/>
+        <location filename="../../app/gui/gsi_import.py" line="199"/>
         <source>Station:</source>
         <translation>Станция:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="216"/>
+        <location filename="../../app/gui/gsi_import.py" line="199"/>
         <source>Reference sight:</source>
         <translation>Начальное направление:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="217"/>
+        <location filename="../../app/gui/gsi_import.py" line="200"/>
         <source>Its direction angle:</source>
         <translation>Его дирекционный угол:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="220"/>
+        <location filename="../../app/gui/gsi_import.py" line="203"/>
         <source>empty: the base frame</source>
         <translation>пусто: система базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="221"/>
+        <location filename="../../app/gui/gsi_import.py" line="204"/>
         <source>Lines that were not read:</source>
         <translation>Непрочитанные строки:</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="246"/>
+        <location filename="../../app/gui/gsi_import.py" line="229"/>
         <source>Open a GSI file</source>
         <translation>Открыть файл GSI</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="247"/>
+        <location filename="../../app/gui/gsi_import.py" line="230"/>
         <source>Leica GSI (*.gsi *.GSI *.txt);;All files (*)</source>
         <translation>Leica GSI (*.gsi *.GSI *.txt);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="258"/>
+        <location filename="../../app/gui/gsi_import.py" line="241"/>
         <source>Cannot read the file: %1</source>
         <translation>Не удаётся прочитать файл: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="283"/>
+        <location filename="../../app/gui/gsi_import.py" line="266"/>
         <source>Not an angle</source>
         <translation>Это не угол</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="285"/>
+        <location filename="../../app/gui/gsi_import.py" line="268"/>
         <source>Base frame: λ counted from the normal to the base; the reference sight must be the other station.</source>
         <translation>Система базиса: λ отсчитываются от перпендикуляра к базису; начальным направлением должна быть другая станция.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="296"/>
+        <location filename="../../app/gui/gsi_import.py" line="279"/>
         <source>Direction angles: λ = Hz − Hz_ref + the reference&apos;s direction angle.</source>
         <translation>Дирекционные углы: λ = Hz − Hz_нач + дирекционный угол начального направления.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="307"/>
+        <location filename="../../app/gui/gsi_import.py" line="290"/>
         <source>Pick the reference sight: the file has no sighting of %1.</source>
         <translation>Выберите начальное направление: в файле нет наведения на %1.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="310"/>
+        <location filename="../../app/gui/gsi_import.py" line="293"/>
         <source>Nothing to import.</source>
         <translation>Импортировать нечего.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="314"/>
+        <location filename="../../app/gui/gsi_import.py" line="297"/>
         <source>%1 points: %2 new to the book, %3 differ from typed values.</source>
         <translation>Точек: %1; новых для журнала: %2; отличаются от введённых: %3.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="316"/>
-        <location filename="../../app/gui/gsi_import.py" line="325"/>
+        <location filename="../../app/gui/gsi_import.py" line="299"/>
+        <location filename="../../app/gui/gsi_import.py" line="308"/>
         <source>new</source>
         <translation>новая</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="317"/>
-        <location filename="../../app/gui/gsi_import.py" line="329"/>
+        <location filename="../../app/gui/gsi_import.py" line="300"/>
+        <location filename="../../app/gui/gsi_import.py" line="312"/>
         <source>differs</source>
         <translation>отличается</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="326"/>
+        <location filename="../../app/gui/gsi_import.py" line="309"/>
         <source>same</source>
         <translation>совпадает</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="328"/>
+        <location filename="../../app/gui/gsi_import.py" line="311"/>
         <source>to fill</source>
         <translation>заполнить</translation>
     </message>
@@ -558,37 +558,37 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="255"/>
+        <location filename="../../app/gui/main_window.py" line="254"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="256"/>
+        <location filename="../../app/gui/main_window.py" line="255"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="257"/>
+        <location filename="../../app/gui/main_window.py" line="256"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/table_gestures.py" line="66"/>
+        <location filename="../../app/gui/table_gestures.py" line="65"/>
         <source>paste into %1</source>
         <translation>вставка (%1)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/table_gestures.py" line="95"/>
+        <location filename="../../app/gui/table_gestures.py" line="94"/>
         <source>use of %1 point(s)</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/table_gestures.py" line="113"/>
+        <location filename="../../app/gui/table_gestures.py" line="112"/>
         <source>%1 row(s) deleted from %2</source>
         <translation>удалено строк: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="367"/>
+        <location filename="../../app/gui/main_window.py" line="366"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
@@ -613,7 +613,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Чтение %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="262"/>
+        <location filename="../../app/gui/main_window.py" line="261"/>
         <source>Object points</source>
         <translation>Точки объекта</translation>
     </message>
@@ -878,37 +878,37 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>PreviewModel</name>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="101"/>
+        <location filename="../../app/gui/gsi_import.py" line="84"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="101"/>
+        <location filename="../../app/gui/gsi_import.py" line="84"/>
         <source>Faces</source>
         <translation>Круги</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="101"/>
+        <location filename="../../app/gui/gsi_import.py" line="84"/>
         <source>Spread Hz (″)</source>
         <translation>Расхождение Hz (″)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="102"/>
+        <location filename="../../app/gui/gsi_import.py" line="85"/>
         <source>Spread V (″)</source>
         <translation>Расхождение V (″)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="102"/>
+        <location filename="../../app/gui/gsi_import.py" line="85"/>
         <source>In the book</source>
         <translation>В журнале</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="135"/>
+        <location filename="../../app/gui/gsi_import.py" line="118"/>
         <source>Seen in one face only: the collimation and index errors are not cancelled</source>
         <translation>Наблюдена при одном круге: коллимационная ошибка и место нуля не исключены</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="137"/>
+        <location filename="../../app/gui/gsi_import.py" line="120"/>
         <source>Face I − face II: Hz %1″, V index %2″</source>
         <translation>КЛ − КП: Hz %1″, место нуля V %2″</translation>
     </message>
@@ -916,152 +916,152 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ProjectPanel</name>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="105"/>
+        <location filename="../../app/gui/project_panel.py" line="116"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="105"/>
+        <location filename="../../app/gui/project_panel.py" line="116"/>
         <source>Operator</source>
         <translation>Исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="106"/>
+        <location filename="../../app/gui/project_panel.py" line="117"/>
         <source>Date</source>
         <translation>Дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="106"/>
+        <location filename="../../app/gui/project_panel.py" line="117"/>
         <source>Camera</source>
         <translation>Камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <location filename="../../app/gui/project_panel.py" line="118"/>
         <source>Focal length, left</source>
         <translation>Фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="107"/>
+        <location filename="../../app/gui/project_panel.py" line="118"/>
         <source>Focal length, right</source>
         <translation>Фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="108"/>
+        <location filename="../../app/gui/project_panel.py" line="119"/>
         <source>Plate format</source>
         <translation>Формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="108"/>
+        <location filename="../../app/gui/project_panel.py" line="119"/>
         <source>Angle unit</source>
         <translation>Единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="109"/>
+        <location filename="../../app/gui/project_panel.py" line="120"/>
         <source>Vertical angles</source>
         <translation>Вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="109"/>
+        <location filename="../../app/gui/project_panel.py" line="120"/>
         <source>Frame</source>
         <translation>Система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="110"/>
+        <location filename="../../app/gui/project_panel.py" line="121"/>
         <source>Base azimuth</source>
         <translation>Дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="110"/>
+        <location filename="../../app/gui/project_panel.py" line="121"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="111"/>
+        <location filename="../../app/gui/project_panel.py" line="122"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="112"/>
+        <location filename="../../app/gui/project_panel.py" line="123"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="113"/>
+        <location filename="../../app/gui/project_panel.py" line="124"/>
         <source>Weighting</source>
         <translation>Веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="115"/>
+        <location filename="../../app/gui/project_panel.py" line="126"/>
         <source> mm</source>
         <translation> мм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="116"/>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
         <source> µm</source>
         <translation> мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="120"/>
+        <location filename="../../app/gui/project_panel.py" line="131"/>
         <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
         <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="123"/>
+        <location filename="../../app/gui/project_panel.py" line="134"/>
         <source>DMS</source>
         <translation>° ′ ″</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="123"/>
+        <location filename="../../app/gui/project_panel.py" line="134"/>
         <source>degrees</source>
         <translation>градусы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="124"/>
+        <location filename="../../app/gui/project_panel.py" line="135"/>
         <source>gon</source>
         <translation>гоны</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="125"/>
+        <location filename="../../app/gui/project_panel.py" line="136"/>
         <source>elevation β</source>
         <translation>угол наклона β</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="126"/>
+        <location filename="../../app/gui/project_panel.py" line="137"/>
         <source>zenith distance Z</source>
         <translation>зенитное расстояние Z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <location filename="../../app/gui/project_panel.py" line="138"/>
         <source>azimuth</source>
         <translation>дирекционные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <location filename="../../app/gui/project_panel.py" line="138"/>
         <source>base</source>
         <translation>от базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="128"/>
+        <location filename="../../app/gui/project_panel.py" line="139"/>
         <source>general (α, ω, κ)</source>
         <translation>общий случай (α, ω, κ)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="129"/>
+        <location filename="../../app/gui/project_panel.py" line="140"/>
         <source>convergent (α)</source>
         <translation>конвергентный (α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="130"/>
+        <location filename="../../app/gui/project_panel.py" line="141"/>
         <source>uniformly deviated (one α)</source>
         <translation>равномерно отклонённый (один α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="140"/>
+        <location filename="../../app/gui/project_panel.py" line="151"/>
         <source>propagate direction σ</source>
         <translation>учитывать σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="196"/>
+        <location filename="../../app/gui/project_panel.py" line="207"/>
         <source>%1 is not a plate format: write its size in cm, like 18x24</source>
         <translation>%1 — не формат пластинки: укажите размер в см, например 18x24</translation>
     </message>
@@ -1069,17 +1069,17 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ResultsTable</name>
     <message>
-        <location filename="../../app/gui/results_view.py" line="148"/>
+        <location filename="../../app/gui/results_view.py" line="155"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="155"/>
+        <location filename="../../app/gui/results_view.py" line="162"/>
         <source>Use</source>
         <translation>Использовать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="156"/>
+        <location filename="../../app/gui/results_view.py" line="163"/>
         <source>Do not use</source>
         <translation>Не использовать</translation>
     </message>
@@ -1087,99 +1087,99 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ResultsView</name>
     <message>
-        <location filename="../../app/gui/results_view.py" line="244"/>
+        <location filename="../../app/gui/results_view.py" line="251"/>
         <source>µm</source>
         <translation>мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="245"/>
+        <location filename="../../app/gui/results_view.py" line="252"/>
         <source>Image</source>
         <translation>Снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="245"/>
-        <location filename="../../app/gui/results_view.py" line="248"/>
+        <location filename="../../app/gui/results_view.py" line="252"/>
+        <location filename="../../app/gui/results_view.py" line="255"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="246"/>
-        <location filename="../../app/gui/results_view.py" line="248"/>
+        <location filename="../../app/gui/results_view.py" line="253"/>
+        <location filename="../../app/gui/results_view.py" line="255"/>
         <source>Used</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="246"/>
+        <location filename="../../app/gui/results_view.py" line="253"/>
         <source>Outlier</source>
         <translation>Грубая ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="292"/>
+        <location filename="../../app/gui/results_view.py" line="299"/>
         <source>Rows skipped (invalid cells): %1</source>
         <translation>Пропущены строки (ошибочные ячейки): %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="298"/>
+        <location filename="../../app/gui/results_view.py" line="305"/>
         <source>Left image</source>
         <translation>Левый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="298"/>
+        <location filename="../../app/gui/results_view.py" line="305"/>
         <source>Right image</source>
         <translation>Правый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="300"/>
+        <location filename="../../app/gui/results_view.py" line="307"/>
         <source>no points</source>
         <translation>нет точек</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="309"/>
+        <location filename="../../app/gui/results_view.py" line="316"/>
         <source>fixed</source>
         <translation>фиксирован</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="315"/>
+        <location filename="../../app/gui/results_view.py" line="322"/>
         <source>no redundancy</source>
         <translation>нет избыточных измерений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="317"/>
+        <location filename="../../app/gui/results_view.py" line="324"/>
         <source>accepted</source>
         <translation>принята</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="317"/>
+        <location filename="../../app/gui/results_view.py" line="324"/>
         <source>σ0 too small</source>
         <translation>σ0 слишком мала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="318"/>
+        <location filename="../../app/gui/results_view.py" line="325"/>
         <source>σ0 too large</source>
         <translation>σ0 слишком велика</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="322"/>
+        <location filename="../../app/gui/results_view.py" line="329"/>
         <source>converged, %1 iterations</source>
         <translation>сошлось, итераций: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="323"/>
+        <location filename="../../app/gui/results_view.py" line="330"/>
         <source>dof</source>
         <translation>число избыточных</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="323"/>
+        <location filename="../../app/gui/results_view.py" line="330"/>
         <source>global χ² test</source>
         <translation>глобальный тест χ²</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="323"/>
+        <location filename="../../app/gui/results_view.py" line="330"/>
         <source>Outliers</source>
         <translation>Грубые ошибки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="324"/>
+        <location filename="../../app/gui/results_view.py" line="331"/>
         <source>α from the base normal</source>
         <translation>α от нормали к базису</translation>
     </message>
@@ -1371,107 +1371,32 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>gsi_import</name>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="56"/>
-        <source>“%2” is not a %3 word (word index, 4 information characters, sign, data)</source>
-        <translation>«%2» — не слово %3 (индекс слова, 4 знака информации, знак, данные)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="58"/>
-        <source>“%2”: the word index is twice in one block</source>
-        <translation>«%2»: индекс слова дважды в одном блоке</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="59"/>
-        <source>the block has no point number (WI 11)</source>
-        <translation>в блоке нет номера точки (WI 11)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="60"/>
-        <source>the block has no horizontal circle reading Hz (WI 21)</source>
-        <translation>в блоке нет отсчёта по горизонтальному кругу Hz (WI 21)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="61"/>
-        <source>the block has no vertical circle reading V (WI 22)</source>
-        <translation>в блоке нет отсчёта по вертикальному кругу V (WI 22)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="62"/>
-        <source>“%2”: unknown angle unit digit (2 gon, 3 degrees, 4 DMS, 5 mil)</source>
-        <translation>«%2»: неизвестный код единиц угла (2 — гоны, 3 — градусы, 4 — градусы, минуты, секунды, 5 — тысячные)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="64"/>
-        <source>“%2”: another angle unit than line %4 (one unit per file)</source>
-        <translation>«%2»: единицы углов не те, что в строке %4 (в файле должны быть одни единицы)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="66"/>
-        <source>GSI-8 and GSI-16 blocks mixed in one file</source>
-        <translation>в одном файле смешаны блоки GSI-8 и GSI-16</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="67"/>
-        <source>“%2” is not an angle</source>
-        <translation>«%2» — не угол</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="68"/>
-        <source>“%2” is not a circle reading of 0…360° (zenith angles are needed)</source>
-        <translation>«%2» — не отсчёт по кругу 0…360° (нужны зенитные расстояния)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="70"/>
-        <source>“%2”: V points to the zenith or the nadir</source>
-        <translation>«%2»: V направлен в зенит или надир</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="71"/>
-        <source>the file is empty (no GSI blocks)</source>
-        <translation>файл пуст (нет блоков GSI)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="72"/>
-        <source>the file has no sightings (blocks with WI 21 and 22)</source>
-        <translation>в файле нет наведений (блоков с WI 21 и 22)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="74"/>
-        <source>no sighting of the reference point %5</source>
-        <translation>нет наведения на начальную точку %5</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="81"/>
-        <source>line %1: </source>
-        <translation>строка %1: </translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="337"/>
+        <location filename="../../app/gui/gsi_import.py" line="320"/>
         <source>Typed values differ</source>
         <translation>Введённые значения отличаются</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="341"/>
+        <location filename="../../app/gui/gsi_import.py" line="324"/>
         <source>%1 typed value(s) differ from the file:</source>
         <translation>Введённых значений, отличающихся от файла: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="344"/>
+        <location filename="../../app/gui/gsi_import.py" line="327"/>
         <source>Overwrite</source>
         <translation>Заменить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="346"/>
+        <location filename="../../app/gui/gsi_import.py" line="329"/>
         <source>Keep typed</source>
         <translation>Оставить введённые</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="364"/>
+        <location filename="../../app/gui/gsi_import.py" line="347"/>
         <source>The book already holds these directions.</source>
         <translation>Эти направления уже есть в журнале.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="366"/>
+        <location filename="../../app/gui/gsi_import.py" line="349"/>
         <source>import directions</source>
         <translation>импорт направлений</translation>
     </message>

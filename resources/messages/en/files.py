@@ -137,6 +137,24 @@ MESSAGES: dict[str, str] = {
 
     # --- end of section B ---
 
+    # --- the GSI import dialog (app/gui/gsi_import.py): the file's problems in its words ---
+    "gsi.dialog.bad_word": ("“{word}” is not a {format} word (word index, 4 information characters,"
+        " sign, data)"),
+    "gsi.dialog.twice": "“{word}”: the word index is twice in one block",
+    "gsi.dialog.no_point": "the block has no point number (WI 11)",
+    "gsi.dialog.no_hz": "the block has no horizontal circle reading Hz (WI 21)",
+    "gsi.dialog.no_v": "the block has no vertical circle reading V (WI 22)",
+    "gsi.dialog.unit": "“{word}”: unknown angle unit digit (2 gon, 3 degrees, 4 DMS, 5 mil)",
+    "gsi.dialog.mixed_units": "“{word}”: another angle unit than line {first} (one unit per file)",
+    "gsi.dialog.mixed_format": "GSI-8 and GSI-16 blocks mixed in one file",
+    "gsi.dialog.bad_angle": "“{word}” is not an angle",
+    "gsi.dialog.range": "“{word}” is not a circle reading of 0…360° (zenith angles are needed)",
+    "gsi.dialog.vertical": "“{word}”: V points to the zenith or the nadir",
+    "gsi.dialog.empty": "the file is empty (no GSI blocks)",
+    "gsi.dialog.no_sightings": "the file has no sightings (blocks with WI 21 and 22)",
+    "gsi.dialog.no_ref": "no sighting of the reference point {ref}",
+    "gsi.dialog.line": "line {line}: {text}",
+
     # --- scans (app/scan) ---
     "scan.missing": "{path}: the scan is not there",
     "scan.not_image": "{path}: not an image this program reads (TIFF, JPEG or PNG)",

@@ -139,6 +139,26 @@ MESSAGES: dict[str, str] = {
 
     # --- end of section B ---
 
+    # --- the GSI import dialog (app/gui/gsi_import.py): the file's problems in its words ---
+    "gsi.dialog.bad_word": ("«{word}» — не слово {format} (индекс слова, 4 знака информации, знак, "
+        "данные)"),
+    "gsi.dialog.twice": "«{word}»: индекс слова дважды в одном блоке",
+    "gsi.dialog.no_point": "в блоке нет номера точки (WI 11)",
+    "gsi.dialog.no_hz": "в блоке нет отсчёта по горизонтальному кругу Hz (WI 21)",
+    "gsi.dialog.no_v": "в блоке нет отсчёта по вертикальному кругу V (WI 22)",
+    "gsi.dialog.unit": ("«{word}»: неизвестный код единиц угла (2 — гоны, 3 — градусы, 4 — "
+        "градусы, минуты, секунды, 5 — тысячные)"),
+    "gsi.dialog.mixed_units": ("«{word}»: единицы углов не те, что в строке {first} (в файле "
+        "должны быть одни единицы)"),
+    "gsi.dialog.mixed_format": "в одном файле смешаны блоки GSI-8 и GSI-16",
+    "gsi.dialog.bad_angle": "«{word}» — не угол",
+    "gsi.dialog.range": "«{word}» — не отсчёт по кругу 0…360° (нужны зенитные расстояния)",
+    "gsi.dialog.vertical": "«{word}»: V направлен в зенит или надир",
+    "gsi.dialog.empty": "файл пуст (нет блоков GSI)",
+    "gsi.dialog.no_sightings": "в файле нет наведений (блоков с WI 21 и 22)",
+    "gsi.dialog.no_ref": "нет наведения на начальную точку {ref}",
+    "gsi.dialog.line": "строка {line}: {text}",
+
     # --- scans (app/scan) ---
     "scan.missing": "{path}: скана нет на месте",
     "scan.not_image": "{path}: это не изображение, которое читает программа (TIFF, JPEG или PNG)",
