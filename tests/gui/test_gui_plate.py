@@ -32,8 +32,7 @@ def scan(tmp_path):
     return path
 
 
-@pytest.fixture
-def panel(qtbot, tmp_path, scan):
+def _open_panel(qtbot, tmp_path, scan) -> PlatePanel:
     p = PlatePanel("L", cache_root=tmp_path / "cache")
     qtbot.addWidget(p)
     p.resize(900, 700)
@@ -44,6 +43,11 @@ def panel(qtbot, tmp_path, scan):
         pass
     QApplication.processEvents()
     return p
+
+
+@pytest.fixture
+def panel(qtbot, tmp_path, scan):
+    return _open_panel(qtbot, tmp_path, scan)
 
 
 def _wheel(view, pos: QPoint, notches: float) -> None:
@@ -309,14 +313,7 @@ def test_a_scan_truncated_while_shown_is_let_go_with_a_message(qtbot, tmp_path):
     a = np.full((H, W), 60, np.uint8)
     path = tmp_path / "raw.tif"
     tifffile.imwrite(path, a)  # uncompressed: shown straight from the mapped file
-    p = PlatePanel("L", cache_root=tmp_path / "cache")
-    qtbot.addWidget(p)
-    p.resize(900, 700)
-    p.show()
-    qtbot.waitExposed(p)
-    p.open(str(path))
-    with qtbot.waitSignal(p.loaded, timeout=20000):
-        pass
+    p = _open_panel(qtbot, tmp_path, path)
     p.view.centre_on(600, 450, scale=2.0)  # level 0: the file's own pages
     p.view.viewport().repaint()
     assert p.message.isHidden()
