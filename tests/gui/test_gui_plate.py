@@ -319,8 +319,8 @@ def test_a_scan_truncated_while_shown_is_let_go_with_a_message(qtbot, tmp_path):
     assert p.message.isHidden()
     with open(path, "r+b") as f:
         f.truncate(4096)
+    p.view._tiles.clear()  # tiles drawn before are kept as copies: make it read the file again
     with qtbot.waitSignal(p.view.source_lost, timeout=5000):
-        p.view.centre_on(100, 100)  # tiles not drawn yet (those drawn are kept as copies)
         p.view.viewport().repaint()
     assert p.view.pyramid is None
     qtbot.waitUntil(lambda: p.message.isVisible())
