@@ -17,7 +17,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from app.plots import COLOR_SELECTED, LABEL_ALL, TITLE_Y, _axes, _message, _nice
-from core.messages import text
+from core.messages import render, text
 from core.vocab import STATIONS
 
 COLOR_CONTROL = "#2a8a3a"
@@ -70,7 +70,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
         ax.annotate(s, (st[s][0], st[s][1]), xytext=(4, -10), textcoords="offset points",
                     fontsize=9, color=COLOR_BASE, fontweight="bold")
     if not ok.any():
-        ax.text(0.5, 0.9, result.message or text("plan.nothing", lang), ha="center",
+        ax.text(0.5, 0.9, render(result.message, lang) or text("plan.nothing", lang), ha="center",
                 transform=ax.transAxes, color=COLOR_NEW, fontsize=9)
     a, b = pts["ellipse_a"].to_numpy(float), pts["ellipse_b"].to_numpy(float)
     az = pts["ellipse_azimuth_deg"].to_numpy(float)

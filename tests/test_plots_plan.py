@@ -90,3 +90,19 @@ def test_plan_redraw_reuses_the_axes_and_a_click_names_the_point(solution):
     fig.canvas.callbacks.process("button_press_event",
                                  MouseEvent("button_press_event", fig.canvas, x, y, 1))
     assert "C3" in picked
+
+
+def test_the_plan_of_a_book_with_an_unoriented_image_says_so_in_the_language():
+    from dataclasses import replace
+
+    from core.objects import object_points
+
+    fb, _ = objects_pair(1)
+    sol = solve_fieldbook(fb)
+    sol.images.pop("R")  # as if R had not converged
+    unoriented = replace(sol, objects=object_points(fb, sol))
+    for lang, words in (("en", "image R is not oriented"), ("ru", "снимок R не ориентирован")):
+        fig = _figure()
+        plots_plan.draw_plan(fig, unoriented, lang=lang)
+        texts = [t.get_text() for ax in fig.axes for t in ax.texts]
+        assert any(words in t for t in texts), (lang, texts)

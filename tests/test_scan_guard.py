@@ -32,6 +32,30 @@ CHILD = textwrap.dedent("""
     except ScanError as exc:
         print(exc.kind)
     print(p.tile(2, 0, 0).shape)  # the cached levels are ours and stay readable
+    # truncated while its pyramid is first built (the build reads level 0 band by band)
+    path2 = path + ".2.tif"
+    tifffile.imwrite(path2, a)
+    real = pyr.downsample
+    def truncating(fine, *args, **kw):
+        if type(fine).__name__ == "GuardedSource":
+            os.truncate(path2, 4096)  # another program saves over the scan meanwhile
+        return real(fine, *args, **kw)
+    pyr.downsample = truncating
+    try:
+        pyr.build(path2, cache)
+    except ScanError as exc:
+        print(exc.kind)
+    pyr.downsample = real
+    # and its quick preview, read straight from the mapped file
+    from app.scan.reader import open_scan
+    path3 = path + ".3.tif"
+    tifffile.imwrite(path3, a)
+    source = open_scan(path3)
+    os.truncate(path3, 4096)
+    try:
+        source.preview()
+    except ScanError as exc:
+        print(exc.kind)
 """)
 
 
@@ -40,4 +64,5 @@ def test_a_truncated_mapped_scan_raises_instead_of_crashing(tmp_path):
                           str(tmp_path / "cache")], cwd=ROOT, capture_output=True, text=True,
                          timeout=120)
     assert out.returncode == 0, (out.returncode, out.stderr[-2000:])  # -7 would be SIGBUS
-    assert out.stdout.split("\n")[:3] == ["changed", "changed", "(225, 256)"]
+    assert out.stdout.split("\n")[:5] == ["changed", "changed", "(225, 256)", "changed",
+                                           "truncated"]

@@ -187,9 +187,8 @@ class ResultsTable(QTableView):
 
 
 def problem_text(problem, lang: str) -> str:
-    """A problem as ``str(problem)`` says it, its message in ``lang`` (where it is stays as the
-    core writes it: station, row, point, column)."""
-    return str(problem).removesuffix(str.__str__(problem.message)) + render(problem.message, lang)
+    """A problem, where it is and what, in ``lang`` (``Problem.render``; str() is English)."""
+    return problem.render(lang)
 
 
 def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:

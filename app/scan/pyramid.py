@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .reader import Cancelled, ScanError, ScanInfo, ScanSource, open_scan
+from .reader import Cancelled, GuardedSource, ScanError, ScanInfo, ScanSource, open_scan
 
 TILE = 256
 VERSION = 1
@@ -39,42 +39,6 @@ def cache_key(path) -> str:
     st = p.stat()
     text = f"{VERSION}|{p}|{st.st_size}|{st.st_mtime_ns}"
     return hashlib.sha1(text.encode("utf-8")).hexdigest()[:24]
-
-
-class GuardedSource:
-    """Level 0 when it is the scan itself, memory-mapped in place: every read first checks that
-    the file is still the one mapped. Reading a page of a mapped file that another program has
-    truncated (a scanner or an editor saving over the scan) kills the process with SIGBUS, which
-    Python cannot catch; a changed size, mtime or inode raises ``ScanError("changed")`` instead.
-    (A rewrite between the check and the read is not caught; one ``stat`` per tile is cheap.)"""
-
-    def __init__(self, array: np.ndarray, path: str):
-        self._a, self.path = array, path
-        self._stamp = _stamp(path)
-        self.shape, self.dtype, self.ndim = array.shape, array.dtype, array.ndim
-
-    def intact(self) -> bool:
-        try:
-            return _stamp(self.path) == self._stamp
-        except OSError:
-            return False
-
-    def _check(self) -> None:
-        if not self.intact():
-            raise ScanError("changed", self.path)
-
-    def __getitem__(self, key) -> np.ndarray:
-        self._check()
-        return np.array(self._a[key])  # a copy: the view must not outlive the check
-
-    def __array__(self, dtype=None, copy=None) -> np.ndarray:
-        self._check()
-        return np.asarray(self._a, dtype=dtype)
-
-
-def _stamp(path: str) -> tuple[int, int, int]:
-    st = os.stat(path)
-    return st.st_ino, st.st_size, st.st_mtime_ns
 
 
 class Pyramid:
@@ -152,7 +116,8 @@ def _half_band(band: np.ndarray) -> np.ndarray:
     return out
 
 
-def downsample(fine: np.ndarray, out: np.ndarray, cancelled=None, progress=None) -> None:
+def downsample(fine: np.ndarray | GuardedSource, out: np.ndarray, cancelled=None,
+               progress=None) -> None:
     """``out`` = 2×2 means of ``fine`` (rounded), in bands of BAND rows, on two threads (numpy
     lets go of the GIL in its loops)."""
     h = fine.shape[0]
@@ -177,12 +142,12 @@ def _level_shapes(info: ScanInfo) -> list[tuple[int, ...]]:
     return shapes
 
 
-def _histogram(level: np.ndarray, dtype) -> np.ndarray:
+def _histogram(level: np.ndarray | GuardedSource, dtype) -> np.ndarray:
     bins = 65536 if dtype == np.uint16 else 256
     return np.bincount(np.asarray(level).ravel(), minlength=bins)[:bins].astype(np.int64)
 
 
-def _hist_level(levels: list[np.ndarray]) -> np.ndarray:
+def _hist_level(levels: list[np.ndarray | GuardedSource]) -> np.ndarray | GuardedSource:
     """The finest level of at most ~4 Mpx: enough samples, cheap to count."""
     for a in levels:
         if a.shape[0] * a.shape[1] <= 4_000_000:
@@ -251,8 +216,9 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
     report = progress or (lambda _f: None)
     try:
         out = level0 = None
+        levels: list[np.ndarray | GuardedSource]
         if source.memmappable:
-            levels = [source.memmap()]
+            levels = [source.memmap()]  # guarded: a truncation while building is caught
         else:
             level0 = np.lib.format.open_memmap(part / "level0.npy", "w+", info.dtype,
                                                shapes[0])

@@ -95,7 +95,7 @@ class ScanSource:
     def memmappable(self) -> bool:
         return False
 
-    def memmap(self) -> np.ndarray:
+    def memmap(self) -> GuardedSource:
         raise NotImplementedError
 
     def decode_into(self, out: np.ndarray, progress: Progress | None = None,
@@ -110,6 +110,42 @@ def _normalize(a: np.ndarray, channels: int) -> np.ndarray:
     if a.ndim == 3 and a.shape[2] > 3:
         return a[..., :3]
     return a
+
+
+class GuardedSource:
+    """Level 0 when it is the scan itself, memory-mapped in place: every read first checks that
+    the file is still the one mapped. Reading a page of a mapped file that another program has
+    truncated (a scanner or an editor saving over the scan) kills the process with SIGBUS, which
+    Python cannot catch; a changed size, mtime or inode raises ``ScanError("changed")`` instead.
+    (A rewrite between the check and the read is not caught; one ``stat`` per tile is cheap.)"""
+
+    def __init__(self, array: np.ndarray, path: str):
+        self._a, self.path = array, path
+        self._stamp = _stamp(path)
+        self.shape, self.dtype, self.ndim = array.shape, array.dtype, array.ndim
+
+    def intact(self) -> bool:
+        try:
+            return _stamp(self.path) == self._stamp
+        except OSError:
+            return False
+
+    def _check(self) -> None:
+        if not self.intact():
+            raise ScanError("changed", self.path)
+
+    def __getitem__(self, key) -> np.ndarray:
+        self._check()
+        return np.array(self._a[key])  # a copy: the view must not outlive the check
+
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        self._check()
+        return np.array(self._a, dtype=dtype)  # a copy too, read while the check holds
+
+
+def _stamp(path: str) -> tuple[int, int, int]:
+    st = os.stat(path)
+    return st.st_ino, st.st_size, st.st_mtime_ns
 
 
 class TiffSource(ScanSource):
@@ -162,10 +198,14 @@ class TiffSource(ScanSource):
     def memmappable(self) -> bool:
         return self._memmappable
 
-    def memmap(self) -> np.ndarray:
+    def memmap(self) -> GuardedSource:
         import tifffile
 
-        return _normalize(tifffile.memmap(self.path, page=0, mode="r"), self.info.channels)
+        try:
+            a = tifffile.memmap(self.path, page=0, mode="r")
+        except (OSError, ValueError):  # shorter than its header says: cut since it was opened
+            raise ScanError("truncated", self.path) from None
+        return GuardedSource(_normalize(a, self.info.channels), str(self.path))
 
     def _fix(self, a: np.ndarray) -> np.ndarray:
         a = _normalize(a, self.info.channels)

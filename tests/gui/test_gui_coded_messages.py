@@ -28,3 +28,15 @@ def test_a_direction_angle_out_of_range_is_refused_in_russian(window):
     window.set_language("en")
     panel._line_done("settings.base_azimuth", "800")
     assert edit.toolTip() == "'800' is not a direction angle of 0 … 360°"
+
+
+def test_where_a_problem_is_is_said_in_the_language_too():
+    """The results' and the objects' notes took str(problem), English, for the where part."""
+    from app.gui.results_view import problem_text
+    from core.errors import Problem
+    from core.messages import msg
+
+    p = Problem("L", -1, "", "focal_L", "", msg("book.focal_positive"))
+    assert problem_text(p, "en") == str(p)
+    ru = problem_text(p, "ru")
+    assert ru.startswith("станция L") and "station" not in ru

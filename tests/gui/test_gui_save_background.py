@@ -122,6 +122,33 @@ def test_cancelling_the_save_writes_nothing(window, tmp_path, monkeypatch):
     assert window.document.modified
 
 
+def test_cancel_while_the_file_is_written_reports_the_save_that_happened(window, tmp_path,
+                                                                        monkeypatch):
+    """Cancel pressed after the write began: the write completes, so the book is saved and
+    the window says so (it said "not saved" over a file that held the edit)."""
+    writing, gate = threading.Event(), threading.Event()
+    real = core.atomic.write_text
+
+    def slow_write(path, text, *a, **kw):
+        writing.set()
+        gate.wait(5)
+        return real(path, text, *a, **kw)
+
+    monkeypatch.setattr(core.atomic, "write_text", slow_write)
+    path = tmp_path / "new.phototheo"
+    _edit(window, "written")
+
+    def cancel_while_writing():
+        assert writing.wait(5)
+        threading.Timer(0.3, gate.set).start()  # the write ends while the GUI thread waits
+        window.progress_dialog.findChild(QPushButton).click()
+
+    QTimer.singleShot(200, cancel_while_writing)
+    assert window.files.save_as(str(path))
+    assert "written" in path.read_text(encoding="utf-8")
+    assert not window.document.modified and window.document.path == str(path)
+
+
 def test_closing_while_a_save_runs_waits_for_it(window, tmp_path, monkeypatch, qtbot):
     gate, seen = threading.Event(), []
     _gated_serialiser(monkeypatch, gate, seen)
