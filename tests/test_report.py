@@ -225,3 +225,18 @@ def test_pdf_from_a_headless_process_without_qt_platform(tmp_path):
     assert run.returncode == 0, run.stderr
     assert "qt.svg" not in run.stderr  # the plots parse cleanly
     assert len(_pdf_pages(out)) >= 3
+
+
+def test_the_report_refusals_are_coded_and_read_in_russian(tmp_path):
+    from app.report import export
+    from core.errors import PhotoTheoError
+    from core.fieldbook import FieldBook
+    from core.messages import message_of, render
+
+    with pytest.raises(PhotoTheoError) as info:
+        export(tmp_path / "r.docx", FieldBook(), None)
+    m = message_of(info.value)
+    assert m.code == "report.error.format"
+    assert str(m) == (f"{tmp_path / 'r.docx'}: unknown report format '.docx'; "
+                      "use .pdf, .html or .xlsx")
+    assert "неизвестный формат" in render(m, "ru")

@@ -70,7 +70,7 @@ class ScanLoader(QThread):
         except ScanError as exc:
             self.failed.emit(exc)
         except MemoryError:
-            self.failed.emit("not enough memory to open the scan")
+            self.failed.emit(ScanError("memory", self.path))
         except OSError as exc:  # the cache folder: full disk, no permission
             self.failed.emit(f"{self.path}: {exc.strerror or exc}")
 

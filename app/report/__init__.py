@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING
 
 from core.atomic import describe
 from core.errors import PhotoTheoError
+from core.messages import msg
 
 if TYPE_CHECKING:
     from PySide6.QtGui import QGuiApplication
@@ -45,8 +46,8 @@ def export(path: str | os.PathLike, fieldbook, solution, lang: str = "en") -> No
     suffix = Path(os.fspath(path)).suffix.lower()
     fmt = FORMATS.get(suffix)
     if fmt is None:
-        raise PhotoTheoError(f"{os.fspath(path)}: unknown report format {suffix or '(none)'!r}; "
-                             "use .pdf, .html or .xlsx")
+        raise PhotoTheoError(msg("report.error.format", path=os.fspath(path),
+                                 suffix=suffix or "(none)"))
     from . import content
 
     rep = content.build(fieldbook, solution, lang, figures=fmt != "xlsx")
@@ -65,5 +66,5 @@ def export(path: str | os.PathLike, fieldbook, solution, lang: str = "en") -> No
 
             xlsx.write(path, rep)
     except OSError as exc:  # while making it (e.g. a library's temporary file): nothing written
-        raise PhotoTheoError(f"{os.fspath(path)}: cannot write the report ({describe(exc)}); "
-                             "the previous file is intact") from None
+        raise PhotoTheoError(msg("report.error.write", path=os.fspath(path),
+                                 reason=describe(exc))) from None

@@ -30,7 +30,7 @@ from PySide6.QtSvg import QSvgRenderer
 import core
 from core import atomic
 from core.errors import PhotoTheoError
-from core.messages import text
+from core.messages import message_of, msg, text
 
 from .content import Figure, Heading, KeyValues, Para, Report, Table
 from .html import cell_text
@@ -236,7 +236,7 @@ def render(rep: Report) -> bytes:
     data = bytes(buffer.data().data())
     buffer.close()
     if not ended or not data.startswith(b"%PDF") or b"%%EOF" not in data[-64:]:
-        raise PhotoTheoError("the PDF could not be made (Qt's PDF writer failed)")
+        raise PhotoTheoError(msg("report.error.pdf_failed"))
     return data
 
 
@@ -244,5 +244,6 @@ def write(path, rep: Report) -> None:
     try:
         data = render(rep)  # a failure here leaves the file system untouched
     except PhotoTheoError as exc:
-        raise PhotoTheoError(f"{os.fspath(path)}: cannot write the PDF: {exc}") from None
+        raise PhotoTheoError(msg("report.error.pdf", path=os.fspath(path),
+                                 reason=message_of(exc))) from None
     atomic.write_bytes(path, data)

@@ -156,6 +156,7 @@ MESSAGES: dict[str, str] = {
     "gsi.dialog.line": "line {line}: {text}",
 
     # --- scans (app/scan) ---
+    "scan.memory": "{path}: not enough memory to open the scan",
     "scan.missing": "{path}: the scan is not there",
     "scan.not_image": "{path}: not an image this program reads (TIFF, JPEG or PNG)",
     "scan.truncated": "{path}: the file is truncated or damaged",

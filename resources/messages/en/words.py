@@ -43,6 +43,13 @@ MESSAGES: dict[str, str] = {
 
     # --- end of plots ---
 
+    # --- the report's refusals (app/report/__init__.py, pdf.py) ---
+    "report.error.format": "{path}: unknown report format {suffix!r}; use .pdf, .html or .xlsx",
+    "report.error.write": "{path}: cannot write the report ({reason}); the previous file is "
+                          "intact",
+    "report.error.pdf": "{path}: cannot write the PDF: {reason}",
+    "report.error.pdf_failed": "the PDF could not be made (Qt's PDF writer failed)",
+
     # --- report (app/report/*) ---
     "report.title": "Orientation report",
     "report.project": "Project",

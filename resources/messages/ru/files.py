@@ -160,6 +160,7 @@ MESSAGES: dict[str, str] = {
     "gsi.dialog.line": "строка {line}: {text}",
 
     # --- scans (app/scan) ---
+    "scan.memory": "{path}: не хватает памяти, чтобы открыть скан",
     "scan.missing": "{path}: скана нет на месте",
     "scan.not_image": "{path}: это не изображение, которое читает программа (TIFF, JPEG или PNG)",
     "scan.truncated": "{path}: файл обрезан или повреждён",

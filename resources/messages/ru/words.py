@@ -43,6 +43,13 @@ MESSAGES: dict[str, str] = {
 
     # --- end of plots ---
 
+    # --- the report's refusals (app/report/__init__.py, pdf.py) ---
+    "report.error.format": "{path}: неизвестный формат отчёта {suffix!r}; используйте .pdf, "
+                           ".html или .xlsx",
+    "report.error.write": "{path}: отчёт не записан ({reason}); прежний файл не тронут",
+    "report.error.pdf": "{path}: PDF не записан: {reason}",
+    "report.error.pdf_failed": "PDF не удалось создать (ошибка модуля PDF в Qt)",
+
     # --- report (app/report/*) ---
     "report.title": "Отчёт об ориентировании снимков",
     "report.project": "Объект",
