@@ -38,6 +38,9 @@ from .spinbox import NumberBox
 _W = TypeVar("_W", bound=QWidget)
 
 
+FIELD_MIN_WIDTH = 110  # px
+
+
 class ProjectPanel(QWidget):
     """Every widget edits one project key ('settings.model', 'focal.L', 'meta.name', ...).
 
@@ -96,11 +99,15 @@ class ProjectPanel(QWidget):
 
     def _line(self, key):
         edit = QLineEdit()
+        # a field never narrower than this: a long label (Russian) goes above it instead of
+        # squeezing it to a few letters (WrapLongRows wraps a row that cannot fit both)
+        edit.setMinimumWidth(FIELD_MIN_WIDTH)
         edit.editingFinished.connect(lambda k=key, e=edit: self._line_done(k, e.text()))
         self._add(key, edit)
 
     def _combo(self, key, values, editable=False):
         box = QComboBox()
+        box.setMinimumWidth(FIELD_MIN_WIDTH)
         box.setEditable(editable)
         for v in values:
             box.addItem(v, v)

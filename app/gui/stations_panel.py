@@ -11,6 +11,8 @@ from PySide6.QtWidgets import QCheckBox, QFormLayout, QGroupBox, QLineEdit
 
 from app.model import project_value
 
+from .project_panel import FIELD_MIN_WIDTH
+
 FIELDS = ("station_L", "station_R", "base_length", "base_dh", "refraction_k")
 
 
@@ -27,6 +29,9 @@ class StationsPanel(QGroupBox):
         self.edits: dict[str, QLineEdit] = {}
         for key in FIELDS:
             edit = QLineEdit()
+            # a long label wraps rather than squeeze it; E N H needs room for three numbers
+            edit.setMinimumWidth(2 * FIELD_MIN_WIDTH if key.startswith("station_")
+                                 else FIELD_MIN_WIDTH)
             edit.editingFinished.connect(lambda k=key, e=edit: self._done(k, e.text()))
             self.edits[key] = edit
             self.form.addRow(key, edit)

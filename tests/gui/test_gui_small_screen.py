@@ -34,3 +34,24 @@ def test_usable_at_1024_by_700(window, lang):
         use = 5
         right = view.columnViewportPosition(use) + view.columnWidth(use)
         assert view.columnViewportPosition(use) >= 0 and right <= view.viewport().width()
+
+
+@pytest.mark.parametrize("lang", ["en", "ru"])
+def test_the_project_fields_are_never_squeezed_by_long_labels(window, lang):
+    """In Russian the long labels took the panel's width and left fields a few letters wide
+    ("anov" for I. I. Ivanov); a row that cannot fit both now puts its label above."""
+    from PySide6.QtWidgets import QComboBox, QLineEdit
+
+    from app.gui.project_panel import FIELD_MIN_WIDTH
+
+    window.set_language(lang)
+    window.resize(1440, 900)
+    window.show()
+    QApplication.processEvents()
+    fields = [w for w in (*window.project_panel.widgets.values(),
+                          *window.stations_panel.edits.values())
+              if isinstance(w, (QLineEdit, QComboBox))]
+    assert len(fields) >= 12
+    narrow = [(w.objectName() or type(w).__name__, w.width()) for w in fields
+              if w.width() < FIELD_MIN_WIDTH]
+    assert narrow == []
