@@ -30,7 +30,7 @@ class StationsPanel(QGroupBox):
         for key in FIELDS:
             edit = QLineEdit()
             # a long label wraps rather than squeeze it; E N H needs room for three numbers
-            edit.setMinimumWidth(2 * FIELD_MIN_WIDTH if key.startswith("station_")
+            edit.setMinimumWidth(FIELD_MIN_WIDTH + 70 if key.startswith("station_")
                                  else FIELD_MIN_WIDTH)
             edit.editingFinished.connect(lambda k=key, e=edit: self._done(k, e.text()))
             self.edits[key] = edit
