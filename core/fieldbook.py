@@ -40,6 +40,7 @@ from .vocab import (
     Frame,
     Model,
     Vertical,
+    all_filled,
     coerce,
     plain,
     plate_mm,
@@ -324,7 +325,9 @@ def _station_observations(st: str, table: pd.DataFrame, f: Cell, settings: Setti
     # looked at one by one, in order, so the problems come out as a row-by-row reading gives.
     parsed = {c: parse_column(c, cols[c], settings) for c in COLUMNS}
     blank = np.ones(n, dtype=bool)  # an empty row is not a mistake
-    for c in TEXT_COLUMNS:
+    if all_filled(cols["point"]):  # every row is named: none is empty (told at C speed)
+        blank[:] = False
+    for c in TEXT_COLUMNS if blank.any() else ():
         blank &= np.array([not v.strip() if type(v) is str else _blank(v) for v in cols[c]],
                           dtype=bool)
     bad = np.zeros(n, dtype=bool)

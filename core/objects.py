@@ -23,7 +23,7 @@ from .geometry import rotation
 from .interior import InteriorError
 from .messages import msg
 from .stations import Stations, directions_from, parse_coordinates, parse_stations
-from .vocab import RHO, STATIONS
+from .vocab import RHO, STATIONS, all_filled
 from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
@@ -69,16 +69,25 @@ def prepare(fb: FieldBook) -> Prepared:
     tables: dict[str, pd.DataFrame] = {}
     computed: dict[str, dict[int, tuple[float, float]]] = {}
     new_rows: dict[str, set[int]] = {}
-    names = {st: set(str(p).strip() for p in t["point"]) if "point" in t else set()
-             for st, t in fb.stations.items()}
+    names_of: dict[str, set[str]] = {}  # a station's point names, made only when asked
+
+    def names(st: str) -> set[str]:
+        if st not in names_of:
+            t = fb.stations.get(st)
+            names_of[st] = set(str(p).strip() for p in t["point"]) \
+                if t is not None and "point" in t else set()
+        return names_of[st]
     zenith = fb.settings.vertical == "zenith"
     key_trouble = bool(problems)  # a bad station key is said already; no echo on every row
     for st, table in fb.stations.items():
         computed[st], new_rows[st] = {}, set()
         lam = table["lam"].tolist() if "lam" in table else [""] * len(table)
         beta = table["beta"].tolist() if "beta" in table else [""] * len(table)
-        points = [str(p).strip() for p in table["point"]] if "point" in table else []
         fill = {}
+        # a row acts here only when both its λ and β are blank: none does in a book whose
+        # every λ (or β) is typed, told at C speed (100 000 rows)
+        points = [] if all_filled(lam) or all_filled(beta) else \
+            [str(p).strip() for p in table["point"]] if "point" in table else []
         for i, name in enumerate(points):
             if not (_blank(lam[i]) and _blank(beta[i])):
                 continue
@@ -90,7 +99,7 @@ def prepare(fb: FieldBook) -> Prepared:
                               if c in table):
                 new_rows[st].add(i)
                 other = "R" if st == "L" else "L"
-                if name not in names.get(other, ()):
+                if name not in names(other):
                     problems.append(Problem(st, i, name, "lam", "",
                                             msg("objects.one_image", point=name, station=st)))
                 elif stations is None and not key_trouble:

@@ -21,6 +21,7 @@ from .errors import Problem
 from .hints import Cell
 from .messages import message_of, msg, term
 from .plate import PlateSetup, fit_or_problem
+from .vocab import all_empty, all_filled
 from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
@@ -46,9 +47,14 @@ def plate_observations(st: str, table: pd.DataFrame, f: Cell, settings: Settings
         return table[c].tolist() if c in table else [""] * n
 
     x, z, u, v = col("x"), col("z"), col("u"), col("v")
-    pixel = np.array([not (_blank(a) and _blank(b)) for a, b in zip(u, v, strict=True)], bool)
-    mm = np.array([not (_blank(a) and _blank(b)) for a, b in zip(x, z, strict=True)], bool)
-    if not pixel.any() and mm.all():  # the plain book: nothing for this layer to do
+    # the plain book (no u, v; x or z on every row) is known at C speed: 100 000 rows
+    plain = all_empty(u) and all_empty(v) and (all_filled(x) or all_filled(z))
+    if not plain:
+        pixel = np.array([not (_blank(a) and _blank(b)) for a, b in zip(u, v, strict=True)],
+                         bool)
+        mm = np.array([not (_blank(a) and _blank(b)) for a, b in zip(x, z, strict=True)], bool)
+        plain = not pixel.any() and bool(mm.all())
+    if plain:  # nothing for this layer to do
         obs, problems = base(st, table, f, settings, lines)
         if obs is not None:
             obs.interior = interior

@@ -125,3 +125,20 @@ def is_blank(value: object) -> bool:
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return True
     return str(value).strip() == ""
+
+
+def all_filled(values: Iterable[object]) -> bool:
+    """Whether no cell of ``values`` is blank, decided at C speed when every cell is text; False
+    when a cell is not text (the caller then looks cell by cell with ``is_blank``)."""
+    try:
+        return all(map(str.strip, values))  # type: ignore[arg-type]  # a non-str: TypeError
+    except TypeError:
+        return False
+
+
+def all_empty(values: Iterable[object]) -> bool:
+    """Whether every cell of ``values`` is blank text; False when a cell is not text."""
+    try:
+        return not any(map(str.strip, values))  # type: ignore[arg-type]  # as all_filled
+    except TypeError:
+        return False

@@ -141,3 +141,21 @@ def test_predicting_on_an_unsolved_image_says_so():
     assert r.status is SolveStatus.TOO_FEW and r.cov is None
     with pytest.raises(ValueError, match="image L has no solution to predict from"):
         predict_image(r, [12.0], [1.0])
+
+
+def test_the_quick_blank_checks_never_say_more_than_is_blank():
+    """all_filled / all_empty decide at C speed for text and answer False when unsure, so the
+    callers' cell-by-cell way (is_blank) still decides NaN, None and numbers."""
+    import math
+
+    from core.vocab import all_empty, all_filled
+
+    assert all_filled(["a", " 1 ", "x"]) and not all_filled(["a", "  ", "x"])
+    assert not all_filled(["a", None]) and not all_filled(["a", 1.5]) and all_filled([])
+    assert all_empty(["", "  ", "\t"]) and not all_empty(["", "b"])
+    assert not all_empty(["", math.nan]) and not all_empty([None])  # unsure: not claimed
+    for cells in (["a", "  "], ["", ""], ["x", "y"], ["", "\xa0"]):
+        if all_filled(cells):
+            assert not any(vocab.is_blank(c) for c in cells)
+        if all_empty(cells):
+            assert all(vocab.is_blank(c) for c in cells)
