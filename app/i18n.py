@@ -10,7 +10,7 @@ from importlib.resources import files
 
 from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QTranslator
 
-from resources.messages import LANGUAGES  # noqa: F401 - the menu reads it from here
+from resources.messages import LANGUAGES
 
 
 class _Languages:

@@ -324,12 +324,12 @@ def _station_observations(st: str, table: pd.DataFrame, f: Cell, settings: Setti
     # Every column at once (core.fastparse); then only the rows with something to say are
     # looked at one by one, in order, so the problems come out as a row-by-row reading gives.
     parsed = {c: parse_column(c, cols[c], settings) for c in COLUMNS}
-    blank = np.ones(n, dtype=bool)  # an empty row is not a mistake
-    if all_filled(cols["point"]):  # every row is named: none is empty (told at C speed)
-        blank[:] = False
-    for c in TEXT_COLUMNS if blank.any() else ():
-        blank &= np.array([not v.strip() if type(v) is str else _blank(v) for v in cols[c]],
-                          dtype=bool)
+    blank = np.zeros(n, dtype=bool)  # an empty row is not a mistake
+    if not all_filled(cols["point"]):  # every row named: none is empty (told at C speed)
+        blank[:] = True
+        for c in TEXT_COLUMNS:
+            blank &= np.array([not v.strip() if type(v) is str else _blank(v) for v in cols[c]],
+                              dtype=bool)
     bad = np.zeros(n, dtype=bool)
     for _, errors in parsed.values():
         bad[list(errors)] = True

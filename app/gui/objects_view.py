@@ -18,7 +18,7 @@ from app import plots_plan
 from core.messages import render
 from core.stations import KEYS
 
-from .results_view import FrameTableModel, _sorted_view, problem_text
+from .results_view import FrameTableModel, _sorted_view
 
 CATALOGUE_COLUMNS = [
     ("point", "Point", None), ("kind_text", "Kind", None), ("E", "E, m", 3), ("N", "N, m", 3),
@@ -98,7 +98,7 @@ class ObjectsView(QTabWidget):
                     if not p.station and p.column in (*KEYS, "E", "N", "H")]
             if said:  # what is wrong with the stations, in the book's own words
                 self.note.setText(self.tr("No object points: %1").replace(
-                    "%1", problem_text(said[0], self.lang)))
+                    "%1", said[0].render(self.lang)))
             else:
                 self.note.setText(self.tr("No object points: give the stations (station_L and "
                                           "station_R, or base_length and base_azimuth) to "

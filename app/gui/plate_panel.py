@@ -24,11 +24,12 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.i18n import current_language
 from app.scan import pyramid as pyr
 from app.scan.reader import Cancelled, ScanError, open_scan
+from core.messages import message_of, render
 
 from .plate_view import PlateView
-from .scan_messages import scan_error_text
 
 
 def default_cache_root() -> Path:
@@ -270,7 +271,8 @@ class PlatePanel(QWidget):
         self.loaded.emit()
 
     def _failed(self, exc) -> None:
-        text = scan_error_text(exc) if isinstance(exc, ScanError) else str(exc)
+        text = render(message_of(exc) if isinstance(exc, BaseException) else exc,
+                      current_language())  # a ScanError through its catalogue code
         self.message.setProperty("error", True)
         self._finish(text)
         self.message.setStyleSheet("color: #c03030")

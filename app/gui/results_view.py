@@ -186,11 +186,6 @@ class ResultsTable(QTableView):
             QApplication.clipboard().setText("\n".join(lines))
 
 
-def problem_text(problem, lang: str) -> str:
-    """A problem, where it is and what, in ``lang`` (``Problem.render``; str() is English)."""
-    return problem.render(lang)
-
-
 def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
     proxy = QSortFilterProxyModel()
     proxy.setSourceModel(model)
@@ -297,7 +292,7 @@ class ResultsView(QWidget):
             listed = ", ".join(f"{s}{r}" for s, r in rows[:20]) + (" …" if len(rows) > 20 else "")
             self.skipped.setText(self.tr("Rows skipped (invalid cells): %1").replace("%1", listed))
         else:
-            other = [problem_text(p, current_language()) for p in solution.skipped]
+            other = [p.render(current_language()) for p in solution.skipped]
             self.skipped.setText("; ".join(other))
 
     def _summary_html(self, st, r) -> str:

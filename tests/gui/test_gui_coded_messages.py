@@ -32,11 +32,10 @@ def test_a_direction_angle_out_of_range_is_refused_in_russian(window):
 
 def test_where_a_problem_is_is_said_in_the_language_too():
     """The results' and the objects' notes took str(problem), English, for the where part."""
-    from app.gui.results_view import problem_text
     from core.errors import Problem
     from core.messages import msg
 
     p = Problem("L", -1, "", "focal_L", "", msg("book.focal_positive"))
-    assert problem_text(p, "en") == str(p)
-    ru = problem_text(p, "ru")
+    assert p.render("en") == str(p)
+    ru = p.render("ru")
     assert ru.startswith("станция L") and "station" not in ru

@@ -89,34 +89,32 @@ def test_a_fiducial_is_measured_by_a_click(scanned, qtbot):
     assert fb.plates["L"].fiducials[0] == first
 
 
-def test_a_scan_outside_the_field_books_folder_is_named(make_window, tmp_path):
+def _plate_of_book(make_window, tmp_path, text: str, station: str):
+    """The plate panel of ``station`` in a window on ``text`` saved as tmp_path/book.csv."""
     from core import io
 
-    text = SAMPLE.read_text(encoding="utf-8")
-    outside = str(SAMPLE.parent / "scanned_pair_L.png")
     book = tmp_path / "book.csv"
-    book.write_text(text.replace("scan_L: scanned_pair_L.png", f"scan_L: {outside}"),
-                    encoding="utf-8")
+    book.write_text(text, encoding="utf-8")
     w = make_window(io.load(str(book)))
     w.document.source = str(book)
-    panel = w.plates.panels["L"]
+    panel = w.plates.panels[station]
     panel.cache_root = tmp_path / "cache"
     w.plates.refresh()
     panel.wait_loaded()
+    return panel
+
+
+def test_a_scan_outside_the_field_books_folder_is_named(make_window, tmp_path):
+    text = SAMPLE.read_text(encoding="utf-8")
+    outside = str(SAMPLE.parent / "scanned_pair_L.png")
+    panel = _plate_of_book(make_window, tmp_path,
+                           text.replace("scan_L: scanned_pair_L.png", f"scan_L: {outside}"), "L")
     assert panel.view.pyramid is not None
     assert "outside the folder" in panel.message.text() and outside in panel.message.text()
 
 
 def test_a_missing_scan_of_the_field_book_is_named(make_window, tmp_path):
-    from core import io
-
-    book = tmp_path / "book.csv"
-    book.write_text(SAMPLE.read_text(encoding="utf-8"), encoding="utf-8")  # the PNGs stay behind
-    w = make_window(io.load(str(book)))
-    w.document.source = str(book)
-    panel = w.plates.panels["R"]
-    panel.cache_root = tmp_path / "cache"
-    w.plates.refresh()
-    panel.wait_loaded()
+    # the book is copied, the PNGs stay behind
+    panel = _plate_of_book(make_window, tmp_path, SAMPLE.read_text(encoding="utf-8"), "R")
     assert panel.view.pyramid is None
     assert panel.message.text() == f"{tmp_path / 'scanned_pair_R.png'}: the scan is not there"

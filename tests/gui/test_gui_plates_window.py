@@ -95,13 +95,15 @@ def test_run_keeps_its_old_signature(tmp_path):
 
 
 def test_scan_texts_in_russian(window):
-    from app.gui.scan_messages import scan_error_text
+    from app.i18n import current_language
     from app.scan.reader import ScanError
+    from core.messages import message_of, render
 
     window.set_language("ru")
     err = ScanError("too_big", "a.tif", width=50000, height=40000, mpx="2000", limit="1000")
-    assert scan_error_text(err) == ("a.tif: 50000 × 40000 = 2000 Мпикс — больше 1000 Мпикс, "
-                                    "которые открывает программа")
+    said = render(message_of(err), current_language())  # what the plate panel shows
+    assert said == ("a.tif: 50000 × 40000 = 2000 Мпикс — больше 1000 Мпикс, "
+                    "которые открывает программа")
     assert window.plots.tabText(window.plots.count() - 1) == "Снимок R"
     assert window.plates.panels["L"].message.text() == "Для станции L нет скана."
     assert window.plates.panels["L"].view.tr("residual vectors × %1") == "векторы поправок × %1"
