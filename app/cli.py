@@ -182,7 +182,8 @@ def _object_points(fb, sol, obs, path: Path, args, many: bool) -> None:
 
 def _cmd_solve(args) -> int:
     from app.textsummary import summary
-    from core.serialize import solution_to_dict
+    from core import jsonout
+    from core.serialize import point_rows, solution_doc
 
     if args.report and Path(args.report).suffix.lower() not in (".pdf", ".html", ".htm"):
         raise UsageError(f"--report {args.report}: the report is .pdf or .html")
@@ -205,18 +206,23 @@ def _cmd_solve(args) -> int:
             bad = [r for r in sol.images.values() if not r.success]
             _say(f"{path}: image {bad[0].station}: {bad[0].message}")
         worst = max(worst, code)
-        results.append(solution_to_dict(sol, str(path)) if args.json else None)
+        results.append(solution_doc(sol, str(path)) if args.json else None)
         kept.append((fb, sol, code))
         if not args.json:
             texts.append(summary(fb, sol, str(path)))
     if args.json:
         data = results if many else (results[0] if results else None)
         if data is not None:
-            # Indented for reading; a big book compact (Python's indenting encoder is pure Python
-            # and took 24 s for 100 000 points, the C one 1 s). Both are the same JSON.
-            points = sum(len(r.points) for _, s, _ in kept for r in s.images.values())
-            indent = 1 if points <= JSON_INDENT_POINTS else None
-            print(json.dumps(data, ensure_ascii=False, indent=indent, allow_nan=False))
+            # Indented for reading; a big book compact, its point tables written column by
+            # column (core.jsonout: json.dumps took 2.5 s for 100 000 points and building its
+            # 300 000 dicts 1.2 s). Both are the same JSON as json.dumps of solution_to_dict.
+            points = sum(point_rows(s) for _, s, _ in kept)
+            if points <= JSON_INDENT_POINTS:
+                print(json.dumps(jsonout.plain(data), indent=1, **jsonout.OPTIONS))
+            else:
+                pieces = list(jsonout.iterencode(data))  # any error before the first byte out
+                sys.stdout.writelines(pieces)
+                sys.stdout.write("\n")
     elif texts:
         print("\n\n".join(texts))
     return worst

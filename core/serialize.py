@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any, SupportsFloat
+from typing import TYPE_CHECKING, Any, SupportsFloat, Union
 
 import numpy as np
+
+from .jsonout import Records, plain
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -21,59 +23,69 @@ def _num(v: SupportsFloat | None) -> float | None:
     return v if math.isfinite(v) else None
 
 
-def _floats(table: pd.DataFrame, name: str, required: bool = True) -> list:
-    """A column as JSON numbers: Python floats, None where missing or not finite (``_num`` of
-    every cell, column by column: 100 000 points made 3 million ``_num`` calls)."""
+Table = Union["pd.DataFrame", dict]  # an image's points: its DataFrame or the solver's columns
+
+
+def _length(table: Table) -> int:
+    return len(table["point"]) if isinstance(table, dict) else len(table)
+
+
+def _floats(table: Table, name: str, required: bool = True) -> np.ndarray:
+    """A column as JSON numbers: a float array, which ``Records`` writes as ``null`` where not
+    finite (None becomes NaN here). ``table`` is a DataFrame or a dict of arrays."""
     if not required and name not in table:
-        return [None] * len(table)
-    a = np.asarray(table[name], dtype=float)  # None becomes NaN, which _num makes None too
-    out = a.tolist()
-    for i in np.flatnonzero(~np.isfinite(a)).tolist():
-        out[i] = None
-    return out
+        return np.full(_length(table), np.nan)
+    return np.asarray(table[name], dtype=float)
 
 
-def _bools(table: pd.DataFrame, name: str, default: bool | None = None) -> list:
+def _bools(table: Table, name: str, default: bool | None = None) -> np.ndarray:
     if default is not None and name not in table:
-        return [default] * len(table)
-    return np.asarray(table[name], dtype=bool).tolist()
+        return np.full(_length(table), default)
+    return np.asarray(table[name], dtype=bool)
 
 
-def _names(table: pd.DataFrame) -> list[str]:
+def _names(table: Table) -> list[str]:
     return [str(v) for v in table["point"].tolist()]
-
-
-def _records(keys: tuple[str, ...], columns: list[list]) -> list[dict]:
-    return [dict(zip(keys, row, strict=True)) for row in zip(*columns, strict=True)]
 
 
 _POINT_KEYS = ("point", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
 
 
-def _points(p: pd.DataFrame, oriented: bool) -> list[dict]:
-    """The §9 points of one image, each key in the order ``plate_point`` gives it."""
-    head = [_names(p), *(_floats(p, c) for c in _POINT_KEYS[1:]),
-            _bools(p, "outlier"), _bools(p, "used"), _bools(p, "measured", True)]
-    head_keys = (*_POINT_KEYS, "outlier", "used", "measured")
-    tail_keys: tuple[str, ...] = ("sigma_x0_mm", "sigma_z0_mm")
-    tail = [_floats(p, "sigma_x0", False), _floats(p, "sigma_z0", False)]
-    if oriented:
-        a, b, angle = (_floats(p, c, False)
-                       for c in ("ellipse_a_px", "ellipse_b_px", "ellipse_angle_deg"))
-        tail += [*(_floats(p, c, False) for c in ("u0", "v0", "sigma_u0", "sigma_v0")),
-                 [{"a": x, "b": y, "angle_deg": z} for x, y, z in zip(a, b, angle, strict=True)]]
-        tail_keys += ("u0", "v0", "sigma_u0_px", "sigma_v0_px", "ellipse_px")
+def _table(r: ImageResult) -> Table:
+    """The image's per point columns: its DataFrame if one was built (and maybe changed since),
+    else the solver's own dict of arrays (building the DataFrame cost more than the rest)."""
+    if "points" in vars(r) or not r.columns:
+        return r.points
+    return r.columns
+
+
+def point_rows(sol: Solution) -> int:
+    """How many point rows the images of ``sol`` have (without building their DataFrames)."""
+    return sum(_length(_table(r)) for r in sol.images.values())
+
+
+def _points(p: Table, oriented: bool) -> Records:
+    """The §9 points of one image, each key in the order ``plate_point`` gives it; u, v only in
+    the rows that have both."""
+    keys: tuple[str, ...] = (*_POINT_KEYS, "outlier", "used", "measured")
+    cols: list = [_names(p), *(_floats(p, c) for c in _POINT_KEYS[1:]),
+                  _bools(p, "outlier"), _bools(p, "used"), _bools(p, "measured", True)]
     u, v = _floats(p, "u", False), _floats(p, "v", False)
-    if all(x is None or y is None for x, y in zip(u, v, strict=True)):
-        return _records(head_keys + tail_keys, head + tail)
-    with_uv = (*head_keys, "u", "v", *tail_keys)
-    out = []
-    for h, x, y, t in zip(zip(*head, strict=True), u, v, zip(*tail, strict=True), strict=True):
-        if x is None or y is None:
-            out.append(dict(zip(head_keys + tail_keys, h + t, strict=True)))
-        else:
-            out.append(dict(zip(with_uv, (*h, x, y, *t), strict=True)))
-    return out
+    both = np.isfinite(u) & np.isfinite(v)
+    present = {}
+    if both.any():
+        keys += ("u", "v")
+        cols += [u, v]
+        if not both.all():
+            present = {"u": both, "v": both}
+    keys += ("sigma_x0_mm", "sigma_z0_mm")
+    cols += [_floats(p, "sigma_x0", False), _floats(p, "sigma_z0", False)]
+    if oriented:
+        ellipse = Records(("a", "b", "angle_deg"), [
+            _floats(p, c, False) for c in ("ellipse_a_px", "ellipse_b_px", "ellipse_angle_deg")])
+        keys += ("u0", "v0", "sigma_u0_px", "sigma_v0_px", "ellipse_px")
+        cols += [*(_floats(p, c, False) for c in ("u0", "v0", "sigma_u0", "sigma_v0")), ellipse]
+    return Records(keys, cols, present, n=_length(p))
 
 
 def interior_to_dict(ior: InteriorResult) -> dict:
@@ -93,7 +105,11 @@ def interior_to_dict(ior: InteriorResult) -> dict:
 
 
 def image_to_dict(r: ImageResult) -> dict:
-    pts = _points(r.points, r.interior is not None)
+    return plain(_image_doc(r))
+
+
+def _image_doc(r: ImageResult) -> dict:
+    pts = _points(_table(r), r.interior is not None)
     chi2 = None
     if r.chi2 is not None:
         chi2 = {"statistic": r.chi2.statistic, "dof": r.chi2.dof, "lower": r.chi2.lower,
@@ -115,16 +131,23 @@ def image_to_dict(r: ImageResult) -> dict:
 
 
 def solution_to_dict(sol: Solution, source: str = "") -> dict:
+    """The §8–§10 JSON object as plain dicts and lists."""
+    return plain(solution_doc(sol, source))
+
+
+def solution_doc(sol: Solution, source: str = "") -> dict:
+    """``solution_to_dict`` with its point tables as ``core.jsonout.Records`` (columns, no
+    per-point dicts): ``jsonout.dumps`` writes it as ``json.dumps`` writes the plain one."""
     out: dict[str, Any] = {"model": sol.model, "frame": sol.frame}
     if source:
         out["file"] = source
     if sol.frame == "base":
         out["base_azimuth_deg"] = _num(sol.base_azimuth)
-    out["images"] = {st: image_to_dict(r) for st, r in sol.images.items()}
+    out["images"] = {st: _image_doc(r) for st, r in sol.images.items()}
     t = sol.parallax
-    out["parallax"] = _records(("point", "p", "p0", "v_p", "used"),
-                               [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
-                                _bools(t, "used")])
+    out["parallax"] = Records(("point", "p", "p0", "v_p", "used"),
+                              [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
+                               _bools(t, "used")], n=len(t))
     out["skipped"] = [str(p) for p in sol.skipped]
     if sol.objects is not None:  # §10: whenever both stations are known
         from .objects import to_dict
