@@ -10,6 +10,7 @@ Everything that is not a ``Records`` is left to ``json.dumps`` itself.
 
 from __future__ import annotations
 
+import itertools
 import json
 import operator
 from collections.abc import Iterator, Sequence
@@ -138,10 +139,7 @@ def _cells(c: Any, lo: int, hi: int) -> list[str]:
     if isinstance(c, np.ndarray):
         part = c[lo:hi]
         if part.dtype.kind == "f":
-            out = list(map(float.__repr__, part.tolist()))
-            for i in np.flatnonzero(~np.isfinite(part)).tolist():
-                out[i] = "null"
-            return out
+            return _float_cells(part)
         if part.dtype.kind == "b":
             return list(map(_BOOL.__getitem__, part.tolist()))
         return [_cell(v) for v in part.tolist()]
@@ -149,6 +147,56 @@ def _cells(c: Any, lo: int, hi: int) -> list[str]:
     if all(type(v) is str for v in part):
         return list(map(encode_basestring, part))
     return [_cell(v) for v in part]
+
+
+def _orjson_reprs() -> Any:
+    """orjson's float text where it is ``float.__repr__``'s, or None.
+
+    ``float.__repr__`` (David Gay's shortest digits) costs 0.6 µs a number, 1.6 s of the
+    2.7 million in a 100 000-point solution; orjson (Ryu) writes the same shortest, correctly
+    rounded digits ten times faster, in the same decimal form from 1e-4 to 1e16 (outside it
+    an exponent without the padding 0 and "+", so those few go through repr). A version of
+    orjson that writes any of the probes otherwise is not used."""
+    try:
+        import orjson
+    except ImportError:
+        return None
+    option = orjson.OPT_SERIALIZE_NUMPY
+
+    def reprs(a: np.ndarray) -> list[str]:
+        text = orjson.dumps(np.ascontiguousarray(a, dtype=np.float64), option=option)
+        return text[1:-1].decode().split(",") if len(a) else []
+
+    probe = np.array([1e-4, 1.0000000000000002e-4, 0.00012, 0.1, 1 / 3, 2.0, -2.5, 100.0,
+                      123456.789, 1e15, 9999999999999998.0, 0.0, -0.0, 5e-4,
+                      190.12, 2 ** 52 + 0.5, 0.30000000000000004])
+    return reprs if reprs(probe) == list(map(float.__repr__, probe.tolist())) else None
+
+
+#: Cell texts of a float array fast, or None (then ``float.__repr__`` of every cell).
+REPRS = _orjson_reprs()
+
+
+def _float_cells(part: np.ndarray) -> list[str]:
+    finite = np.isfinite(part)
+    if REPRS is None:
+        out = list(map(float.__repr__, part.tolist()))
+    else:
+        with np.errstate(invalid="ignore"):
+            a = np.abs(part)
+            other = finite & (a != 0) & ((a < 1e-4) | (a >= 1e16))
+        if 2 * np.count_nonzero(other) > len(part):  # mostly outside orjson's range (σ in mm are ~1e-5)
+            out = list(map(float.__repr__, part.tolist()))
+        else:
+            out = REPRS(part)
+            _put(out, other, map(float.__repr__, part[other].tolist()))
+    _put(out, ~finite, itertools.repeat("null"))
+    return out
+
+
+def _put(out: list[str], where: np.ndarray, texts: Iterator[str]) -> None:
+    for i, text in zip(np.flatnonzero(where).tolist(), texts, strict=False):
+        out[i] = text
 
 
 def _template(rec: Records) -> str:

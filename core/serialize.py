@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Any, SupportsFloat, Union
 import numpy as np
 
 from .jsonout import Records, plain
+from .vocab import STATIONS
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -88,6 +89,31 @@ def _points(p: Table, oriented: bool) -> Records:
     return Records(keys, cols, present, n=_length(p))
 
 
+_PARALLAX_KEYS = ("point", "p", "p0", "v_p", "used")
+
+
+def _parallax(sol: Solution) -> Records:
+    """§8's parallaxes. ``Solution.parallax`` builds both images' DataFrames to join them by
+    name (0.4 s for 100 000 points); with unique names on both, the same join on the columns."""
+    tables = [_table(sol.images[s]) for s in STATIONS if s in sol.images]
+    if "parallax" not in vars(sol) and len(tables) == 2 and \
+            all(isinstance(t, dict) for t in tables):
+        left, right = tables
+        names_l, names_r = _names(left), _names(right)
+        at_r = {name: i for i, name in enumerate(names_r)}
+        if len(at_r) == len(names_r) and len(set(names_l)) == len(names_l):
+            il = [i for i, name in enumerate(names_l) if name in at_r]
+            ir = [at_r[names_l[i]] for i in il]
+            p = _floats(left, "x")[il] - _floats(right, "x")[ir]
+            p0 = _floats(left, "x0")[il] - _floats(right, "x0")[ir]
+            used = _bools(left, "used")[il] & _bools(right, "used")[ir]
+            return Records(_PARALLAX_KEYS, [[names_l[i] for i in il], p, p0, p0 - p, used],
+                           n=len(il))
+    t = sol.parallax  # a name twice, or tables already built: the DataFrames' join decides
+    return Records(_PARALLAX_KEYS, [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
+                                    _bools(t, "used")], n=len(t))
+
+
 def interior_to_dict(ior: InteriorResult) -> dict:
     """An ``InteriorResult`` as §9's ``"interior"`` object (residuals in µm)."""
     res = [{"name": n, "v_x_um": _num(vx), "v_z_um": _num(vz)}
@@ -144,10 +170,7 @@ def solution_doc(sol: Solution, source: str = "") -> dict:
     if sol.frame == "base":
         out["base_azimuth_deg"] = _num(sol.base_azimuth)
     out["images"] = {st: _image_doc(r) for st, r in sol.images.items()}
-    t = sol.parallax
-    out["parallax"] = Records(("point", "p", "p0", "v_p", "used"),
-                              [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
-                               _bools(t, "used")], n=len(t))
+    out["parallax"] = _parallax(sol)
     out["skipped"] = [str(p) for p in sol.skipped]
     if sol.objects is not None:  # §10: whenever both stations are known
         from .objects import to_dict

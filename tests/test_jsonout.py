@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from app import cli
 from core import io, jsonout
 from core.jsonout import Records
-from core.serialize import point_rows, solution_doc, solution_to_dict
+from core.serialize import _num, point_rows, solution_doc, solution_to_dict
 from core.solver import solve, solve_fieldbook
 from core.synth import synthetic_pair
 from core.synth_objects import objects_pair
@@ -264,3 +264,53 @@ def test_records_refuse_what_they_cannot_write():
         jsonout.dumps(Records(("a",), [[math.nan]]))
     with pytest.raises(TypeError):
         jsonout.dumps(Records(("a",), [[object()]]))
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_parallaxes_joined_on_the_columns_are_the_solutions(seed):
+    fb = _holes(_named(synthetic_pair(seed, 40)[0]))
+    right = fb.stations["R"]
+    fb.stations["R"] = right.iloc[::-1].reset_index(drop=True)  # another order on the right
+    fb.stations["R"].loc[0, "point"] = "only on R"
+    sol = solve_fieldbook(fb)
+    assert not any("points" in vars(r) for r in sol.images.values())
+    doc = solution_to_dict(sol)  # joined on the columns: no DataFrame was built yet
+    t = sol.parallax
+    expected = [{"point": str(row["point"]), "p": _num(row["p"]), "p0": _num(row["p0"]),
+                 "v_p": _num(row["v_p"]), "used": bool(row["used"])}
+                for row in t.to_dict("records")]
+    assert json.dumps(doc["parallax"]) == json.dumps(expected)
+    assert len(expected) == 39 and not all(e["used"] for e in expected)
+    assert solution_to_dict(sol)["parallax"] == doc["parallax"]  # now from sol.parallax
+
+
+def _bits(rng, n):
+    """Doubles of every exponent and sign, from random bit patterns."""
+    return rng.integers(0, 2 ** 64, n, dtype=np.uint64).view(np.float64)
+
+
+def test_orjson_writes_the_floats_it_is_trusted_with_as_repr_does():
+    assert jsonout.REPRS is not None  # a dependency: the fast path is the one tested here
+    rng = np.random.default_rng(0)
+    a = _bits(rng, 1_000_000)
+    scale = 10.0 ** rng.uniform(-4, 16, 500_000)
+    b = np.concatenate([a, rng.normal(0, 1, 500_000) * scale, np.round(scale, 3),
+                        np.round(rng.normal(0, 500, 100_000), 4), np.arange(-500.0, 500.0),
+                        [1e-4, np.nextafter(1e-4, 0), np.nextafter(1e-4, 1), 1e16,
+                         np.nextafter(1e16, 0), -np.nextafter(1e16, 0), 5e-324, 0.0, -0.0]])
+    assert jsonout._float_cells(b) == [float.__repr__(v) if math.isfinite(v) else "null"
+                                       for v in b.tolist()]
+    inside = np.isfinite(b) & (np.abs(b) >= 1e-4) & (np.abs(b) < 1e16)
+    assert inside.sum() > 600_000 and np.isfinite(b).sum() > inside.sum()
+
+
+@pytest.mark.parametrize("fast", [True, False])
+def test_a_column_mostly_outside_orjsons_range_and_without_orjson(monkeypatch, fast):
+    if not fast:
+        monkeypatch.setattr(jsonout, "REPRS", None)
+    rng = np.random.default_rng(1)
+    for a in (np.abs(rng.normal(0, 3e-5, 1000)), _bits(rng, 1000), np.array([])):
+        assert jsonout._float_cells(a) == [float.__repr__(v) if math.isfinite(v) else "null"
+                                           for v in a.tolist()]
+    sol = solve_fieldbook(_holes(_named(synthetic_pair(13, 30)[0])))
+    _same(sol)
