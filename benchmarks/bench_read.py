@@ -1,12 +1,14 @@
 """Read, check, solve and print a big field book, each stage against a peer in this process.
 
-Run: .venv/bin/python benchmarks/bench_read.py [N_POINTS]   (default 100 000, two stations)
-Times are CPU seconds (the machine is shared: compare the ratios, not the seconds). Peers, the
-least any program writing the same must do: pandas.read_csv of the file as text (reading),
-numpy.savetxt of the numbers in the summary's tables, points and parallaxes (the text),
-json.dumps of the very dict that ``--json`` prints (the JSON). Then ``phototheo solve big.csv``
-and ``… --json`` as the command line runs them, in a child each: CPU time (user + system) and
-peak RSS (issue 7: < 5 s, 800 MB).
+Run: .venv/bin/python benchmarks/bench_read.py [N_POINTS] [--before CHECKOUT]
+(default 100 000 points, two stations). Times are CPU seconds (the machine is shared: compare the
+ratios, not the seconds). Peers, the least any program writing the same must do: pandas.read_csv
+of the file as text (reading), numpy.savetxt of the numbers in the summary's tables, points and
+parallaxes (the text), json.dumps of ``solution_to_dict``, the dict ``--json`` prints (the JSON:
+``core.jsonout`` writes the same bytes from ``solution_doc``'s columns, checked here). Then
+``phototheo solve big.csv`` and ``… --json`` as the command line runs them, in a child each: CPU
+time (user + system) and peak RSS (issue 7: < 5 s, 800 MB); with ``--before``, the same two of
+another checkout (e.g. the main branch) in the same sitting, interleaved.
 """
 
 from __future__ import annotations
@@ -27,8 +29,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from app.textsummary import summary  # noqa: E402
-from core import io  # noqa: E402
-from core.serialize import solution_to_dict  # noqa: E402
+from core import io, jsonout  # noqa: E402
+from core.serialize import solution_doc, solution_to_dict  # noqa: E402
 from core.solver import solve  # noqa: E402
 from core.synth import synthetic_pair  # noqa: E402
 
@@ -54,11 +56,12 @@ sys.exit(main(sys.argv[1:]))
 """
 
 
-def _child(args: list[str]) -> tuple[float, float]:
-    """CPU seconds (user + system) and peak RSS (MB) of one command-line run."""
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+def _child(args: list[str], root: Path = ROOT) -> tuple[float, float]:
+    """CPU seconds (user + system) and peak RSS (MB) of one command-line run of ``root``."""
+    env = dict(os.environ, PYTHONPATH=str(root))
+    # cwd too: ``python -c`` puts the working folder before PYTHONPATH on sys.path
     proc = subprocess.Popen([sys.executable, "-c", _RUN, *args], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE, env=env, text=True)
+                            stderr=subprocess.PIPE, env=env, text=True, cwd=root)
     err = proc.stderr.read()
     _, status, usage = os.wait4(proc.pid, 0)
     proc.returncode = os.waitstatus_to_exitcode(status)
@@ -74,8 +77,15 @@ def _row(name: str, t: float, peer: float | None = None) -> None:
 
 
 def main() -> int:
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 100_000
+    argv = sys.argv[1:]
+    before = None
+    if "--before" in argv:
+        at = argv.index("--before")
+        before = Path(argv[at + 1]).resolve()
+        del argv[at:at + 2]
+    n = int(argv[0]) if argv else 100_000
     fb, _ = synthetic_pair(0, n)
+    options = {"ensure_ascii": False, "allow_nan": False}
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "big.csv"
         io.write_csv(fb, path)
@@ -88,28 +98,42 @@ def main() -> int:
         numbers.append(sol.parallax[["p", "p0", "v_p"]].to_numpy(float))  # its table too
         _, peer_text = _cpu(lambda: [np.savetxt(stdio.StringIO(), a, fmt="%10.4f")
                                      for a in numbers])
-        doc, as_dict = _cpu(lambda: solution_to_dict(sol, "big.csv"))
-        _, dumps = _cpu(lambda: json.dumps(doc, ensure_ascii=False, allow_nan=False))
-        doc = None  # its memory back before the children run
-        cli_text = _child(["solve", str(path)])
-        cli_json = _child(["solve", str(path), "--json"])
+        # The JSON as --json makes it: a fresh solution (the summary built its DataFrames).
+        sol = solve(obs, book.settings)
+        doc, as_doc = _cpu(lambda: solution_doc(sol, "big.csv"))
+        out, written = _cpu(lambda: jsonout.dumps(doc))
+        doc = None
+        plain, as_dict = _cpu(lambda: solution_to_dict(sol, "big.csv"))
+        peer, dumps = _cpu(lambda: json.dumps(plain, **options))
+        same = out == peer
+        plain = peer = out = None  # their memory back before the children run
+        runs = [("phototheo solve big.csv", ["solve", str(path)], ROOT),
+                ("phototheo solve big.csv --json", ["solve", str(path), "--json"], ROOT)]
+        if before is not None:
+            runs[1:1] = [("before: phototheo solve big.csv", runs[0][1], before)]
+            runs.append(("before: … --json", runs[-1][1], before))
+        cli = [(name, _child(args, root)) for name, args, root in runs]
     rows = sum(len(t) for t in book.stations.values())
-    print(f"{rows} rows ({n} points, two stations), CPU seconds")
+    print(f"{rows} rows ({n} points, two stations), CPU seconds, load average "
+          f"{os.getloadavg()[0]:.2f}")
     _row("peer pandas.read_csv (text)", peer_read)
     _row("read  (io.load)", read, peer_read)
     _row("check (observations)", check, peer_read)
     _row("solve", solved)
     _row("peer numpy.savetxt of its numbers", peer_text)
     _row("text summary", text, peer_text)
-    _row("--json: the dict (core.serialize)", as_dict)
+    _row("--json: peer solution_to_dict", as_dict)
     _row("--json: peer json.dumps of it", dumps)
-    _row("--json: dict + dumps", as_dict + dumps, dumps)
+    _row("--json: solution_doc (columns)", as_doc, as_dict)
+    _row("--json: jsonout.dumps of it", written, dumps)
+    _row("--json: doc + dumps", as_doc + written, as_dict + dumps)
+    print(f"  --json: the same bytes as the peer's   {'yes' if same else 'NO'}"
+          f" (orjson for floats: {'yes' if jsonout.REPRS else 'no'})")
     _row("total, text", read + check + solved + text)
-    _row("total, --json", read + check + solved + as_dict + dumps)
-    for name, (cpu, rss) in (("phototheo solve big.csv", cli_text),
-                             ("phototheo solve big.csv --json", cli_json)):
+    _row("total, --json", read + check + solved + as_doc + written)
+    for name, (cpu, rss) in cli:
         print(f"  {name:34s} {cpu:6.2f} s CPU, peak RSS {rss:5.0f} MB")
-    return 0
+    return 0 if same else 1
 
 
 if __name__ == "__main__":

@@ -185,7 +185,7 @@ def _float_cells(part: np.ndarray) -> list[str]:
         with np.errstate(invalid="ignore"):
             a = np.abs(part)
             other = finite & (a != 0) & ((a < 1e-4) | (a >= 1e16))
-        if 2 * np.count_nonzero(other) > len(part):  # mostly outside orjson's range (σ in mm are ~1e-5)
+        if 2 * np.count_nonzero(other) > len(part):  # mostly outside it (σ in mm: ~1e-5)
             out = list(map(float.__repr__, part.tolist()))
         else:
             out = REPRS(part)
