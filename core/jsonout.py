@@ -3,9 +3,10 @@
 ``json.dumps`` of the §9 solution of a 100 000-point book spent 2.5 s in the encoder and 1.2 s
 building the 300 000 point dicts it encodes. Here such a list is a ``Records`` (keys and one
 column per key) and ``dumps`` writes it column by column — each column's cells made text at once
-(``float.__repr__``, as the C encoder does), each row put together by one ``%``-template — and
-gives, byte for byte, what ``json.dumps(plain(doc), ensure_ascii=False, allow_nan=False)`` gives.
-Everything that is not a ``Records`` is left to ``json.dumps`` itself.
+(floats as ``float.__repr__`` writes them, as the C encoder does; orjson makes most of that text,
+see ``REPRS``), each row put together by one ``%``-template — and gives, byte for byte, what
+``json.dumps(plain(doc), ensure_ascii=False, allow_nan=False)`` gives. Everything that is not a
+``Records`` is left to ``json.dumps`` itself.
 """
 
 from __future__ import annotations
@@ -154,9 +155,9 @@ def _orjson_reprs() -> Any:
 
     ``float.__repr__`` (David Gay's shortest digits) costs 0.6 µs a number, 1.6 s of the
     2.7 million in a 100 000-point solution; orjson (Ryu) writes the same shortest, correctly
-    rounded digits ten times faster, in the same decimal form from 1e-4 to 1e16 (outside it
-    an exponent without the padding 0 and "+", so those few go through repr). A version of
-    orjson that writes any of the probes otherwise is not used."""
+    rounded digits ten times faster, in the same decimal form from 1e-4 to 1e16 (below it the
+    forms differ: orjson 0.00001 and 1e-7, repr 1e-05 and 1e-07, so those go through repr). A
+    version of orjson that writes any of the probes otherwise is not used."""
     try:
         import orjson
     except ImportError:
