@@ -289,19 +289,35 @@ def _bits(rng, n):
     return rng.integers(0, 2 ** 64, n, dtype=np.uint64).view(np.float64)
 
 
+def _in_range(rng, n):
+    """Doubles of every mantissa and every exponent from 1e-4 to 1e16, both signs."""
+    mantissa = rng.integers(0, 2 ** 52, n, dtype=np.uint64)
+    exponent = rng.integers(1023 - 14, 1023 + 54, n, dtype=np.uint64) << np.uint64(52)
+    sign = rng.integers(0, 2, n, dtype=np.uint64) << np.uint64(63)
+    a = (mantissa | exponent | sign).view(np.float64)
+    return a[(np.abs(a) >= 1e-4) & (np.abs(a) < 1e16)]
+
+
+def _reprs(a):
+    return [float.__repr__(v) if math.isfinite(v) else "null" for v in a.tolist()]
+
+
 def test_orjson_writes_the_floats_it_is_trusted_with_as_repr_does():
     assert jsonout.REPRS is not None  # a dependency: the fast path is the one tested here
     rng = np.random.default_rng(0)
-    a = _bits(rng, 1_000_000)
-    scale = 10.0 ** rng.uniform(-4, 16, 500_000)
-    b = np.concatenate([a, rng.normal(0, 1, 500_000) * scale, np.round(scale, 3),
-                        np.round(rng.normal(0, 500, 100_000), 4), np.arange(-500.0, 500.0),
-                        [1e-4, np.nextafter(1e-4, 0), np.nextafter(1e-4, 1), 1e16,
-                         np.nextafter(1e16, 0), -np.nextafter(1e16, 0), 5e-324, 0.0, -0.0]])
-    assert jsonout._float_cells(b) == [float.__repr__(v) if math.isfinite(v) else "null"
-                                       for v in b.tolist()]
-    inside = np.isfinite(b) & (np.abs(b) >= 1e-4) & (np.abs(b) < 1e16)
-    assert inside.sum() > 600_000 and np.isfinite(b).sum() > inside.sum()
+    scale = 10.0 ** rng.uniform(-4, 16, 100_000)
+    inside = np.concatenate([
+        _in_range(rng, 300_000), rng.normal(0, 1, 100_000) * scale, np.round(scale, 3),
+        np.round(rng.normal(0, 500, 50_000), 4), np.arange(-500.0, 500.0),
+        [1e-4, np.nextafter(1e-4, 1), 9.999999999999999e15, -9.999999999999999e15, 0.1, 0.0]])
+    inside = inside[(np.abs(inside) >= 1e-4) & (np.abs(inside) < 1e16)]
+    assert len(inside) > 500_000
+    assert jsonout.REPRS(inside) == _reprs(inside)
+    # A column mostly inside, the rest through repr: below 1e-4, from 1e16, 0, -0, not finite.
+    mixed = np.concatenate([inside[:20_000], _bits(rng, 5000), [np.nextafter(1e-4, 0), 1e16,
+                            5e-324, 0.0, -0.0, np.nan, np.inf, -np.inf, 1e-5, 3e-7]])
+    rng.shuffle(mixed)
+    assert jsonout._float_cells(mixed) == _reprs(mixed)
 
 
 @pytest.mark.parametrize("fast", [True, False])
@@ -310,7 +326,6 @@ def test_a_column_mostly_outside_orjsons_range_and_without_orjson(monkeypatch, f
         monkeypatch.setattr(jsonout, "REPRS", None)
     rng = np.random.default_rng(1)
     for a in (np.abs(rng.normal(0, 3e-5, 1000)), _bits(rng, 1000), np.array([])):
-        assert jsonout._float_cells(a) == [float.__repr__(v) if math.isfinite(v) else "null"
-                                           for v in a.tolist()]
+        assert jsonout._float_cells(a) == _reprs(a)
     sol = solve_fieldbook(_holes(_named(synthetic_pair(13, 30)[0])))
     _same(sol)
