@@ -12,12 +12,11 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-import pandas as pd
-
 from core.angles import GON, format_dms, wrap180
 from core.errors import AngleError
 from core.fieldbook import FieldBook, Settings, empty_table, parse_cell
 from core.gsi import StationDirection
+from core.table import Table
 
 from .model import InsertRows, SetCells
 
@@ -72,7 +71,7 @@ class MergePlan:
     fills: list[tuple[int, str, object, object]] = field(default_factory=list)
     conflicts: list[Conflict] = field(default_factory=list)
     new_rows: list[StationDirection] = field(default_factory=list)
-    new_table: pd.DataFrame | None = None
+    new_table: Table | None = None
     unchanged: list[str] = field(default_factory=list)  # points whose typed λ, β agree
     insert_at: int = 0  # new points go below the table's rows
 
@@ -127,10 +126,8 @@ def plan_merge(fb: FieldBook, station: str, rows: list[StationDirection]) -> Mer
             plan.unchanged.append(r.point)
     if plan.new_rows:
         new = empty_table(len(plan.new_rows))
-        new["point"] = pd.Series([r.point for r in plan.new_rows], dtype=object)
-        new["lam"] = pd.Series([cell_text(r.lam, "lam", settings) for r in plan.new_rows],
-                               dtype=object)
-        new["beta"] = pd.Series([cell_text(r.beta, "beta", settings) for r in plan.new_rows],
-                                dtype=object)
+        new["point"] = [r.point for r in plan.new_rows]
+        new["lam"] = [cell_text(r.lam, "lam", settings) for r in plan.new_rows]
+        new["beta"] = [cell_text(r.beta, "beta", settings) for r in plan.new_rows]
         plan.new_table = new
     return plan

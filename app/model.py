@@ -14,9 +14,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import pandas as pd
-
 from core.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
+from core.table import Table, concat
 from core.vocab import PROJECT_SUFFIX  # the window imports it from here too
 
 #: The one place for defaults of what the window remembers (QSettings keys).
@@ -50,10 +49,8 @@ class SetCells:
 
     def _put(self, fb, which):
         table = fb.stations[self.station]
-        cols = {c: table.columns.get_loc(c) for c in table.columns}
         for change in self.changes:
-            row, col = change[0], change[1]
-            table.iat[row, cols[col]] = change[which]
+            table.at[change[0], change[1]] = change[which]
 
 
 @dataclass
@@ -63,13 +60,12 @@ class InsertRows:
     station: str
     row: int
     count: int
-    rows: pd.DataFrame | None = None
+    rows: Table | None = None
 
     def do(self, fb: FieldBook) -> None:
         table = fb.stations[self.station]
-        new = self.rows if self.rows is not None else empty_table(self.count)
-        fb.stations[self.station] = pd.concat(
-            [table.iloc[: self.row], new, table.iloc[self.row:]], ignore_index=True)
+        new = Table(self.rows) if self.rows is not None else empty_table(self.count)
+        fb.stations[self.station] = concat([table.iloc[: self.row], new, table.iloc[self.row:]])
 
     def undo(self, fb: FieldBook) -> None:
         _drop_rows(fb, self.station, self.row, self.count)
@@ -77,7 +73,8 @@ class InsertRows:
 
 def _drop_rows(fb: FieldBook, station: str, row: int, count: int) -> None:
     table = fb.stations[station]
-    fb.stations[station] = table.drop(index=range(row, row + count)).reset_index(drop=True)
+    fb.stations[station] = table.take([i for i in range(len(table))
+                                       if not row <= i < row + count])
 
 
 @dataclass
@@ -87,7 +84,7 @@ class RemoveRows:
     station: str
     row: int
     count: int
-    removed: pd.DataFrame | None = None
+    removed: Table | None = None
 
     def do(self, fb: FieldBook) -> None:
         table = fb.stations[self.station]
@@ -143,6 +140,10 @@ def set_project_value(fb: FieldBook, key: str, value) -> None:
 # -- the document -------------------------------------------------------------------------
 
 
+def _missing(v: object) -> bool:
+    return v is None or (isinstance(v, float) and v != v)
+
+
 def normalised(fb: FieldBook) -> FieldBook:
     """Both stations present, with every column, so the window always has two tables."""
     fb = fb.copy()
@@ -150,13 +151,14 @@ def normalised(fb: FieldBook) -> FieldBook:
         table = fb.stations.get(st)
         if table is None:
             table = empty_table(0)
-        table = table.reset_index(drop=True)
-        for c in (*TEXT_COLUMNS, *PIXEL_COLUMNS):
-            if c not in table:
-                table[c] = ""
-            table[c] = table[c].astype(object).where(table[c].notna(), "")
-        table["use"] = table["use"].astype(bool) if "use" in table else True
-        fb.stations[st] = table[[*TEXT_COLUMNS, "use", *PIXEL_COLUMNS]].copy()
+        n, out = len(table), dict[str, list]()
+        for c in (*TEXT_COLUMNS, "use", *PIXEL_COLUMNS):
+            if c == "use":  # as DataFrame.astype(bool) had it: any value is True or False
+                out[c] = [bool(v) for v in table[c]] if c in table else [True] * n
+            else:  # a missing cell (None, NaN) is an empty one
+                out[c] = ["" if _missing(v) else v for v in table[c]] if c in table \
+                    else [""] * n
+        fb.stations[st] = Table(out)
     known = [f for f in fb.focal.values() if isinstance(f, (int, float))]
     for st in STATIONS:
         if st not in fb.focal and known:

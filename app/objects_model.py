@@ -8,9 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import pandas as pd
-
 from core.stations import COORDINATES, empty_coordinates
+from core.table import Table, concat
 
 COORD_COLUMNS = ("point", *COORDINATES)
 
@@ -42,42 +41,39 @@ class InsertCoordinateRows:
 
     def do(self, fb) -> None:
         t = _table(fb)
-        fb.objects.table = pd.concat([t.iloc[:self.row], empty_coordinates(self.count),
-                                      t.iloc[self.row:]], ignore_index=True)
+        fb.objects.table = concat([t.iloc[:self.row], empty_coordinates(self.count),
+                                   t.iloc[self.row:]])
         fb.objects.lines = []  # rows moved: the file's line numbers no longer apply
 
     def undo(self, fb) -> None:
         t = _table(fb)
-        fb.objects.table = t.drop(index=range(self.row, self.row + self.count)).reset_index(
-            drop=True)
+        fb.objects.table = t.without(range(self.row, self.row + self.count))
 
 
 @dataclass
 class RemoveCoordinateRows:
     row: int
     count: int = 1
-    removed: pd.DataFrame | None = None
+    removed: Table | None = None
     undo_text: str = field(default="", compare=False)
 
     def do(self, fb) -> None:
         t = _table(fb)
         self.removed = t.iloc[self.row:self.row + self.count].copy()
-        fb.objects.table = t.drop(index=range(self.row, self.row + self.count)).reset_index(
-            drop=True)
+        fb.objects.table = t.without(range(self.row, self.row + self.count))
         fb.objects.lines = []
 
     def undo(self, fb) -> None:
         t = _table(fb)
-        fb.objects.table = pd.concat([t.iloc[:self.row], self.removed, t.iloc[self.row:]],
-                                     ignore_index=True)
+        fb.objects.table = concat([t.iloc[:self.row], Table(self.removed), t.iloc[self.row:]])
 
 
-def _table(fb) -> pd.DataFrame:
+def _table(fb) -> Table:
     t = fb.objects.table
     for c in COORD_COLUMNS:  # a table read from an old project may lack a column
         if c not in t:
-            t[c] = pd.Series([""] * len(t), dtype=object)
-    return t[list(COORD_COLUMNS)].reset_index(drop=True).copy()
+            t[c] = [""] * len(t)
+    return t.select(COORD_COLUMNS)
 
 
 COMMANDS = (SetCoordinate, InsertCoordinateRows, RemoveCoordinateRows)

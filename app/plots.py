@@ -178,9 +178,9 @@ def auto_exaggeration(solution, half_x: float = PLATE_X) -> float:
     """Scale so that the largest residual vector of used points is ~10% of the plate width."""
     longest = 0.0
     for r in solution.images.values():
-        if not r.success or r.points.empty:
+        if not r.success or not len(r.table):
             continue
-        p = r.points[r.points["used"]]
+        p = r.table[r.table["used"].to_numpy(bool)]
         length = np.hypot(p["v_x"].to_numpy(float), p["v_z"].to_numpy(float))
         length = length[np.isfinite(length)]
         if length.size:
@@ -229,7 +229,7 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
         if not r.success:
             _failed(ax, r, lang)
             continue
-        p = r.points
+        p = r.table
         x, z = p["x"].to_numpy(float), p["z"].to_numpy(float)
         vx, vz = p["v_x"].to_numpy(float), p["v_z"].to_numpy(float)
         names = p["point"].astype(str).tolist()
@@ -295,7 +295,7 @@ def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
         if not r.success:
             _failed(ax, r, lang)
             continue
-        p = r.points
+        p = r.table
         names = p["point"].astype(str).tolist()
         idx = np.arange(len(names), dtype=float)
         band = 3 * r.sigma0_mm * MU
@@ -402,8 +402,8 @@ def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
     """v_p = p° − p per point on both images (µm); points not used on both are hollow."""
     ax = _axes(fig, "parallax", 1, 1)[0]
     ax.set_title(_fit(fig, text("plot.parallax", lang), 9, 1.25), fontsize=9, y=TITLE_Y)
-    par = solution.parallax
-    if par is None or par.empty:
+    par = solution.parallax_table
+    if par is None or not len(par):
         ax.text(0.5, 0.5, text("plot.no_parallax", lang), ha="center", va="center",
                 transform=ax.transAxes, color="#555555")
         ax.set_xticks([])

@@ -41,7 +41,7 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
         return _message(fig, text("plan.none", lang))
     (ax,) = _axes(fig, "plan", 1, 1)
     st = result.stations
-    pts = result.points
+    pts = result.table
     names = pts["point"].astype(str).to_numpy(dtype=object)
     e, n = pts["E"].to_numpy(float), pts["N"].to_numpy(float)
     ok = np.isfinite(e) & np.isfinite(n)

@@ -51,7 +51,7 @@ def _sigma(v) -> str:
 
 def _worst(r):
     """The used point with the largest |w|: the one to look at first when there are outliers."""
-    p = r.points
+    p = r.table
     w = np.fmax(np.abs(p["w_x"].to_numpy(float)), np.abs(p["w_z"].to_numpy(float)))
     if not np.isfinite(w).any():
         return None
@@ -83,7 +83,7 @@ def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str
             lines.append(f"  {s:>11} " + "  ".join(f"{v:6.3f}" for v in r.corr[i]))
     lines.append(f"  {'point':>8} {'x mm':>10} {'z mm':>10} {'x° mm':>10} {'z° mm':>10} "
                  f"{'v_x µm':>9} {'v_z µm':>9} {'w_x':>7} {'w_z':>7}")
-    p = r.points
+    p = r.table
     measured = p["measured"].tolist() if "measured" in p else [True] * len(p)
     flags = ["  (not measured: predicted)" if not m else "  OUTLIER" if o else
              ("" if u else "  (not used)")
@@ -123,7 +123,7 @@ def interior_summary(ior) -> list[str]:
 def plate_summary(r) -> list[str]:
     """The plate's interior orientation and the predicted positions of unmeasured points."""
     lines = interior_summary(r.interior) if r.interior is not None else []
-    p = r.points
+    p = r.table
     if "measured" not in p or p["measured"].all():
         return lines
     px = r.interior is not None and "u0" in p
@@ -157,10 +157,10 @@ def summary(fb, sol, source: str = "") -> str:
     for r in sol.images.values():
         lines.append("")
         lines.extend(image_summary(r, unit, stated))
-    if len(sol.parallax):
+    if len(sol.parallax_table):
         lines += ["", "Longitudinal parallaxes p = x_L − x_R, v_p = p° − p",
                   f"  {'point':>8} {'p mm':>10} {'p° mm':>10} {'v_p µm':>9}"]
-        t = sol.parallax
+        t = sol.parallax_table
         flags = ["" if u else "  (not used on both images)" for u in t["used"].tolist()]
         lines += _table([str(v) for v in t["point"].tolist()],
                         [(t["p"], _mm, 1.0, "%10.4f"), (t["p0"], _mm, 1.0, "%10.4f"),

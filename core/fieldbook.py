@@ -12,9 +12,9 @@ import math
 import re
 from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass, field
+from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from .angles import parse_angle, zenith_to_elevation
 from .errors import CellError, FieldBookError, Problem, has_unprintable, quote
@@ -26,6 +26,7 @@ from .messages import message_of, msg, term
 from .plate import PlateSetup
 from .plate_rows import plate_observations
 from .stations import ObjectBook
+from .table import Table
 from .vocab import (
     BASE_AZIMUTH_DEG,
     DEFAULT_PLATE,
@@ -153,17 +154,17 @@ class Observations:
         return len(self.point)
 
 
-def text_column(values: Iterable[object]) -> pd.Series:
-    """Typed text as an object column: pandas 3 would infer ``str`` and refuse other values."""
-    return pd.Series(list(values), dtype=object)
+def text_column(values: Iterable[object]) -> list:
+    """Typed text as a column: a list, so that any value a file held stays as it was."""
+    return list(values)
 
 
-def empty_table(n: int = 0) -> pd.DataFrame:
-    data: dict[str, pd.Series] = {c: pd.Series([""] * n, dtype=object) for c in TEXT_COLUMNS}
-    data["use"] = pd.Series([True] * n, dtype=bool)
+def empty_table(n: int = 0) -> Table:
+    data: dict[str, list] = {c: [""] * n for c in TEXT_COLUMNS}
+    data["use"] = [True] * n
     for c in PIXEL_COLUMNS:
-        data[c] = pd.Series([""] * n, dtype=object)
-    return pd.DataFrame(data)
+        data[c] = [""] * n
+    return Table(data)
 
 
 def parse_number(text: Cell) -> float:
@@ -225,11 +226,32 @@ def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | boo
     raise KeyError(column)
 
 
+class StationTables(dict):
+    """The tables per station; a table given as a DataFrame (a library user, a test) becomes a
+    ``Table`` as it is put in."""
+
+    def __init__(self, tables: object = (), /, **kw: object) -> None:
+        super().__init__()
+        self.update(tables, **kw)
+
+    def __setitem__(self, station: str, table: object) -> None:
+        super().__setitem__(station, table if isinstance(table, Table) else Table(table))
+
+    def update(self, other: Any = (), /, **kw: object) -> None:
+        for k, v in dict(other, **kw).items():
+            self[k] = v
+
+    def setdefault(self, station: str, table: object = None) -> Table:
+        if station not in self:
+            self[station] = table
+        return self[station]
+
+
 @dataclass
 class FieldBook:
     """Typed tables per base end, focal lengths, settings and the project's description."""
 
-    stations: dict[str, pd.DataFrame] = field(default_factory=dict)
+    stations: dict[str, Table] = field(default_factory=StationTables)
     focal: dict[str, float] = field(default_factory=dict)
     settings: Settings = field(default_factory=Settings)
     meta: dict[str, str] = field(default_factory=dict)  # name, operator, date, camera, notes
@@ -241,6 +263,11 @@ class FieldBook:
     plates: dict[str, PlateSetup] = field(default_factory=dict)
     #: stations and control points by coordinates, as typed (§10; core.stations)
     objects: ObjectBook = field(default_factory=ObjectBook)
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name == "stations" and not isinstance(value, StationTables):
+            value = StationTables(value)
+        super().__setattr__(name, value)
 
     def copy(self) -> FieldBook:
         return FieldBook(
@@ -297,7 +324,7 @@ def plate_limit(settings: Settings, f: float) -> tuple[float, str]:
     return PLATE_LIMIT * f, msg("book.plate_any")
 
 
-def _station_observations(st: str, table: pd.DataFrame, f: Cell, settings: Settings,
+def _station_observations(st: str, table: Table, f: Cell, settings: Settings,
                           lines: list[int] | None = None
                           ) -> tuple[Observations | None, list[Problem]]:
     """The rows of one station's table without problems, and the problems; ``f`` is the focal
@@ -380,19 +407,19 @@ def _station_observations(st: str, table: pd.DataFrame, f: Cell, settings: Setti
 
 def table_from_values(point: Column, lam: Column, beta: Column, x: Column, z: Column,
                       use: Column | None = None,
-                      angle_fmt: Callable[[float], str] | None = None) -> pd.DataFrame:
+                      angle_fmt: Callable[[float], str] | None = None) -> Table:
     """A typed table from numbers (for synthetic books and imports): angles as text.
 
     point, lam, beta, x, z, use: (n,); lam, beta in degrees, x, z in mm."""
     fmt = angle_fmt or (lambda a: f"{a:.8f}")
     n = len(point)
     use = [True] * n if use is None else [bool(u) for u in use]
-    return pd.DataFrame({
-        "point": pd.Series([str(p) for p in point], dtype=object),
-        "lam": pd.Series([fmt(a) for a in lam], dtype=object),
-        "beta": pd.Series([fmt(a) for a in beta], dtype=object),
-        "x": pd.Series([f"{v:.4f}" for v in x], dtype=object),
-        "z": pd.Series([f"{v:.4f}" for v in z], dtype=object),
-        "use": pd.Series(use, dtype=bool),
-        **{c: pd.Series([""] * n, dtype=object) for c in PIXEL_COLUMNS},
+    return Table({
+        "point": [str(p) for p in point],
+        "lam": [fmt(a) for a in lam],
+        "beta": [fmt(a) for a in beta],
+        "x": [f"{v:.4f}" for v in x],
+        "z": [f"{v:.4f}" for v in z],
+        "use": use,
+        **{c: [""] * n for c in PIXEL_COLUMNS},
     })

@@ -11,12 +11,11 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-import pandas as pd
-
 from .angles import wrap360
 from .fieldbook import Settings, parse_cell
 from .gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
 from .messages import msg
+from .table import Table
 
 _DIGIT = {name: digit for digit, (name, _, _) in ANGLE_UNITS.items()}
 
@@ -107,7 +106,7 @@ def synthetic_readings(points: Iterable[object], lam: Iterable[float | str],
     return face1 + face2[::-1]
 
 
-def sample_text(table: pd.DataFrame, station: str, base_azimuth: float, unit: str, gsi16: bool,
+def sample_text(table: Table, station: str, base_azimuth: float, unit: str, gsi16: bool,
                 orientation: float) -> str:
     """A GSI file of one station of a field book (its typed λ, β): the bundled samples."""
     settings = Settings()

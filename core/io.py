@@ -17,8 +17,6 @@ from dataclasses import fields
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import pandas as pd
-
 from . import atomic
 from . import stations as objects_keys
 from .errors import FieldBookError, printable, quote
@@ -52,9 +50,11 @@ from .project_file import (  # noqa: F401 — the project file is part of io's p
     read_project,
     save_project,
 )
+from .table import Table
 from .vocab import COLUMN_NAMES, DEFAULT_FOCAL, PROJECT_SUFFIX
 
 if TYPE_CHECKING:
+    import pandas as pd
     from openpyxl.worksheet._read_only import ReadOnlyWorksheet
 
 _ALIASES = {"lambda": "lam", "lam": "lam", "λ": "lam", "beta": "beta", "β": "beta",
@@ -81,7 +81,26 @@ _USE = {"1": True, "0": False}  # how the program writes it; anything else via p
 _FIELD_NAMES = {c: COLUMN_NAMES.get(c, c) for c in ("lam", "beta", "x", "z", "u", "v", "use")}
 
 
-def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
+class RawTable:
+    """A file's table as read, cells by column position: its names may repeat (a second column
+    for one field is an error that names both) and a spreadsheet row may be short."""
+
+    def __init__(self, head: list[str], rows: list) -> None:
+        self.columns, self._rows = list(head), rows
+        width = len(self.columns)
+        self._cols = ([list(c) for c in zip(*rows, strict=True)] if rows else [[] for _ in head]) \
+            if all(len(r) == width for r in rows) else None
+
+    def __len__(self) -> int:
+        return len(self._rows)
+
+    def column(self, j: int) -> list:
+        if self._cols is not None:
+            return list(self._cols[j])
+        return [r[j] if j < len(r) else None for r in self._rows]
+
+
+def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
                        source: str = "", lines: list[int] | None = None,
                        plate_meta: list | None = None) -> FieldBook:
     """A wide table (point, lambda_L, beta_L, x_L, z_L, …) into a FieldBook; ``lines`` are the
@@ -104,7 +123,7 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
         raise FieldBookError(msg("read.no_point_column", columns=shown), source=source)
 
     def column(j: int) -> list:
-        return raw.iloc[:, j].tolist()
+        return raw.column(j)
 
     point = [_cell_text(v).strip() for v in column(where["point", ""])]
     stations, source_lines = {}, {}
@@ -150,7 +169,7 @@ def table_to_fieldbook(raw: pd.DataFrame, meta_lines: dict | None = None,
     return fb
 
 
-def _coordinates(raw: pd.DataFrame, point: list,
+def _coordinates(raw: RawTable, point: list,
                  lines: list[int] | None) -> objects_keys.ObjectBook:
     """Columns E, N, H (control points by coordinates, §10): the rows that give any."""
     cols: dict[str, int] = {}
@@ -168,11 +187,10 @@ def _coordinates(raw: pd.DataFrame, point: list,
     n = len(raw)
     data = {"point": list(point)}
     for c in objects_keys.COORDINATES:
-        data[c] = ([_cell_text(v).strip() for v in raw.iloc[:, cols[c]].tolist()] if c in cols
+        data[c] = ([_cell_text(v).strip() for v in raw.column(cols[c])] if c in cols
                    else [""] * n)
     keep = [i for i in range(n) if any(data[c][i] for c in objects_keys.COORDINATES)]
-    book.table = pd.DataFrame({k: pd.Series([v[i] for i in keep], dtype=object)
-                               for k, v in data.items()})
+    book.table = Table({k: [v[i] for i in keep] for k, v in data.items()})
     book.lines = [lines[i] for i in keep] if lines is not None else []
     return book
 
@@ -276,9 +294,7 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
                                  source=source)
         data.append((r + [""] * (width - len(r)))[:width] if len(r) != width else r)
         numbers.append(n)
-    raw = pd.DataFrame(data, columns=head, dtype=object) if data else \
-        pd.DataFrame(columns=head, dtype=object)
-    return table_to_fieldbook(raw, meta, source, numbers, plates)
+    return table_to_fieldbook(RawTable(head, data), meta, source, numbers, plates)
 
 
 def read_csv(path: StrPath) -> FieldBook:
@@ -338,8 +354,7 @@ def read_xlsx(path: StrPath) -> FieldBook:
     width = max((j + 1 for j, v in enumerate(head_row) if _cell_text(v).strip()), default=0)
     head = [_cell_text(c).strip() for c in head_row[:width]]
     data = [list(r[:width]) for _, r in rows[1:]]
-    raw = pd.DataFrame(data, columns=head, dtype=object) if data else \
-        pd.DataFrame(columns=head, dtype=object)
+    raw = RawTable(head, data)
     meta, plates = {}, []
     for n, row in meta_rows:
         if len(row) >= 2 and _cell_text(row[0]):
@@ -353,6 +368,8 @@ def read_xlsx(path: StrPath) -> FieldBook:
 
 def wide_table(fb: FieldBook) -> pd.DataFrame:
     """The field book as one table, a row per point name (the CSV layout)."""
+    import pandas as pd
+
     order, rows = [], {}
     for st, t in fb.stations.items():
         # pixel columns only for a plate measured on its scan

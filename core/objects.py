@@ -11,10 +11,10 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pandas as pd
 
 from . import intersect as ix
 from .errors import Problem
@@ -23,10 +23,13 @@ from .geometry import rotation
 from .interior import InteriorError
 from .messages import msg
 from .stations import Stations, directions_from, parse_coordinates, parse_stations
+from .table import Table
 from .vocab import RHO, STATIONS, all_filled
 from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
+    import pandas as pd
+
     from .fieldbook import FieldBook, Observations
     from .interior import InteriorResult
     from .solver import ImageResult, Solution
@@ -66,7 +69,7 @@ def prepare(fb: FieldBook) -> Prepared:
         first = next(iter(coords))
         problems.append(Problem("", -1, first, "E", "",
                                 msg("objects.no_stations", n=len(coords), first=first)))
-    tables: dict[str, pd.DataFrame] = {}
+    tables: dict[str, Table] = {}
     computed: dict[str, dict[int, tuple[float, float]]] = {}
     new_rows: dict[str, set[int]] = {}
     names_of: dict[str, set[str]] = {}  # a station's point names, made only when asked
@@ -128,13 +131,21 @@ def keep_problem(prep: Prepared, station: str, p: Problem) -> bool:
 
 @dataclass
 class ObjectResult:
-    """The stations and one row per point seen on both images (``points``, POINT_COLUMNS)."""
+    """The stations and one row per point seen on both images (``table``, POINT_COLUMNS)."""
 
     stations: Stations
-    points: pd.DataFrame
+    table: Table
     message: str = ""
     computed: dict = field(default_factory=dict)  # Prepared.computed: λ, β from coordinates
     new_rows: dict = field(default_factory=dict)  # Prepared.new_rows: x, z only, intersected
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.table, Table):  # a DataFrame (a library user)
+            self.table = Table(self.table)
+
+    @cached_property
+    def points(self) -> pd.DataFrame:  # ``table`` for library users: pandas loads here
+        return self.table.to_frame()
 
 
 def _angles(result: ImageResult, frame: str, base_azimuth: float) -> np.ndarray:
@@ -157,7 +168,7 @@ def _theta_cov(result: ImageResult) -> np.ndarray:
     return cov
 
 
-def _image_points(table: pd.DataFrame, obs: Observations | None,
+def _image_points(table: Table, obs: Observations | None,
                   new_rows: Iterable[int]) -> Seen:
     """point → (x, z, λ, β) on one image: the valid rows of the solution and the new points."""
     out = {}
@@ -179,7 +190,7 @@ def _image_points(table: pd.DataFrame, obs: Observations | None,
     return out
 
 
-def _new_point_xz(table: pd.DataFrame, i: int,
+def _new_point_xz(table: Table, i: int,
                   interior: InteriorResult | None) -> tuple[float, float]:
     """A new point's x, z in mm: as typed, or from its u, v through the plate's interior
     orientation (§9) — a point measured on the scans only."""
@@ -208,7 +219,7 @@ def object_points(fb: FieldBook, solution: Solution,
         return None
     if observations is None:
         observations, _ = fb.observations()
-    seen = {st: _image_points(prep.tables.get(st, pd.DataFrame()), observations.get(st),
+    seen = {st: _image_points(prep.tables.get(st, Table()), observations.get(st),
                               prep.new_rows.get(st, ())) for st in STATIONS}
     names = [p for p in seen["L"] if p in seen["R"]]
     n = len(names)
@@ -229,7 +240,7 @@ def object_points(fb: FieldBook, solution: Solution,
     if bad:
         said = msg("objects.not_oriented", station=bad[0])
         cols["status"][:], cols["message"][:] = "not oriented", said
-        return ObjectResult(st_, pd.DataFrame(cols), said, prep.computed, prep.new_rows)
+        return ObjectResult(st_, Table(cols), said, prep.computed, prep.new_rows)
     img = solution.images
     theta = {st: _angles(img[st], solution.frame, solution.base_azimuth) for st in STATIONS}
     m = {st: rotation(*theta[st]) for st in STATIONS}
@@ -268,7 +279,7 @@ def object_points(fb: FieldBook, solution: Solution,
         if name in prep.coords and ok[i]:
             cols["known_d_m"][i] = float(np.linalg.norm(prep.coords[name] - [
                 cols["E"][i], cols["N"][i], cols["H"][i]]))
-    return ObjectResult(st_, pd.DataFrame(cols), computed=prep.computed, new_rows=prep.new_rows)
+    return ObjectResult(st_, Table(cols), computed=prep.computed, new_rows=prep.new_rows)
 
 
 def _message(name: str, status: int, gamma: float) -> str:
@@ -317,7 +328,7 @@ def to_dict(result: ObjectResult) -> dict:
     out: dict[str, Any] = {"stations": {
         s: {"E": float(st[s][0]), "N": float(st[s][1]), "H": float(st[s][2])} for s in STATIONS}}
     pts = []
-    for r in result.points.to_dict("records"):
+    for r in result.table.to_dict("records"):
         ok = r["status"] == "ok"
         theo = None
         if _num(r["theo_E"]) is not None:

@@ -51,7 +51,7 @@ def catalogue_csv(result: ObjectResult) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(CSV_COLUMNS)
-    for r in result.points.to_dict("records"):
+    for r in result.table.to_dict("records"):
         w.writerow([r["point"], r["kind"], _fmt(r["E"], 4), _fmt(r["N"], 4), _fmt(r["H"], 4),
                     _fmt(r["sigma_E"], 4), _fmt(r["sigma_N"], 4), _fmt(r["sigma_H"], 4)])
     return buf.getvalue()
@@ -79,7 +79,7 @@ def catalogue_dxf(result: ObjectResult) -> Drawing:
         msp.add_point((e, n, h), dxfattribs={"layer": "base"})
         msp.add_text(s, height=height, dxfattribs={"layer": "base", "insert": (e, n, h)})
     msp.add_line(tuple(map(float, st.L)), tuple(map(float, st.R)), dxfattribs={"layer": "base"})
-    for r in result.points.to_dict("records"):
+    for r in result.table.to_dict("records"):
         if not all(math.isfinite(float(r[c])) for c in "ENH"):
             continue  # no coordinates (rays nearly parallel …): nothing to draw
         layer = "control" if r["kind"] == "control" else "new"

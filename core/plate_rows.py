@@ -14,7 +14,6 @@ from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from .angles import AngleError
 from .errors import Problem
@@ -26,13 +25,14 @@ from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
     from .fieldbook import Observations, Settings
+    from .table import Table
 
 #: fieldbook._station_observations: (st, table, f, settings, lines) → (observations, problems)
-Parser = Callable[[str, pd.DataFrame, Cell, "Settings", "list[int] | None"],
+Parser = Callable[[str, "Table", Cell, "Settings", "list[int] | None"],
                   "tuple[Observations | None, list[Problem]]"]
 
 
-def plate_observations(st: str, table: pd.DataFrame, f: Cell, settings: Settings,
+def plate_observations(st: str, table: Table, f: Cell, settings: Settings,
                        lines: list[int] | None, plate: PlateSetup | None,
                        base: Parser) -> tuple[Observations | None, list[Problem]]:
     """``base(st, table, f, settings, lines)`` with the plate's pixel and unmeasured rows:
@@ -100,8 +100,7 @@ def plate_observations(st: str, table: pd.DataFrame, f: Cell, settings: Settings
         # to the picometre: exact for any use, and a message quoting it stays readable
         xs[i], zs[i] = repr(round(float(xi), 9)), repr(round(float(zi), 9))
     derived = table.copy()
-    derived["x"] = pd.Series(xs, index=table.index, dtype=object)
-    derived["z"] = pd.Series(zs, index=table.index, dtype=object)
+    derived["x"], derived["z"] = xs, zs
     obs, problems = base(st, derived, f, settings, lines)
     # an x, z the parser refuses (off the plate) came from the u, v typed: name those cells
     problems = [replace(p, column="u" if p.column == "x" else "v",

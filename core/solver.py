@@ -16,7 +16,6 @@ from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 from numpy.typing import ArrayLike
 
 from . import adjust as k
@@ -37,9 +36,12 @@ from .errors import Problem
 from .fieldbook import FieldBook, Observations, Settings
 from .interior import InteriorResult
 from .messages import msg
+from .table import Table
 from .vocab import MODELS, RHO, STATIONS, Frame, Model, coerce
 
 if TYPE_CHECKING:
+    import pandas as pd
+
     from .objects import ObjectResult
 
 
@@ -79,11 +81,17 @@ class ImageResult:
         return self.status == CONVERGED
 
     @cached_property
-    def points(self) -> pd.DataFrame:
+    def table(self) -> Table:
         """Per point: point, used, x, z, x0, z0, v_x, v_z, r_x, r_z, w_x, w_z, outlier
         (+ dalpha_x_arcsec, dalpha_z_arcsec, the quick corrections (6), in simplified models;
         + measured, u, v, sigma_x0, sigma_z0, cov_x0z0 and with an interior orientation u0, v0,
         sigma_u0, sigma_v0, ellipse_a_px, ellipse_b_px, ellipse_angle_deg: ``core.predict``)."""
+        return Table(self.columns)
+
+    @cached_property
+    def points(self) -> pd.DataFrame:  # ``table`` for library users: pandas loads here
+        import pandas as pd
+
         return pd.DataFrame(self.columns)
 
     @property
@@ -112,18 +120,29 @@ class Solution:
         return min((r.status for r in self.images.values()), default=TOO_FEW)
 
     @cached_property
-    def parallax(self) -> pd.DataFrame:
+    def parallax_table(self) -> Table:
         """p = x_L − x_R, p° = x°_L − x°_R, v_p = p° − p for the points on both images."""
         if not all(s in self.images for s in STATIONS):
-            return pd.DataFrame({c: [] for c in ("point", "p", "p0", "v_p", "used")})
-        left = self.images["L"].points.set_index("point")
-        right = self.images["R"].points.set_index("point")
-        common = [p for p in left.index if p in right.index]
-        lt, rt = left.loc[common], right.loc[common]
-        p = lt["x"].to_numpy() - rt["x"].to_numpy()
-        p0 = lt["x0"].to_numpy() - rt["x0"].to_numpy()
-        return pd.DataFrame({"point": common, "p": p, "p0": p0, "v_p": p0 - p,
-                             "used": lt["used"].to_numpy() & rt["used"].to_numpy()})
+            return Table({"point": np.array([], dtype=object),
+                          **{c: np.array([]) for c in ("p", "p0", "v_p")},
+                          "used": np.array([], dtype=bool)})
+        left, right = self.images["L"].columns, self.images["R"].columns
+        at = {str(p): i for i, p in enumerate(right["point"])}
+        pairs = [(i, at[str(p)]) for i, p in enumerate(left["point"]) if str(p) in at]
+        li = np.array([i for i, _ in pairs], dtype=int)
+        ri = np.array([j for _, j in pairs], dtype=int)
+
+        def both(c: str) -> tuple[np.ndarray, np.ndarray]:
+            return np.asarray(left[c])[li], np.asarray(right[c])[ri]
+
+        (xl, xr), (x0l, x0r), (ul, ur) = both("x"), both("x0"), both("used")
+        p, p0 = xl.astype(float) - xr, x0l.astype(float) - x0r
+        return Table({"point": np.asarray(left["point"], dtype=object)[li], "p": p, "p0": p0,
+                      "v_p": p0 - p, "used": ul.astype(bool) & ur.astype(bool)})
+
+    @cached_property
+    def parallax(self) -> pd.DataFrame:  # ``parallax_table`` for library users
+        return self.parallax_table.to_frame()
 
 
 def _block(obs: Observations, frame: str, base_azimuth: float) -> k.Block:

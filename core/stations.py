@@ -18,12 +18,12 @@ import re
 from dataclasses import dataclass, field
 
 import numpy as np
-import pandas as pd
 from numpy.typing import ArrayLike
 
 from .errors import Problem, quote
 from .hints import Cell
 from .messages import message_of, msg
+from .table import Table
 from .vocab import STATIONS
 
 EARTH_RADIUS = 6_371_000.0  # m
@@ -48,8 +48,8 @@ def coordinate_column(name: str) -> str | None:
     return n if n in COORDINATES else None
 
 
-def empty_coordinates(n: int = 0) -> pd.DataFrame:
-    return pd.DataFrame({c: pd.Series([""] * n, dtype=object) for c in ("point", *COORDINATES)})
+def empty_coordinates(n: int = 0) -> Table:
+    return Table({c: [""] * n for c in ("point", *COORDINATES)})
 
 
 @dataclass
@@ -57,8 +57,13 @@ class ObjectBook:
     """What the field book says of the object frame, as typed: header keys and an E, N, H table."""
 
     keys: dict[str, str] = field(default_factory=dict)  # KEYS → typed text
-    table: pd.DataFrame = field(default_factory=empty_coordinates)  # point, E, N, H (text)
+    table: Table = field(default_factory=empty_coordinates)  # point, E, N, H (text)
     lines: list[int] = field(default_factory=list)  # the file's line of each table row
+
+    def __setattr__(self, name: str, value: object) -> None:
+        if name == "table" and not isinstance(value, Table):  # a DataFrame (a library user)
+            value = Table(value)
+        super().__setattr__(name, value)
 
     def copy(self) -> ObjectBook:
         return ObjectBook(dict(self.keys), self.table.copy(), list(self.lines))
@@ -88,7 +93,7 @@ class ObjectBook:
             known[name] = _text(v)
         table = empty_coordinates(len(rows))
         for c in ("point", *COORDINATES):
-            table[c] = pd.Series([_text(r.get(c, "")) for r in rows], dtype=object)
+            table[c] = [_text(r.get(c, "")) for r in rows]
         return cls(known, table)
 
 
@@ -229,7 +234,7 @@ def parse_stations(keys: dict, base_azimuth: float | None) -> tuple[Stations | N
     return Stations(pos["L"], pos["R"], curvature, k), problems
 
 
-def parse_coordinates(table: pd.DataFrame, lines: list[int] | None = None
+def parse_coordinates(table: Table, lines: list[int] | None = None
                       ) -> tuple[dict[str, np.ndarray], list[Problem]]:
     """{point: (E, N, H)} of the valid rows, each (3,) m, and a Problem for each invalid cell or
     row."""

@@ -13,13 +13,13 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-import pandas as pd
 
 from . import geometry as g
 from .angles import wrap360
 from .fieldbook import FieldBook, Settings
 from .stations import ObjectBook, Stations, directions_from
 from .synth import points_on_both
+from .table import Table
 from .vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS, Model
 
 PLATE = PLATE_MM
@@ -92,19 +92,14 @@ def objects_pair(seed: int = 0, n_dir: int = 8, n_coord: int = 3, n_new: int = 5
         z = z + rng.normal(0, sigma_xz_um / 1000.0, n)
         lam_t = [f"{v:.7f}" if i < n_dir else "" for i, v in enumerate(lam)]
         beta_t = [f"{v:.7f}" if i < n_dir else "" for i, v in enumerate(beta)]
-        tables[s] = pd.DataFrame({
-            "point": pd.Series(names, dtype=object),
-            "lam": pd.Series(lam_t, dtype=object), "beta": pd.Series(beta_t, dtype=object),
-            "x": pd.Series([f"{v:.4f}" for v in x], dtype=object),
-            "z": pd.Series([f"{v:.4f}" for v in z], dtype=object),
-            "use": pd.Series([True] * n, dtype=bool)})
+        tables[s] = Table({
+            "point": list(names), "lam": lam_t, "beta": beta_t,
+            "x": [f"{v:.4f}" for v in x], "z": [f"{v:.4f}" for v in z], "use": [True] * n})
     # With the base by length and azimuth, L stands at 0, 0, 0: so do the coordinates.
     coord = pts[n_dir:n_dir + n_coord] - (st.L if by_base else 0.0)
     ob = ObjectBook()
-    ob.table = pd.DataFrame({
-        "point": pd.Series(names[n_dir:n_dir + n_coord], dtype=object),
-        **{c: pd.Series([f"{v:.4f}" for v in coord[:, j]], dtype=object)
-           for j, c in enumerate("ENH")}})
+    ob.table = Table({"point": list(names[n_dir:n_dir + n_coord]),
+                      **{c: [f"{v:.4f}" for v in coord[:, j]] for j, c in enumerate("ENH")}})
     theta_b = st.base_azimuth
     if by_base:
         d = st.R - st.L

@@ -93,15 +93,15 @@ def scanned_pair(seed: int = 11, n: int = 12, *, mm_points: Sequence[str] = ("1"
         fids = [Fiducial(k, float(x), float(z), round(float(u), 2), round(float(v), 2))
                 for k, x, z, u, v in zip(names, fx, fz, mu, mv, strict=True)]
         fb.plates[st] = PlateSetup(f"scanned_pair_{st}.png", "affine", PITCH_MM, None, fids)
-        x = table["x"].astype(float).to_numpy()
-        z = table["z"].astype(float).to_numpy()
+        x = table["x"].to_numpy(float)
+        z = table["z"].to_numpy(float)
         u, v = _to_px(m, x, z)
         for i, name in enumerate(table["point"]):
             if name in skip.get(st, ()):
-                table.loc[i, ["x", "z"]] = ""
+                table.at[i, "x"] = table.at[i, "z"] = ""
             elif name not in mm_points:
-                table.loc[i, ["x", "z"]] = ""
-                table.loc[i, "u"], table.loc[i, "v"] = f"{u[i]:.2f}", f"{v[i]:.2f}"
+                table.at[i, "x"] = table.at[i, "z"] = ""
+                table.at[i, "u"], table.at[i, "v"] = f"{u[i]:.2f}", f"{v[i]:.2f}"
         tu, tv = _to_px(m, *exact[st])
         truth["plates"][st] = {
             "interior_matrix": m.tolist(), "distortion": list(DISTORTION[st][:4]),

@@ -1,13 +1,13 @@
 """Validation: every problem at once, each naming station, row, point and column; nothing typed is
 changed or lost."""
 
-import pandas as pd
 import pytest
 
 from core.errors import FieldBookError
 from core.fieldbook import FieldBook, Settings, empty_table, parse_cell, parse_number, parse_use
 from core.solver import solve_fieldbook
 from core.synth import synthetic_pair
+from core.table import Table
 
 
 def _book(rows, st="L", **settings):
@@ -113,4 +113,6 @@ def test_copy_is_deep():
     c.stations["L"].loc[0, "x"] = "changed"
     c.settings.model = "convergent"
     assert fb.stations["L"].loc[0, "x"] != "changed" and fb.settings.model == "general"
-    assert isinstance(c.stations["L"], pd.DataFrame)
+    assert isinstance(c.stations["L"], Table)
+    fb.stations["R"] = fb.stations["R"].to_frame()  # a DataFrame given becomes a Table
+    assert isinstance(fb.stations["R"], Table) and fb.stations["R"].equals(c.stations["R"])

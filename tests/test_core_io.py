@@ -46,7 +46,7 @@ def test_points_seen_from_one_station_only(tmp_path):
     p.write_text("point;lambda_L;beta_L;x_L;z_L;lambda_R;beta_R;x_R;z_R\n"
                  "1;10;1;0,5;3;;;;\n2;;;;;20;2;33;6\n")
     fb = io.load(p)
-    assert list(fb.stations["L"].point) == ["1"] and list(fb.stations["R"].point) == ["2"]
+    assert list(fb.stations["L"]["point"]) == ["1"] and list(fb.stations["R"]["point"]) == ["2"]
     assert fb.stations["L"].loc[0, "x"] == "0,5"
 
 
@@ -82,7 +82,7 @@ def test_xlsx_numbers_in_cells(tmp_path):
     pd.DataFrame({"point": [1, 2, 3], "lambda_L": [10.5, 20.25, 15.0], "beta_L": [1, 2, -1],
                   "x_L": [0.5, 33.1, 16.0], "z_L": [3.0, 6.0, -3.0]}).to_excel(path, index=False)
     fb = io.load(path)
-    assert list(fb.stations["L"].point) == ["1", "2", "3"]
+    assert list(fb.stations["L"]["point"]) == ["1", "2", "3"]
     obs, problems = fb.observations()
     assert not problems and obs["L"].lam[1] == 20.25
 

@@ -303,8 +303,8 @@ def test_samples_are_made_from_the_general_pair(station, tmp_path, capsys):
     out = tmp_path / "t.csv"
     assert main(["gsi", str(path), "--station", station, "--ref-azimuth", str(azimuth),
                  "-o", str(out)]) == 0
-    got = io.load(out).stations[station].set_index("point")
-    book = fb.stations[station].set_index("point")
+    got = io.load(out).stations[station].to_frame().set_index("point")
+    book = fb.stations[station].to_frame().set_index("point")
     s = Settings()
     for p in book.index:
         d_lam = wrap180(parse_cell("lam", got.loc[p, "lam"], s)
@@ -327,7 +327,7 @@ def test_gsi_tables_with_the_plates_x_z_solve_like_the_book_in_the_base_frame(tm
         out = tmp_path / f"{st}.csv"
         assert main(["gsi", str(SAMPLES / f"general_pair_{st}.gsi"), "--station", st,
                      "-o", str(out)]) == 0
-        t = io.load(out).stations[st].set_index("point")
+        t = io.load(out).stations[st].to_frame().set_index("point")
         wide[f"lambda_{st}"] = t["lam"].reindex(wide.index)
         wide[f"beta_{st}"] = t["beta"].reindex(wide.index)
     focal = "".join(f"# focal_{s}: {f}\n" for s, f in book.focal.items())

@@ -193,12 +193,12 @@ def test_rows_of_pixels_only_are_named(tmp_path):
 def test_unmeasured_rows_without_pixel_columns():
     from core.fieldbook import FieldBook, Settings, empty_table
 
-    t = empty_table(3).drop(columns=["u", "v"])
+    t = empty_table(3).to_frame().drop(columns=["u", "v"])
     for i, r in enumerate([("1", "10", "1", "1.0", "2.0"), ("2", "11", "1", "", ""),
                            ("", "", "", "", "")]):
         for c, val in zip(("point", "lam", "beta", "x", "z"), r, strict=True):
             t.loc[i, c] = val
-    t.index = [10, 11, 12]  # a table whose index is not 0 … n−1
+    t.index = [10, 11, 12]  # a DataFrame whose index is not 0 … n−1 (a library user's)
     obs, problems = FieldBook({"L": t}, {"L": 190.0}, Settings(), {}).observations()
     assert problems == [] and list(obs["L"].measured) == [True, False]  # row 3: empty, no mistake
     assert obs["L"].x[0] == 1.0 and np.isnan(obs["L"].x[1])

@@ -204,10 +204,9 @@ def test_nearly_parallel_rays_keep_their_row_without_coordinates(capsys):
     m = {s: rotation(*np.radians(list(truth["images"][s].values()))) for s in ("L", "R")}
     v = m["R"] @ (np.array([10.0, 190.0, 1.0]) @ m["L"])
     for st, x, z in (("L", 10.0, 1.0), ("R", 190 * v[0] / v[1] + 0.05, 190 * v[2] / v[1])):
-        t = fb.stations[st]
-        t.loc[len(t)] = ["FAR", "", "", f"{x:.4f}", f"{z:.4f}", True]
+        fb.stations[st].append({"point": "FAR", "x": f"{x:.4f}", "z": f"{z:.4f}", "use": True})
     sol = solve_fieldbook(fb)
-    row = sol.objects.points.set_index("point").loc["FAR"]
+    row = sol.objects.points.set_index("point").loc["FAR"]  # the DataFrame, for a library user
     assert row["status"] == "parallel" and "FAR" in row["message"]
     assert np.isnan(row["E"]) and np.isnan(row["sigma_E"])
     from core.serialize import solution_to_dict
@@ -219,8 +218,7 @@ def test_nearly_parallel_rays_keep_their_row_without_coordinates(capsys):
 
 def test_a_new_point_on_one_image_only_is_named(capsys):
     fb, _ = objects_pair(2, n_new=1)
-    t = fb.stations["L"]
-    t.loc[len(t)] = ["LONE", "", "", "3.0", "1.0", True]
+    fb.stations["L"].append({"point": "LONE", "x": "3.0", "z": "1.0", "use": True})
     obs, problems = fb.observations()
     assert any(p.point == "LONE" and "image L only" in p.message for p in problems)
     assert "LONE" not in list(obs["L"].point)
@@ -229,8 +227,7 @@ def test_a_new_point_on_one_image_only_is_named(capsys):
 def test_a_point_behind_a_camera_is_named(capsys):
     fb, _ = objects_pair(2, n_new=1)
     for st, x in (("L", "-5.0"), ("R", "40.0")):  # rays that diverge: they meet behind
-        t = fb.stations[st]
-        t.loc[len(t)] = ["BACK", "", "", x, "0.0", True]
+        fb.stations[st].append({"point": "BACK", "x": x, "z": "0.0", "use": True})
     row = solve_fieldbook(fb).objects.points.set_index("point").loc["BACK"]
     assert row["status"] == "behind" and "behind a camera" in row["message"]
 
@@ -265,7 +262,7 @@ def test_a_new_point_without_stations_is_named_not_dropped():
     fb.objects.table = fb.objects.table.iloc[:0]
     for st in ("L", "R"):  # the coordinate points go: without stations they cannot orient
         t = fb.stations[st]
-        fb.stations[st] = t[~t["point"].str.startswith("K")].reset_index(drop=True)
+        fb.stations[st] = t.take([i for i, p in enumerate(t["point"]) if not p.startswith("K")])
     obs, problems = fb.observations()
     assert [p.point for p in problems] == ["P1", "P1"]
     assert "stations" in problems[0].message

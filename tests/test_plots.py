@@ -23,10 +23,10 @@ EXCLUDED = ("R", "5")
 def _book(n=12, seed=1, model="general"):
     fb, _ = synthetic_pair(seed, n=n, model=model)
     table = fb.stations[OUTLIER[0]]
-    row = table.index[table["point"] == OUTLIER[1]][0]
-    table.loc[row, "x"] = f"{float(table.loc[row, 'x']) + 0.08:.4f}"  # an 80 µm blunder
+    row = table["point"].tolist().index(OUTLIER[1])
+    table.at[row, "x"] = f"{float(table.at[row, 'x']) + 0.08:.4f}"  # an 80 µm blunder
     table = fb.stations[EXCLUDED[0]]
-    table.loc[table["point"] == EXCLUDED[1], "use"] = False
+    table.at[table["point"].tolist().index(EXCLUDED[1]), "use"] = False
     return fb
 
 

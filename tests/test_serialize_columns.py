@@ -71,9 +71,9 @@ def _same_as_oracle(sol):
 def _blunder_and_holes(fb):
     """An outlier, a point not on the right image, an unused row: NaN, False and None cells."""
     left, right = fb.stations["L"], fb.stations["R"]
-    left.loc[3, "x"] = str(float(left.loc[3, "x"]) + 0.2)
-    right.loc[5, ["x", "z"]] = ""
-    left.loc[7, "use"] = False
+    left.at[3, "x"] = str(float(left.at[3, "x"]) + 0.2)
+    right.at[5, "x"] = right.at[5, "z"] = ""
+    left.at[7, "use"] = False
     return fb
 
 

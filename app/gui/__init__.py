@@ -13,7 +13,6 @@ def preload() -> None:
     later module; pandas and matplotlib then load some 0.3 s slower (measured
     here: 0.52 s before PySide6, 0.80 s after), which is most of a cold start's excess."""
     import matplotlib.figure  # noqa: F401
-    import pandas  # noqa: F401
 
     import app.model  # noqa: F401
     import app.plots  # noqa: F401

@@ -19,11 +19,11 @@ from core.fieldbook import COLUMNS, PIXEL_COLUMNS, FieldBook, parse_cell
 from core.vocab import is_blank as _blank
 
 if TYPE_CHECKING:
-    import pandas as pd
     from PySide6.QtCore import SignalInstance
 
     from app.model import Document
     from core.interior import InteriorResult
+    from core.table import Table
 
     _Model = QAbstractTableModel  # what the mixin is mixed into: its index() and dataChanged
 else:
@@ -57,7 +57,7 @@ class ExtraColumns(_Model):
         columns_changed: SignalInstance
 
         @property
-        def table(self) -> pd.DataFrame: ...
+        def table(self) -> Table: ...
 
     def init_extra(self) -> None:
         #: row → (x, z) mm derived from its u, v through the plate's interior orientation
@@ -84,9 +84,8 @@ class ExtraColumns(_Model):
             self._interior = fit_or_problem(plates.get(self.station))[0]
             self.pixel_rows, self.derived = set(), {}
             if "u" in table and "v" in table and len(table):
-                typed = (table["u"].astype(str).str.strip() != "") | \
-                    (table["v"].astype(str).str.strip() != "")
-                rows = [int(r) for r in typed.to_numpy().nonzero()[0]]
+                rows = [i for i, (u, v) in enumerate(zip(table["u"], table["v"], strict=True))
+                        if str(u).strip() or str(v).strip()]
             else:
                 rows = []
             self.control_names = _control_names(self.document.fieldbook)

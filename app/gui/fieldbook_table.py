@@ -278,9 +278,10 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         return None if problem is None else render(problem, current_language())
 
     def row_of_point(self, point: str) -> int:
-        names = self.table["point"].astype(str).str.strip()
-        hits = names.index[names == point]
-        return int(hits[0]) if len(hits) else -1
+        for i, name in enumerate(self.table["point"]):
+            if str(name).strip() == point:
+                return i
+        return -1
 
     def paste_changes(self, top: int, left: int, text: str):
         """(SetCells, rows to append) for a block of tab-separated text pasted at (top, left)."""

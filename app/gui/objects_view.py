@@ -8,7 +8,6 @@ solution from the worker, so they follow every edit with the orientation.
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
 from matplotlib.backends.backend_qtagg import FigureCanvasQTAgg, NavigationToolbar2QT
 from matplotlib.figure import Figure
 from PySide6.QtCore import Signal
@@ -17,6 +16,7 @@ from PySide6.QtWidgets import QLabel, QTabWidget, QVBoxLayout, QWidget
 from app import plots_plan
 from core.messages import render
 from core.stations import KEYS
+from core.table import Table
 
 from .results_view import FrameTableModel, _sorted_view
 
@@ -103,9 +103,9 @@ class ObjectsView(QTabWidget):
                 self.note.setText(self.tr("No object points: give the stations (station_L and "
                                           "station_R, or base_length and base_azimuth) to "
                                           "intersect the points seen on both images."))
-            self.model.set_frame(pd.DataFrame({c[0]: [] for c in CATALOGUE_COLUMNS}))
+            self.model.set_frame(Table(columns=[c[0] for c in CATALOGUE_COLUMNS]))
         else:
-            frame = result.points.copy()
+            frame = result.table.copy()
             frame["kind_text"] = [self._kind(k) for k in frame["kind"]]
             frame["message"] = [render(m, self.lang) for m in frame["message"]]
             frame["used"] = frame["status"].to_numpy() == "ok"  # failed rows greyed

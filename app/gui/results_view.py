@@ -6,7 +6,6 @@ import html
 import math
 
 import numpy as np
-import pandas as pd
 from PySide6.QtCore import (
     QAbstractTableModel,
     QModelIndex,
@@ -32,6 +31,7 @@ from app.i18n import current_language
 from core.angles import format_angle
 from core.messages import render
 from core.stats import OUTLIER_W
+from core.table import Table, concat
 from core.vocab import STATIONS, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
@@ -51,16 +51,16 @@ ROOT = QModelIndex()
 
 
 class FrameTableModel(QAbstractTableModel):
-    """A read-only DataFrame; ``columns`` are (key, header, decimals or None for text)."""
+    """A read-only ``Table``; ``columns`` are (key, header, decimals or None for text)."""
 
     def __init__(self, columns, parent=None):
         super().__init__(parent)
         self.columns = list(columns)
-        self.set_frame(pd.DataFrame({c[0]: [] for c in self.columns}))
+        self.set_frame(Table(columns=[c[0] for c in self.columns]))
 
-    def set_frame(self, frame: pd.DataFrame) -> None:
+    def set_frame(self, frame: Table) -> None:
         self.beginResetModel()
-        self.frame = frame.reset_index(drop=True)
+        self.frame = frame if isinstance(frame, Table) else Table(frame)
         # Column arrays once per solution: data() is called per visible cell and must be cheap
         # (a pandas row lookup per cell made 10 000 points take seconds).
         self.values = {k: self.frame[k].to_numpy() if k in self.frame else
@@ -260,21 +260,22 @@ class ResultsView(QWidget):
         frames = []
         for st in STATIONS:
             r = solution.images.get(st)
-            if r is not None and not r.points.empty:
-                p = r.points.copy()
+            if r is not None and len(r.table):
+                p = r.table.copy()
                 if not r.success:  # a failed state's numbers are no residuals of anything
                     for key in ("x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z"):
                         p[key] = np.nan
                     p["outlier"] = False
                 p.insert(0, "station", st)
-                p["v_x_um"], p["v_z_um"] = p["v_x"] * 1000, p["v_z"] * 1000
+                p["v_x_um"] = p["v_x"].to_numpy(float) * 1000
+                p["v_z_um"] = p["v_z"].to_numpy(float) * 1000
                 frames.append(p)
-        self.points_model.set_frame(pd.concat(frames, ignore_index=True) if frames
-                                    else pd.DataFrame({c[0]: [] for c in POINT_COLUMNS}))
-        par = solution.parallax.copy()
+        self.points_model.set_frame(concat(frames) if frames
+                                    else Table(columns=[c[0] for c in POINT_COLUMNS]))
+        par = solution.parallax_table.copy()
         if not solution.success:
-            par["p0"], par["v_p"] = np.nan, np.nan
-        par["v_p_um"] = par["v_p"] * 1000 if len(par) else []
+            par["p0"], par["v_p"] = np.full(len(par), np.nan), np.full(len(par), np.nan)
+        par["v_p_um"] = par["v_p"].to_numpy(float) * 1000
         self.parallax_model.set_frame(par)
         if not self._sized:  # once: measuring every cell on each edit cost ~100 ms
             for view in (self.points_view, self.parallax_view):
@@ -334,11 +335,11 @@ class ResultsView(QWidget):
         frame = self.points_model.frame
         if frame.empty:
             return
-        hit = frame.index[(frame["point"].astype(str) == point)
-                          & ((frame["station"] == station) if station else True)]
-        if not len(hit):
+        hit = [i for i, (st, p) in enumerate(zip(frame["station"], frame["point"], strict=True))
+               if str(p) == point and (not station or st == station)]
+        if not hit:
             return
-        src = self.points_model.index(int(hit[0]), 0)
+        src = self.points_model.index(hit[0], 0)
         idx = self.points_proxy.mapFromSource(src)
         if self.points_view.selectionModel().isRowSelected(idx.row(), ROOT):
             return  # already among the selected rows: keep a multi-row selection as it is
@@ -352,5 +353,5 @@ class ResultsView(QWidget):
         if not rows:
             return
         src = self.points_proxy.mapToSource(rows[0])
-        row = self.points_model.frame.iloc[src.row()]
+        row = self.points_model.frame.row(src.row())
         self.point_selected.emit(row["station"], str(row["point"]))

@@ -5,9 +5,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-import pandas as pd
-
 from core.fieldbook import COLUMNS, parse_use
+from core.table import Table
 
 from .fieldbook_columns import BOOK_COLUMNS
 
@@ -15,13 +14,13 @@ Change = tuple[int, str, object, object]  # row, column, old value, new value
 _USE = COLUMNS.index("use")
 
 
-def clear_changes(table: pd.DataFrame, cells: Iterable[tuple[int, int]]) -> list[Change]:
+def clear_changes(table: Table, cells: Iterable[tuple[int, int]]) -> list[Change]:
     """Delete on selected cells: typed text goes, the Use tick and the kind stay."""
     return [(r, BOOK_COLUMNS[c], table.iat[r, c], "") for r, c in cells
             if c < len(BOOK_COLUMNS) and BOOK_COLUMNS[c] != "use" and table.iat[r, c] != ""]
 
 
-def fill_changes(table: pd.DataFrame, cells: Iterable[tuple[int, int]],
+def fill_changes(table: Table, cells: Iterable[tuple[int, int]],
                  text: str) -> list[Change]:
     """One pasted value into every selected cell (a Use cell takes it only if it reads as one)."""
     changes: list[Change] = []
@@ -42,7 +41,7 @@ def fill_changes(table: pd.DataFrame, cells: Iterable[tuple[int, int]],
     return changes
 
 
-def use_changes(table: pd.DataFrame, rows: Iterable[int], use: bool) -> list[Change]:
+def use_changes(table: Table, rows: Iterable[int], use: bool) -> list[Change]:
     """Rows (un)used; rows already so, or not found (-1), are left out."""
     return [(r, "use", bool(table.iat[r, _USE]), use) for r in rows
             if r >= 0 and bool(table.iat[r, _USE]) != use]

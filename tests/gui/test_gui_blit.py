@@ -102,7 +102,7 @@ def test_labels_stay_on_the_canvas_after_an_image_failed_and_solved_again(make_w
     _settled(window, qtbot)
     page = window.plots.pages["vectors"]
     model = window.table_models["L"]
-    use = model.table.columns.get_loc("use")
+    use = model.table.columns.index("use")
 
     def set_use(row, on):
         state = Qt.CheckState.Checked if on else Qt.CheckState.Unchecked

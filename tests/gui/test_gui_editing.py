@@ -43,7 +43,7 @@ def test_paste_a_block_with_decimal_commas_is_one_undo_step(window):
     block = "A1\t350°10'00\"\t1 30 00\t12,5\t-3,25\r\nA2\t351.5\t-2,25\t-20,125\t8,5\r\n"
     window.gestures.paste("R", n - 1, 0, block)  # the last row and one past it
     assert len(model.table) == n + 1
-    assert model.table.iloc[n - 1].tolist()[:5] == ["A1", "350°10'00\"", "1 30 00", "12,5",
+    assert list(model.table.row(n - 1).values())[:5] == ["A1", "350°10'00\"", "1 30 00", "12,5",
                                                      "-3,25"]
     assert model.table.iat[n, 0] == "A2" and model.table.iat[n, 3] == "-20,125"
     solution = window.solve_now()
@@ -60,7 +60,8 @@ def test_view_paste_from_clipboard(window):
     QApplication.clipboard().setText("7,125\t-1,5\n8,25\t2,75")
     view.setCurrentIndex(model.index(0, 3))
     view.paste_clipboard()
-    assert model.table.iloc[0:2, 3:5].values.tolist() == [["7,125", "-1,5"], ["8,25", "2,75"]]
+    assert [[model.table.iat[r, c] for c in (3, 4)] for r in (0, 1)] == [["7,125", "-1,5"],
+                                                                        ["8,25", "2,75"]]
     view.selectionModel().clearSelection()
     view.setCurrentIndex(model.index(0, 3))
     view.selectRow(0)

@@ -89,7 +89,7 @@ def test_new_asks_and_gives_an_empty_book(window):
     assert model.table.iat[0, 0] == "P1"
     window.files.ask_save = lambda: "discard"
     window.files.new_file()
-    assert (model.table["point"] == "").all() and not window.document.modified
+    assert all(p == "" for p in model.table["point"]) and not window.document.modified
 
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -100,10 +100,10 @@ def test_an_image_that_did_not_converge_shows_nothing_of_its_failed_state(window
     model = window.table_models["L"]
     assert all(model.data(model.index(i, c), BG) != OUTLIER
                for i in range(model.rowCount()) for c in range(5))
-    frame = window.results.points_model.frame
+    frame = window.results.points_model.frame.to_frame()
     left = frame[frame["station"] == "L"]
     assert left["v_x"].isna().all() and not left["outlier"].any()
-    assert window.results.parallax_model.frame["v_p"].isna().all()
+    assert window.results.parallax_model.frame.to_frame()["v_p"].isna().all()
 
 
 def test_only_the_flagged_component_is_tinted(window):
@@ -143,7 +143,8 @@ def test_the_results_tint_only_the_flagged_component(window):
     model.setData(model.index(6, 3), f"{x + 0.2:.4f}")
     window.solve_now()
     res = window.results.points_model
-    row = int(res.frame.index[(res.frame["station"] == "L") & (res.frame["point"] == "7")][0])
+    frame = res.frame.to_frame()
+    row = int(frame.index[(frame["station"] == "L") & (frame["point"] == "7")][0])
     cols = [c[0] for c in res.columns]
     tint = {k: res.data(res.index(row, cols.index(k)), BG) for k in ("point", "v_x_um", "w_x",
                                                                       "v_z_um", "w_z")}

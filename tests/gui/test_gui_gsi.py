@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import pandas as pd
 import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QDialog, QDialogButtonBox, QMessageBox
@@ -34,7 +33,7 @@ def book_and_file(tmp_path):
     fb = example_fieldbook()
     assert fb.settings.base_azimuth == AZIMUTH_R
     path = _gsi_of(fb.stations["L"], tmp_path / "left.gsi")
-    t = fb.stations["L"]
+    t = fb.stations["L"].to_frame()
     t = t[~t["point"].isin(["11", "12"])].reset_index(drop=True)  # new to the book
     t.loc[0, "lam"] = ""  # point 1: λ not yet typed
     t.loc[1, "beta"] = "-9°50'21.0\""  # point 2: typed differently from the file
@@ -117,7 +116,7 @@ def test_import_is_one_undo_step_and_overwrite_asks(qtbot, make_window, book_and
     assert merge_into(window, "L", dialog.directions)
     assert len(asked) == 1 and "2 β: -9°50'21.0\"" in asked[0] and "1 typed value" in asked[0]
     t = window.document.fieldbook.stations["L"]
-    original = example_fieldbook().stations["L"].set_index("point")
+    original = example_fieldbook().stations["L"].to_frame().set_index("point")
     assert list(t["point"]) == [str(i) for i in range(1, 13)]
     s = window.document.fieldbook.settings
     for p, lam, beta in zip(t["point"], t["lam"], t["beta"], strict=True):
@@ -128,7 +127,7 @@ def test_import_is_one_undo_step_and_overwrite_asks(qtbot, make_window, book_and
     assert list(t["x"][-2:]) == ["", ""] and window.table_models["L"].rowCount() == 12
     assert window.undo_stack.count() == steps + 1
     window.undo_stack.undo()
-    pd.testing.assert_frame_equal(window.document.fieldbook.stations["L"], before)
+    assert window.document.fieldbook.stations["L"].equals(before)
     assert window.table_models["L"].rowCount() == 10
     window.undo_stack.redo()
     assert len(window.document.fieldbook.stations["L"]) == 12

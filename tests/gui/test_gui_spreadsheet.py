@@ -19,7 +19,7 @@ def test_ctrl_c_copies_whole_selected_rows_of_the_field_book(window, qtbot):
     QTest.keyClick(view, Qt.Key.Key_C, Qt.KeyboardModifier.ControlModifier)
     table = window.document.fieldbook.stations["L"]
     cells = QApplication.clipboard().text().split("\t")
-    assert cells[:5] == [str(v) for v in table.iloc[1, :5]] and cells[5] == "1"
+    assert cells[:5] == [str(v) for v in list(table.row(1).values())[:5]] and cells[5] == "1"
 
 
 def test_ctrl_c_copies_whole_rows_of_the_results(window, qtbot):
@@ -48,7 +48,7 @@ def test_pasting_one_value_into_a_selection_fills_it_in_one_step(window):
     steps = window.undo_stack.count()
     view.paste_clipboard()
     table = window.document.fieldbook.stations["L"]
-    assert list(table.loc[0:2, "z"]) == ["1,5"] * 3
+    assert table["z"].tolist()[0:3] == ["1,5"] * 3
     assert window.undo_stack.count() == steps + 1
     window.undo_stack.undo()
     assert "1,5" not in list(table.loc[0:2, "z"])

@@ -2,7 +2,8 @@
 
 A fresh interpreter builds the window on the bundled example offscreen, solves and draws, as
 benchmarks/bench_gui.py does, then lists sys.modules: the libraries for reports, workbooks, DXF,
-scans and statistics load when they are first used, never at start."""
+scans and statistics load when they are first used, never at start; nor does pandas: the
+field book and the results are ``core.table.Table``s (pandas was a seventh of a cold start)."""
 
 import json
 import os
@@ -37,7 +38,7 @@ print(json.dumps({"solved": solved, "modules": sorted(sys.modules)}))
 
 #: Loaded on first use only: each is tens of milliseconds or more of a start that is measured
 #: against a bare PySide6 + matplotlib window.
-LAZY = ("scipy", "openpyxl", "ezdxf", "tifffile", "imagecodecs", "pypdf", "app.report",
+LAZY = ("pandas", "scipy", "openpyxl", "ezdxf", "tifffile", "imagecodecs", "pypdf", "app.report",
         "app.textsummary", "app.cli_gsi", "core.gsi", "core.gsi_write", "app.gsi_merge")
 
 
