@@ -8,13 +8,13 @@ from typing import TYPE_CHECKING, Any, SupportsFloat, Union
 import numpy as np
 
 from .jsonout import Records, plain
-from .vocab import STATIONS
 
 if TYPE_CHECKING:
     import pandas as pd
 
     from .interior import InteriorResult
     from .solver import ImageResult, Solution
+    from .table import Table
 
 
 def _num(v: SupportsFloat | None) -> float | None:
@@ -24,40 +24,38 @@ def _num(v: SupportsFloat | None) -> float | None:
     return v if math.isfinite(v) else None
 
 
-Table = Union["pd.DataFrame", dict]  # an image's points: its DataFrame or the solver's columns
+Frame = Union["pd.DataFrame", "Table"]  # an image's points: its DataFrame or its Table
 
 
-def _length(table: Table) -> int:
-    return len(table["point"]) if isinstance(table, dict) else len(table)
+def _length(table: Frame) -> int:
+    return len(table)
 
 
-def _floats(table: Table, name: str, required: bool = True) -> np.ndarray:
+def _floats(table: Frame, name: str, required: bool = True) -> np.ndarray:
     """A column as JSON numbers: a float array, which ``Records`` writes as ``null`` where not
-    finite (None becomes NaN here). ``table`` is a DataFrame or a dict of arrays."""
+    finite (None becomes NaN here)."""
     if not required and name not in table:
         return np.full(_length(table), np.nan)
     return np.asarray(table[name], dtype=float)
 
 
-def _bools(table: Table, name: str, default: bool | None = None) -> np.ndarray:
+def _bools(table: Frame, name: str, default: bool | None = None) -> np.ndarray:
     if default is not None and name not in table:
         return np.full(_length(table), default)
     return np.asarray(table[name], dtype=bool)
 
 
-def _names(table: Table) -> list[str]:
+def _names(table: Frame) -> list[str]:
     return [str(v) for v in table["point"].tolist()]
 
 
 _POINT_KEYS = ("point", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
 
 
-def _table(r: ImageResult) -> Table:
+def _table(r: ImageResult) -> Frame:
     """The image's per point columns: its DataFrame if one was built (and maybe changed since),
-    else the solver's own dict of arrays (building the DataFrame cost more than the rest)."""
-    if "points" in vars(r) or not r.columns:
-        return r.points
-    return r.columns
+    else its ``Table`` over the solver's arrays (building the DataFrame cost more than the rest)."""
+    return r.points if "points" in vars(r) else r.table
 
 
 def point_rows(sol: Solution) -> int:
@@ -65,7 +63,7 @@ def point_rows(sol: Solution) -> int:
     return sum(_length(_table(r)) for r in sol.images.values())
 
 
-def _points(p: Table, oriented: bool) -> Records:
+def _points(p: Frame, oriented: bool) -> Records:
     """The §9 points of one image, each key in the order ``plate_point`` gives it; u, v only in
     the rows that have both."""
     keys: tuple[str, ...] = (*_POINT_KEYS, "outlier", "used", "measured")
@@ -93,23 +91,8 @@ _PARALLAX_KEYS = ("point", "p", "p0", "v_p", "used")
 
 
 def _parallax(sol: Solution) -> Records:
-    """§8's parallaxes. ``Solution.parallax`` builds both images' DataFrames to join them by
-    name (0.4 s for 100 000 points); with unique names on both, the same join on the columns."""
-    tables = [_table(sol.images[s]) for s in STATIONS if s in sol.images]
-    if "parallax" not in vars(sol) and len(tables) == 2 and \
-            all(isinstance(t, dict) for t in tables):
-        left, right = tables
-        names_l, names_r = _names(left), _names(right)
-        at_r = {name: i for i, name in enumerate(names_r)}
-        if len(at_r) == len(names_r) and len(set(names_l)) == len(names_l):
-            il = [i for i, name in enumerate(names_l) if name in at_r]
-            ir = [at_r[names_l[i]] for i in il]
-            p = _floats(left, "x")[il] - _floats(right, "x")[ir]
-            p0 = _floats(left, "x0")[il] - _floats(right, "x0")[ir]
-            used = _bools(left, "used")[il] & _bools(right, "used")[ir]
-            return Records(_PARALLAX_KEYS, [[names_l[i] for i in il], p, p0, p0 - p, used],
-                           n=len(il))
-    t = sol.parallax  # a name twice, or tables already built: the DataFrames' join decides
+    """§8's parallaxes: the DataFrame if one was built, else ``Solution.parallax_table``."""
+    t = sol.parallax if "parallax" in vars(sol) else sol.parallax_table
     return Records(_PARALLAX_KEYS, [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
                                     _bools(t, "used")], n=len(t))
 

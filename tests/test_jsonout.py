@@ -47,7 +47,7 @@ def _named(fb):
 def _holes(fb):
     left, right = fb.stations["L"], fb.stations["R"]
     left.loc[3, "x"] = str(float(left.loc[3, "x"]) + 0.2)  # an outlier
-    right.loc[5, ["x", "z"]] = ""  # not on the right image
+    right.at[5, "x"] = right.at[5, "z"] = ""  # not on the right image
     left.loc[7, "use"] = False
     return fb
 
@@ -80,7 +80,8 @@ def test_an_image_that_did_not_converge_writes_null_not_nan():
 def test_an_image_that_failed_before_a_solution():
     fb, _ = synthetic_pair(5, 12)
     right = fb.stations["R"]
-    right.loc[1:, ["x", "z"]] = ""  # one point: too few for the right image
+    for i in range(1, len(right)):  # one point: too few for the right image
+        right.at[i, "x"] = right.at[i, "z"] = ""
     sol = solve_fieldbook(fb)
     assert sol.images["R"].status != sol.images["L"].status
     doc = _same(sol)
@@ -270,15 +271,21 @@ def test_records_refuse_what_they_cannot_write():
 def test_the_parallaxes_joined_on_the_columns_are_the_solutions(seed):
     fb = _holes(_named(synthetic_pair(seed, 40)[0]))
     right = fb.stations["R"]
-    fb.stations["R"] = right.iloc[::-1].reset_index(drop=True)  # another order on the right
+    fb.stations["R"] = right.iloc[::-1]  # another order on the right
     fb.stations["R"].loc[0, "point"] = "only on R"
     sol = solve_fieldbook(fb)
     assert not any("points" in vars(r) for r in sol.images.values())
     doc = solution_to_dict(sol)  # joined on the columns: no DataFrame was built yet
-    t = sol.parallax
-    expected = [{"point": str(row["point"]), "p": _num(row["p"]), "p0": _num(row["p0"]),
-                 "v_p": _num(row["v_p"]), "used": bool(row["used"])}
-                for row in t.to_dict("records")]
+    # the oracle: the join by name of the images' DataFrames, as pandas does it
+    left = sol.images["L"].points.set_index("point")
+    right = sol.images["R"].points.set_index("point")
+    common = [p for p in left.index if p in right.index]
+    lt, rt = left.loc[common], right.loc[common]
+    expected = [{"point": str(n), "p": _num(xl - xr), "p0": _num(x0l - x0r),
+                 "v_p": _num((x0l - x0r) - (xl - xr)), "used": bool(ul and ur)}
+                for n, xl, xr, x0l, x0r, ul, ur in zip(
+                    common, lt["x"], rt["x"], lt["x0"], rt["x0"], lt["used"], rt["used"],
+                    strict=True)]
     assert json.dumps(doc["parallax"]) == json.dumps(expected)
     assert len(expected) == 39 and not all(e["used"] for e in expected)
     assert solution_to_dict(sol)["parallax"] == doc["parallax"]  # now from sol.parallax
