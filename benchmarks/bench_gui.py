@@ -1,10 +1,11 @@
 """Window benchmarks (not timed tests): edit → re-solve → redraw at 50 points, and cold start
 to a solved window against a bare PySide6 + matplotlib window, measured in the same run.
 
-    QT_QPA_PLATFORM=offscreen .venv/bin/python benchmarks/bench_gui.py [--cold]
+    QT_QPA_PLATFORM=offscreen .venv/bin/python benchmarks/bench_gui.py [--cold] [--before DIR]
 
 ``--cold`` measures the cold start only. CPU time is printed beside wall time: on a shared
-machine it moves less with the load of others.
+machine it moves less with the load of others. ``--before DIR`` (another checkout, e.g. a git
+worktree of an older commit) starts that checkout's window too, interleaved with the others.
 """
 
 from __future__ import annotations
@@ -60,41 +61,48 @@ print(time.perf_counter() - t0)
 """
 
 
-def cold(code: str) -> tuple[float, float]:
-    """Wall time and CPU time (user + system) of a fresh interpreter running ``code``."""
+def cold(code: str, root: Path = ROOT) -> tuple[float, float]:
+    """Wall time and CPU time (user + system) of a fresh interpreter running ``code`` in
+    ``root`` (``python -c`` puts the working folder first on sys.path)."""
     t0 = time.perf_counter()
-    proc = subprocess.Popen([sys.executable, "-c", code], cwd=ROOT, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    env = dict(os.environ, PYTHONPATH=str(root))
+    proc = subprocess.Popen([sys.executable, "-c", code], cwd=root, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, env=env)
     _, status, usage = os.wait4(proc.pid, 0)
     if os.waitstatus_to_exitcode(status) != 0:
         raise SystemExit(f"the cold-start script failed:\n{code}")
     return time.perf_counter() - t0, usage.ru_utime + usage.ru_stime
 
 
-def compile_program() -> None:
+def compile_program(root: Path = ROOT) -> None:
     """Byte-compile app/ and core/ first. An installed PhotoTheo (wheel, PyInstaller) starts
     from .pyc like the libraries it is compared with; a checkout run with
     PYTHONDONTWRITEBYTECODE=1 would otherwise compile its 60 modules on every start (0.1 s)."""
     import compileall
 
     for package in ("app", "core", "resources"):
-        compileall.compile_dir(str(ROOT / package), quiet=1)
+        compileall.compile_dir(str(root / package), quiet=1)
 
 
-def bench_cold_start(repeats: int = 7) -> dict[str, float]:
+def bench_cold_start(repeats: int = 7, before: Path | None = None) -> dict[str, float]:
     """Medians of wall and CPU seconds, and the median of the per-pair ratios."""
     compile_program()
+    if before is not None:
+        compile_program(before)
     tmp = tempfile.mkdtemp(prefix="phototheo-bench-")
-    bare, ours = [], []
-    for _ in range(repeats):  # interleaved, so load on the machine hits both alike
-        bare.append(cold(BARE))
-        ours.append(cold(OURS.format(tmp=tmp)))
+    runs: dict[str, list] = {"bare": [], "ours": [], "before": []}
+    for _ in range(repeats):  # interleaved, so load on the machine hits all alike
+        runs["bare"].append(cold(BARE))
+        runs["ours"].append(cold(OURS.format(tmp=tmp)))
+        if before is not None:
+            runs["before"].append(cold(OURS.format(tmp=tmp), before))
     out = {}
-    for i, what in enumerate(("wall", "cpu")):
-        out[f"bare_{what}"] = statistics.median(b[i] for b in bare)
-        out[f"ours_{what}"] = statistics.median(o[i] for o in ours)
-        out[f"ratio_{what}"] = statistics.median(o[i] / b[i] for b, o in zip(bare, ours,
-                                                                             strict=True))
+    for name in ("ours", "before") if before is not None else ("ours",):
+        for i, what in enumerate(("wall", "cpu")):
+            out[f"bare_{what}"] = statistics.median(b[i] for b in runs["bare"])
+            out[f"{name}_{what}"] = statistics.median(o[i] for o in runs[name])
+            out[f"ratio_{name}_{what}"] = statistics.median(
+                o[i] / b[i] for b, o in zip(runs["bare"], runs[name], strict=True))
     return out
 
 
@@ -175,11 +183,16 @@ def edit_cycle() -> None:
 def main() -> int:
     if "--cold" not in sys.argv:
         edit_cycle()
-    c = bench_cold_start()
+    before = Path(sys.argv[sys.argv.index("--before") + 1]).resolve() \
+        if "--before" in sys.argv else None
+    c = bench_cold_start(before=before)
     print(f"cold start (median of 7, interleaved): bare PySide6 + matplotlib window "
           f"{c['bare_wall']:.2f} s wall / {c['bare_cpu']:.2f} s CPU, PhotoTheo solved window "
-          f"{c['ours_wall']:.2f} s / {c['ours_cpu']:.2f} s; ratio {c['ratio_wall']:.2f} wall, "
-          f"{c['ratio_cpu']:.2f} CPU (target ≤ 1.3)")
+          f"{c['ours_wall']:.2f} s / {c['ours_cpu']:.2f} s; ratio {c['ratio_ours_wall']:.2f} "
+          f"wall, {c['ratio_ours_cpu']:.2f} CPU (target ≤ 1.3)")
+    if before is not None:
+        print(f"  {before}: {c['before_wall']:.2f} s / {c['before_cpu']:.2f} s; ratio "
+              f"{c['ratio_before_wall']:.2f} wall, {c['ratio_before_cpu']:.2f} CPU")
     return 0
 
 

@@ -59,6 +59,8 @@ class ObjectsView(QTabWidget):
         play.addWidget(self.canvas)
         self.addTab(page, "")
         self.addTab(plan, "")
+        self.plan_stale = False  # drawn when its tab is shown (a hidden plan cost each solve)
+        self.currentChanged.connect(self._tab_changed)
         self.retranslate()
 
     def add_coordinates(self, view) -> None:
@@ -118,8 +120,18 @@ class ObjectsView(QTabWidget):
                 text += "; " + render(result.message, self.lang)
             self.note.setText(text)
         if self.solution is not None:
-            plots_plan.draw_plan(self.figure, self.solution, self.selected, self.lang)
-            self.canvas.draw_idle()
+            self.plan_stale = True
+            if self.currentIndex() == 1:
+                self._draw_plan()
+
+    def _draw_plan(self) -> None:
+        self.plan_stale = False
+        plots_plan.draw_plan(self.figure, self.solution, self.selected, self.lang)
+        self.canvas.draw_idle()
+
+    def _tab_changed(self, index: int) -> None:
+        if index == 1 and self.plan_stale and self.solution is not None:
+            self._draw_plan()
 
     def select_point(self, point: str) -> None:
         self.selected = point
@@ -128,8 +140,9 @@ class ObjectsView(QTabWidget):
                 self.table.selectRow(row)
                 break
         if self.solution is not None and self.currentIndex() == 1:
-            plots_plan.draw_plan(self.figure, self.solution, self.selected, self.lang)
-            self.canvas.draw_idle()
+            self._draw_plan()
+        elif self.solution is not None:
+            self.plan_stale = True
 
     def _row_clicked(self, index) -> None:
         point = self.proxy.index(index.row(), 0).data()

@@ -26,6 +26,18 @@ def test_catalogue_lists_every_point_and_passes_modeltester(make_window, qtmodel
     assert not window.objects_dock.isHidden()
 
 
+def test_the_plan_is_drawn_when_its_tab_is_shown_not_at_each_solve(make_window):
+    window, truth = _survey_window(make_window)
+    ov = window.objects_view
+    assert ov.currentIndex() == 0 and ov.plan_stale and not ov.figure.axes  # start: catalogue
+    ov.setCurrentIndex(1)
+    names = {n for ax in ov.figure.axes for c in ax.collections
+             for n in getattr(c, "point_names", ())}
+    assert not ov.plan_stale and names == set(truth["points"])
+    window.solve_now()  # a solve while the plan is shown draws it again at once
+    assert not ov.plan_stale and ov.figure.axes
+
+
 def test_catalogue_sorts_by_a_column(make_window):
     window, _ = _survey_window(make_window)
     view, proxy = window.objects_view.table, window.objects_view.proxy
