@@ -21,6 +21,17 @@ if TYPE_CHECKING:
     import pandas as pd
 
 
+def _plain(v: object) -> object:
+    return v.to_numpy() if isinstance(v, Column) else v
+
+
+def _row(t: Table, r: int) -> int:
+    """A row number as pandas' RangeIndex takes it: no negative counting from the end."""
+    if not 0 <= r < t._n:
+        raise KeyError(r)
+    return r
+
+
 def _values(v: Any, n: int | None) -> list | np.ndarray:
     """A column's storage: a numpy array kept as it is, anything else as a new list."""
     if isinstance(v, np.ndarray):
@@ -92,6 +103,16 @@ class Column(Sequence):
     def __invert__(self) -> np.ndarray:
         return ~self.to_numpy(bool)
 
+    # As a pandas Series: a comparison is one per cell (a bare ``==`` giving one False for a
+    # whole column would select nothing, silently).
+    def __eq__(self, other: object) -> np.ndarray:  # type: ignore[override]
+        return np.asarray(self.to_numpy() == _plain(other), dtype=bool)
+
+    def __ne__(self, other: object) -> np.ndarray:  # type: ignore[override]
+        return ~self.__eq__(other)
+
+    __hash__ = None  # type: ignore[assignment]
+
     def all(self) -> bool:
         return bool(np.all(self.to_numpy(bool)))
 
@@ -125,10 +146,11 @@ class _At:
 
     def __getitem__(self, key: tuple[int, str]) -> Any:
         r, c = key
-        return self._t._cols[c][r]
+        return self._t._cols[c][_row(self._t, r)]
 
     def __setitem__(self, key: tuple[int, str], value: Any) -> None:
         r, c = key
+        _row(self._t, r)
         if c not in self._t._cols:  # as pandas: a new column, empty text elsewhere
             self._t._cols[c] = [""] * self._t._n
         self._t._cols[c][r] = value
@@ -144,11 +166,11 @@ class _Iat:
 
     def __getitem__(self, key: tuple[int, int]) -> Any:
         r, j = key
-        return self._t._cols[self._t.columns[j]][r]
+        return self._t._cols[self._t.columns[j]][_row(self._t, r)]
 
     def __setitem__(self, key: tuple[int, int], value: Any) -> None:
         r, j = key
-        self._t._cols[self._t.columns[j]][r] = value
+        self._t._cols[self._t.columns[j]][_row(self._t, r)] = value
 
 
 class _Iloc:
@@ -350,8 +372,13 @@ def concat(tables: Sequence[Table], columns: Iterable[str] | None = None) -> Tab
     out = Table()
     for c in names:
         given = [t._cols.get(c) for t in tables]
-        if given and all(isinstance(v, np.ndarray) for v in given):  # results stay numbers
-            out._cols[c] = np.concatenate(given)  # type: ignore[arg-type]
+        arrays = [v for v in given if isinstance(v, np.ndarray)]
+        present = [v for v in given if v is not None]
+        if present and len(arrays) == len(present) and (
+                len(present) == len(given) or all(v.dtype.kind == "f" for v in arrays)):
+            # results stay numbers; a number column one table lacks is NaN there, as pandas
+            out._cols[c] = np.concatenate([np.full(len(t), np.nan) if v is None else v
+                                           for t, v in zip(tables, given, strict=True)])
             continue
         parts: list = []
         for t, v in zip(tables, given, strict=True):

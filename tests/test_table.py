@@ -138,3 +138,28 @@ def test_a_field_book_takes_dataframes_as_tables():
     other.objects.table = pd.DataFrame({"point": ["K"], "E": ["1"], "N": ["2"], "H": ["3"]})
     assert isinstance(other.objects.table, Table) and other.objects.table.at[0, "E"] == "1"
     assert isinstance(fb.copy().stations, type(fb.stations))
+
+
+def test_a_comparison_is_one_per_cell_as_a_series():
+    t, f = Table(_cells()), pd.DataFrame(_cells())
+    assert (t["point"] == "1").tolist() == (f["point"] == "1").tolist()
+    assert (t["point"] != "1").tolist() == (f["point"] != "1").tolist()
+    _same(t[t["use"] == True], f[f["use"] == True].reset_index(drop=True))  # noqa: E712
+
+
+def test_a_row_outside_the_table_is_refused_not_counted_from_the_end():
+    t = Table(_cells())
+    for bad in (-1, 4):
+        with pytest.raises(KeyError):
+            t.at[bad, "x"]
+        with pytest.raises(KeyError):
+            t.iat[bad, 0] = "x"
+    assert t.to_dict("list") == _cells()
+
+
+def test_a_number_column_one_table_lacks_is_nan_there_as_in_pandas():
+    a = Table({"point": np.array(["1"], dtype=object), "u0": np.array([2.5])})
+    b = Table({"point": np.array(["2"], dtype=object)})
+    got = concat([a, b])["u0"].to_numpy()
+    want = pd.concat([a.to_frame(), b.to_frame()], ignore_index=True)["u0"].to_numpy()
+    assert got.dtype == float and got[0] == 2.5 and np.isnan(got[1]) and np.isnan(want[1])

@@ -51,7 +51,7 @@ def test_pasting_one_value_into_a_selection_fills_it_in_one_step(window):
     assert table["z"].tolist()[0:3] == ["1,5"] * 3
     assert window.undo_stack.count() == steps + 1
     window.undo_stack.undo()
-    assert "1,5" not in list(table.loc[0:2, "z"])
+    assert "1,5" not in table["z"].tolist()[0:3]
 
 
 def test_every_table_has_a_right_click_menu(window):
