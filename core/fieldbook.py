@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -152,11 +152,6 @@ class Observations:
 
     def __len__(self) -> int:
         return len(self.point)
-
-
-def text_column(values: Iterable[object]) -> list:
-    """Typed text as a column: a list, so that any value a file held stays as it was."""
-    return list(values)
 
 
 def empty_table(n: int = 0) -> Table:

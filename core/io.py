@@ -13,6 +13,7 @@ import csv
 import io as _io
 import itertools
 import re
+from collections.abc import Sequence
 from dataclasses import fields
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -28,7 +29,6 @@ from .fieldbook import (
     Settings,
     empty_table,
     parse_use,
-    text_column,
 )
 from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
@@ -73,7 +73,7 @@ def _column_key(name: str) -> tuple[str, str] | None:
     return None
 
 
-def _kept(values: list, keep: list[int] | None) -> list:
+def _kept(values: Sequence, keep: list[int] | None) -> Sequence:
     return values if keep is None else [values[i] for i in keep]
 
 
@@ -88,15 +88,16 @@ class RawTable:
     def __init__(self, head: list[str], rows: list) -> None:
         self.columns, self._rows = list(head), rows
         width = len(self.columns)
-        self._cols = ([list(c) for c in zip(*rows, strict=True)] if rows else [[] for _ in head]) \
+        self._cols = (list(zip(*rows, strict=True)) if rows else [() for _ in head]) \
             if all(len(r) == width for r in rows) else None
 
     def __len__(self) -> int:
         return len(self._rows)
 
-    def column(self, j: int) -> list:
+    def column(self, j: int) -> Sequence:
+        """Column ``j``'s cells (read only: the readers make their own lists of them)."""
         if self._cols is not None:
-            return list(self._cols[j])
+            return self._cols[j]
         return [r[j] if j < len(r) else None for r in self._rows]
 
 
@@ -122,7 +123,7 @@ def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
         shown = printable(", ".join(names))
         raise FieldBookError(msg("read.no_point_column", columns=shown), source=source)
 
-    def column(j: int) -> list:
+    def column(j: int) -> Sequence:
         return raw.column(j)
 
     point = [_cell_text(v).strip() for v in column(where["point", ""])]
@@ -146,9 +147,9 @@ def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
         subset = keep if len(keep) < len(point) else None  # None: every row
 
         t = empty_table(len(keep))
-        t["point"] = text_column(_kept(point, subset))
+        t["point"] = _kept(point, subset)  # Table's setter keeps a copy
         for c, values in texts.items():
-            t[c] = text_column(_kept(values, subset))
+            t[c] = _kept(values, subset)
         if "use" in cols:
             try:
                 t["use"] = [_USE.get(v) if type(v) is str and v in _USE else parse_use(v)

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import itertools
 import json
-import operator
 from collections.abc import Iterator, Sequence
 from json.encoder import encode_basestring
 from typing import Any
@@ -66,29 +65,11 @@ class Records:
         cols = [_plain_column(c) for c in self.columns]
         if not self.keys:
             return [{} for _ in range(self.n)]
-        if not self.present:
-            return [dict(zip(self.keys, row, strict=True)) for row in zip(*cols, strict=True)]
-        masks = [self.present.get(k) for k in self.keys]
-        code = np.zeros(self.n, dtype=np.int64)
-        for j, m in enumerate(masks):
-            if m is not None:
-                code |= (~m).astype(np.int64) << j  # bit j set: key j left out
-        makers = {}
-        for c in np.unique(code).tolist():
-            kept = [j for j in range(len(self.keys)) if not c >> j & 1]
-            keys = tuple(self.keys[j] for j in kept)
-            makers[c] = keys, _getter(kept)
-        out = []
-        for row, c in zip(zip(*cols, strict=True), code.tolist(), strict=True):
-            keys, get = makers[c]
-            out.append(dict(zip(keys, get(row), strict=True)))
-        return out
-
-
-def _getter(kept: list[int]) -> Any:
-    if len(kept) == 1:  # itemgetter of one index gives the cell, not a tuple of it
-        return lambda row: (row[kept[0]],)
-    return operator.itemgetter(*kept)
+        rows = [dict(zip(self.keys, row, strict=True)) for row in zip(*cols, strict=True)]
+        for k, m in self.present.items():  # a key left out of a row: the others keep their order
+            for i in np.flatnonzero(~m).tolist():
+                del rows[i][k]
+        return rows
 
 
 def _plain_column(c: Any) -> list:

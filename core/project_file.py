@@ -17,7 +17,6 @@ from .fieldbook import (
     Settings,
     empty_table,
     parse_use,
-    text_column,
 )
 from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
@@ -75,7 +74,7 @@ def project_from_json(text: str, source: str = "") -> FieldBook:
                 raise ValueError(st)
             t = empty_table(len(rows))
             for c in (*TEXT_COLUMNS, *PIXEL_COLUMNS):
-                t[c] = text_column(_cell_text(r.get(c, "")) for r in rows)
+                t[c] = [_cell_text(r.get(c, "")) for r in rows]
             t["use"] = [parse_use(r.get("use", True)) for r in rows]
             stations[st] = t
         plates = {}

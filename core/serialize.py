@@ -27,21 +27,17 @@ def _num(v: SupportsFloat | None) -> float | None:
 Frame = Union["pd.DataFrame", "Table"]  # an image's points: its DataFrame or its Table
 
 
-def _length(table: Frame) -> int:
-    return len(table)
-
-
 def _floats(table: Frame, name: str, required: bool = True) -> np.ndarray:
     """A column as JSON numbers: a float array, which ``Records`` writes as ``null`` where not
     finite (None becomes NaN here)."""
     if not required and name not in table:
-        return np.full(_length(table), np.nan)
+        return np.full(len(table), np.nan)
     return np.asarray(table[name], dtype=float)
 
 
 def _bools(table: Frame, name: str, default: bool | None = None) -> np.ndarray:
     if default is not None and name not in table:
-        return np.full(_length(table), default)
+        return np.full(len(table), default)
     return np.asarray(table[name], dtype=bool)
 
 
@@ -60,7 +56,7 @@ def _table(r: ImageResult) -> Frame:
 
 def point_rows(sol: Solution) -> int:
     """How many point rows the images of ``sol`` have (without building their DataFrames)."""
-    return sum(_length(_table(r)) for r in sol.images.values())
+    return sum(len(_table(r)) for r in sol.images.values())
 
 
 def _points(p: Frame, oriented: bool) -> Records:
@@ -84,7 +80,7 @@ def _points(p: Frame, oriented: bool) -> Records:
             _floats(p, c, False) for c in ("ellipse_a_px", "ellipse_b_px", "ellipse_angle_deg")])
         keys += ("u0", "v0", "sigma_u0_px", "sigma_v0_px", "ellipse_px")
         cols += [*(_floats(p, c, False) for c in ("u0", "v0", "sigma_u0", "sigma_v0")), ellipse]
-    return Records(keys, cols, present, n=_length(p))
+    return Records(keys, cols, present, n=len(p))
 
 
 _PARALLAX_KEYS = ("point", "p", "p0", "v_p", "used")

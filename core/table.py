@@ -127,8 +127,6 @@ class Column(Sequence):
             return np.array(self._v, dtype=bool if kinds == {bool} else object)
         return np.array(self._v, dtype=dtype)
 
-    values = property(to_numpy)
-
     def __array__(self, dtype: Any = None, copy: bool | None = None) -> np.ndarray:
         return self.to_numpy(dtype)
 
@@ -136,41 +134,27 @@ class Column(Sequence):
         return f"Column({self.name!r}, {self.tolist()!r})"
 
 
-class _At:
-    """``t.at[row, column]``: one cell by row number and column name."""
+class _Cells:
+    """``t.at[row, column name]``, or with ``by_number`` ``t.iat[row, column number]``."""
 
-    __slots__ = ("_t",)
+    __slots__ = ("_by_number", "_t")
 
-    def __init__(self, t: Table) -> None:
-        self._t = t
+    def __init__(self, t: Table, by_number: bool) -> None:
+        self._t, self._by_number = t, by_number
 
-    def __getitem__(self, key: tuple[int, str]) -> Any:
+    def _where(self, key: tuple[int, Any]) -> tuple[str, int]:
         r, c = key
-        return self._t._cols[c][_row(self._t, r)]
+        return (self._t.columns[c] if self._by_number else c), _row(self._t, r)
 
-    def __setitem__(self, key: tuple[int, str], value: Any) -> None:
-        r, c = key
-        _row(self._t, r)
+    def __getitem__(self, key: tuple[int, Any]) -> Any:
+        c, r = self._where(key)
+        return self._t._cols[c][r]
+
+    def __setitem__(self, key: tuple[int, Any], value: Any) -> None:
+        c, r = self._where(key)
         if c not in self._t._cols:  # as pandas: a new column, empty text elsewhere
             self._t._cols[c] = [""] * self._t._n
         self._t._cols[c][r] = value
-
-
-class _Iat:
-    """``t.iat[row, j]``: one cell by row and column number."""
-
-    __slots__ = ("_t",)
-
-    def __init__(self, t: Table) -> None:
-        self._t = t
-
-    def __getitem__(self, key: tuple[int, int]) -> Any:
-        r, j = key
-        return self._t._cols[self._t.columns[j]][_row(self._t, r)]
-
-    def __setitem__(self, key: tuple[int, int], value: Any) -> None:
-        r, j = key
-        self._t._cols[self._t.columns[j]][_row(self._t, r)] = value
 
 
 class _Iloc:
@@ -183,7 +167,7 @@ class _Iloc:
 
     def __getitem__(self, key: int | slice | Sequence[int]) -> Any:
         if isinstance(key, (int, np.integer)):
-            return {c: v[key] for c, v in self._t._cols.items()}
+            return self._t.row(int(key))
         return self._t.take(key)
 
 
@@ -198,11 +182,11 @@ class Table:
         self._n = 0
         if data is not None and hasattr(data, "to_dict") and hasattr(data, "iloc"):
             data = {str(c): data[c] for c in data.columns}  # a DataFrame
-        items = list((data or {}).items())
-        if items:
-            self._n = len(_values(items[0][1], None))
-        for c, v in items:
-            self._cols[str(c)] = _values(v, self._n)
+        n: int | None = None  # the first column's length: every other must have it
+        for c, v in (data or {}).items():
+            self._cols[str(c)] = _values(v, n)
+            n = len(self._cols[str(c)])
+        self._n = n or 0
         for c in columns or ():
             self._cols.setdefault(str(c), [""] * self._n)
 
@@ -259,14 +243,14 @@ class Table:
         return self._n == 0 or not self._cols
 
     @property
-    def at(self) -> _At:
-        return _At(self)
+    def at(self) -> _Cells:
+        return _Cells(self, by_number=False)
 
     loc = at  # scalar access only: rows are their numbers
 
     @property
-    def iat(self) -> _Iat:
-        return _Iat(self)
+    def iat(self) -> _Cells:
+        return _Cells(self, by_number=True)
 
     @property
     def iloc(self) -> _Iloc:

@@ -5,6 +5,7 @@ benchmarks/bench_gui.py does, then lists sys.modules: the libraries for reports,
 scans and statistics load when they are first used, never at start; nor does pandas: the
 field book and the results are ``core.table.Table``s (pandas was a seventh of a cold start)."""
 
+import importlib.util
 import json
 import os
 import subprocess
@@ -13,28 +14,20 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 
-_START = """
-import json, sys, tempfile
-from pathlib import Path
-import app.gui; app.gui.preload()  # what app.gui.run() does first
-from PySide6.QtCore import QSettings
-from PySide6.QtWidgets import QApplication
-from app.gui.main_window import MainWindow
-from app.model import Document, example_fieldbook
-qt = QApplication([])
-d = Path(tempfile.mkdtemp(prefix="phototheo-start-"))
-w = MainWindow(Document(example_fieldbook(), recovery_dir=d / "rec"),
-               QSettings(str(d / "s.ini"), QSettings.Format.IniFormat))
-w.resize(1440, 900)
-w.show()
-w.solve_now()
-qt.processEvents()
-w.plots.pages["vectors"].canvas.draw()
+
+def _start_script(tmp: Path) -> str:
+    """benchmarks/bench_gui.py's own cold start (so the test and the benchmark start the same
+    window), then whether it solved and which modules it loaded."""
+    spec = importlib.util.spec_from_file_location("bench_gui", ROOT / "benchmarks" / "bench_gui.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    return "import json, sys\n" + bench.OURS.format(tmp=str(tmp)) + """
 solved = w.solution is not None and all(r.success for r in w.solution.images.values())
 w.document.modified = False
 w.close()
 print(json.dumps({"solved": solved, "modules": sorted(sys.modules)}))
 """
+
 
 #: Loaded on first use only: each is tens of milliseconds or more of a start that is measured
 #: against a bare PySide6 + matplotlib window.
@@ -42,9 +35,9 @@ LAZY = ("pandas", "scipy", "openpyxl", "ezdxf", "tifffile", "imagecodecs", "pypd
         "app.textsummary", "app.cli_gsi", "core.gsi", "core.gsi_write", "app.gsi_merge")
 
 
-def test_the_window_starts_without_the_libraries_it_loads_on_first_use():
+def test_the_window_starts_without_the_libraries_it_loads_on_first_use(tmp_path):
     env = dict(os.environ, QT_QPA_PLATFORM="offscreen", PYTHONPATH=str(ROOT))
-    proc = subprocess.run([sys.executable, "-c", _START], cwd=ROOT, env=env,
+    proc = subprocess.run([sys.executable, "-c", _start_script(tmp_path)], cwd=ROOT, env=env,
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     out = json.loads(proc.stdout.strip().splitlines()[-1])
