@@ -157,9 +157,7 @@ def _no_full_circle(value: float, circle: float, decimals: int) -> float:
 def wrap360(deg: _Angle) -> _Angle:
     """Direction angle in [0°, 360°) (a tiny negative angle would give exactly 360.0)."""
     r = deg % 360.0
-    if isinstance(r, float):
-        return r if r < 360.0 else 0.0
-    return r * (r < 360.0)
+    return r * (r < 360.0)  # float * bool is a float, so one expression serves both
 
 
 def wrap180(deg: _Angle) -> _Angle:

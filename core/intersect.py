@@ -166,8 +166,9 @@ def _step(rows: list[list[np.ndarray]],
     c11, c12, c22 = n00 * n22 - n02 * n02, n01 * n02 - n00 * n12, n00 * n11 - n01 * n01
     with np.errstate(divide="ignore", invalid="ignore"):
         inv = -1.0 / (n00 * c00 + n01 * c01 + n02 * c02)
-    return ((c00 * g0 + c01 * g1 + c02 * g2) * inv, (c01 * g0 + c11 * g1 + c12 * g2) * inv,
-            (c02 * g0 + c12 * g1 + c22 * g2) * inv)
+    return (np.asarray((c00 * g0 + c01 * g1 + c02 * g2) * inv),
+            np.asarray((c01 * g0 + c11 * g1 + c12 * g2) * inv),
+            np.asarray((c02 * g0 + c12 * g1 + c22 * g2) * inv))
 
 
 def image_design(theta: Theta, f: float, s: np.ndarray, p: np.ndarray) -> np.ndarray:
