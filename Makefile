@@ -1,5 +1,8 @@
-# The two commands of the README. Both create .venv on first use.
+# The two commands of the README. Both create .venv on first use, with the versions of
+# requirements/lock.txt (refreshed on purpose by `make lock`, never by an install).
 PY ?= python3
+PIP_VERSION := 26.3.1
+LOCK := requirements/lock.txt
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP_RUN := $(VENV)/.installed-run
@@ -8,23 +11,30 @@ STAMP_BUNDLE := $(VENV)/.installed-bundle
 BUNDLE := dist/phototheo/phototheo
 BUNDLE_SOURCES := $(shell find app core resources packaging -type f ! -path '*__pycache__*')
 
-.PHONY: run test lint bench samples clean bundle bundle-test
+.PHONY: run test lint bench samples clean bundle bundle-test lock
 
 $(BIN)/python:
 	$(PY) -m venv $(VENV)
-	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q "pip==$(PIP_VERSION)"
 
-$(STAMP_RUN): pyproject.toml | $(BIN)/python
-	$(BIN)/pip install -q -e .
+$(STAMP_RUN): pyproject.toml $(LOCK) | $(BIN)/python
+	$(BIN)/pip install -q -c $(LOCK) -e .
 	touch $@
 
-$(STAMP_TEST): pyproject.toml | $(BIN)/python
-	$(BIN)/pip install -q -e ".[test]"
+$(STAMP_TEST): pyproject.toml $(LOCK) | $(BIN)/python
+	$(BIN)/pip install -q -c $(LOCK) -e ".[test]"
 	touch $@ $(STAMP_RUN)
 
-$(STAMP_BUNDLE): pyproject.toml | $(BIN)/python
-	$(BIN)/pip install -q -e ".[bundle]"
+$(STAMP_BUNDLE): pyproject.toml $(LOCK) | $(BIN)/python
+	$(BIN)/pip install -q -c $(LOCK) -e ".[bundle]"
 	touch $@ $(STAMP_RUN)
+
+# The newest versions that pyproject.toml admits, for every Python from 3.11 and every platform.
+# Run it on purpose (a new library, a new year), then `make test` before committing the lock.
+lock: | $(BIN)/python
+	$(BIN)/pip install -q "uv>=0.9"
+	$(BIN)/uv pip compile pyproject.toml --extra test --extra bundle --universal \
+	    --python-version 3.11 --quiet -o $(LOCK)
 
 run: $(STAMP_RUN)
 	$(BIN)/phototheo gui
