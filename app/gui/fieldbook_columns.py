@@ -66,6 +66,34 @@ class ExtraColumns(_Model):
         self.control_names: set[str] = set()  # points with E, N, H in the coordinates table
         self._interior: InteriorResult | None = None
 
+    def emit_cells(self, cells: Iterable[tuple[int, str]], roles: list | None = None) -> None:
+        """``dataChanged`` for these (row, column name) cells only, as runs of rows per column:
+        a range over the whole table would rewrite every open editor and repaint every cell."""
+        by_col: dict[int, list[int]] = {}
+        n = len(self.table)
+        for row, col in cells:
+            if 0 <= row < n:
+                by_col.setdefault(MODEL_COLUMNS.index(col), []).append(row)
+        for c, rows in by_col.items():
+            rows.sort()
+            start = prev = rows[0]
+            for r in (*rows[1:], None):
+                if r is not None and r <= prev + 1:
+                    prev = r
+                    continue
+                args = (self.index(start, c), self.index(prev, c))
+                self.dataChanged.emit(*args, roles) if roles else self.dataChanged.emit(*args)
+                if r is not None:
+                    start = prev = r
+
+    def emit_columns(self, cols: Iterable[str]) -> None:
+        """``dataChanged`` for whole columns (a setting changed how every cell of them reads)."""
+        n = len(self.table)
+        for col in cols:
+            c = MODEL_COLUMNS.index(col)
+            if n:
+                self.dataChanged.emit(self.index(0, c), self.index(n - 1, c))
+
     def shows_pixels(self) -> bool:
         """u, v are shown when the station has a plate setup or any u, v typed: an
         orientation-only book looks as it always did."""
@@ -80,6 +108,7 @@ class ExtraColumns(_Model):
         if rows is None:
             from core.plate import fit_or_problem
 
+            old_derived = self.derived
             plates = getattr(self.document.fieldbook, "plates", None) or {}
             self._interior = fit_or_problem(plates.get(self.station))[0]
             self.pixel_rows, self.derived = set(), {}
@@ -88,12 +117,15 @@ class ExtraColumns(_Model):
                         if str(u).strip() or str(v).strip()]
             else:
                 rows = []
+            names = self.control_names
             self.control_names = _control_names(self.document.fieldbook)
             for row in rows:
                 self._derive(row)
-            if notify and len(table):  # x, z derived through new marks, kinds after new coordinates
-                self.dataChanged.emit(self.index(0, COLUMNS.index("x")),
-                                      self.index(len(table) - 1, len(MODEL_COLUMNS) - 1))
+            if notify:  # x, z derived through new marks, kinds after new coordinates
+                self.emit_cells((r, c) for r in old_derived.keys() | self.derived.keys()
+                                if old_derived.get(r) != self.derived.get(r) for c in ("x", "z"))
+                if names != self.control_names:
+                    self.emit_columns(("kind",))
         else:
             for row in rows:
                 self._derive(row)

@@ -21,6 +21,7 @@ from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tes
     SKIPPED,
     ExtraColumns,
 )
+from .typed_delegate import TypedDelegate
 
 ROOT = QModelIndex()  # the parent of every cell of a flat table
 INVALID = QColor(255, 205, 205)
@@ -170,11 +171,11 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         return None
 
     def set_computed(self, computed: dict, new_rows=()) -> None:
-        if computed != self.computed or set(new_rows) != self.new_rows:
-            self.computed, self.new_rows = dict(computed), set(new_rows)
-            n = len(self.table)
-            if n:
-                self.dataChanged.emit(self.index(0, 1), self.index(n - 1, 2))
+        new_rows = set(new_rows)
+        rows = {r for r in self.computed.keys() | computed.keys()
+                if self.computed.get(r) != computed.get(r)} | (self.new_rows ^ new_rows)
+        self.computed, self.new_rows = dict(computed), new_rows
+        self.emit_cells((r, c) for r in rows for c in ("lam", "beta"))
 
     def setData(self, index, value, role=Qt.ItemDataRole.EditRole):
         if not index.isValid():
@@ -233,17 +234,23 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         self.endResetModel()
 
     def set_findings(self, problems: dict, outliers: dict) -> None:
+        """The last solution's problems and outliers; only the cells whose tint or tip changes
+        are said to change (an open editor and the rest of the table are left alone)."""
+        cells = {k for k in self.problems.keys() | problems.keys()
+                 if self.problems.get(k) != problems.get(k)}
+        points = {p for p in self.outliers.keys() | outliers.keys()
+                  if self.outliers.get(p) != outliers.get(p)}
         self.problems, self.outliers = problems, outliers
-        if len(self.table):  # every column: an off-plate x or a flagged z is tinted too
-            self.dataChanged.emit(self.index(0, 0),
-                                  self.index(len(self.table) - 1, len(MODEL_COLUMNS) - 1),
-                                  [Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ToolTipRole])
+        if points:
+            for row, name in enumerate(self.table["point"]):
+                if str(name).strip() in points:
+                    cells.update((row, c) for c in ("point", "x", "z"))
+        self.emit_cells(cells, [Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ToolTipRole])
 
     def refresh_all(self) -> None:
+        """After a change of the angle unit or the vertical angle: λ, β read anew."""
         self.refresh_pixels()  # the plate's marks or setup may have changed
-        if len(self.table):
-            self.dataChanged.emit(self.index(0, 0),
-                                  self.index(len(self.table) - 1, len(MODEL_COLUMNS) - 1))
+        self.emit_columns(("lam", "beta"))
 
     def cell_problem(self, row: int, col: str) -> str | None:
         """Why the cell cannot be used, or None; a wholly empty row is not a mistake."""
@@ -376,6 +383,7 @@ class FieldBookView(QTableView):
         self.setEditTriggers(QAbstractItemView.EditTrigger.AllEditTriggers
                              & ~QAbstractItemView.EditTrigger.CurrentChanged)
         self.setAlternatingRowColors(False)
+        self.setItemDelegate(TypedDelegate(self))
         header = self.horizontalHeader()
         header.setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
         header.setStretchLastSection(True)

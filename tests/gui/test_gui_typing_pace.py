@@ -1,0 +1,61 @@
+"""Typing at a person's pace: a solve that lands while a cell is typed never touches it."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QAbstractItemView
+
+from app.gui.fieldbook_columns import MODEL_COLUMNS
+
+
+def _row_of(model, point):
+    return next(i for i in range(model.rowCount()) if str(model.table.iat[i, 0]).strip() == point)
+
+
+def _keys(qtbot, widget, text, pause_ms=30):
+    for ch in text:
+        QTest.keyClick(widget, ch)
+        qtbot.wait(pause_ms)
+
+
+def _editing(view):
+    return view.state() == QAbstractItemView.State.EditingState
+
+
+def test_a_solve_landing_while_z_is_typed_keeps_every_key(window, qtbot):
+    view, model = window.table_views["L"], window.table_models["L"]
+    window.show()
+    row = _row_of(model, "6")
+    x_col, z_col = MODEL_COLUMNS.index("x"), MODEL_COLUMNS.index("z")
+    view.setFocus()
+    view.setCurrentIndex(model.index(row, x_col))
+    QTest.keyClick(view, Qt.Key.Key_F2)
+    qtbot.waitUntil(lambda: _editing(view), timeout=2000)
+    editor = view.indexWidget(model.index(row, x_col))
+    editor.selectAll()
+    with qtbot.waitSignal(window.runner.solved, timeout=10_000):
+        _keys(qtbot, editor, "44.0658")
+        QTest.keyClick(editor, Qt.Key.Key_Tab)
+        qtbot.waitUntil(lambda: view.indexWidget(model.index(row, z_col)) is not None,
+                        timeout=2000)
+        z_editor = view.indexWidget(model.index(row, z_col))
+        z_editor.selectAll()
+        _keys(qtbot, z_editor, "17.7")  # the solve started by x lands meanwhile
+    assert z_editor.text() == "17.7"
+    _keys(qtbot, z_editor, "218")
+    QTest.keyClick(z_editor, Qt.Key.Key_Return)
+    qtbot.waitUntil(lambda: not _editing(view), timeout=2000)  # Enter commits queued
+    table = window.document.fieldbook.stations["L"]
+    assert table.at[row, "x"] == "44.0658"
+    assert table.at[row, "z"] == "17.7218"
+
+
+def test_results_tell_the_view_only_the_cells_that_changed(window, qtbot):
+    model = window.table_models["L"]
+    changed = []
+    model.dataChanged.connect(lambda tl, br, roles=(): changed.append(
+        (tl.row(), tl.column(), br.row(), br.column())))
+    window.solve_now()
+    qtbot.wait(50)
+    assert changed == []  # the same book solved again: no cell looks different
