@@ -16,6 +16,7 @@ from core.messages import render
 from core.stations import parse_coordinates
 
 from .fieldbook_table import INVALID
+from .typed_delegate import TypedDelegate
 
 ROOT = QModelIndex()
 
@@ -40,6 +41,12 @@ class CoordinatesModel(QAbstractTableModel):
     def _check(self) -> None:
         _, problems = parse_coordinates(self.table)
         self.problems = {(p.row, p.column): render(p.message, self.language) for p in problems}
+        observed = _observed_names(self.document.fieldbook)
+        for row, name in enumerate(self.table["point"] if "point" in self.table else ()):
+            name = str(name).strip()
+            if name and name not in observed and (row, "point") not in self.problems:
+                self.problems[(row, "point")] = self.tr(
+                    "No station observes a point of this name: its coordinates are not used")
 
     def rowCount(self, parent=ROOT):
         return 0 if parent.isValid() else len(self.table)
@@ -107,13 +114,30 @@ class CoordinatesModel(QAbstractTableModel):
             self.edit_requested.emit(cmd)
         else:
             self.document.apply(cmd)
-            self.refresh()
+            self.refresh(cmd)
 
-    def refresh(self) -> None:
-        """After any change of the table (a command done or undone, a new document)."""
+    def refresh(self, command=None) -> None:
+        """After a change of the table (a command done or undone, a new document). A typed cell
+        changes that cell and the tints it affects: a reset would move the cursor to row 1 and
+        hand the next typed value to another cell."""
+        if isinstance(command, SetCoordinate) and 0 <= command.row < len(self.table):
+            self.recheck({(command.row, command.column)})
+            return
         self.beginResetModel()
         self._check()
         self.endResetModel()
+
+    def recheck(self, cells: set[tuple[int, str]] | None = None) -> None:
+        """Check the table again (the field books' names may have changed) and say which
+        cells look different, and ``cells`` besides."""
+        old = self.problems
+        self._check()
+        changed = {k for k in old.keys() | self.problems.keys()
+                   if old.get(k) != self.problems.get(k)} | (cells or set())
+        for row, col in sorted(changed):
+            if 0 <= row < len(self.table) and col in COORD_COLUMNS:
+                index = self.index(row, COORD_COLUMNS.index(col))
+                self.dataChanged.emit(index, index)
 
 
 class CoordinatesView(QWidget):
@@ -122,6 +146,7 @@ class CoordinatesView(QWidget):
         self.model = model
         self.table = QTableView()
         self.table.setModel(model)
+        self.table.setItemDelegate(TypedDelegate(self.table))
         self.table.verticalHeader().setDefaultSectionSize(20)
         self.table.horizontalHeader().setStretchLastSection(True)
         self.add = QPushButton()
@@ -146,3 +171,9 @@ class CoordinatesView(QWidget):
         self.add.setText(self.tr("Add control point"))
         self.remove.setText(self.tr("Delete row"))
         self.model.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, len(COORD_COLUMNS) - 1)
+
+
+def _observed_names(fb) -> set[str]:
+    """The point names of every station's field book."""
+    return {str(p).strip() for table in fb.stations.values() if "point" in table
+            for p in table["point"]}

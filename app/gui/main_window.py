@@ -316,7 +316,9 @@ class MainWindow(DropOpen):
         self.document.modified = True
         self.files.note_edit()  # a save under way then leaves the document modified
         if isinstance(command, COORDINATE_COMMANDS):
-            self.coordinates_model.refresh()
+            self.coordinates_model.refresh(command)
+        elif getattr(command, "station", None) is not None:
+            self.coordinates_model.recheck()  # a renamed point may now be observed, or not
         if getattr(command, "station", None) is None:
             # a plate's marks or setup: the x, z derived from u, v and whether u, v show
             for model in self.table_models.values():

@@ -27,28 +27,33 @@
 <context>
     <name>CoordinatesModel</name>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="57"/>
-        <location filename="../../app/gui/coordinates_table.py" line="90"/>
+        <location filename="../../app/gui/coordinates_table.py" line="49"/>
+        <source>No station observes a point of this name: its coordinates are not used</source>
+        <translation>Ни одна станция не наблюдает точку с этим именем: её координаты не используются</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/coordinates_table.py" line="64"/>
+        <location filename="../../app/gui/coordinates_table.py" line="97"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="57"/>
+        <location filename="../../app/gui/coordinates_table.py" line="64"/>
         <source>%1, m</source>
         <translation>%1, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="89"/>
+        <location filename="../../app/gui/coordinates_table.py" line="96"/>
         <source>%1 in row %2 of the coordinates</source>
         <translation>%1 в строке %2 координат</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="96"/>
+        <location filename="../../app/gui/coordinates_table.py" line="103"/>
         <source>row inserted into the coordinates</source>
         <translation>строка вставлена в координаты</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="102"/>
+        <location filename="../../app/gui/coordinates_table.py" line="109"/>
         <source>row deleted from the coordinates</source>
         <translation>строка удалена из координат</translation>
     </message>
@@ -56,12 +61,12 @@
 <context>
     <name>CoordinatesView</name>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="146"/>
+        <location filename="../../app/gui/coordinates_table.py" line="171"/>
         <source>Add control point</source>
         <translation>Добавить опорную точку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/coordinates_table.py" line="147"/>
+        <location filename="../../app/gui/coordinates_table.py" line="172"/>
         <source>Delete row</source>
         <translation>Удалить строку</translation>
     </message>
@@ -77,63 +82,63 @@
 <context>
     <name>FieldBookTableModel</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="71"/>
         <source>Kind</source>
         <translation>Вид</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
         <source>u (px)</source>
         <translation>u (пикс.)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="71"/>
         <source>v (px)</source>
         <translation>v (пикс.)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="68"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
         <source>Point</source>
         <extracomment>an edit of this station&apos;s table, as an undoable command row → (λ, β) computed from the point&apos;s coordinates (§10): shown, not editable</extracomment>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="68"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
         <source>x (mm)</source>
         <translation>x (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
         <source>z (mm)</source>
         <translation>z (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="118"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="119"/>
         <source>Use this point in the solution</source>
         <translation>Использовать точку в решении</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="139"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="140"/>
         <source>outlier: |w| = %1 &gt; 3.29</source>
         <translation>грубая ошибка: |w| = %1 &gt; 3,29</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="271"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="278"/>
         <source>this cell is empty</source>
         <translation>ячейка пуста</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="167"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="168"/>
         <source>Computed from the point&apos;s coordinates E, N, H</source>
         <translation>Вычислено по координатам точки E, N, H</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="137"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="138"/>
         <source>A new point: intersected from x, z on both images</source>
         <translation>Новая точка: засекается по x, z на обоих снимках</translation>
     </message>
@@ -141,32 +146,32 @@
 <context>
     <name>FieldBookView</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="338"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="346"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="339"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="347"/>
         <source>Paste</source>
         <translation>Вставить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="341"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="349"/>
         <source>Insert row</source>
         <translation>Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="342"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="350"/>
         <source>Delete rows</source>
         <translation>Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="344"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="352"/>
         <source>Use</source>
         <translation>Использовать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="345"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="353"/>
         <source>Do not use</source>
         <translation>Не использовать</translation>
     </message>
@@ -588,7 +593,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>удалено строк: %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="366"/>
+        <location filename="../../app/gui/main_window.py" line="368"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
@@ -618,7 +623,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Точки объекта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/saving.py" line="43"/>
+        <location filename="../../app/gui/saving.py" line="53"/>
         <source>Saving %1…</source>
         <translation>Сохранение %1…</translation>
     </message>
@@ -626,102 +631,102 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ObjectsView</name>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="71"/>
+        <location filename="../../app/gui/objects_view.py" line="73"/>
         <source>Coordinate catalogue</source>
         <translation>Каталог координат</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="72"/>
+        <location filename="../../app/gui/objects_view.py" line="74"/>
         <source>Plan view</source>
         <translation>План</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="74"/>
+        <location filename="../../app/gui/objects_view.py" line="76"/>
         <source>Control coordinates</source>
         <translation>Координаты опорных точек</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="76"/>
+        <location filename="../../app/gui/objects_view.py" line="78"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="76"/>
+        <location filename="../../app/gui/objects_view.py" line="78"/>
         <source>Kind</source>
         <translation>Тип</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="77"/>
+        <location filename="../../app/gui/objects_view.py" line="79"/>
         <source>σE image</source>
         <translation>σE снимки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="77"/>
+        <location filename="../../app/gui/objects_view.py" line="79"/>
         <source>σN image</source>
         <translation>σN снимки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="78"/>
+        <location filename="../../app/gui/objects_view.py" line="80"/>
         <source>σH image</source>
         <translation>σH снимки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="78"/>
+        <location filename="../../app/gui/objects_view.py" line="80"/>
         <source>az. a, °</source>
         <translation>д. у. a, °</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="79"/>
+        <location filename="../../app/gui/objects_view.py" line="81"/>
         <source>theod. d, m</source>
         <translation>расх. с теод., м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="79"/>
+        <location filename="../../app/gui/objects_view.py" line="81"/>
         <source>Note</source>
         <translation>Примечание</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="81"/>
+        <location filename="../../app/gui/objects_view.py" line="83"/>
         <source>%1, m</source>
         <translation>%1, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="82"/>
+        <location filename="../../app/gui/objects_view.py" line="84"/>
         <source>σ%1, m</source>
         <translation>σ%1, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="83"/>
+        <location filename="../../app/gui/objects_view.py" line="85"/>
         <source>a, m</source>
         <translation>a, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="83"/>
+        <location filename="../../app/gui/objects_view.py" line="85"/>
         <source>b, m</source>
         <translation>b, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="88"/>
+        <location filename="../../app/gui/objects_view.py" line="90"/>
         <source>control</source>
         <translation>опорная</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="88"/>
+        <location filename="../../app/gui/objects_view.py" line="90"/>
         <source>new</source>
         <translation>новая</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="100"/>
+        <location filename="../../app/gui/objects_view.py" line="102"/>
         <source>No object points: %1</source>
         <translation>Нет точек объекта: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="103"/>
+        <location filename="../../app/gui/objects_view.py" line="105"/>
         <source>No object points: give the stations (station_L and station_R, or base_length and base_azimuth) to intersect the points seen on both images.</source>
         <translation>Нет точек объекта: задайте станции (station_L и station_R или base_length и base_azimuth), чтобы засечь точки, видимые на обоих снимках.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/objects_view.py" line="115"/>
+        <location filename="../../app/gui/objects_view.py" line="117"/>
         <source>%1 of %2 points intersected; base %3 m</source>
         <translation>засечено точек: %1 из %2; базис %3 м</translation>
     </message>
@@ -729,93 +734,93 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>PlatePanel</name>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="166"/>
+        <location filename="../../app/gui/plate_panel.py" line="167"/>
         <source>Open scan…</source>
         <translation>Открыть скан…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="167"/>
+        <location filename="../../app/gui/plate_panel.py" line="168"/>
         <source>Fit</source>
         <translation>Целиком</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="168"/>
+        <location filename="../../app/gui/plate_panel.py" line="169"/>
         <source>Loupe</source>
         <translation>Лупа</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="169"/>
+        <location filename="../../app/gui/plate_panel.py" line="170"/>
         <source>Centre on the mark</source>
         <translation>Центрировать на марке</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="170"/>
+        <location filename="../../app/gui/plate_panel.py" line="171"/>
         <source>A click finds the centre of the mark near it (sub-pixel)</source>
         <translation>Щелчок находит центр ближайшей марки (с субпиксельной точностью)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="172"/>
+        <location filename="../../app/gui/plate_panel.py" line="173"/>
         <source>Next unmeasured</source>
         <translation>Следующая неизмеренная</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="173"/>
+        <location filename="../../app/gui/plate_panel.py" line="174"/>
         <source>Contrast</source>
         <translation>Контраст</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="174"/>
+        <location filename="../../app/gui/plate_panel.py" line="175"/>
         <source>Per cent of the values clipped at each end</source>
         <translation>Процент значений, отсекаемых с каждого края</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="175"/>
+        <location filename="../../app/gui/plate_panel.py" line="176"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="176"/>
+        <location filename="../../app/gui/plate_panel.py" line="177"/>
         <source>What a click on the scan measures</source>
         <translation>Что измеряет щелчок по скану</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="178"/>
+        <location filename="../../app/gui/plate_panel.py" line="179"/>
         <source>Point of the selected row</source>
         <translation>Точка выбранной строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="180"/>
+        <location filename="../../app/gui/plate_panel.py" line="181"/>
         <source>Fiducial %1</source>
         <translation>Координатная метка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="184"/>
+        <location filename="../../app/gui/plate_panel.py" line="185"/>
         <source>Plate %1</source>
         <translation>Снимок %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="186"/>
+        <location filename="../../app/gui/plate_panel.py" line="187"/>
         <source>No scan for station %1.</source>
         <translation>Для станции %1 нет скана.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="204"/>
+        <location filename="../../app/gui/plate_panel.py" line="205"/>
         <source>Open scan</source>
         <translation>Открыть скан</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="205"/>
+        <location filename="../../app/gui/plate_panel.py" line="206"/>
         <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
         <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="220"/>
+        <location filename="../../app/gui/plate_panel.py" line="221"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="232"/>
-        <location filename="../../app/gui/plate_panel.py" line="249"/>
+        <location filename="../../app/gui/plate_panel.py" line="233"/>
+        <location filename="../../app/gui/plate_panel.py" line="250"/>
         <source>Opening was cancelled.</source>
         <translation>Открытие отменено.</translation>
     </message>
@@ -916,152 +921,152 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ProjectPanel</name>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="116"/>
+        <location filename="../../app/gui/project_panel.py" line="123"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="116"/>
+        <location filename="../../app/gui/project_panel.py" line="123"/>
         <source>Operator</source>
         <translation>Исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="117"/>
+        <location filename="../../app/gui/project_panel.py" line="124"/>
         <source>Date</source>
         <translation>Дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="117"/>
+        <location filename="../../app/gui/project_panel.py" line="124"/>
         <source>Camera</source>
         <translation>Камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="118"/>
+        <location filename="../../app/gui/project_panel.py" line="125"/>
         <source>Focal length, left</source>
         <translation>Фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="118"/>
+        <location filename="../../app/gui/project_panel.py" line="125"/>
         <source>Focal length, right</source>
         <translation>Фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="119"/>
+        <location filename="../../app/gui/project_panel.py" line="126"/>
         <source>Plate format</source>
         <translation>Формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="119"/>
+        <location filename="../../app/gui/project_panel.py" line="126"/>
         <source>Angle unit</source>
         <translation>Единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="120"/>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
         <source>Vertical angles</source>
         <translation>Вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="120"/>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
         <source>Frame</source>
         <translation>Система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="121"/>
+        <location filename="../../app/gui/project_panel.py" line="128"/>
         <source>Base azimuth</source>
         <translation>Дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="121"/>
+        <location filename="../../app/gui/project_panel.py" line="128"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="122"/>
+        <location filename="../../app/gui/project_panel.py" line="129"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="123"/>
+        <location filename="../../app/gui/project_panel.py" line="130"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="124"/>
+        <location filename="../../app/gui/project_panel.py" line="131"/>
         <source>Weighting</source>
         <translation>Веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="126"/>
+        <location filename="../../app/gui/project_panel.py" line="133"/>
         <source> mm</source>
         <translation> мм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <location filename="../../app/gui/project_panel.py" line="134"/>
         <source> µm</source>
         <translation> мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="131"/>
+        <location filename="../../app/gui/project_panel.py" line="138"/>
         <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
         <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="134"/>
+        <location filename="../../app/gui/project_panel.py" line="141"/>
         <source>DMS</source>
         <translation>° ′ ″</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="134"/>
+        <location filename="../../app/gui/project_panel.py" line="141"/>
         <source>degrees</source>
         <translation>градусы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="135"/>
+        <location filename="../../app/gui/project_panel.py" line="142"/>
         <source>gon</source>
         <translation>гоны</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="136"/>
+        <location filename="../../app/gui/project_panel.py" line="143"/>
         <source>elevation β</source>
         <translation>угол наклона β</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="137"/>
+        <location filename="../../app/gui/project_panel.py" line="144"/>
         <source>zenith distance Z</source>
         <translation>зенитное расстояние Z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="138"/>
+        <location filename="../../app/gui/project_panel.py" line="145"/>
         <source>azimuth</source>
         <translation>дирекционные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="138"/>
+        <location filename="../../app/gui/project_panel.py" line="145"/>
         <source>base</source>
         <translation>от базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="139"/>
+        <location filename="../../app/gui/project_panel.py" line="146"/>
         <source>general (α, ω, κ)</source>
         <translation>общий случай (α, ω, κ)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="140"/>
+        <location filename="../../app/gui/project_panel.py" line="147"/>
         <source>convergent (α)</source>
         <translation>конвергентный (α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="141"/>
+        <location filename="../../app/gui/project_panel.py" line="148"/>
         <source>uniformly deviated (one α)</source>
         <translation>равномерно отклонённый (один α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="151"/>
+        <location filename="../../app/gui/project_panel.py" line="158"/>
         <source>propagate direction σ</source>
         <translation>учитывать σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="207"/>
+        <location filename="../../app/gui/project_panel.py" line="214"/>
         <source>%1 is not a plate format: write its size in cm, like 18x24</source>
         <translation>%1 — не формат пластинки: укажите размер в см, например 18x24</translation>
     </message>
@@ -1087,99 +1092,99 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ResultsView</name>
     <message>
-        <location filename="../../app/gui/results_view.py" line="251"/>
+        <location filename="../../app/gui/results_view.py" line="245"/>
         <source>µm</source>
         <translation>мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="252"/>
+        <location filename="../../app/gui/results_view.py" line="246"/>
         <source>Image</source>
         <translation>Снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="252"/>
-        <location filename="../../app/gui/results_view.py" line="255"/>
+        <location filename="../../app/gui/results_view.py" line="246"/>
+        <location filename="../../app/gui/results_view.py" line="249"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="253"/>
-        <location filename="../../app/gui/results_view.py" line="255"/>
+        <location filename="../../app/gui/results_view.py" line="247"/>
+        <location filename="../../app/gui/results_view.py" line="249"/>
         <source>Used</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="253"/>
+        <location filename="../../app/gui/results_view.py" line="247"/>
         <source>Outlier</source>
         <translation>Грубая ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="299"/>
+        <location filename="../../app/gui/results_view.py" line="294"/>
         <source>Rows skipped (invalid cells): %1</source>
         <translation>Пропущены строки (ошибочные ячейки): %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="305"/>
+        <location filename="../../app/gui/results_view.py" line="300"/>
         <source>Left image</source>
         <translation>Левый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="305"/>
+        <location filename="../../app/gui/results_view.py" line="300"/>
         <source>Right image</source>
         <translation>Правый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="307"/>
+        <location filename="../../app/gui/results_view.py" line="302"/>
         <source>no points</source>
         <translation>нет точек</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="316"/>
+        <location filename="../../app/gui/results_view.py" line="311"/>
         <source>fixed</source>
         <translation>фиксирован</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="322"/>
+        <location filename="../../app/gui/results_view.py" line="317"/>
         <source>no redundancy</source>
         <translation>нет избыточных измерений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="324"/>
+        <location filename="../../app/gui/results_view.py" line="319"/>
         <source>accepted</source>
         <translation>принята</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="324"/>
+        <location filename="../../app/gui/results_view.py" line="319"/>
         <source>σ0 too small</source>
         <translation>σ0 слишком мала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="325"/>
+        <location filename="../../app/gui/results_view.py" line="320"/>
         <source>σ0 too large</source>
         <translation>σ0 слишком велика</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="329"/>
+        <location filename="../../app/gui/results_view.py" line="324"/>
         <source>converged, %1 iterations</source>
         <translation>сошлось, итераций: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="330"/>
+        <location filename="../../app/gui/results_view.py" line="325"/>
         <source>dof</source>
         <translation>число избыточных</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="330"/>
+        <location filename="../../app/gui/results_view.py" line="325"/>
         <source>global χ² test</source>
         <translation>глобальный тест χ²</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="330"/>
+        <location filename="../../app/gui/results_view.py" line="325"/>
         <source>Outliers</source>
         <translation>Грубые ошибки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="331"/>
+        <location filename="../../app/gui/results_view.py" line="326"/>
         <source>α from the base normal</source>
         <translation>α от нормали к базису</translation>
     </message>
@@ -1187,47 +1192,47 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>StationsPanel</name>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="39"/>
+        <location filename="../../app/gui/stations_panel.py" line="44"/>
         <source>Stations (object points)</source>
         <translation>Станции (точки объекта)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="40"/>
+        <location filename="../../app/gui/stations_panel.py" line="45"/>
         <source>Station L: E N H, m</source>
         <translation>Станция L: E N H, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="41"/>
+        <location filename="../../app/gui/stations_panel.py" line="46"/>
         <source>Station R: E N H, m</source>
         <translation>Станция R: E N H, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="42"/>
+        <location filename="../../app/gui/stations_panel.py" line="47"/>
         <source>or base length, m</source>
         <translation>или длина базиса, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="43"/>
+        <location filename="../../app/gui/stations_panel.py" line="48"/>
         <source>base height difference, m</source>
         <translation>превышение по базису, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="44"/>
+        <location filename="../../app/gui/stations_panel.py" line="49"/>
         <source>Refraction coefficient k</source>
         <translation>Коэффициент рефракции k</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="47"/>
+        <location filename="../../app/gui/stations_panel.py" line="52"/>
         <source>0.13</source>
         <translation>0,13</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="48"/>
+        <location filename="../../app/gui/stations_panel.py" line="53"/>
         <source>Earth curvature</source>
         <translation>Кривизна Земли</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="50"/>
+        <location filename="../../app/gui/stations_panel.py" line="55"/>
         <source>With a base length (and the base azimuth of the project) station L stands at 0, 0, 0 and station R follows from them</source>
         <translation>С длиной базиса (и дирекционным углом базиса проекта) станция L стоит в точке 0, 0, 0, а станция R вычисляется по ним</translation>
     </message>

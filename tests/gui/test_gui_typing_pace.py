@@ -59,3 +59,55 @@ def test_results_tell_the_view_only_the_cells_that_changed(window, qtbot):
     window.solve_now()
     qtbot.wait(50)
     assert changed == []  # the same book solved again: no cell looks different
+
+
+def _survey(make_window):
+    from pathlib import Path
+
+    from app.model import normalised
+    from core import io
+
+    sample = Path(__file__).parents[2] / "resources" / "samples" / "survey_pair.csv"
+    return make_window(normalised(io.load(sample)))
+
+
+def test_coordinates_typed_with_tab_keep_the_cursor_and_the_names(make_window, qtbot):
+    window = _survey(make_window)
+    window.show()
+    model = window.coordinates_model
+    view = window.objects_view.coordinates.table
+    row = [model.index(r, 0).data() for r in range(model.rowCount())].index("K1")
+    names = [model.index(r, 0).data() for r in range(model.rowCount())]
+    view.setFocus()
+    view.setCurrentIndex(model.index(row, 1))
+    QTest.keyClick(view, Qt.Key.Key_F2)
+    qtbot.waitUntil(lambda: _editing(view), timeout=2000)
+    editor = view.indexWidget(model.index(row, 1))
+    editor.selectAll()
+    _keys(qtbot, editor, "3792.0600")
+    QTest.keyClick(editor, Qt.Key.Key_Tab)
+    qtbot.wait(300)  # the pause: the edit is applied and the book solved meanwhile
+    assert view.currentIndex().row() == row and view.currentIndex().column() == 2
+    editor = view.indexWidget(model.index(row, 2))
+    assert editor is not None
+    editor.selectAll()
+    _keys(qtbot, editor, "9493.0600")
+    QTest.keyClick(editor, Qt.Key.Key_Return)
+    qtbot.waitUntil(lambda: not _editing(view), timeout=2000)
+    assert [model.index(r, 0).data() for r in range(model.rowCount())] == names
+    assert model.index(row, 1).data() == "3792.0600"
+    assert model.index(row, 2).data() == "9493.0600"
+
+
+def test_a_coordinate_row_no_station_observes_is_flagged_on_its_name(make_window):
+    from app.gui.fieldbook_table import INVALID
+
+    window = _survey(make_window)
+    model = window.coordinates_model
+    row = [model.index(r, 0).data() for r in range(model.rowCount())].index("K1")
+    assert model.data(model.index(row, 0), Qt.ItemDataRole.BackgroundRole) is None
+    model.setData(model.index(row, 0), "K1x")
+    assert model.data(model.index(row, 0), Qt.ItemDataRole.BackgroundRole) == INVALID
+    assert "observes" in model.data(model.index(row, 0), Qt.ItemDataRole.ToolTipRole)
+    window.undo_stack.undo()
+    assert model.data(model.index(row, 0), Qt.ItemDataRole.BackgroundRole) is None
