@@ -380,8 +380,12 @@ class FieldBookView(QTableView):
     def __init__(self, parent=None):
         super().__init__(parent)
         self.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
+        # Typing, a double click or F2 edit, as in a spreadsheet. Not a click on the current
+        # cell: Qt's edit on it waits the double-click interval and swallows a key typed
+        # meanwhile, and the cell under the cursor must get every key.
         self.setEditTriggers(QAbstractItemView.EditTrigger.AllEditTriggers
-                             & ~QAbstractItemView.EditTrigger.CurrentChanged)
+                             & ~QAbstractItemView.EditTrigger.CurrentChanged
+                             & ~QAbstractItemView.EditTrigger.SelectedClicked)
         self.setAlternatingRowColors(False)
         self.setItemDelegate(TypedDelegate(self))
         header = self.horizontalHeader()

@@ -111,3 +111,22 @@ def test_a_coordinate_row_no_station_observes_is_flagged_on_its_name(make_window
     assert "observes" in model.data(model.index(row, 0), Qt.ItemDataRole.ToolTipRole)
     window.undo_stack.undo()
     assert model.data(model.index(row, 0), Qt.ItemDataRole.BackgroundRole) is None
+
+
+def test_clicking_the_current_cell_and_typing_at_once_keeps_the_first_key(window, qtbot):
+    view, model = window.table_views["L"], window.table_models["L"]
+    window.show()
+    qtbot.waitExposed(window)
+    index = model.index(0, MODEL_COLUMNS.index("x"))
+    view.setFocus()
+    view.setCurrentIndex(index)
+    centre = view.visualRect(index).center()
+    QTest.mouseClick(view.viewport(), Qt.MouseButton.LeftButton, pos=centre)
+    QTest.keyClick(view, "4")  # at once, before the double-click interval is over
+    qtbot.waitUntil(lambda: _editing(view), timeout=2000)
+    editor = view.indexWidget(index)
+    qtbot.wait(600)  # past the interval: a delayed edit would start now
+    _keys(qtbot, view.indexWidget(index) or editor, "2.5")
+    QTest.keyClick(view.indexWidget(index), Qt.Key.Key_Return)
+    qtbot.waitUntil(lambda: not _editing(view), timeout=2000)
+    assert window.document.fieldbook.stations["L"].at[0, "x"] == "42.5"
