@@ -127,14 +127,17 @@ def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
         return raw.column(j)
 
     point = [_cell_text(v).strip() for v in column(where["point", ""])]
+    by_coordinates = any(objects_keys.coordinate_column(name) for name in names)
     stations, source_lines = {}, {}
     for st in STATIONS:
         cols = {k[0]: j for k, j in where.items() if k[1] == st}
         if not cols:
             continue
         missing = [c for c in ("lam", "beta", "x", "z") if c not in cols]
-        if "u" in cols and "v" in cols and set(missing) <= {"x", "z"}:
-            missing = []  # pixel coordinates stand instead of x, z (§9)
+        if "u" in cols and "v" in cols and set(missing) <= {"x", "z", "lam", "beta"}:
+            missing = [c for c in missing if c in ("lam", "beta")]  # u, v stand for x, z (§9)
+        if by_coordinates and set(missing) <= {"lam", "beta"}:
+            missing = []  # λ, β computed from E, N, H, or a new point (§10): the classic case
         if missing:
             names_ = ", ".join(f"{m if m != 'lam' else 'lambda'}_{st}" for m in missing)
             raise FieldBookError(msg("read.station_columns", station=st, columns=names_),

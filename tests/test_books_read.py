@@ -1,0 +1,89 @@
+"""Books the program once refused or read silently wrong: coordinates without directions."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import least_squares
+
+from core import geometry as g
+from core import io
+from core.intersect import project
+from core.solver import solve_fieldbook
+
+ROOT = Path(__file__).resolve().parent.parent
+SAMPLES = ROOT / "resources" / "samples"
+TRUTH = {"L": (12.0, 0.8, 0.4), "R": (-9.0, 0.3, -0.2)}  # α, ω, κ in degrees
+
+
+def _run(*args, timeout=120):
+    env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
+    return subprocess.run([sys.executable, "-m", "app", *map(str, args)], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def _coordinates_book(tmp_path, n=8, seed=3):
+    """Control points by E, N, H with x, z on both plates, and no λ, β column at all: the
+    classic case of §10 (curvature off, so the truth is exact)."""
+    rng = np.random.default_rng(seed)
+    sl, sr = np.zeros(3), np.array([250.0, 0.0, 0.0])
+    ml, mr = (g.rotation(*map(math.radians, TRUTH[s])) for s in "LR")
+    lines = ["# focal_L: 190.0", "# focal_R: 190.0", "# station_L: 0 0 0",
+             "# station_R: 250 0 0", "# curvature: off", "point,E,N,H,x_L,z_L,x_R,z_R"]
+    for i in range(n):
+        p = np.array([[rng.uniform(-300, 500), rng.uniform(1000, 2000), rng.uniform(-50, 200)]])
+        (xl,), (zl,), _ = project(ml, 190.0, sl, p)
+        (xr,), (zr,), _ = project(mr, 190.0, sr, p)
+        e, nn, h = p[0]
+        lines.append(f"K{i + 1},{e:.4f},{nn:.4f},{h:.4f},{xl:.5f},{zl:.5f},{xr:.5f},{zr:.5f}")
+    path = tmp_path / "coordinates_only.csv"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path
+
+
+def test_a_book_of_coordinates_without_directions_solves(tmp_path):
+    path = _coordinates_book(tmp_path)
+    sol = solve_fieldbook(io.load(path))
+    for st, (alpha, omega, kappa) in TRUTH.items():
+        r = sol.images[st]
+        assert r.success
+        assert math.remainder(r.alpha_deg - alpha, 360) == pytest.approx(0, abs=2e-5)
+        assert r.omega_deg == pytest.approx(omega, abs=2e-5)
+        assert r.kappa_deg == pytest.approx(kappa, abs=2e-5)  # x, z rounded to 10 nm
+    assert list(sol.objects.points["kind"]) == ["control"] * 8
+
+
+def test_coordinates_only_agrees_with_scipy_on_the_computed_directions(tmp_path):
+    """The directions computed from E, N, H and the orientation from them, again by hand."""
+    path = _coordinates_book(tmp_path, seed=5)
+    fb = io.load(path)
+    sol = solve_fieldbook(fb)
+    t = fb.stations["L"]
+    e, n, h = (np.array([float(v) for v in fb.objects.table[c]]) for c in "ENH")
+    lam, beta = np.arctan2(e, n), np.arctan2(h, np.hypot(e, n))
+    x = np.array([float(v) for v in t["x"]])
+    z = np.array([float(v) for v in t["z"]])
+
+    def resid(theta):
+        m = g.rotation(*theta)
+        d = np.column_stack([np.sin(lam), np.cos(lam), np.tan(beta)]) @ m.T
+        return np.concatenate([190.0 * d[:, 0] / d[:, 1] - x, 190.0 * d[:, 2] / d[:, 1] - z])
+
+    ref = least_squares(resid, [0.1, 0.0, 0.0], xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    r = sol.images["L"]
+    got = np.radians([r.alpha_deg, r.omega_deg, r.kappa_deg])
+    assert np.degrees(np.abs(np.remainder(got - ref + np.pi, 2 * np.pi) - np.pi)).max() < 1e-8
+
+
+def test_the_command_line_solves_a_coordinates_book(tmp_path):
+    out = _run("solve", _coordinates_book(tmp_path), "--json")
+    assert out.returncode == 0, out.stderr
+    doc = json.loads(out.stdout)
+    assert set(doc["images"]) == {"L", "R"} and len(doc["object_points"]) == 8
