@@ -147,6 +147,8 @@ def _solve_one(path: Path, args, many: bool):
     from core.solver import BEHIND, CONVERGED, SINGULAR, solve
 
     fb = io.load(path)
+    for notice in fb.ignored:  # said, not fatal: the rest of the book is read as typed
+        _say(f"{path}: {notice}")
     _apply_options(fb, args)
     obs = fb.checked_observations(str(path))
     sol = solve(obs, fb.settings)

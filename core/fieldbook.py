@@ -22,7 +22,7 @@ from .fastparse import parse_column
 from .hints import Cell, Column
 from .interior import InteriorResult
 from .limits import FOCAL_MAX
-from .messages import message_of, msg, term
+from .messages import Msg, message_of, msg, term
 from .plate import PlateSetup
 from .plate_rows import plate_observations
 from .stations import ObjectBook
@@ -258,6 +258,8 @@ class FieldBook:
     plates: dict[str, PlateSetup] = field(default_factory=dict)
     #: stations and control points by coordinates, as typed (§10; core.stations)
     objects: ObjectBook = field(default_factory=ObjectBook)
+    #: what reading the file ignored and says so (an unknown ``# key:``), as messages
+    ignored: list[Msg] = field(default_factory=list)
 
     def __setattr__(self, name: str, value: object) -> None:
         if name == "stations" and not isinstance(value, StationTables):
@@ -274,6 +276,7 @@ class FieldBook:
             {k: list(v) for k, v in self.source_lines.items()},
             {k: v.copy() for k, v in self.plates.items()},
             objects=self.objects.copy(),
+            ignored=list(self.ignored),
         )
 
     def observations(self) -> tuple[dict[str, Observations], list[Problem]]:

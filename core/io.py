@@ -39,8 +39,8 @@ from .limits import (
     read_limited,
     regular_file,
 )
-from .messages import message_of, msg
-from .plate import apply_plate_lines, plate_key, plate_lines
+from .messages import Msg, message_of, msg
+from .plate import PLATE_KEYS, apply_plate_lines, plate_key, plate_lines
 from .project_file import (  # noqa: F401 — the project file is part of io's public face
     PROJECT_FORMAT,
     PROJECT_VERSION,
@@ -215,12 +215,27 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str) -> None:
                 fb.meta[k] = str(value).strip()
             elif (name := objects_keys.canonical_key(k)) is not None:  # §10, checked later
                 fb.objects.keys[name] = str(value).strip()
+            elif re.fullmatch(r"[a-z_]\w*", k):  # a key, not a comment with a colon in it
+                fb.ignored.append(_unknown_key(key))
         except _Invalid as exc:
             raise FieldBookError(msg("read.header_invalid", key=printable(key), value=quote(value),
                                      reason=message_of(exc)), source=source) from None
         except ValueError:
             raise FieldBookError(msg("read.header_value", key=printable(key), value=quote(value)),
                                  source=source) from None
+
+
+def _unknown_key(key: str) -> Msg:
+    """A header key the program does not know (a typo, or a newer program's setting): said,
+    with the known key it most resembles."""
+    import difflib
+
+    known = ["focal", "focal_L", "focal_R", *sorted(_SETTING_KEYS), *sorted(_META_KEYS),
+             *objects_keys.KEYS, *(f"{k}_{s}" for k in PLATE_KEYS for s in STATIONS)]
+    like = difflib.get_close_matches(key.strip(), known, n=1, cutoff=0.75)
+    if like:
+        return msg("read.unknown_key_like", key=printable(key.strip()), like=like[0])
+    return msg("read.unknown_key", key=printable(key.strip()))
 
 
 def _decode(data: bytes) -> str:

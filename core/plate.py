@@ -21,7 +21,9 @@ from .messages import message_of, msg, term
 __all__ = ["PlateSetup", "Fiducial", "plate_key", "apply_plate_lines", "plate_lines",
            "plate_to_dict", "plate_from_dict"]
 
-_KEY = re.compile(r"^(scan|interior|pixel_mm|principal_px|fiducial)_?([LR])$", re.IGNORECASE)
+#: the plate's header keys, each followed by _L or _R
+PLATE_KEYS = ("scan", "interior", "pixel_mm", "principal_px", "fiducial")
+_KEY = re.compile(rf"^({'|'.join(PLATE_KEYS)})_?([LR])$", re.IGNORECASE)
 
 
 @dataclass

@@ -2,8 +2,8 @@
 
 After ``pyside6-lupdate -extensions py app -ts resources/translations/phototheo_ru.ts`` adds the
 new widget texts as unfinished, ``python scripts/translate_ts.py phototheo_ru.ts ru.json`` writes
-their translations; ``pyside6-lupdate`` once more writes the file in its own form, and ``pyside6-lrelease`` builds the .qm. Plural messages (``%n``) take a
-list of forms.
+their translations; ``pyside6-lupdate`` once more writes the file in its own form, and
+``pyside6-lrelease`` builds the .qm. Plural messages (``%n``) take a list of forms.
 """
 
 from __future__ import annotations

@@ -1,4 +1,5 @@
-"""Books the program once refused or read silently wrong: coordinates without directions."""
+"""Books the program once refused or read silently wrong: coordinates without directions,
+unknown header keys, a bad book under a run nobody watches."""
 
 from __future__ import annotations
 
@@ -87,3 +88,33 @@ def test_the_command_line_solves_a_coordinates_book(tmp_path):
     assert out.returncode == 0, out.stderr
     doc = json.loads(out.stdout)
     assert set(doc["images"]) == {"L", "R"} and len(doc["object_points"]) == 8
+
+
+def _with_header(tmp_path, *lines):
+    path = tmp_path / "book.csv"
+    path.write_text("\n".join(lines) + "\n" + (SAMPLES / "general_pair.csv").read_text(
+        encoding="utf-8"), encoding="utf-8")
+    return path
+
+
+def test_an_unknown_header_key_is_named_with_the_key_it_resembles(tmp_path):
+    fb = io.load(_with_header(tmp_path, "# modle: convergent", "# Survey of 1987: plates"))
+    assert [m.code for m in fb.ignored] == ["read.unknown_key_like"]  # a comment is no key
+    assert "'modle'" in fb.ignored[0] and "'model'" in fb.ignored[0]
+    assert fb.settings.model == "general"  # the sample's own line, not the misspelt one
+
+
+def test_the_command_line_says_each_ignored_key_in_one_line_and_solves(tmp_path):
+    out = _run("solve", _with_header(tmp_path, "# modle: convergent", "# colour: red"),
+               "--json")
+    assert out.returncode == 0
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 2 and all(line.startswith("phototheo: ") for line in lines)
+    assert "'modle'" in lines[0] and "did you mean 'model'" in lines[0]
+    assert "'colour'" in lines[1] and "ignored" in lines[1]
+    json.loads(out.stdout)
+
+
+@pytest.mark.parametrize("name", sorted(p.name for p in SAMPLES.glob("*.csv")))
+def test_no_sample_has_a_key_the_program_ignores(name):
+    assert io.load(SAMPLES / name).ignored == []

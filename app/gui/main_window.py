@@ -37,6 +37,7 @@ from app.model import (
 )
 from app.objects_model import COMMANDS as COORDINATE_COMMANDS
 from core.fieldbook import STATIONS
+from core.messages import render
 from core.objects import ObjectResult
 from core.solver import Solution
 
@@ -164,6 +165,11 @@ class MainWindow(DropOpen):
         self.setCentralWidget(main)
         self.status = QLabel()
         self.statusBar().addWidget(self.status, 1)
+        # what reading the file ignored (an unknown header key): tinted, there until fixed
+        self.notices = QLabel()
+        self.notices.setStyleSheet("QLabel { background: #ffe9a0; padding: 0 6px; }")
+        self.notices.hide()
+        self.statusBar().addPermanentWidget(self.notices)
 
     def _build_solver(self) -> None:
         debounce = int(str(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])))
@@ -240,6 +246,7 @@ class MainWindow(DropOpen):
         self.language = i18n.set_language(lang)
         self.settings.setValue("language", self.language)
         self.retranslate()  # also when Qt sends no LanguageChange (English -> English)
+        self.show_notices()
         if self.solution is not None:
             self.show_solution(self.solution, self.solve_seconds)  # the status bar too
 
@@ -286,8 +293,18 @@ class MainWindow(DropOpen):
         self.project_panel.load(self.document.fieldbook)
         self.stations_panel.load(self.document.fieldbook)
         self.coordinates_model.refresh()
+        self.show_notices()
         self.update_title()
         self.runner.schedule()
+
+    def show_notices(self) -> None:
+        """What reading the book ignored, in the status bar: the first, all in its tooltip."""
+        said = [render(m, self.language) for m in self.document.fieldbook.ignored]
+        self.notices.setVisible(bool(said))
+        if said:
+            more = len(said) - 1
+            self.notices.setText(said[0] + (f" (+{more})" if more else ""))
+            self.notices.setToolTip("\n".join(said))
 
     def push(self, command: Any) -> None:
         self.undo_stack.push(DocumentCommand(command, self))

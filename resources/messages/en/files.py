@@ -22,6 +22,8 @@ MESSAGES: dict[str, str] = {
     "read.no_stations": "no station columns (lambda_L, beta_L, x_L, z_L or the same with _R)",
     "read.header_invalid": "header line {key!r}: {value}: {reason}",
     "read.header_value": "header line {key!r}: {value} is not valid",
+    "read.unknown_key": "header key {key!r} is not known: ignored",
+    "read.unknown_key_like": "header key {key!r} is not known: ignored (did you mean {like!r}?)",
     "read.key_twice": "line {line}: {key} is given twice (also on line {first})",
     "read.no_table": "the file has no table",
     "read.not_csv": "not a CSV table: {reason}",

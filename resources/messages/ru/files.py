@@ -23,6 +23,8 @@ MESSAGES: dict[str, str] = {
     "read.no_stations": "нет столбцов станций (lambda_L, beta_L, x_L, z_L или те же с _R)",
     "read.header_invalid": "строка заголовка {key!r}: {value}: {reason}",
     "read.header_value": "строка заголовка {key!r}: недопустимое значение {value}",
+    "read.unknown_key": "ключ заголовка {key!r} неизвестен: пропущен",
+    "read.unknown_key_like": "ключ заголовка {key!r} неизвестен: пропущен (может быть, {like!r}?)",
     "read.key_twice": "строка {line}: {key} задан дважды (ещё в строке {first})",
     "read.no_table": "в файле нет таблицы",
     "read.not_csv": "не таблица CSV: {reason}",
