@@ -118,3 +118,14 @@ def test_the_command_line_says_each_ignored_key_in_one_line_and_solves(tmp_path)
 @pytest.mark.parametrize("name", sorted(p.name for p in SAMPLES.glob("*.csv")))
 def test_no_sample_has_a_key_the_program_ignores(name):
     assert io.load(SAMPLES / name).ignored == []
+
+
+def test_a_screenshot_of_a_bad_book_says_why_and_never_waits(tmp_path):
+    text = (SAMPLES / "general_pair.csv").read_text(encoding="utf-8")
+    bad = tmp_path / "bad.csv"
+    bad.write_text(text.replace("# model: general", "# model: foo"), encoding="utf-8")
+    out = _run("gui", bad, "--screenshot", tmp_path / "shot.png", timeout=60)
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and "model" in lines[0] and "Traceback" not in out.stderr
+    assert not (tmp_path / "shot.png").exists()

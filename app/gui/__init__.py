@@ -34,7 +34,7 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     from app import i18n
     from app.model import Document, example_fieldbook
 
-    from .errors import ExceptHook
+    from .errors import ExceptHook, set_interactive
     from .main_window import MainWindow
 
     existing = QApplication.instance()
@@ -44,6 +44,7 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     app.setDesktopFileName("phototheo")  # Wayland: the window belongs to install-desktop's entry
     recovery = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.AppDataLocation)
     settings = None
+    set_interactive(not screenshot)  # nobody is there to click a box away
     if screenshot:  # the same picture on every machine: no remembered geometry or language
         import tempfile
 
@@ -57,11 +58,15 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     language = lang or (window.language if not screenshot else "en") or i18n.system_language()
     window.set_language(language)
     hook = ExceptHook(lambda: window)
-    if file:
-        if not window.files.open_file(file) and screenshot:
-            return 2
     if screenshot:
-        return save_screenshot(window, screenshot, view)
+        try:
+            if file and not window.files.open_file(file):
+                return 2
+            return save_screenshot(window, screenshot, view)
+        finally:
+            set_interactive(True)  # the next window in this process has a person again
+    if file:
+        window.files.open_file(file)
     hook.install()
     window.show()
     from .about_dialog import show_home_note

@@ -14,11 +14,31 @@ from app.i18n import current_language
 from core.errors import FieldBookError, PhotoTheoError
 from core.messages import message_of, render
 
+#: False in a run nobody watches (``--screenshot``): a box would wait for a click forever, so
+#: what it would say goes to stderr as one line instead
+INTERACTIVE = True
+
+
+def set_interactive(interactive: bool) -> None:
+    global INTERACTIVE
+    INTERACTIVE = interactive
+
+
+def _said_on_stderr(title: str, text: str) -> bool:
+    if INTERACTIVE:
+        return False
+    from core.errors import printable
+
+    print(f"phototheo: {printable(title)}: {printable(text)}", file=sys.stderr)
+    return True
+
 
 def known_error(parent: QWidget | None, exc: PhotoTheoError, title: str | None = None) -> None:
     """A PhotoTheoError as a warning box titled by what failed."""
     lang = current_language()  # the core's message in the window's language
     text = exc.one_line(lang) if isinstance(exc, FieldBookError) else render(message_of(exc), lang)
+    if _said_on_stderr(title or "PhotoTheo", text):
+        return
     box = QMessageBox(
         QMessageBox.Icon.Warning,
         title or QCoreApplication.translate("errors", "PhotoTheo"),
@@ -34,6 +54,8 @@ def known_error(parent: QWidget | None, exc: PhotoTheoError, title: str | None =
 
 
 def unexpected_error(parent: QWidget | None, text: str) -> None:
+    if _said_on_stderr("unexpected error", text.strip().splitlines()[-1] if text.strip() else ""):
+        return
     box = QMessageBox(
         QMessageBox.Icon.Critical,
         QCoreApplication.translate("errors", "Unexpected error"),
