@@ -45,3 +45,26 @@ def route_qt_messages() -> None:
 
     qInstallMessageHandler(handler)
     _installed = True
+
+
+#: what a platform plugin says of itself, not of the program: the offscreen plugin (a headless
+#: run, a test machine) warns once per window that it cannot pass on size hints
+PLATFORM_NOTES = ("This plugin does not support propagateSizeHints()",)
+
+
+def drop_platform_notes() -> None:
+    """Qt's messages to stderr as Qt prints them, less ``PLATFORM_NOTES`` (call before the
+    first window). A command-line run routes them all to logging instead (route_qt_messages)."""
+    global _installed
+    if _installed:
+        return
+    import sys
+
+    from PySide6.QtCore import qInstallMessageHandler
+
+    def handler(kind, context, message):
+        if message not in PLATFORM_NOTES:
+            print(message, file=sys.stderr)
+
+    qInstallMessageHandler(handler)
+    _installed = True

@@ -49,3 +49,27 @@ def test_qt_messages_go_to_logging():
     loud = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=_env(PHOTOTHEO_LOG="debug"),
                           capture_output=True, text=True, timeout=60)
     assert "phototheo log: phototheo.qt: QPainter::begin" in loud.stderr
+
+
+WINDOW_RUN = """
+import sys
+from PySide6.QtCore import QTimer, qWarning
+from PySide6.QtWidgets import QApplication
+from app import gui
+app = QApplication(sys.argv[:1])
+QTimer.singleShot(1500, lambda: qWarning("a real warning"))
+QTimer.singleShot(1600, app.quit)
+sys.exit(gui.run())
+"""
+
+
+def test_a_headless_window_says_nothing_of_its_platform_plugin(tmp_path):
+    """The offscreen plugin's note about size hints is not the program's: dropped; anything
+    else Qt says still reaches stderr."""
+    run = subprocess.run([sys.executable, "-c", WINDOW_RUN], cwd=ROOT, capture_output=True,
+                         text=True, timeout=120,
+                         env=_env(QT_QPA_PLATFORM="offscreen", HOME=str(tmp_path),
+                                  XDG_RUNTIME_DIR=str(tmp_path)))
+    assert run.returncode == 0, run.stderr
+    assert "propagateSizeHints" not in run.stderr
+    assert "a real warning" in run.stderr

@@ -28,6 +28,9 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     from pathlib import Path
 
     preload()
+    from app.quiet import drop_platform_notes
+
+    drop_platform_notes()  # a no-op where the command line routed Qt's messages already
     from PySide6.QtCore import QStandardPaths
     from PySide6.QtWidgets import QApplication
 
