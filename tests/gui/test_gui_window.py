@@ -35,9 +35,11 @@ def test_screenshot_writes_a_solved_window(tmp_path):
     assert len(colours) > 20  # not blank: tables, text and plots
 
 
-def test_screenshot_of_a_missing_file_fails_cleanly(tmp_path, messages):
+def test_screenshot_of_a_missing_file_fails_cleanly(tmp_path, messages, capsys):
+    """Nobody watches a screenshot run: the reason is one line on stderr, never a box."""
     assert run(str(tmp_path / "nope.csv"), str(tmp_path / "x.png")) == 2
-    assert messages and "nope.csv" in messages[-1][1]
+    err = capsys.readouterr().err.strip().splitlines()
+    assert not messages and len(err) == 1 and "nope.csv" in err[0]
 
 
 def test_unexpected_exception_opens_a_dialog_and_the_window_goes_on(window, messages):
