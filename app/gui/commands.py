@@ -5,7 +5,9 @@ from __future__ import annotations
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtGui import QUndoCommand
 
+from app.i18n import current_language
 from app.model import InsertRows, RemoveRows, SetCells, SetProject
+from core.messages import text as words
 from core.vocab import Station
 
 translate = QCoreApplication.translate  # lupdate reads calls of this name with literal texts
@@ -57,13 +59,13 @@ def describe(command) -> str:
             row, col = command.changes[0][:2]
             text = translate("commands", "%1 in row %2 of %3")
             return text.replace("%1", _column(col)).replace("%2", str(row + 1)).replace("%3", table)
-        return translate("commands", "%1 cells of %2").replace("%1", str(n)).replace("%2", table)
+        return words("count.cells_of", current_language(), n=n, table=table)
     if isinstance(command, InsertRows):
-        text = translate("commands", "%1 row(s) inserted into %2")
-        return text.replace("%1", str(command.count)).replace("%2", table_name(command.station))
+        return words("count.rows_inserted", current_language(), n=command.count,
+                    table=table_name(command.station))
     if isinstance(command, RemoveRows):
-        text = translate("commands", "%1 row(s) deleted from %2")
-        return text.replace("%1", str(command.count)).replace("%2", table_name(command.station))
+        return words("count.rows_deleted", current_language(), n=command.count,
+                    table=table_name(command.station))
     if isinstance(command, SetProject):
         return _project(command.key)
     return type(command).__name__

@@ -29,7 +29,7 @@ from PySide6.QtWidgets import (
 
 from app.i18n import current_language
 from core.angles import format_angle
-from core.messages import render
+from core.messages import msg, render
 from core.stats import OUTLIER_W
 from core.table import Table, concat
 from core.vocab import STATIONS, Station
@@ -321,7 +321,7 @@ class ResultsView(QWidget):
             color = "#006000" if chi.passed else "#b00000"
             verdict = f"<span style='color:{color}'>{text}</span>"
         outliers = ", ".join(r.outliers) or "—"
-        head = self.tr("converged, %1 iterations").replace("%1", str(r.iterations))
+        head = render(msg("solve.converged", n=r.iterations), current_language())
         dof, test, out = self.tr("dof"), self.tr("global χ² test"), self.tr("Outliers")
         alpha = "α" if r.frame != "base" else self.tr("α from the base normal")
         return (f"<b>{name}</b> ({head})"

@@ -6,6 +6,7 @@ from __future__ import annotations
 from PySide6.QtCore import QCoreApplication
 
 from core.messages import render
+from core.messages import text as words
 from core.solver import Solution
 
 from .fieldbook_columns import MODEL_COLUMNS
@@ -30,7 +31,7 @@ def solved_status(solution: Solution, seconds: float, lang: str) -> str:
     rows = {(p.station, p.row) for p in solution.skipped if p.row >= 0}
     text = translate("MainWindow", "Solved in %1 ms").replace("%1", f"{seconds * 1000:.0f}")
     if rows:
-        text += "; " + translate("MainWindow", "%1 row(s) skipped").replace("%1", str(len(rows)))
+        text += "; " + words("count.rows_skipped", lang, n=len(rows))
     failed = [render(r.message, lang) for r in solution.images.values() if not r.success]
     if failed:
         text += "; " + "; ".join(failed)

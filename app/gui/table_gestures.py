@@ -13,7 +13,9 @@ from typing import Any
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QWidget
 
+from app.i18n import current_language
 from app.model import InsertRows, RemoveRows, SetCells
+from core.messages import text as words
 from core.vocab import STATIONS
 
 from . import table_edits
@@ -109,6 +111,5 @@ class TableGestures:
             return
         n = len(rows)
         self.push_group(
-            lambda: translate("MainWindow", "%1 row(s) deleted from %2").replace("%1", str(n))
-            .replace("%2", table_name(st)),
+            lambda: words("count.rows_deleted", current_language(), n=n, table=table_name(st)),
             [RemoveRows(st, start, count) for start, count in table_edits.row_blocks(rows)])

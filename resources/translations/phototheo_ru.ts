@@ -563,49 +563,39 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="254"/>
+        <location filename="../../app/gui/main_window.py" line="261"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="255"/>
+        <location filename="../../app/gui/main_window.py" line="262"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="256"/>
+        <location filename="../../app/gui/main_window.py" line="263"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/table_gestures.py" line="65"/>
+        <location filename="../../app/gui/table_gestures.py" line="67"/>
         <source>paste into %1</source>
         <translation>вставка (%1)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/table_gestures.py" line="94"/>
+        <location filename="../../app/gui/table_gestures.py" line="96"/>
         <source>use of %1 point(s)</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/table_gestures.py" line="112"/>
-        <source>%1 row(s) deleted from %2</source>
-        <translation>удалено строк: %1 (%2)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/main_window.py" line="368"/>
+        <location filename="../../app/gui/main_window.py" line="385"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/solution_text.py" line="31"/>
+        <location filename="../../app/gui/solution_text.py" line="32"/>
         <source>Solved in %1 ms</source>
         <translation>Решено за %1 мс</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/solution_text.py" line="33"/>
-        <source>%1 row(s) skipped</source>
-        <translation>пропущено строк: %1</translation>
     </message>
     <message>
         <location filename="../../app/gui/background.py" line="60"/>
@@ -618,7 +608,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Чтение %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="261"/>
+        <location filename="../../app/gui/main_window.py" line="268"/>
         <source>Object points</source>
         <translation>Точки объекта</translation>
     </message>
@@ -1164,11 +1154,6 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>σ0 слишком велика</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="324"/>
-        <source>converged, %1 iterations</source>
-        <translation>сошлось, итераций: %1</translation>
-    </message>
-    <message>
         <location filename="../../app/gui/results_view.py" line="325"/>
         <source>dof</source>
         <translation>число избыточных</translation>
@@ -1240,135 +1225,121 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>commands</name>
     <message>
-        <location filename="../../app/gui/commands.py" line="15"/>
+        <location filename="../../app/gui/commands.py" line="17"/>
         <source>point</source>
         <translation>точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="15"/>
+        <location filename="../../app/gui/commands.py" line="17"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="22"/>
+        <location filename="../../app/gui/commands.py" line="24"/>
         <source>the left table</source>
         <translation>левой таблицы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="23"/>
+        <location filename="../../app/gui/commands.py" line="25"/>
         <source>the right table</source>
         <translation>правой таблицы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="28"/>
+        <location filename="../../app/gui/commands.py" line="30"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="29"/>
+        <location filename="../../app/gui/commands.py" line="31"/>
         <source>frame</source>
         <translation>система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="30"/>
+        <location filename="../../app/gui/commands.py" line="32"/>
         <source>base azimuth</source>
         <translation>дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="31"/>
+        <location filename="../../app/gui/commands.py" line="33"/>
         <source>angle unit</source>
         <translation>единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="32"/>
+        <location filename="../../app/gui/commands.py" line="34"/>
         <source>vertical angles</source>
         <translation>вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="33"/>
+        <location filename="../../app/gui/commands.py" line="35"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="34"/>
+        <location filename="../../app/gui/commands.py" line="36"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="35"/>
+        <location filename="../../app/gui/commands.py" line="37"/>
         <source>weighting</source>
         <translation>веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="36"/>
+        <location filename="../../app/gui/commands.py" line="38"/>
         <source>plate format</source>
         <translation>формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="37"/>
+        <location filename="../../app/gui/commands.py" line="39"/>
         <source>focal length, left</source>
         <translation>фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="38"/>
+        <location filename="../../app/gui/commands.py" line="40"/>
         <source>focal length, right</source>
         <translation>фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="39"/>
+        <location filename="../../app/gui/commands.py" line="41"/>
         <source>project name</source>
         <translation>название проекта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="40"/>
+        <location filename="../../app/gui/commands.py" line="42"/>
         <source>operator</source>
         <translation>исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="41"/>
+        <location filename="../../app/gui/commands.py" line="43"/>
         <source>date</source>
         <translation>дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="42"/>
+        <location filename="../../app/gui/commands.py" line="44"/>
         <source>camera</source>
         <translation>камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="58"/>
+        <location filename="../../app/gui/commands.py" line="60"/>
         <source>%1 in row %2 of %3</source>
         <translation>%1 в строке %2 %3</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="60"/>
-        <source>%1 cells of %2</source>
-        <translation>%1 ячеек %2</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="62"/>
-        <source>%1 row(s) inserted into %2</source>
-        <translation>вставлено строк: %1 (%2)</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/commands.py" line="65"/>
-        <source>%1 row(s) deleted from %2</source>
-        <translation>удалено строк: %1 (%2)</translation>
     </message>
 </context>
 <context>
     <name>errors</name>
     <message>
-        <location filename="../../app/gui/errors.py" line="24"/>
+        <location filename="../../app/gui/errors.py" line="44"/>
         <source>PhotoTheo</source>
+        <extracomment>False in a run nobody watches (``--screenshot``): a box would wait for a click forever, so what it would say goes to stderr as one line instead</extracomment>
         <translation>PhotoTheo</translation>
     </message>
     <message>
-        <location filename="../../app/gui/errors.py" line="39"/>
+        <location filename="../../app/gui/errors.py" line="61"/>
         <source>Unexpected error</source>
         <translation>Непредвиденная ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/errors.py" line="40"/>
+        <location filename="../../app/gui/errors.py" line="62"/>
         <source>Something went wrong inside PhotoTheo. Your data is kept; you can go on working and save. Please report the details below.</source>
         <translation>Внутренняя ошибка PhotoTheo. Ваши данные сохранены в окне; можно продолжать работу и сохранить их. Пожалуйста, сообщите подробности, приведённые ниже.</translation>
     </message>

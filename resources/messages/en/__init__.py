@@ -3,7 +3,7 @@
 from . import files, solve, words
 
 #: one per part of the program, each small enough to read; a code is in one part only
-PARTS: dict[str, dict[str, str]] = {"solve": solve.MESSAGES, "files": files.MESSAGES,
-                                    "words": words.MESSAGES}
-MESSAGES: dict[str, str] = {code: text for part in PARTS.values()
+PARTS: dict[str, dict[str, str | tuple[str, ...]]] = {
+    "solve": solve.MESSAGES, "files": files.MESSAGES, "words": words.MESSAGES}
+MESSAGES: dict[str, str | tuple[str, ...]] = {code: text for part in PARTS.values()
                             for code, text in part.items()}

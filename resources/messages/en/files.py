@@ -1,6 +1,6 @@
 """English: reading and writing files, stations, object points, GSI, scans."""
 
-MESSAGES: dict[str, str] = {
+MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- files, stations, object points, GSI (section B) ---
     # reading a file (core/limits.py, core/io.py, core/io_values.py)
     "read.no_file": "no such file",

@@ -1,7 +1,7 @@
 """English: the angles, the solve path (cells, settings, field book, solver, interior orientation,
 plates) and the terms."""
 
-MESSAGES: dict[str, str] = {
+MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- angles (core/angles.py) ---
     "angle.decimals_last": "only the last part of {text} may have decimals",
     "angle.minutes": "minutes must be below 60 in {text}",
@@ -45,8 +45,9 @@ MESSAGES: dict[str, str] = {
     "book.repeated_line": "point {point!r} is already in line {line}",
     "book.repeated_row": "point {point!r} is already in row {row}",
     # the solver (core/adjust.py, core/solver.py, core/predict.py)
-    "solve.converged": "converged in {n} iterations",
-    "solve.not_converged": "did not converge in {n} iterations",
+    "solve.converged": ("converged in {n} iteration", "converged in {n} iterations"),
+    "solve.not_converged": ("did not converge in {n} iteration",
+                            "did not converge in {n} iterations"),
     "solve.diverged": "the iteration diverged",
     "solve.too_few": "the {model} model needs at least {need} used points, this image has {used}",
     "solve.behind": "point {point!r} lies behind camera {station} (Y* ≤ 0): check its λ, β "
@@ -80,7 +81,8 @@ MESSAGES: dict[str, str] = {
     "interior.undetermined_projective": "the fiducial marks do not determine the projective map "
                                         "(three of them on a line, or coincident)",
     "interior.singular_projective": "the projective map is singular at the marks",
-    "interior.not_converged": "did not converge in {n} iterations",
+    "interior.not_converged": ("did not converge in {n} iteration",
+                               "did not converge in {n} iterations"),
     "interior.fitted": "{model} from {marks} marks, dof {dof} (fitted)",
     "interior.given": "pitch {pitch:g} mm, {marks} marks checked (given)",
     # plates (core/plate.py, core/plate_rows.py)

@@ -1,8 +1,13 @@
 """English: the plots' and the report's own words."""
 
-MESSAGES: dict[str, str] = {
+MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- the language itself, in its own words (menus, --lang) ---
     "language.name": "English",
+    # counts in the window (plural forms: PLURAL in resources/messages/__init__.py)
+    "count.rows_inserted": ("{n} row inserted into {table}", "{n} rows inserted into {table}"),
+    "count.rows_deleted": ("{n} row deleted from {table}", "{n} rows deleted from {table}"),
+    "count.rows_skipped": ("{n} row skipped", "{n} rows skipped"),
+    "count.cells_of": ("{n} cell of {table}", "{n} cells of {table}"),
 
     # --- plots (app/plots*.py) ---
     "plot.image.L": "left image",

@@ -1,7 +1,7 @@
 """Русский: reading and writing files, stations, object points, GSI, scans (the same codes and
 arguments as en/files.py)."""
 
-MESSAGES: dict[str, str] = {
+MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- files, stations, object points, GSI (section B) ---
     # чтение файла (core/limits.py, core/io.py, core/io_values.py)
     "read.no_file": "файла нет",

@@ -1,7 +1,7 @@
 """Русский: the angles, the solve path (cells, settings, field book, solver, interior orientation,
 plates) and the terms (the same codes and arguments as en/solve.py)."""
 
-MESSAGES: dict[str, str] = {
+MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- angles (core/angles.py) ---
     "angle.decimals_last": "дробной может быть только последняя часть: {text}",
     "angle.minutes": "минут должно быть меньше 60: {text}",
@@ -46,8 +46,10 @@ MESSAGES: dict[str, str] = {
     "book.repeated_line": "точка {point!r} уже есть в строке {line}",
     "book.repeated_row": "точка {point!r} уже есть в строке таблицы {row}",
     # the solver (core/adjust.py, core/solver.py, core/predict.py)
-    "solve.converged": "сошлось, итераций: {n}",
-    "solve.not_converged": "не сошлось за {n} итераций",
+    "solve.converged": ("сошлось за {n} итерацию", "сошлось за {n} итерации",
+                        "сошлось за {n} итераций"),
+    "solve.not_converged": ("не сошлось за {n} итерацию", "не сошлось за {n} итерации",
+                            "не сошлось за {n} итераций"),
     "solve.diverged": "итерации расходятся",
     "solve.too_few": "для модели «{model}» нужно не меньше {need} используемых точек, "
                      "на снимке {used}",
@@ -84,7 +86,8 @@ MESSAGES: dict[str, str] = {
                                         "преобразование (три из них на одной прямой или "
                                         "совпадают)",
     "interior.singular_projective": "проективное преобразование вырождено на метках",
-    "interior.not_converged": "не сошлось за {n} итераций",
+    "interior.not_converged": ("не сошлось за {n} итерацию", "не сошлось за {n} итерации",
+                               "не сошлось за {n} итераций"),
     "interior.fitted": "{model}: меток {marks}, степеней свободы {dof} (уравнено)",
     "interior.given": "шаг пикселя {pitch:g} мм, проверено меток: {marks} (задано)",
     # plates (core/plate.py, core/plate_rows.py)

@@ -1,8 +1,15 @@
 """Русский: the plots' and the report's own words (the same codes and arguments as en/words.py)."""
 
-MESSAGES: dict[str, str] = {
+MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- the language itself, in its own words (menus, --lang) ---
     "language.name": "Русский",
+    # счёт в окне (формы множественного числа: PLURAL в resources/messages/__init__.py)
+    "count.rows_inserted": ("вставлена {n} строка ({table})", "вставлены {n} строки ({table})",
+                            "вставлено {n} строк ({table})"),
+    "count.rows_deleted": ("удалена {n} строка ({table})", "удалены {n} строки ({table})",
+                           "удалено {n} строк ({table})"),
+    "count.rows_skipped": ("пропущена {n} строка", "пропущены {n} строки", "пропущено {n} строк"),
+    "count.cells_of": ("{n} ячейка {table}", "{n} ячейки {table}", "{n} ячеек {table}"),
 
     # --- plots (app/plots*.py) ---
     "plot.image.L": "левый снимок",
