@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from core.angles import GON, format_dms, wrap180
 from core.errors import AngleError
-from core.fieldbook import FieldBook, Settings, empty_table, parse_cell
+from core.fieldbook import TEXT_COLUMNS, FieldBook, Settings, empty_table, parse_cell
 from core.gsi import StationDirection
 from core.table import Table
 
@@ -73,7 +73,7 @@ class MergePlan:
     new_rows: list[StationDirection] = field(default_factory=list)
     new_table: Table | None = None
     unchanged: list[str] = field(default_factory=list)  # points whose typed λ, β agree
-    insert_at: int = 0  # new points go below the table's rows
+    insert_at: int = 0  # new points go below the rows typed in
 
     def commands(self, overwrite: bool) -> list:
         """The undo commands; ``overwrite``: the file's value replaces a differing typed one."""
@@ -99,7 +99,10 @@ def plan_merge(fb: FieldBook, station: str, rows: list[StationDirection]) -> Mer
         if n and n not in first:
             first[n] = row  # a name typed twice: the first row, as the window's selection does
     plan = MergePlan(station)
-    plan.insert_at = len(table)
+    # below the last row anything is typed in: a new book's blank rows stay below the points
+    typed_rows = [row for row in range(len(table))
+             if any(str(table.iat[row, c]).strip() for c in range(len(TEXT_COLUMNS)))]
+    plan.insert_at = typed_rows[-1] + 1 if typed_rows else 0
     for r in rows:
         i = first.get(r.point)
         if i is None:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import string
 from collections.abc import Mapping
 
-from resources.messages import CATALOGUES, ENGLISH
+from resources.messages import CATALOGUES, ENGLISH, PLURAL, Template
 
 
 class Msg(str):
@@ -58,7 +58,11 @@ def term(kind: str, value: object) -> Msg | str:
     return Msg(code) if code in ENGLISH else str(value)
 
 
-def _fill(template: str, args: Mapping[str, object], lang: str) -> str:
+def _fill(template: Template, args: Mapping[str, object], lang: str) -> str:
+    if not isinstance(template, str):  # plural forms: the count n chooses one
+        n = args.get("n")
+        count = int(n) if isinstance(n, (int, float)) and float(n).is_integer() else 2
+        template = template[min(PLURAL[lang](abs(count)), len(template) - 1)]
     values = {k: render(v, lang) if isinstance(v, Msg) else v for k, v in args.items()}
     return template.format(**values)
 
@@ -87,7 +91,9 @@ def message_of(exc: BaseException) -> Msg | str:
     return first if isinstance(first, Msg) else str(exc)
 
 
-def fields(template: str) -> set[str]:
-    """The argument names a template uses (the catalogue test compares them across languages)."""
-    return {name.split(".")[0].split("[")[0]
-            for _lit, name, _spec, _conv in string.Formatter().parse(template) if name}
+def fields(template: Template) -> set[str]:
+    """The argument names a template (or all its plural forms) uses: the catalogue test
+    compares them across languages."""
+    forms = (template,) if isinstance(template, str) else template
+    return {name.split(".")[0].split("[")[0] for form in forms
+            for _lit, name, _spec, _conv in string.Formatter().parse(form) if name}

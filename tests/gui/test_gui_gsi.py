@@ -226,3 +226,17 @@ def test_the_base_frame_note_says_how_to_match_the_books_azimuths(qtbot, window,
     assert "enter 253°30′00.0″" in dialog.frame_label.text()  # θ_B + 180° from R
     dialog.azimuth_edit.setText("10")
     assert "enter" not in dialog.frame_label.text()
+
+
+def test_imported_points_go_above_a_new_books_blank_rows():
+    from app.gui.files import NEW_ROWS
+    from core.fieldbook import FieldBook, empty_table
+    from core.gsi import Direction, StationDirection
+
+    fb = FieldBook({"L": empty_table(NEW_ROWS), "R": empty_table(NEW_ROWS)})
+    d = Direction("1", 0.0, 90.0, 1, 1, None, None, 0.0, 0.0, (1,))
+    plan = plan_merge(fb, "L", [StationDirection("1", 10.0, 1.0, d),
+                                StationDirection("2", 20.0, 2.0, d)])
+    assert plan.insert_at == 0
+    fb.stations["L"].at[3, "point"] = "9"  # a name typed in the fourth row: below it
+    assert plan_merge(fb, "L", [StationDirection("1", 10.0, 1.0, d)]).insert_at == 4
