@@ -13,11 +13,12 @@ from core.fieldbook import STATIONS
 from .fieldbook_columns import MODEL_COLUMNS
 
 
-def fresh_name(names) -> str:
+def fresh_name(names, also_taken=()) -> str:
     """The next free point name: one past the largest plain number among ``names`` (points are
-    mostly numbered), else the last numbered name's number plus one ("P7" → "P8"), else "N1"."""
+    mostly numbered), else the last numbered name's number plus one ("P7" → "P8"), else "N1";
+    never one of ``also_taken`` (names that set no series, as the control coordinates')."""
     names = [str(n).strip() for n in names]
-    taken = set(names) - {""}
+    taken = (set(names) | {str(n).strip() for n in also_taken}) - {""}
     numbers = [int(n) for n in taken if n.isdigit() and len(n) < 10]
     prefix, start = "N", 1
     if numbers:
@@ -35,10 +36,11 @@ def fresh_name(names) -> str:
 
 def add_new_point(window) -> str:
     fb = window.document.fieldbook
+    # the series of the field books' last point: a new point follows the points measured,
+    # not the control points listed by coordinates
     names = [p for st in STATIONS for p in fb.stations[st]["point"]]
-    if len(fb.objects.table) and "point" in fb.objects.table:
-        names += list(fb.objects.table["point"])
-    name = fresh_name(names)
+    coordinates = fb.objects.table["point"] if "point" in fb.objects.table else ()
+    name = fresh_name(names, coordinates)
     commands = []
     for st in STATIONS:
         row = len(fb.stations[st])

@@ -3,6 +3,8 @@ Edit → Add new point (Ctrl+Shift+N), one undo step over both station tables.""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from PySide6.QtCore import Qt
 
 from app.gui.fieldbook_table import MODEL_COLUMNS
@@ -71,3 +73,19 @@ def _coordinate_row(window):
 
     window.push(InsertCoordinateRows(0))
     window.push(SetCoordinate(0, "point", "", "Q1"))
+
+
+def test_a_new_point_follows_the_measured_series_not_the_coordinates():
+    assert fresh_name(["C1", "K1", "P5", "P6"], ["K1", "K2", "K3"]) == "P7"
+    assert fresh_name(["P1"], ["P2"]) == "P3"  # a name the coordinates hold is taken
+    assert fresh_name(["1", "2"], ["3"]) == "4"
+
+
+def test_add_new_point_in_the_survey_sample_proposes_p7(make_window):
+    from app.model import normalised
+    from core import io
+
+    sample = Path(__file__).resolve().parents[2] / "resources" / "samples" / "survey_pair.csv"
+    window = make_window(normalised(io.load(sample)))
+    window.add_new_point()
+    assert window.document.fieldbook.stations["L"]["point"][-1] == "P7"
