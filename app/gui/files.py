@@ -100,7 +100,12 @@ class FileActions(QObject):
         when = QLocale().toString(
             QDateTime.fromSecsSinceEpoch(int(copy.time)), QLocale.FormatType.ShortFormat
         )
-        what = copy.source or translate("MainWindow", "an unsaved field book")
+        if copy.source:  # a project file
+            what = copy.source
+        elif copy.origin:  # a field book read from a CSV or XLSX, then edited
+            what = translate("MainWindow", "the field book read from %1").replace("%1", copy.origin)
+        else:
+            what = translate("MainWindow", "an unsaved field book")
         text = translate("MainWindow",
             "A PhotoTheo window was not closed properly. Its recovery copy of %1, made at %2, "
             "is in %3. Restore the field book as it was then?",

@@ -309,7 +309,7 @@
         <translation>Добавить &amp;новую точку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/new_point.py" line="46"/>
+        <location filename="../../app/gui/new_point.py" line="48"/>
         <source>new point %1</source>
         <translation>новая точка %1</translation>
     </message>
@@ -430,23 +430,23 @@
         <translation>В полевом журнале есть несохранённые изменения. Сохранить их?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="103"/>
+        <location filename="../../app/gui/files.py" line="108"/>
         <source>an unsaved field book</source>
         <translation>несохранённого полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="104"/>
+        <location filename="../../app/gui/files.py" line="109"/>
         <source>A PhotoTheo window was not closed properly. Its recovery copy of %1, made at %2, is in %3. Restore the field book as it was then?</source>
         <translation>Окно PhotoTheo было закрыто некорректно. Его резервная копия %1, сделанная %2, находится в %3. Восстановить полевой журнал в том виде?</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="116"/>
-        <location filename="../../app/gui/files.py" line="213"/>
+        <location filename="../../app/gui/files.py" line="121"/>
+        <location filename="../../app/gui/files.py" line="218"/>
         <source>A save is under way</source>
         <translation>Идёт сохранение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="226"/>
+        <location filename="../../app/gui/files.py" line="231"/>
         <source>Could not save %1: %2.
 
 The previous file is intact; the changes are not saved yet.</source>
@@ -455,69 +455,74 @@ The previous file is intact; the changes are not saved yet.</source>
 Прежний файл не повреждён; изменения пока не сохранены.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="109"/>
+        <location filename="../../app/gui/files.py" line="114"/>
         <source>Recover unsaved work</source>
         <translation>Восстановление несохранённой работы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="152"/>
+        <location filename="../../app/gui/files.py" line="106"/>
+        <source>the field book read from %1</source>
+        <translation>полевого журнала, прочитанного из %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/files.py" line="157"/>
         <source>Open</source>
         <translation>Открыть</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="153"/>
+        <location filename="../../app/gui/files.py" line="158"/>
         <source>PhotoTheo projects and field books (*.phototheo *.csv *.xlsx);;All files (*)</source>
         <translation>Проекты и полевые журналы PhotoTheo (*.phototheo *.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="160"/>
+        <location filename="../../app/gui/files.py" line="165"/>
         <source>Cannot open the file</source>
         <translation>Не удаётся открыть файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="184"/>
+        <location filename="../../app/gui/files.py" line="189"/>
         <source>Import a field book</source>
         <translation>Импорт полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="185"/>
+        <location filename="../../app/gui/files.py" line="190"/>
         <source>Field books (*.csv *.xlsx);;All files (*)</source>
         <translation>Полевые журналы (*.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="200"/>
+        <location filename="../../app/gui/files.py" line="205"/>
         <source>Save project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="201"/>
+        <location filename="../../app/gui/files.py" line="206"/>
         <source>PhotoTheo projects (*.phototheo)</source>
         <translation>Проекты PhotoTheo (*.phototheo)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="222"/>
+        <location filename="../../app/gui/files.py" line="227"/>
         <source>Save cancelled; the changes are not saved yet</source>
         <translation>Сохранение отменено; изменения пока не сохранены</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="230"/>
-        <location filename="../../app/gui/files.py" line="233"/>
+        <location filename="../../app/gui/files.py" line="235"/>
+        <location filename="../../app/gui/files.py" line="238"/>
         <source>Cannot save</source>
         <translation>Не удаётся сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="244"/>
-        <location filename="../../app/gui/files.py" line="258"/>
+        <location filename="../../app/gui/files.py" line="249"/>
+        <location filename="../../app/gui/files.py" line="263"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="252"/>
+        <location filename="../../app/gui/files.py" line="257"/>
         <source>Saved %1; changes made during the save are not saved yet</source>
         <translation>Сохранено в %1; изменения, сделанные во время сохранения, пока не сохранены</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="347"/>
+        <location filename="../../app/gui/files.py" line="352"/>
         <source>The window closes when the save is done</source>
         <translation>Окно закроется, когда сохранение завершится</translation>
     </message>
@@ -553,12 +558,12 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
     <message>
         <location filename="../../app/gui/autosave.py" line="83"/>
-        <location filename="../../app/gui/files.py" line="298"/>
+        <location filename="../../app/gui/files.py" line="303"/>
         <source>Autosave failed: %1</source>
         <translation>Автосохранение не удалось: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="320"/>
+        <location filename="../../app/gui/files.py" line="325"/>
         <source>Cannot recover</source>
         <translation>Не удаётся восстановить</translation>
     </message>

@@ -223,3 +223,22 @@ def test_a_save_on_a_full_disk_says_so_and_keeps_the_previous_file(window, tiny_
     assert window.document.modified and window.windowTitle().split(" — ")[0].endswith("*")
     assert target.read_bytes() == before
     assert {p.name for p in tiny_disk.iterdir()} == {"p.phototheo", "filler"}  # no temporary
+
+
+@pytest.mark.parametrize("info, said", [
+    ({"path": None, "source": "/survey/pair.csv"}, "the field book read from /survey/pair.csv"),
+    ({"path": "/survey/pair.phototheo", "source": "/survey/pair.phototheo"},
+     "of /survey/pair.phototheo,"),
+    ({"path": None, "source": None}, "an unsaved field book")])
+def test_the_recovery_question_names_where_the_book_came_from(window, monkeypatch, tmp_path,
+                                                              info, said):
+    from PySide6.QtWidgets import QMessageBox
+
+    from app.recovery import Copy as RecoveryCopy
+
+    asked = []
+    monkeypatch.setattr(QMessageBox, "question", lambda parent, title, text, *a: asked.append(
+        text) or QMessageBox.StandardButton.No)
+    copy = RecoveryCopy(tmp_path / "copy.phototheo", dict(info, time=0))
+    assert not window.files._ask_recover(copy)
+    assert said in asked[0]
