@@ -1067,6 +1067,19 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
 </context>
 <context>
+    <name>QFileDialog</name>
+    <message>
+        <location filename="../../app/gui/qt_texts.py" line="14"/>
+        <source>&amp;Look in:</source>
+        <translation>&amp;Перейти к:</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/qt_texts.py" line="15"/>
+        <source>Files of &amp;type:</source>
+        <translation>&amp;Типы файлов:</translation>
+    </message>
+</context>
+<context>
     <name>ResultsTable</name>
     <message>
         <location filename="../../app/gui/results_view.py" line="155"/>

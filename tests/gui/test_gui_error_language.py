@@ -49,3 +49,21 @@ def test_the_problems_of_a_book_are_detailed_in_russian(window, messages, tmp_pa
     assert text == "b.csv: строка 4, точка 'A', столбец 'H': координаты точки 'A' даны дважды " \
         "(и ещё 1)"
     assert details.splitlines()[1] == "строка 5, столбец 'point': у точки нет названия"
+
+
+def test_the_file_dialog_speaks_russian_in_every_label(qapp):
+    """Qt's own dialog: its catalogue lacks two labels of this Qt's form; ours has them."""
+    from PySide6.QtWidgets import QFileDialog, QLabel
+
+    from app import i18n
+
+    i18n.set_language("ru")
+    try:
+        dialog = QFileDialog(None, "x")
+        dialog.setOption(QFileDialog.Option.DontUseNativeDialog)
+        labels = [label.text() for label in dialog.findChildren(QLabel) if label.text()]
+        assert len(labels) == 3
+        assert not any(c.isascii() and c.isalpha() for text in labels for c in text), labels
+        dialog.deleteLater()
+    finally:
+        i18n.set_language("en")
