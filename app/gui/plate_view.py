@@ -379,7 +379,7 @@ class PlateView(QGraphicsView):
 
     def mouseMoveEvent(self, event) -> None:
         self._mouse = event.position()
-        p = self.mapToScene(event.position().toPoint())
+        p = self.scene_point(event.position())  # the point a click here would measure
         self.cursor_moved.emit(p.x(), p.y())
         super().mouseMoveEvent(event)
         if self.loupe:

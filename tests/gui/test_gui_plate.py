@@ -325,3 +325,16 @@ def test_a_scan_truncated_while_shown_is_let_go_with_a_message(qtbot, tmp_path):
     assert p.view.pyramid is None
     qtbot.waitUntil(lambda: p.message.isVisible())
     assert "changed on disk" in p.message.text()
+
+
+def test_the_cursor_read_out_is_the_point_a_click_there_measures(panel, qtbot):
+    view = panel.view
+    view.centre_on(DOT[0] + 0.3, DOT[1] - 0.2, scale=6.0)
+    QApplication.processEvents()
+    at = QPoint(41, 37)
+    with qtbot.waitSignal(view.cursor_moved) as moved:
+        QTest.mouseMove(view.viewport(), at)
+    with qtbot.waitSignal(view.clicked) as clicked:
+        QTest.mouseClick(view.viewport(), Qt.MouseButton.LeftButton,
+                         Qt.KeyboardModifier.NoModifier, at)
+    assert moved.args == pytest.approx(clicked.args, abs=1e-9)
