@@ -130,3 +130,22 @@ def test_clicking_the_current_cell_and_typing_at_once_keeps_the_first_key(window
     QTest.keyClick(view.indexWidget(index), Qt.Key.Key_Return)
     qtbot.waitUntil(lambda: not _editing(view), timeout=2000)
     assert window.document.fieldbook.stations["L"].at[0, "x"] == "42.5"
+
+
+def test_the_first_keys_in_an_empty_cell_survive_a_solve_landing(window, qtbot):
+    view, model = window.table_views["L"], window.table_models["L"]
+    window.show()
+    window.add_new_point()  # an empty x under the cursor; its solve is on its way
+    index = view.currentIndex()
+    assert MODEL_COLUMNS[index.column()] == "x" and model.data(index) == ""
+    with qtbot.waitSignal(window.runner.solved, timeout=10_000):
+        for ch in "-56":  # as a keyboard does: the first opens the editor, which has the rest
+            QTest.keyClick(view.indexWidget(index) or view, ch)
+            qtbot.wait(30)
+    editor = view.indexWidget(index)
+    assert _editing(view) and editor.text() == "-56"
+    _keys(qtbot, editor, ",8300")
+    assert editor.text() == "-56,8300"
+    QTest.keyClick(editor, Qt.Key.Key_Return)
+    qtbot.waitUntil(lambda: not _editing(view), timeout=2000)
+    assert window.document.fieldbook.stations["L"].at[index.row(), "x"] == "-56,8300"
