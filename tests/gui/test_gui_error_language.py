@@ -64,6 +64,8 @@ def test_the_file_dialog_speaks_russian_in_every_label(qapp):
         labels = [label.text() for label in dialog.findChildren(QLabel) if label.text()]
         assert len(labels) == 3
         assert not any(c.isascii() and c.isalpha() for text in labels for c in text), labels
-        dialog.deleteLater()
+        import shiboken6
+
+        shiboken6.delete(dialog)  # now: it writes its state to this test's settings folder
     finally:
         i18n.set_language("en")
