@@ -9,10 +9,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from pathlib import Path
 
 from app import desktop, paths
+from app.gui import STAGES
 from core import __version__
 from core.angles import parse_angle
 from core.errors import AngleError, PhotoTheoError, printable
@@ -57,6 +59,13 @@ def _non_negative(text: str) -> float:
     if not (value >= 0 and math.isfinite(value)):
         raise argparse.ArgumentTypeError(f"{text!r} must be 0 (no weighting) or positive")
     return abs(value)  # -0 is 0
+
+
+def _window_size(text: str) -> tuple[int, int]:
+    m = re.fullmatch(r"\s*(\d{3,5})\s*[xX×]\s*(\d{3,5})\s*", text)
+    if not m or not (320 <= int(m.group(1)) <= 10000 and 240 <= int(m.group(2)) <= 10000):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a window size WxH such as 1024x700")
+    return int(m.group(1)), int(m.group(2))
 
 
 def direction_angle(text: str) -> float:
@@ -107,8 +116,11 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("file", nargs="?", metavar="FILE")
     g.add_argument("--screenshot", metavar="OUT.png", help="save the solved window and exit")
     g.add_argument("--lang", choices=tuple(LANGUAGES))
-    g.add_argument("--view", choices=("plate-L", "plate-R"),
-                   help="with --screenshot: that station's scan, fitted, in front")
+    g.add_argument("--view", choices=(*STAGES, "plate-L", "plate-R"),
+                   help="with --screenshot: that stage in front (plate-L, plate-R: the plates "
+                   "with that station's scan fitted)")
+    g.add_argument("--size", type=_window_size, metavar="WxH",
+                   help="with --screenshot: the window's size in pixels (default 1440x900)")
     from app import cli_gsi  # its own module: `phototheo gsi`, §11
     cli_gsi.add_parser(sub)
     desktop.add_parser(sub)
@@ -238,7 +250,7 @@ def _cmd_gui(args) -> int:
 
         quiet_command_line()
         route_qt_messages()
-    return run(args.file, args.screenshot, args.lang, args.view)
+    return run(args.file, args.screenshot, args.lang, args.view, args.size)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -4,6 +4,8 @@
 from __future__ import annotations
 
 SCREENSHOT_SIZE = (1440, 900)
+#: the window's stages in their order of work (stages.py); also the screenshot's ``--view``
+STAGES = ("book", "plates", "orientation", "objects")
 
 
 def preload() -> None:
@@ -20,7 +22,7 @@ def preload() -> None:
 
 
 def run(file: str | None = None, screenshot: str | None = None, lang: str | None = None,
-        view: str | None = None) -> int:
+        view: str | None = None, size: tuple[int, int] | None = None) -> int:
     """Open the window on ``file`` (or the bundled example); with ``screenshot`` save a picture
     of the solved window there and return 0 without entering the event loop. ``view``
     ("plate-L", "plate-R") puts that station's scan, fitted, in front for the picture."""
@@ -65,7 +67,7 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
         try:
             if file and not window.files.open_file(file):
                 return 2
-            return save_screenshot(window, screenshot, view)
+            return save_screenshot(window, screenshot, view, size)
         finally:
             set_interactive(True)  # the next window in this process has a person again
     if file:
@@ -82,19 +84,27 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
         hook.uninstall()
 
 
-def save_screenshot(window, path: str, view: str | None = None) -> int:
+def save_screenshot(window, path: str, view: str | None = None,
+                    size: tuple[int, int] | None = None) -> int:
     import sys
 
     from PySide6.QtWidgets import QApplication
 
-    window.resize(*SCREENSHOT_SIZE)
+    window.resize(*(size or SCREENSHOT_SIZE))
     window.show()
     window.solve_now()
     QApplication.processEvents()
     window.plots.redraw_all_now()
     QApplication.processEvents()
     plate_ok = True
-    if view is not None:  # "plate-L" / "plate-R": that scan in front, loaded and fitted
+    if view in STAGES:
+        if not window.stages.show_stage(view):
+            print(f"phototheo: the stage {view!r} is not shown for this book", file=sys.stderr)
+            plate_ok = False
+        QApplication.processEvents()
+        window.plots.redraw_all_now()
+        QApplication.processEvents()
+    elif view is not None:  # "plate-L" / "plate-R": that scan in front, loaded and fitted
         station = view.rsplit("-", 1)[-1]
         plate_ok = window.plates.show_plate(station)
         QApplication.processEvents()

@@ -41,9 +41,7 @@ BOOK_COLUMNS = (*COLUMNS, *PIXEL_COLUMNS)
 MODEL_COLUMNS = (*BOOK_COLUMNS, "kind")
 
 
-def _tr(text: str) -> str:
-    # the model's context: the texts sit beside its other ones in the catalogue
-    return QCoreApplication.translate("FieldBookTableModel", text)
+translate = QCoreApplication.translate  # the model's context, by name: lupdate finds these
 
 
 
@@ -152,12 +150,15 @@ class ExtraColumns(_Model):
     def _kind_data(self, row: int, role):
         kind = self.kind(row)
         if role == Qt.ItemDataRole.DisplayRole:
-            return {"control": _tr("control"), "new": _tr("new")}.get(kind, "")
+            return {"control": translate("FieldBookTableModel", "control"),
+                    "new": translate("FieldBookTableModel", "new")}.get(kind, "")
         if role == Qt.ItemDataRole.ForegroundRole:
             return KIND
         if role == Qt.ItemDataRole.ToolTipRole:
-            return {"control": _tr("A control point: λ, β measured or computed from E, N, H"),
-                    "new": _tr("A new point: intersected from its image coordinates")}.get(kind)
+            return {"control": translate("FieldBookTableModel", "A control point: λ, β "
+                                         "measured or computed from E, N, H"),
+                    "new": translate("FieldBookTableModel", "A new point: intersected from "
+                                     "its image coordinates")}.get(kind)
         if role == Qt.ItemDataRole.BackgroundRole:
             return None if self.table.iat[row, COLUMNS.index("use")] else SKIPPED
         return None
@@ -189,7 +190,7 @@ class ExtraColumns(_Model):
         if role == Qt.ItemDataRole.ForegroundRole:
             return DERIVED
         if role == Qt.ItemDataRole.ToolTipRole:
-            return _tr("from u, v through the interior orientation")
+            return translate("FieldBookTableModel", "from u, v through the interior orientation")
         if role == Qt.ItemDataRole.EditRole:
             return ""
         if role == Qt.ItemDataRole.BackgroundRole:

@@ -21,6 +21,7 @@ from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tes
     SKIPPED,
     ExtraColumns,
 )
+from .headers import keep_headers_fitted
 from .typed_delegate import TypedDelegate
 
 ROOT = QModelIndex()  # the parent of every cell of a flat table
@@ -394,9 +395,10 @@ class FieldBookView(QTableView):
         self.verticalHeader().setDefaultSectionSize(22)
 
     def set_column_widths(self) -> None:
-        # Narrow enough that the Use column is in view at 1024×700 beside the project panel.
+        # Narrow enough that Point … Use are in view at 1024×700, both tables side by side.
         for c, w in enumerate((44, 92, 86, 66, 66, 34, 70, 70, 60)):
             self.setColumnWidth(c, w)
+        keep_headers_fitted(self)  # "Исп." is wider than "Use"
 
     def keyPressEvent(self, event):
         if event.matches(QKeySequence.StandardKey.Paste):

@@ -16,7 +16,6 @@ from PySide6.QtCore import QEvent, QSettings, QSignalBlocker, Qt, QTimer
 from PySide6.QtGui import QAction, QCloseEvent, QIcon, QUndoStack
 from PySide6.QtWidgets import (
     QApplication,
-    QDockWidget,
     QGroupBox,
     QLabel,
     QLineEdit,
@@ -56,6 +55,7 @@ from .project_panel import ProjectPanel
 from .results_view import ResultsView
 from .solution_text import cell_problems, focal_problems, solved_status
 from .solve_runner import SolveRunner, outlier_flags
+from .stages import BookPage, Stages
 from .stations_panel import StationsPanel
 from .table_gestures import TableGestures
 
@@ -99,11 +99,11 @@ class MainWindow(DropOpen):
     # -- building ---------------------------------------------------------------------------
 
     def _build_tables(self) -> QSplitter:
-        """The two field-book tables, one above the other, each in its titled box."""
+        """The two field-book tables side by side, each in its titled box, at full height."""
         self.table_models: dict[str, FieldBookTableModel] = {}
         self.table_views: dict[str, FieldBookView] = {}
         self.table_boxes: dict[str, QGroupBox] = {}
-        tables = QSplitter(Qt.Orientation.Vertical)
+        tables = QSplitter(Qt.Orientation.Horizontal)
         for st in STATIONS:
             model = FieldBookTableModel(self.document, st, self)
             view = FieldBookView()
@@ -118,7 +118,7 @@ class MainWindow(DropOpen):
         return tables
 
     def _build_docks(self) -> None:
-        """The project dock (project and station fields) and the object points' dock."""
+        """The project's and stations' fields, and the object points (catalogue, plan)."""
         self.project_panel = ProjectPanel()
         self.stations_panel = StationsPanel()  # §10: under the project's own fields
         panels = QWidget()
@@ -127,42 +127,32 @@ class MainWindow(DropOpen):
         panels_lay.addWidget(self.project_panel)
         panels_lay.addWidget(self.stations_panel)
         panels_lay.addStretch(1)
-        scroll = QScrollArea()
-        scroll.setWidget(panels)
-        scroll.setWidgetResizable(True)
-        self.project_dock = QDockWidget(self)
-        self.project_dock.setObjectName("project")
-        self.project_dock.setWidget(scroll)
-        self.project_dock.setFeatures(QDockWidget.DockWidgetFeature.DockWidgetMovable
-                                      | QDockWidget.DockWidgetFeature.DockWidgetFloatable)
-        self.addDockWidget(Qt.DockWidgetArea.LeftDockWidgetArea, self.project_dock)
-        self.resizeDocks([self.project_dock], [240], Qt.Orientation.Horizontal)
-
+        self.project_scroll = QScrollArea()
+        self.project_scroll.setWidget(panels)
+        self.project_scroll.setWidgetResizable(True)
         self.objects_view = ObjectsView()  # catalogue and plan of the object points, §10
         self.coordinates_model = CoordinatesModel(self.document, self)
         self.objects_view.add_coordinates(CoordinatesView(self.coordinates_model))
-        self.objects_dock = QDockWidget(self)
-        self.objects_dock.setObjectName("objects")
-        self.objects_dock.setWidget(self.objects_view)
-        self.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.objects_dock)
-        self.resizeDocks([self.objects_dock], [420], Qt.Orientation.Horizontal)
-        self.objects_dock.setVisible(bool(self.document.fieldbook.objects))
 
     def _build_central(self, tables: QSplitter) -> None:
-        """Tables on the left; plots above results on the right; the status line."""
+        """The stages (Book, Plates, Orientation, Object points) and the status line."""
         self.plots = PlotsView()
         self.results = ResultsView()
-        right = QSplitter(Qt.Orientation.Vertical)
-        right.addWidget(self.plots)
-        right.addWidget(self.results)
-        right.setSizes([480, 420])
-        main = QSplitter(Qt.Orientation.Horizontal)
-        main.addWidget(tables)
-        main.addWidget(right)
-        main.setStretchFactor(0, 0)
-        main.setStretchFactor(1, 1)
-        main.setSizes([440, 700])
-        self.setCentralWidget(main)
+        self.stages = Stages(self.settings, self)
+        self.book = BookPage(self.project_scroll, tables)
+        self.stages.add("book", self.book)
+        self.plates_split = QSplitter(Qt.Orientation.Horizontal)  # install_plates fills it
+        self.stages.add("plates", self.plates_split)
+        orientation = QSplitter(Qt.Orientation.Vertical)
+        orientation.addWidget(self.results)
+        orientation.addWidget(self.plots)
+        orientation.setSizes([330, 420])
+        self.stages.add("orientation", orientation)
+        self.stages.add("objects", self.objects_view)
+        self.stages.set_stage_visible("objects", bool(self.document.fieldbook.objects))
+        for action in self.stages.actions_by_stage.values():
+            self.addAction(action)
+        self.setCentralWidget(self.stages)
         self.status = QLabel()
         self.statusBar().addWidget(self.status, 1)
         # what reading the file ignored (an unknown header key): tinted, there until fixed
@@ -219,6 +209,7 @@ class MainWindow(DropOpen):
         state = self.settings.value("window_state")
         if state is not None:
             self.restoreState(state)
+        self.stages.restore()
 
     def closeEvent(self, event: QCloseEvent) -> None:
         if not self.files.may_close():  # asked and cancelled, or a save still running
@@ -226,6 +217,7 @@ class MainWindow(DropOpen):
             return
         self.settings.setValue("geometry", self.saveGeometry())
         self.settings.setValue("window_state", self.saveState())
+        self.stages.remember()
         self.settings.setValue("angle_unit", self.document.fieldbook.settings.angle_unit)
         self.files.closing()
         self.runner.timer.stop()
@@ -258,14 +250,14 @@ class MainWindow(DropOpen):
     def retranslate(self) -> None:
         retext_stack(self.undo_stack)
         retranslate_actions(self)
-        self.project_dock.setWindowTitle(self.tr("Project"))
+        self.stages.retranslate()
+        self.book.retranslate()
         self.table_boxes["L"].setTitle(self.tr("Left station (L) — field book"))
         self.table_boxes["R"].setTitle(self.tr("Right station (R) — field book"))
         for model in self.table_models.values():
             model.retranslate()
         self.project_panel.retranslate()
         self.stations_panel.retranslate()
-        self.objects_dock.setWindowTitle(self.tr("Object points"))
         self.objects_view.retranslate()
         self.plots.retranslate()
         self.plates.retranslate()
@@ -392,7 +384,7 @@ class MainWindow(DropOpen):
         self.objects_view.set_solution(solution, self.language)
         # Shown while the book says anything of stations or coordinates: an orientation-only
         # book keeps the window as it was.
-        self.objects_dock.setVisible(bool(self.document.fieldbook.objects))
+        self.stages.set_stage_visible("objects", bool(self.document.fieldbook.objects))
         objects = solution.objects if isinstance(solution.objects, ObjectResult) else None
         for st, model in self.table_models.items():
             model.set_computed(objects.computed.get(st, {}) if objects else {},

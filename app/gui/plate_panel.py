@@ -118,7 +118,6 @@ class PlatePanel(QWidget):
         self.refine_box.toggled.connect(lambda on: setattr(self.view, "refine", on))
         self.target = QComboBox()  # what a click measures: the selected row, or a fiducial
         self.target.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToContents)
-        self.tabs = None  # the QTabWidget holding this panel, for its title
         self.next_button = QPushButton()
         self.next_button.clicked.connect(self.go_to_next)
         self.contrast_label = QLabel()
@@ -180,9 +179,7 @@ class PlatePanel(QWidget):
         for i in range(1, self.target.count()):
             self.target.setItemText(i, self.tr("Fiducial %1").replace(
                 "%1", self.target.itemData(i)))
-        if self.tabs is not None and self.tabs.indexOf(self) >= 0:
-            self.tabs.setTabText(self.tabs.indexOf(self),
-                                 self.tr("Plate %1").replace("%1", self.station))
+        self._keep_target_whole()
         if self.path is None and not self.message.property("error"):
             self.message.setText(self.tr("No scan for station %1.").replace("%1", self.station))
 
@@ -291,6 +288,12 @@ class PlatePanel(QWidget):
             self.target.setCurrentIndex(max(self.target.findData(keep), 0) if keep else 0)
         self.target.setVisible(bool(names))
         self.retranslate()
+
+    def _keep_target_whole(self) -> None:
+        """The tool bar folds a tool it has no room for behind its arrow, but squeezes one
+        that may shrink: the choice's text is never cut."""
+        self.target.setMinimumWidth(0)
+        self.target.setMinimumWidth(self.target.sizeHint().width())
 
     def fiducial_target(self) -> str | None:
         return self.target.currentData() if self.target.currentIndex() > 0 else None

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QTimer
+from PySide6.QtWidgets import QGroupBox, QVBoxLayout
 
 from app.model import SetCells
 from app.scan.overlay import Mark, Prediction, Residual
@@ -135,10 +136,15 @@ class PlateTabs:
         self.window = window
         self.panels: dict[str, PlatePanel] = {}
         self.from_book: dict[str, str | None] = {}
+        self.boxes: dict[str, QGroupBox] = {}
         for st in STATIONS:
             panel = PlatePanel(st)
-            panel.tabs = window.plots
-            window.plots.addTab(panel, "")
+            box = QGroupBox()  # both plates side by side, each titled with its station
+            lay = QVBoxLayout(box)
+            lay.setContentsMargins(2, 2, 2, 2)
+            lay.addWidget(panel)
+            window.plates_split.addWidget(box)
+            self.boxes[st] = box
             panel.view.clicked.connect(lambda u, v, s=st: self.measure(s, u, v))
             panel.view.moved.connect(lambda name, u, v, s=st: self.move_point(s, name, u, v))
             panel.view.fiducial_moved.connect(
@@ -159,8 +165,9 @@ class PlateTabs:
         self.retranslate()
 
     def retranslate(self) -> None:
-        for panel in self.panels.values():
+        for st, panel in self.panels.items():
             panel.retranslate()
+            self.boxes[st].setTitle(translate("Plates", "Plate %1").replace("%1", st))
 
     # -- document → view -------------------------------------------------------------------
 
@@ -266,10 +273,7 @@ class PlateTabs:
         """Bring the station's plate to the front, loaded and fitted; False if it has none."""
         self.refresh()  # the scan of the book is opened if nothing has yet
         panel = self.panels[st]
-        self.window.plots.setCurrentWidget(panel)
-        split = self.window.plots.parentWidget()
-        if hasattr(split, "setSizes"):  # the plate gets most of the height beside the results
-            split.setSizes([4 * split.height() // 5, split.height() // 5])
+        self.window.stages.show_stage("plates")
         panel.wait_loaded()
         self.refresh_overlays(st)
         panel.view.fit()

@@ -39,6 +39,7 @@ _W = TypeVar("_W", bound=QWidget)
 
 
 FIELD_MIN_WIDTH = 110  # px
+COMBO_ROOM = 34  # px beside a combo's text: its frame and arrow
 
 
 class ProjectPanel(QWidget):
@@ -96,6 +97,7 @@ class ProjectPanel(QWidget):
     def _add(self, key, widget):
         self.widgets[key] = widget
         self.form.addRow(key, widget)
+        self.form.labelForField(widget).setWordWrap(True)  # a narrow panel: two lines, not cut
 
     def _line(self, key):
         edit = QLineEdit()
@@ -156,6 +158,12 @@ class ProjectPanel(QWidget):
             for i in range(box.count()):
                 box.setItemText(i, names.get(box.itemData(i), box.itemData(i)))
         self._widget("settings.weighted", QCheckBox).setText(self.tr("propagate direction σ"))
+        for widget in self.widgets.values():
+            if isinstance(widget, QComboBox):  # its longest choice whole, in this language
+                fm = widget.fontMetrics()
+                longest = max((fm.horizontalAdvance(widget.itemText(i))
+                               for i in range(widget.count())), default=0)
+                widget.setMinimumWidth(max(FIELD_MIN_WIDTH, longest + COMBO_ROOM))
 
     def load(self, fb) -> None:
         self.fieldbook = fb
@@ -167,6 +175,8 @@ class ProjectPanel(QWidget):
                     if key == "settings.base_azimuth":
                         value = format_angle(float(value), fb.settings.angle_unit)
                     widget.setText(str(value))
+                    widget.setCursorPosition(0)  # a long name shows its beginning
+                    widget.setToolTip(str(value))
                 elif isinstance(widget, NumberBox):
                     ok = isinstance(value, (int, float)) and math.isfinite(value)
                     widget.set_quietly(float(value) if ok else widget.minimum())

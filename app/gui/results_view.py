@@ -35,6 +35,7 @@ from core.table import Table, concat
 from core.vocab import STATIONS, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
+from .headers import keep_headers_fitted
 
 SORT_ROLE = Qt.ItemDataRole.UserRole
 CC_ARCSEC = 0.324  # one centesimal second (1 gon = 10 000 cc) in arc-seconds
@@ -192,6 +193,7 @@ def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
     proxy.setSortRole(SORT_ROLE)
     view = ResultsTable()
     view.setModel(proxy)
+    keep_headers_fitted(view)
     view.horizontalHeader().setSortIndicator(-1, Qt.SortOrder.AscendingOrder)
     view.setSortingEnabled(True)
     view.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)

@@ -30,11 +30,12 @@ class StationsPanel(QGroupBox):
         for key in FIELDS:
             edit = QLineEdit()
             # a long label wraps rather than squeeze it; E N H needs room for three numbers
-            edit.setMinimumWidth(FIELD_MIN_WIDTH + 70 if key.startswith("station_")
+            edit.setMinimumWidth(FIELD_MIN_WIDTH + 60 if key.startswith("station_")
                                  else FIELD_MIN_WIDTH)
             edit.editingFinished.connect(lambda k=key, e=edit: self._done(k, e.text()))
             self.edits[key] = edit
             self.form.addRow(key, edit)
+            self.form.labelForField(edit).setWordWrap(True)
         self.curvature = QCheckBox()
         self.curvature.toggled.connect(self._curvature)
         self.form.addRow("curvature", self.curvature)

@@ -142,6 +142,32 @@
         <source>A new point: intersected from x, z on both images</source>
         <translation>Новая точка: засекается по x, z на обоих снимках</translation>
     </message>
+    <message>
+        <location filename="../../app/gui/fieldbook_columns.py" line="153"/>
+        <source>control</source>
+        <extracomment>The columns of a station&apos;s typed table: the book&apos;s own, then u, v of a scan (§9) after ``use``, so that the positions of ``COLUMNS`` stay. The model&apos;s columns: those, then the point kind (control / new, §10), read off the rows. The view hides u, v while a station has no plate nor pixels, the kind while the book says nothing of coordinates: an orientation-only book looks as it always did. row → (x, z) mm derived from its u, v through the plate&apos;s interior orientation</extracomment>
+        <translation>опорная</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/fieldbook_columns.py" line="154"/>
+        <source>new</source>
+        <translation>новая</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/fieldbook_columns.py" line="158"/>
+        <source>A control point: λ, β measured or computed from E, N, H</source>
+        <translation>Опорная точка: λ, β измерены или вычислены по E, N, H</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/fieldbook_columns.py" line="160"/>
+        <source>A new point: intersected from its image coordinates</source>
+        <translation>Новая точка: засечка по её координатам на снимках</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/fieldbook_columns.py" line="193"/>
+        <source>from u, v through the interior orientation</source>
+        <translation>из u, v через элементы внутреннего ориентирования</translation>
+    </message>
 </context>
 <context>
     <name>FieldBookView</name>
@@ -568,17 +594,12 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="261"/>
-        <source>Project</source>
-        <translation>Проект</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/main_window.py" line="262"/>
+        <location filename="../../app/gui/main_window.py" line="255"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="263"/>
+        <location filename="../../app/gui/main_window.py" line="256"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
@@ -593,7 +614,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="385"/>
+        <location filename="../../app/gui/main_window.py" line="377"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
@@ -611,11 +632,6 @@ The previous file is intact; the changes are not saved yet.</source>
         <location filename="../../app/gui/background.py" line="112"/>
         <source>Reading %1…</source>
         <translation>Чтение %1…</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/main_window.py" line="268"/>
-        <source>Object points</source>
-        <translation>Точки объекта</translation>
     </message>
     <message>
         <location filename="../../app/gui/saving.py" line="53"/>
@@ -729,93 +745,88 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>PlatePanel</name>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="167"/>
+        <location filename="../../app/gui/plate_panel.py" line="166"/>
         <source>Open scan…</source>
         <translation>Открыть скан…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="168"/>
+        <location filename="../../app/gui/plate_panel.py" line="167"/>
         <source>Fit</source>
         <translation>Целиком</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="169"/>
+        <location filename="../../app/gui/plate_panel.py" line="168"/>
         <source>Loupe</source>
         <translation>Лупа</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="170"/>
+        <location filename="../../app/gui/plate_panel.py" line="169"/>
         <source>Centre on the mark</source>
         <translation>Центрировать на марке</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="171"/>
+        <location filename="../../app/gui/plate_panel.py" line="170"/>
         <source>A click finds the centre of the mark near it (sub-pixel)</source>
         <translation>Щелчок находит центр ближайшей марки (с субпиксельной точностью)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="173"/>
+        <location filename="../../app/gui/plate_panel.py" line="172"/>
         <source>Next unmeasured</source>
         <translation>Следующая неизмеренная</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="174"/>
+        <location filename="../../app/gui/plate_panel.py" line="173"/>
         <source>Contrast</source>
         <translation>Контраст</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="175"/>
+        <location filename="../../app/gui/plate_panel.py" line="174"/>
         <source>Per cent of the values clipped at each end</source>
         <translation>Процент значений, отсекаемых с каждого края</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="176"/>
+        <location filename="../../app/gui/plate_panel.py" line="175"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="177"/>
+        <location filename="../../app/gui/plate_panel.py" line="176"/>
         <source>What a click on the scan measures</source>
         <translation>Что измеряет щелчок по скану</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="179"/>
+        <location filename="../../app/gui/plate_panel.py" line="178"/>
         <source>Point of the selected row</source>
         <translation>Точка выбранной строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="181"/>
+        <location filename="../../app/gui/plate_panel.py" line="180"/>
         <source>Fiducial %1</source>
         <translation>Координатная метка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="185"/>
-        <source>Plate %1</source>
-        <translation>Снимок %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/plate_panel.py" line="187"/>
+        <location filename="../../app/gui/plate_panel.py" line="183"/>
         <source>No scan for station %1.</source>
         <translation>Для станции %1 нет скана.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="205"/>
+        <location filename="../../app/gui/plate_panel.py" line="201"/>
         <source>Open scan</source>
         <translation>Открыть скан</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="206"/>
+        <location filename="../../app/gui/plate_panel.py" line="202"/>
         <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
         <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="221"/>
+        <location filename="../../app/gui/plate_panel.py" line="217"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="233"/>
-        <location filename="../../app/gui/plate_panel.py" line="250"/>
+        <location filename="../../app/gui/plate_panel.py" line="229"/>
+        <location filename="../../app/gui/plate_panel.py" line="246"/>
         <source>Opening was cancelled.</source>
         <translation>Открытие отменено.</translation>
     </message>
@@ -832,22 +843,27 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>Plates</name>
     <message>
-        <location filename="../../app/gui/plates.py" line="42"/>
+        <location filename="../../app/gui/plates.py" line="43"/>
         <source>fiducial %1 of plate %2</source>
         <translation>координатная метка %1 снимка %2</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="185"/>
+        <location filename="../../app/gui/plates.py" line="170"/>
+        <source>Plate %1</source>
+        <translation>Снимок %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/plates.py" line="192"/>
         <source>The scan %1 lies outside the folder of the field book: keep them together, or the path breaks when they move.</source>
         <translation>Скан %1 лежит вне папки полевого журнала: храните их вместе, иначе путь нарушится при переносе.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="219"/>
+        <location filename="../../app/gui/plates.py" line="226"/>
         <source>u %1, v %2 px (this field book keeps no pixel coordinates)</source>
         <translation>u %1, v %2 пикс. (в этом журнале нет пиксельных координат)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="224"/>
+        <location filename="../../app/gui/plates.py" line="231"/>
         <source>Select the row of the point in the table first.</source>
         <translation>Сначала выберите строку точки в таблице.</translation>
     </message>
@@ -916,152 +932,152 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ProjectPanel</name>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="123"/>
+        <location filename="../../app/gui/project_panel.py" line="124"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="123"/>
+        <location filename="../../app/gui/project_panel.py" line="124"/>
         <source>Operator</source>
         <translation>Исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="124"/>
+        <location filename="../../app/gui/project_panel.py" line="125"/>
         <source>Date</source>
         <translation>Дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="124"/>
+        <location filename="../../app/gui/project_panel.py" line="125"/>
         <source>Camera</source>
         <translation>Камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="125"/>
+        <location filename="../../app/gui/project_panel.py" line="126"/>
         <source>Focal length, left</source>
         <translation>Фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="125"/>
+        <location filename="../../app/gui/project_panel.py" line="126"/>
         <source>Focal length, right</source>
         <translation>Фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="126"/>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
         <source>Plate format</source>
         <translation>Формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="126"/>
+        <location filename="../../app/gui/project_panel.py" line="127"/>
         <source>Angle unit</source>
         <translation>Единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <location filename="../../app/gui/project_panel.py" line="128"/>
         <source>Vertical angles</source>
         <translation>Вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <location filename="../../app/gui/project_panel.py" line="128"/>
         <source>Frame</source>
         <translation>Система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="128"/>
+        <location filename="../../app/gui/project_panel.py" line="129"/>
         <source>Base azimuth</source>
         <translation>Дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="128"/>
+        <location filename="../../app/gui/project_panel.py" line="129"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="129"/>
+        <location filename="../../app/gui/project_panel.py" line="130"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="130"/>
+        <location filename="../../app/gui/project_panel.py" line="131"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="131"/>
+        <location filename="../../app/gui/project_panel.py" line="132"/>
         <source>Weighting</source>
         <translation>Веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="133"/>
+        <location filename="../../app/gui/project_panel.py" line="134"/>
         <source> mm</source>
         <translation> мм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="134"/>
+        <location filename="../../app/gui/project_panel.py" line="135"/>
         <source> µm</source>
         <translation> мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="138"/>
+        <location filename="../../app/gui/project_panel.py" line="139"/>
         <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
         <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="141"/>
+        <location filename="../../app/gui/project_panel.py" line="142"/>
         <source>DMS</source>
         <translation>° ′ ″</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="141"/>
+        <location filename="../../app/gui/project_panel.py" line="142"/>
         <source>degrees</source>
         <translation>градусы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="142"/>
+        <location filename="../../app/gui/project_panel.py" line="143"/>
         <source>gon</source>
         <translation>гоны</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="143"/>
+        <location filename="../../app/gui/project_panel.py" line="144"/>
         <source>elevation β</source>
         <translation>угол наклона β</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="144"/>
+        <location filename="../../app/gui/project_panel.py" line="145"/>
         <source>zenith distance Z</source>
         <translation>зенитное расстояние Z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="145"/>
+        <location filename="../../app/gui/project_panel.py" line="146"/>
         <source>azimuth</source>
         <translation>дирекционные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="145"/>
+        <location filename="../../app/gui/project_panel.py" line="146"/>
         <source>base</source>
         <translation>от базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="146"/>
+        <location filename="../../app/gui/project_panel.py" line="147"/>
         <source>general (α, ω, κ)</source>
         <translation>общий случай (α, ω, κ)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="147"/>
+        <location filename="../../app/gui/project_panel.py" line="148"/>
         <source>convergent (α)</source>
         <translation>конвергентный (α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="148"/>
+        <location filename="../../app/gui/project_panel.py" line="149"/>
         <source>uniformly deviated (one α)</source>
         <translation>равномерно отклонённый (один α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="158"/>
+        <location filename="../../app/gui/project_panel.py" line="159"/>
         <source>propagate direction σ</source>
         <translation>учитывать σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="214"/>
+        <location filename="../../app/gui/project_panel.py" line="217"/>
         <source>%1 is not a plate format: write its size in cm, like 18x24</source>
         <translation>%1 — не формат пластинки: укажите размер в см, например 18x24</translation>
     </message>
@@ -1193,49 +1209,82 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
 </context>
 <context>
+    <name>Stages</name>
+    <message>
+        <location filename="../../app/gui/stages.py" line="18"/>
+        <source>Book</source>
+        <translation>Журнал</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stages.py" line="19"/>
+        <source>Plates</source>
+        <translation>Снимки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stages.py" line="20"/>
+        <source>Orientation</source>
+        <translation>Ориентирование</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stages.py" line="21"/>
+        <source>Object points</source>
+        <translation>Точки объекта</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stages.py" line="142"/>
+        <source>Project and stations</source>
+        <translation>Проект и станции</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stages.py" line="143"/>
+        <source>Show or hide the project&apos;s and the stations&apos; fields beside the tables</source>
+        <translation>Показать или скрыть поля проекта и станций рядом с таблицами</translation>
+    </message>
+</context>
+<context>
     <name>StationsPanel</name>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="44"/>
+        <location filename="../../app/gui/stations_panel.py" line="45"/>
         <source>Stations (object points)</source>
         <translation>Станции (точки объекта)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="45"/>
+        <location filename="../../app/gui/stations_panel.py" line="46"/>
         <source>Station L: E N H, m</source>
         <translation>Станция L: E N H, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="46"/>
+        <location filename="../../app/gui/stations_panel.py" line="47"/>
         <source>Station R: E N H, m</source>
         <translation>Станция R: E N H, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="47"/>
+        <location filename="../../app/gui/stations_panel.py" line="48"/>
         <source>or base length, m</source>
         <translation>или длина базиса, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="48"/>
+        <location filename="../../app/gui/stations_panel.py" line="49"/>
         <source>base height difference, m</source>
         <translation>превышение по базису, м</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="49"/>
+        <location filename="../../app/gui/stations_panel.py" line="50"/>
         <source>Refraction coefficient k</source>
         <translation>Коэффициент рефракции k</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="52"/>
+        <location filename="../../app/gui/stations_panel.py" line="53"/>
         <source>0.13</source>
         <translation>0,13</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="53"/>
+        <location filename="../../app/gui/stations_panel.py" line="54"/>
         <source>Earth curvature</source>
         <translation>Кривизна Земли</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stations_panel.py" line="55"/>
+        <location filename="../../app/gui/stations_panel.py" line="56"/>
         <source>With a base length (and the base azimuth of the project) station L stands at 0, 0, 0 and station R follows from them</source>
         <translation>С длиной базиса (и дирекционным углом базиса проекта) станция L стоит в точке 0, 0, 0, а станция R вычисляется по ним</translation>
     </message>

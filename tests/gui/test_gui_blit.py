@@ -13,6 +13,7 @@ from core.synth import synthetic_pair
 
 def _settled(window, qtbot):
     window.resize(1440, 900)
+    window.stages.show_stage("orientation")  # the plots' stage
     window.show()
     qtbot.waitUntil(lambda: not any(getattr(p.canvas, "_draw_pending", False)
                                     for p in window.plots.pages.values()), timeout=20_000)

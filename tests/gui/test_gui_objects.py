@@ -23,7 +23,7 @@ def test_catalogue_lists_every_point_and_passes_modeltester(make_window, qtmodel
     kinds = {model.index(r, 0).data(): model.index(r, 1).data() for r in range(model.rowCount())}
     assert kinds["P1"] == "new" and kinds["K1"] == "control"
     assert "intersected" in window.objects_view.note.text()
-    assert not window.objects_dock.isHidden()
+    assert window.stages.is_stage_visible("objects")
 
 
 def test_the_plan_is_drawn_when_its_tab_is_shown_not_at_each_solve(make_window):
@@ -64,6 +64,7 @@ def test_plan_pick_selects_the_point(make_window, qtbot):
 
     window, _ = _survey_window(make_window)
     window.resize(1400, 900)
+    window.stages.show_stage("objects")
     window.show()
     qtbot.waitExposed(window)
     ov = window.objects_view
@@ -110,7 +111,8 @@ def test_curvature_off_changes_the_heights(make_window):
 
 
 def test_a_book_without_stations_says_so(window):
-    assert window.objects_dock.isHidden()  # an orientation-only book keeps its layout
+    assert not window.stages.is_stage_visible("objects")  # nothing to show there yet
+    assert not window.stages.show_stage("objects")
     assert window.objects_view.model.rowCount() == 0
     assert "station_L" in window.objects_view.note.text()
 

@@ -45,12 +45,12 @@ def test_the_scan_of_the_field_book_opens_with_its_marks(scanned):
 
 
 def test_a_click_measures_the_selected_row_in_one_undo_step(scanned, qtbot):
-    panel, view = scanned.plates.panels["L"], scanned.plates.panels["L"].view
+    view = scanned.plates.panels["L"].view
     p = view.predictions[0]
     model = scanned.table_models["L"]
     row = model.row_of_point(p.name)
     scanned.table_views["L"].setCurrentIndex(model.index(row, 0))
-    scanned.plots.setCurrentWidget(panel)
+    scanned.stages.show_stage("plates")
     view.centre_on(p.u, p.v, scale=4.0)
     count = scanned.undo_stack.count()
     _click(view, p.u, p.v)

@@ -20,12 +20,16 @@ def _scan(path, w=640, h=480):
     return path
 
 
-def test_the_window_has_a_plate_tab_per_station(window, qtbot):
-    titles = [window.plots.tabText(i) for i in range(window.plots.count())]
-    assert titles[-2:] == ["Plate L", "Plate R"]
+def test_the_plates_stage_shows_both_plates_side_by_side(window, qtbot):
+    boxes = window.plates.boxes
+    assert [boxes[s].title() for s in "LR"] == ["Plate L", "Plate R"]
+    assert [window.plates_split.widget(i) for i in range(2)] == [boxes["L"], boxes["R"]]
+    window.resize(1024, 700)
     window.show()
-    window.plots.setCurrentWidget(window.plates.panels["R"])  # the plots leave it alone
-    window.plots.setCurrentIndex(0)
+    assert window.stages.show_stage("plates")
+    qtbot.waitExposed(window)
+    left, right = (boxes[s].geometry() for s in "LR")
+    assert left.right() < right.left() and abs(left.width() - right.width()) < 40
     assert window.plates.panels["L"].message.text() == "No scan for station L."
 
 
@@ -33,7 +37,7 @@ def test_a_scan_opened_by_hand_shows_and_a_click_names_its_pixel(window, qtbot, 
     panel = window.plates.panels["L"]
     panel.cache_root = tmp_path / "cache"
     window.show()
-    window.plots.setCurrentWidget(panel)
+    window.stages.show_stage("plates")
     panel.open(str(_scan(tmp_path / "s.tif")))
     with qtbot.waitSignal(panel.loaded, timeout=20000):
         pass
@@ -104,8 +108,8 @@ def test_scan_texts_in_russian(window):
     said = render(message_of(err), current_language())  # what the plate panel shows
     assert said == ("a.tif: 50000 × 40000 = 2000 Мпикс — больше 1000 Мпикс, "
                     "которые открывает программа")
-    assert window.plots.tabText(window.plots.count() - 1) == "Снимок R"
+    assert window.plates.boxes["R"].title() == "Снимок R"
     assert window.plates.panels["L"].message.text() == "Для станции L нет скана."
     assert window.plates.panels["L"].view.tr("residual vectors × %1") == "векторы поправок × %1"
     window.set_language("en")
-    assert window.plots.tabText(window.plots.count() - 1) == "Plate R"
+    assert window.plates.boxes["R"].title() == "Plate R"

@@ -1,4 +1,4 @@
-"""The window is usable at 1024×700 (issue 7, item 18)."""
+"""The window is usable at 1024×700."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from PySide6.QtWidgets import QApplication
 def test_usable_at_1024_by_700(window, lang):
     window.set_language(lang)
     window.resize(1024, 700)
+    window.stages.show_stage("orientation")  # the plots
     window.show()
     with warnings.catch_warnings():
         warnings.filterwarnings("error", message=".*constrained_layout")  # fails the test
@@ -30,6 +31,8 @@ def test_usable_at_1024_by_700(window, lang):
                 assert boxes[a].x0 >= -1 and boxes[a].x1 <= fig.bbox.x1 + 1, key
                 for b in range(a + 1, len(boxes)):
                     assert not boxes[a].overlaps(boxes[b]), key
+    window.stages.show_stage("book")
+    QApplication.processEvents()
     for view in window.table_views.values():
         use = 5
         right = view.columnViewportPosition(use) + view.columnWidth(use)

@@ -1,0 +1,193 @@
+"""The window by the surveyor's stages: Book, Plates, Orientation, Object points."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QImage
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import (
+    QAbstractButton,
+    QApplication,
+    QCheckBox,
+    QComboBox,
+    QGroupBox,
+    QLabel,
+    QLineEdit,
+    QTabBar,
+    QTableView,
+    QToolButton,
+    QWidget,
+)
+
+from app.gui import STAGES
+
+SAMPLES = Path(__file__).resolve().parents[2] / "resources" / "samples"
+
+
+def _survey(make_window):
+    from app.model import normalised
+    from core import io
+
+    return make_window(normalised(io.load(SAMPLES / "survey_pair.csv")))
+
+
+def test_the_stages_in_their_order_with_their_names(window):
+    tabs = window.stages
+    assert [tabs.tabText(i) for i in range(tabs.count())] == [
+        "Book", "Plates", "Orientation", "Object points"]
+    assert list(tabs.pages) == list(STAGES)
+    window.set_language("ru")
+    assert [tabs.tabText(i) for i in range(tabs.count())] == [
+        "Журнал", "Снимки", "Ориентирование", "Точки объекта"]
+
+
+@pytest.mark.parametrize("key, stage", [(Qt.Key.Key_1, "book"), (Qt.Key.Key_2, "plates"),
+                                        (Qt.Key.Key_3, "orientation"), (Qt.Key.Key_4, "objects")])
+def test_ctrl_and_a_digit_switches_the_stage(make_window, qtbot, key, stage):
+    window = _survey(make_window)
+    window.show()
+    qtbot.waitExposed(window)
+    window.activateWindow()
+    qtbot.waitUntil(window.isActiveWindow, timeout=2000)
+    window.stages.show_stage("book" if stage != "book" else "plates")
+    window.table_views["L"].setFocus()
+    QTest.keyClick(QApplication.focusWidget() or window, key, Qt.KeyboardModifier.ControlModifier)
+    assert window.stages.current_stage() == stage
+
+
+def test_the_stage_at_closing_opens_the_next_start(make_window, settings):
+    first = make_window()
+    first.stages.show_stage("orientation")
+    assert first.close()
+    assert make_window().stages.current_stage() == "orientation"
+
+
+def test_the_object_points_stage_shows_once_the_book_has_stations(make_window, window):
+    assert not window.stages.is_stage_visible("objects")
+    assert _survey(make_window).stages.is_stage_visible("objects")
+
+
+def test_a_selected_point_stays_selected_in_every_stage(make_window, qtbot):
+    window = _survey(make_window)
+    window.resize(1440, 900)
+    window.show()
+    view, model = window.table_views["L"], window.table_models["L"]
+    row = next(i for i in range(model.rowCount()) if model.table.iat[i, 0] == "C4")
+    view.setCurrentIndex(model.index(row, 0))
+    assert window.selected == ("L", "C4")
+    for stage in STAGES:
+        assert window.stages.show_stage(stage)
+        QApplication.processEvents()
+        assert window.selected == ("L", "C4"), stage
+    assert window.plates.panels["L"].selected == "C4"
+    picked = {window.results.points_model.data(i) for i in
+              window.results.points_view.selectionModel().selectedIndexes()}
+    assert "C4" in picked
+
+
+@pytest.mark.parametrize("width, shown", [(1024, False), (1440, True), (1920, True)])
+def test_the_books_fields_show_beside_the_tables_where_both_fit(make_window, width, shown):
+    window = _survey(make_window)
+    window.resize(width, 700 if width == 1024 else 900)
+    window.show()
+    QApplication.processEvents()
+    assert window.book.panel_shown() is shown
+    window.book.toggle.click()
+    assert window.book.panel_shown() is not shown
+    for view in window.table_views.values():  # Point … Use in view, pane hidden
+        if window.book.panel_shown():
+            break
+        use = 5
+        assert view.columnViewportPosition(use) + view.columnWidth(use) <= \
+            view.viewport().width()
+
+
+def _clipped(widget) -> str | None:
+    """The text of a widget that its own width does not hold, or None."""
+    fm = widget.fontMetrics()
+    if isinstance(widget, QLabel):
+        text = widget.text()
+        if not text or widget.wordWrap() or "<" in text:
+            return None
+        need = fm.horizontalAdvance(text.replace("&", "")) + 2 * widget.margin()
+        return text if need > widget.contentsRect().width() + 1 else None
+    if isinstance(widget, QCheckBox):
+        text = widget.text().replace("&", "")
+        return text if text and fm.horizontalAdvance(text) + 20 > widget.width() else None
+    if isinstance(widget, QToolButton) and \
+            widget.toolButtonStyle() == Qt.ToolButtonStyle.ToolButtonIconOnly:
+        return None  # its text is not shown (the plot's navigation icons)
+    if isinstance(widget, QAbstractButton):
+        text = widget.text().replace("&", "")
+        return text if text and fm.horizontalAdvance(text) + 8 > widget.width() else None
+    if isinstance(widget, QComboBox):
+        text = widget.currentText()
+        return text if text and fm.horizontalAdvance(text) + 24 > widget.width() else None
+    if isinstance(widget, QGroupBox):
+        text = widget.title()
+        return text if text and fm.horizontalAdvance(text) + 8 > widget.width() else None
+    if isinstance(widget, QLineEdit) and widget.isReadOnly():
+        text = widget.text()
+        return text if text and fm.horizontalAdvance(text) + 8 > widget.width() else None
+    if isinstance(widget, QTabBar):
+        for i in range(widget.count()):
+            text = widget.tabText(i).replace("&", "")
+            if widget.isTabVisible(i) and fm.horizontalAdvance(text) + 8 > \
+                    widget.tabRect(i).width():
+                return text
+    if isinstance(widget, QTableView):
+        header = widget.horizontalHeader()
+        model = widget.model()
+        for c in range(model.columnCount() if model is not None else 0):
+            if header.isSectionHidden(c):
+                continue
+            text = str(model.headerData(c, Qt.Orientation.Horizontal) or "")
+            if text and header.fontMetrics().horizontalAdvance(text) + 8 > header.sectionSize(c):
+                return text
+    return None
+
+
+@pytest.mark.parametrize("lang", ["en", "ru"])
+@pytest.mark.parametrize("stage", STAGES)
+def test_every_text_of_every_stage_fits_at_1024_by_700(make_window, qtbot, lang, stage):
+    from app.model import normalised
+    from core import io
+
+    window = make_window(normalised(io.load(SAMPLES / "survey_pair.csv")))
+    if stage == "plates":  # a book with scans, opened as a person does: the plates' tools
+        assert window.files.open_file(str(SAMPLES / "scanned_pair.csv"))
+        for st in "LR":
+            assert window.plates.show_plate(st)
+    window.set_language(lang)
+    window.resize(1024, 700)
+    window.show()
+    qtbot.waitExposed(window)
+    assert window.stages.show_stage(stage)
+    QApplication.processEvents()
+    page = window.stages.currentWidget()
+    kinds = (QLabel, QAbstractButton, QComboBox, QGroupBox, QLineEdit, QTabBar, QTableView)
+    widgets = [w for w in page.findChildren(QWidget) if isinstance(w, kinds) and w.isVisible()]
+    widgets += [window.stages.tabBar()]
+    cut = [(type(w).__name__, t) for w in widgets if (t := _clipped(w)) is not None]
+    assert cut == []
+    if stage == "book":  # and with the project's fields opened beside the tables
+        window.book.toggle.click()
+        QApplication.processEvents()
+        widgets = [w for w in window.project_scroll.findChildren(QWidget)
+                   if isinstance(w, kinds) and w.isVisible()]
+        assert len(widgets) > 20
+        cut = [(type(w).__name__, t) for w in widgets if (t := _clipped(w)) is not None]
+        assert cut == []
+
+
+@pytest.mark.parametrize("view", STAGES)
+def test_a_screenshot_of_each_stage_at_the_size_asked(tmp_path, view):
+    from app.gui import run
+
+    out = tmp_path / f"{view}.png"
+    assert run(str(SAMPLES / "survey_pair.csv"), str(out), "ru", view, (1024, 700)) == 0
+    image = QImage(str(out))
+    assert (image.width(), image.height()) == (1024, 700)
