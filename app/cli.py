@@ -154,6 +154,8 @@ def _solve_one(path: Path, args, many: bool):
         if r.status < 0 or r.status in (BEHIND, SINGULAR):
             raise FieldBookError(f"image {r.station}: {r.message}", source=str(path))
     _object_points(fb, sol, obs, path, args, many)
+    if fb.settings.adjustment == "combined":
+        sol = _combined(fb, sol, obs, path, args, many)
     code = EXIT_OK if all(r.status == CONVERGED for r in sol.images.values()) \
         else EXIT_NOT_CONVERGED
     if args.report or args.xlsx:
@@ -164,12 +166,33 @@ def _solve_one(path: Path, args, many: bool):
     return fb, sol, code
 
 
+def _combined(fb, sol, obs, path: Path, args, many: bool):
+    """§14: the combined adjustment from the separate solution, and its --points catalogue."""
+    from core.combined_result import solve_combined
+    from core.errors import FieldBookError
+
+    if not sol.success:  # the separate solution said why; nothing to start from
+        return sol
+    try:
+        sol = solve_combined(fb, obs, sol)
+    except FieldBookError as exc:
+        raise FieldBookError(exc.args[0], exc.problems, source=str(path)) from None
+    _write_points(sol, path, args, many)
+    return sol
+
+
 def _object_points(fb, sol, obs, path: Path, args, many: bool) -> None:
     """The intersection of the object points (§10) and the --points catalogue."""
-    from core.errors import FieldBookError
     from core.objects import object_points
 
     sol.objects = object_points(fb, sol, obs)
+    if fb.settings.adjustment != "combined":
+        _write_points(sol, path, args, many)
+
+
+def _write_points(sol, path: Path, args, many: bool) -> None:
+    from core.errors import FieldBookError
+
     if not args.points:
         return
     if sol.objects is None:

@@ -93,6 +93,7 @@ def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str
                     [*((p[c], _mm, 1.0, "%10.4f") for c in ("x", "z", "x0", "z0")),
                      *((p[c], _um, 1000.0, "%9.1f") for c in ("v_x", "v_z")),
                      *((p[c], _w, 1.0, "%7.2f") for c in ("w_x", "w_z"))], flags)
+    lines += direction_summary(r)
     out = r.outliers
     lines.append(f"  outliers (|w| > 3.29): {', '.join(out) if out else 'none'}")
     lines += plate_summary(r)
@@ -100,6 +101,43 @@ def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str
     if worst:
         lines.append(f"  largest: point {worst[0]} ({worst[1]} = {worst[2]:.2f}); one blunder "
                      f"spreads into the other residuals, so exclude it alone and solve again")
+    return lines
+
+
+def direction_summary(r) -> list[str]:
+    """§14: the residuals of the directions λ, β at the image's station (combined only)."""
+    p = r.table
+    if "v_lambda_arcsec" not in p:
+        return []
+    has = np.isfinite(p["v_lambda_arcsec"].to_numpy(float))
+    if not has.any():
+        return []
+    lines = [f"  directions at {r.station}: {'point':>8} {'v_λ ″':>8} {'v_β ″':>8} "
+             f"{'w_λ':>7} {'w_β':>7}"]
+    names = [str(v) for v, h in zip(p["point"].tolist(), has, strict=True) if h]
+    flags = ["  OUTLIER" if o else "" for o, h in
+             zip(p["outlier_direction"].tolist(), has, strict=True) if h]
+    cols = [(p[c].to_numpy(float)[has], _w, 1.0, "%7.2f") for c in
+            ("v_lambda_arcsec", "v_beta_arcsec", "w_lambda", "w_beta")]
+    lines += ["              " + row for row in _table(names, cols, flags)]
+    return lines
+
+
+def combined_summary(sol) -> list[str]:
+    """§14: σ0, the redundancy and the variance factor of each group of observations."""
+    info = getattr(sol, "combined", None)
+    if info is None:
+        return []
+    f = info.fit
+    lines = [f"combined adjustment of both images: σ0 = {f.sigma0:.3f} (unit weight), dof "
+             f"{f.dof}, {f.iterations} iterations"
+             + (", variance components estimated" if info.variance_components else "")]
+    for name, g in info.groups().items():
+        if g["observations"]:
+            lines.append(f"  {name:>10}: {g['observations']} observations, redundancy "
+                         f"{g['redundancy']:.1f}, variance factor {g['variance_factor']:.3f}")
+    for m in info.left_out:
+        lines.append(f"  not adjusted: {m}")
     return lines
 
 
@@ -146,7 +184,9 @@ def summary(fb, sol, source: str = "") -> str:
     frame = sol.frame + (f" (base azimuth {format_dms(sol.base_azimuth)})"
                          if sol.frame == "base" else "")
     lines = [f"PhotoTheo {__version__} — {printable(source or fb.meta.get('name', ''))}",
-             f"model: {sol.model}, frame: {frame}"]
+             f"model: {sol.model}, frame: {frame}, adjustment: "
+             f"{'combined' if getattr(sol, 'combined', None) is not None else 'separate'}"]
+    lines += combined_summary(sol)
     if fb.meta.get("name") and source:
         lines.append(f"project: {printable(fb.meta['name'])}")
     if sol.model == "uniform" and len(sol.images) == 1:

@@ -73,6 +73,10 @@ class Settings:
     sigma_dir_arcsec: float = 3.0  # a-priori σ of theodolite directions, ″
     weighted: bool = False  # propagate the direction σ into weights (§7)
     plate: str = DEFAULT_PLATE  # free text, a size in cm ("18x24"): no enum
+    #: §14: ``separate`` (each image alone, the paper's method) or ``combined`` (one adjustment)
+    adjustment: str = "separate"
+    sigma_enh_m: float = 0.01  # a-priori σ of control coordinates in the combined one; 0: fixed
+    variance_components: bool = False  # §14: estimate a variance factor per group
 
     def __setattr__(self, name: str, value: object) -> None:
         # A name read from a file or typed is kept as the enum member, so every later reader sees
@@ -100,9 +104,18 @@ class Settings:
             errors.append(msg("settings.base_azimuth", value=self.base_azimuth))
         if not isinstance(self.weighted, bool):
             errors.append(msg("settings.weighted", value=self.weighted))
+        if self.adjustment not in ADJUSTMENTS:
+            errors.append(msg("settings.adjustment", choices=ADJUSTMENTS, value=self.adjustment))
+        if not _number_in(self.sigma_enh_m, *SIGMA_ENH_M):
+            errors.append(msg("settings.sigma_enh", value=self.sigma_enh_m, lo=SIGMA_ENH_M[0],
+                              hi=SIGMA_ENH_M[1]))
+        if not isinstance(self.variance_components, bool):
+            errors.append(msg("settings.variance_components", value=self.variance_components))
         return errors
 
 
+ADJUSTMENTS = ("separate", "combined")
+SIGMA_ENH_M: tuple[float, float] = (0.0, 10_000.0)
 _ENUM_FIELDS: dict[str, type] = {"model": Model, "frame": Frame, "angle_unit": AngleUnit,
                                   "vertical": Vertical}
 

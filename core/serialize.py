@@ -73,6 +73,12 @@ def _points(p: Frame, oriented: bool) -> Records:
         cols += [u, v]
         if not both.all():
             present = {"u": both, "v": both}
+    if "v_lambda_arcsec" in p:  # §14: the combined adjustment's directions
+        directions = ("v_lambda_arcsec", "v_beta_arcsec", "r_lambda", "r_beta", "w_lambda",
+                      "w_beta")
+        keys += (*directions, "outlier_direction", "adjusted")
+        cols += [*(_floats(p, c) for c in directions), _bools(p, "outlier_direction"),
+                 _bools(p, "adjusted")]
     keys += ("sigma_x0_mm", "sigma_z0_mm")
     cols += [_floats(p, "sigma_x0", False), _floats(p, "sigma_z0", False)]
     if oriented:
@@ -155,4 +161,8 @@ def solution_doc(sol: Solution, source: str = "") -> dict:
         from .objects import to_dict
 
         out.update(to_dict(sol.objects))
+    if sol.combined is not None:  # §14
+        from .combined_result import json_additions
+
+        json_additions(sol, out)
     return out

@@ -42,6 +42,7 @@ from .vocab import MODELS, RHO, STATIONS, Frame, Model, coerce
 if TYPE_CHECKING:
     import pandas as pd
 
+    from .combined_result import CombinedInfo
     from .objects import ObjectResult
 
 
@@ -110,6 +111,7 @@ class Solution:
     images: dict[str, ImageResult]
     skipped: list = field(default_factory=list)  # Problems of rows left out
     objects: ObjectResult | None = None  # when the book gives both stations
+    combined: CombinedInfo | None = None  # §14: set by core.combined_result, else separate
 
     @property
     def success(self) -> bool:
@@ -254,6 +256,10 @@ def solve_fieldbook(fb: FieldBook) -> Solution:
     obs, problems = fb.observations()
     sol = solve(obs, fb.settings, problems)
     sol.objects = object_points(fb, sol, obs)  # §10, with the orientation in one go
+    if fb.settings.adjustment == "combined" and sol.success:
+        from .combined_result import solve_combined
+
+        sol = solve_combined(fb, obs, sol)  # §14, started from the separate solution
     return sol
 
 

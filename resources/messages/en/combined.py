@@ -1,0 +1,35 @@
+"""English: the combined adjustment of both images (§14; core/combined*.py)."""
+
+MESSAGES: dict[str, str] = {
+    # settings (core/fieldbook.py Settings.validate)
+    "settings.adjustment": "adjustment must be one of {choices}, not {value!r}",
+    "settings.sigma_enh": "sigma_enh_m {value} is outside {lo} … {hi} m (0 holds the control "
+                          "coordinates fixed)",
+    "settings.variance_components": "variance_components must be on or off, not {value!r}",
+    # setting up (core/combined_book.py)
+    "combined.no_stations": "the combined adjustment needs both stations: give station_L and "
+                            "station_R (E N H), or base_length and base_azimuth",
+    "combined.sigma_dir": "the combined adjustment weighs the directions by sigma_dir_arcsec: "
+                          "it must be above 0",
+    "combined.not_oriented": "the combined adjustment starts from each image oriented alone: "
+                             "image {station}: {why}",
+    "combined.no_image": "the book has no image there",
+    "combined.one_image": "point {point!r} is on image {station} only and has no directions: "
+                          "not an unknown of the combined adjustment",
+    "combined.directions_only": "point {point!r} has directions from station {station} only "
+                                "and no image coordinates: not an unknown of the combined "
+                                "adjustment",
+    "combined.nothing": "the combined adjustment has no point to adjust",
+    "combined.no_start": "point {point!r}: its rays from L and R do not meet in front of both "
+                         "stations: check its x, z or λ, β",
+    # the iteration (core/combined.py)
+    "combined.converged": "combined adjustment converged in {n} iterations",
+    "combined.not_converged": "the combined adjustment did not converge in {n} iterations",
+    "combined.diverged": "the combined adjustment diverged (a correction went infinite)",
+    "combined.behind": "point {point!r} lies behind a camera in the combined adjustment: check "
+                       "its x, z",
+    "combined.singular_point": "point {point!r}: its position is not determined (the rays are "
+                               "nearly parallel, or it is seen along one line only)",
+    "combined.singular": "the combined adjustment's normal matrix is singular: the observations "
+                         "do not fix the angles of the images",
+}
