@@ -148,7 +148,7 @@ def _solve_one(path: Path, args, many: bool):
 
     fb = io.load(path)
     _apply_options(fb, args)
-    obs = fb.checked_observations(str(path))
+    obs = _observations(fb, path)
     sol = solve(obs, fb.settings)
     for r in sol.images.values():
         if r.status < 0 or r.status in (BEHIND, SINGULAR):
@@ -164,6 +164,23 @@ def _solve_one(path: Path, args, many: bool):
             if out:
                 export(_out_path(out, path, many), fb, sol, lang=args.lang)
     return fb, sol, code
+
+
+def _observations(fb, path: Path):
+    """The book's observations, or exit 2 with its first problem. In the combined adjustment a
+    point on one image only without directions is no error: it is listed as not adjusted."""
+    if fb.settings.adjustment != "combined":
+        return fb.checked_observations(str(path))
+    from core.errors import FieldBookError
+    from core.messages import msg
+
+    obs, problems = fb.observations()
+    problems = [p for p in problems if getattr(p.message, "code", "") != "objects.one_image"]
+    if problems:
+        raise FieldBookError(str(problems[0]), problems, str(path))
+    if not obs:
+        raise FieldBookError(msg("book.no_station"), [], str(path))
+    return obs
 
 
 def _combined(fb, sol, obs, path: Path, args, many: bool):

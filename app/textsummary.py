@@ -134,8 +134,10 @@ def combined_summary(sol) -> list[str]:
              + (", variance components estimated" if info.variance_components else "")]
     for name, g in info.groups().items():
         if g["observations"]:
+            vf = g["variance_factor"]
             lines.append(f"  {name:>10}: {g['observations']} observations, redundancy "
-                         f"{g['redundancy']:.1f}, variance factor {g['variance_factor']:.3f}")
+                         f"{g['redundancy']:.1f}, variance factor "
+                         + ("—" if vf is None else f"{vf:.3f}"))
     for m in info.left_out:
         lines.append(f"  not adjusted: {m}")
     return lines

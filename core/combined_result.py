@@ -56,7 +56,7 @@ class CombinedInfo:
             out[name] = {"observations": int(f.group_count[k]),
                          "redundancy": float(f.group_redundancy[k]),
                          "sigma_apriori": float(net.sigma[k]) if f.group_count[k] else None,
-                         "variance_factor": float(factor)}
+                         "variance_factor": _num(factor)}
         return out
 
 
