@@ -59,6 +59,7 @@ def test_json_has_the_keys_of_section_14(capsys, tmp_path):
     for name, (e, n, h) in truth["points"].items():
         p = cat[name]
         assert abs(p["E"] - e) < 5 * p["sigma_E"] + 1e-9
+        assert abs(p["N"] - n) < 5 * p["sigma_N"] + 1e-9
         assert abs(p["H"] - h) < 5 * p["sigma_H"] + 1e-9
     assert cat["K1"]["w_E"] is not None and cat["C1"]["w_E"] is None
 
