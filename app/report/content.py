@@ -158,6 +158,9 @@ def _header(fb, solution, lang) -> KeyValues:
               solution.model),
              (text("report.frame", lang), named("report.frame", solution.frame, lang),
               solution.frame)]
+    from .combined import adjustment_row  # §14: which adjustment was made
+
+    rows.append(adjustment_row(solution, lang))
     if solution.frame == "base":
         rows.append((text("report.base_azimuth", lang), format_dms(solution.base_azimuth),
                      solution.base_azimuth))
@@ -294,6 +297,9 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
     from .objects import blocks as object_blocks  # §10, when the book gives both stations
 
     rep.blocks += object_blocks(solution, lang, figures)
+    from .combined import blocks as combined_blocks  # §14, when adjusted together
+
+    rep.blocks += combined_blocks(solution, lang)
     if figures and solution.images:
         rep.blocks.append(Heading(text("report.figures", lang)))
         shown = plots.plot_sample(solution)  # a large book: an even sample, and the plots say so

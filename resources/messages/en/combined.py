@@ -32,4 +32,21 @@ MESSAGES: dict[str, str] = {
                                "nearly parallel, or it is seen along one line only)",
     "combined.singular": "the combined adjustment's normal matrix is singular: the observations "
                          "do not fix the angles of the images",
+    # the report (app/report/combined.py)
+    "report.adjustment": "Adjustment",
+    "report.adjustment.separate": "separate (each image alone, the paper's method)",
+    "report.adjustment.combined": "combined (both images, directions and coordinates together)",
+    "report.combined.heading": "Combined adjustment",
+    "report.combined.sigma0": "σ0 (unit weight) and its degrees of freedom",
+    "report.combined.group.image": "Image coordinates",
+    "report.combined.group.direction": "Directions λ, β",
+    "report.combined.group.coordinate": "Control coordinates",
+    "report.combined.group_text": "{n} observations, redundancy {r:.1f}, variance factor {vf}",
+    "report.combined.not_adjusted": "Not adjusted: {why}",
+    "report.combined.directions": "Residuals of the directions at station {station}",
+    "report.combined.sheet_directions": "Directions {st}",
+    "report.combined.c_vl": "v_λ, ″",
+    "report.combined.c_vb": "v_β, ″",
+    "report.combined.c_wl": "w_λ",
+    "report.combined.c_wb": "w_β",
 }
