@@ -258,8 +258,12 @@ def solve_fieldbook(fb: FieldBook) -> Solution:
     sol.objects = object_points(fb, sol, obs)  # §10, with the orientation in one go
     if fb.settings.adjustment == "combined" and sol.success:
         from .combined_result import solve_combined
+        from .errors import FieldBookError
 
-        sol = solve_combined(fb, obs, sol)  # §14, started from the separate solution
+        try:
+            sol = solve_combined(fb, obs, sol)  # §14, started from the separate solution
+        except FieldBookError as exc:  # the separate solution stands, with the reason why
+            sol.skipped.append(Problem("", -1, "", "adjustment", "combined", exc.args[0]))
     return sol
 
 

@@ -5,8 +5,11 @@ from __future__ import annotations
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtGui import QUndoCommand
 
+from app.i18n import current_language
 from app.model import InsertRows, RemoveRows, SetCells, SetProject
+from core.messages import text
 from core.vocab import Station
+from resources.messages import ENGLISH
 
 translate = QCoreApplication.translate  # lupdate reads calls of this name with literal texts
 
@@ -41,6 +44,8 @@ def _project(key: str) -> str:
         "meta.date": translate("commands", "date"),
         "meta.camera": translate("commands", "camera"),
     }
+    if key not in names and f"gui.project.{key}" in ENGLISH:  # named in the catalogue
+        return text(f"gui.project.{key}", current_language())
     return names.get(key, key)
 
 

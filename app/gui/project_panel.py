@@ -19,7 +19,9 @@ from app.model import project_value
 from app.plots import is_plate
 from core.angles import format_angle, parse_angle
 from core.errors import AngleError
+from core.fieldbook import ADJUSTMENTS, SIGMA_ENH_M
 from core.messages import message_of, msg, render
+from core.messages import text as catalogue_text
 from core.vocab import (
     FOCAL_MM,
     FRAMES,
@@ -84,6 +86,7 @@ class ProjectPanel(QWidget):
         check = QCheckBox()
         check.toggled.connect(lambda on: self._emit("settings.weighted", bool(on)))
         self._add("settings.weighted", check)
+        self._combined_fields()
         self.retranslate()
 
     def _widget(self, key: str, kind: type[_W]) -> _W:
@@ -156,6 +159,40 @@ class ProjectPanel(QWidget):
             for i in range(box.count()):
                 box.setItemText(i, names.get(box.itemData(i), box.itemData(i)))
         self._widget("settings.weighted", QCheckBox).setText(self.tr("propagate direction σ"))
+        self._adjustment_words()
+
+    def _combined_fields(self) -> None:
+        """§14: the adjustment, the σ of control coordinates and the variance components."""
+        self._combo("settings.adjustment", ADJUSTMENTS)
+        box = NumberBox()
+        box.setRange(*SIGMA_ENH_M)
+        box.setDecimals(3)
+        box.setSuffix(" m")
+        box.committed.connect(lambda v: self._emit("settings.sigma_enh_m", v))
+        self._add("settings.sigma_enh_m", box)
+        check = QCheckBox()
+        check.toggled.connect(lambda on: self._emit("settings.variance_components", bool(on)))
+        self._add("settings.variance_components", check)
+
+    def _adjustment_words(self) -> None:
+        """§14's combo in the message catalogue's words (gui.adjustment*), so it follows the
+        window's language as the rest of the panel does."""
+        lang = current_language()
+        box = self._widget("settings.adjustment", QComboBox)
+        label = self.form.labelForField(box)
+        if label is not None:
+            label.setText(catalogue_text("gui.adjustment", lang))
+        for i in range(box.count()):
+            code = f"gui.adjustment.{box.itemData(i)}"
+            box.setItemText(i, catalogue_text(code, lang) if box.itemData(i) in ADJUSTMENTS
+                            else str(box.itemData(i)))
+        box.setToolTip(catalogue_text("gui.adjustment.tip", lang))
+        for key, code in (("settings.sigma_enh_m", "gui.sigma_enh"),
+                          ("settings.variance_components", "gui.variance_components")):
+            label = self.form.labelForField(self.widgets[key])
+            if label is not None:
+                label.setText(catalogue_text(code, lang))
+            self.widgets[key].setToolTip(catalogue_text(f"{code}.tip", lang))
 
     def load(self, fb) -> None:
         self.fieldbook = fb

@@ -49,4 +49,19 @@ MESSAGES: dict[str, str] = {
     "report.combined.c_vb": "v_β, ″",
     "report.combined.c_wl": "w_λ",
     "report.combined.c_wb": "w_β",
+    # the window (app/gui/project_panel.py, commands.py)
+    "gui.adjustment": "Adjustment",
+    "gui.adjustment.separate": "separate (each image alone)",
+    "gui.adjustment.combined": "combined (both images together)",
+    "gui.adjustment.tip": "Combined: one adjustment of both images' x, z, the directions λ, β "
+                          "and the control coordinates; needs both stations",
+    "gui.project.settings.adjustment": "adjustment",
+    "gui.sigma_enh": "σ of control E, N, H",
+    "gui.sigma_enh.tip": "A-priori σ of the control coordinates in the combined adjustment; 0 "
+                         "holds them fixed",
+    "gui.variance_components": "Variance components",
+    "gui.variance_components.tip": "Combined adjustment: estimate the σ of each group of "
+                                   "observations (image coordinates, directions, coordinates)",
+    "gui.project.settings.sigma_enh_m": "σ of control coordinates",
+    "gui.project.settings.variance_components": "variance components",
 }

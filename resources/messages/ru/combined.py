@@ -45,4 +45,18 @@ MESSAGES: dict[str, str] = {
     "report.combined.c_vb": "v_β, ″",
     "report.combined.c_wl": "w_λ",
     "report.combined.c_wb": "w_β",
+    "gui.adjustment": "Уравнивание",
+    "gui.adjustment.separate": "раздельное (каждый снимок отдельно)",
+    "gui.adjustment.combined": "совместное (оба снимка вместе)",
+    "gui.adjustment.tip": "Совместное: одно уравнивание x, z обоих снимков, направлений λ, β и "
+                          "координат опорных точек; нужны обе станции",
+    "gui.project.settings.adjustment": "уравнивание",
+    "gui.sigma_enh": "σ опорных E, N, H",
+    "gui.sigma_enh.tip": "Априорная σ координат опорных точек в совместном уравнивании; 0 — "
+                         "координаты твёрдые",
+    "gui.variance_components": "Компоненты дисперсии",
+    "gui.variance_components.tip": "Совместное уравнивание: оценить σ каждой группы измерений "
+                                   "(координаты на снимках, направления, координаты)",
+    "gui.project.settings.sigma_enh_m": "σ координат опорных точек",
+    "gui.project.settings.variance_components": "компоненты дисперсии",
 }
