@@ -55,7 +55,8 @@ def test_the_command_line_offers_the_enums_values():
 
 _NON_DEFAULT = {"model": "convergent", "frame": "base", "base_azimuth": 37.5, "angle_unit": "gon",
                 "vertical": "zenith", "sigma_xz_um": 7.5, "sigma_dir_arcsec": 2.0,
-                "weighted": True, "plate": "18x24"}
+                "weighted": True, "plate": "18x24", "adjustment": "combined",
+                "sigma_enh_m": 0.05, "variance_components": True}
 
 
 def test_csv_round_trip_keeps_every_setting(tmp_path):
