@@ -34,7 +34,7 @@ if TYPE_CHECKING:
 
 _NAMES = ("alpha", "omega", "kappa")
 _DIR_COLUMNS = ("v_lambda_arcsec", "v_beta_arcsec", "r_lambda", "r_beta", "w_lambda", "w_beta")
-COORD_COLUMNS = ("v_E", "v_N", "v_H", "w_E", "w_N", "w_H")
+COORD_COLUMNS = ("v_E", "v_N", "v_H", "r_E", "r_N", "r_H", "w_E", "w_N", "w_H")
 
 
 @dataclass
@@ -216,6 +216,7 @@ def _objects(obj: ObjectResult, info: CombinedInfo) -> ObjectResult:
         sel = crd[jj * kc:(jj + 1) * kc]
         if len(at_c):
             cols[f"v_{name}"][at_c], cols[f"w_{name}"][at_c] = fit.v[sel], fit.w[sel]
+            cols[f"r_{name}"][at_c] = fit.red[sel]
     w = np.fmax(np.fmax(np.abs(cols["w_E"]), np.abs(cols["w_N"])), np.abs(cols["w_H"]))
     cols["outlier"] = np.nan_to_num(w, nan=0.0) > stats.OUTLIER_W
     for nm, ri in at.items():
@@ -239,10 +240,15 @@ def json_additions(sol: Solution, doc: dict) -> None:
     doc["variance_components"] = info.variance_components
     doc["groups"] = info.groups()
     doc["not_adjusted"] = [str(m) for m in info.left_out]
+    # the full covariance: of the angles (α, ω, κ of L, then R) and of each point's E, N, H
+    doc["covariance_angles_arcsec2"] = [[_num(v) for v in row]
+                                        for row in fit.cov_theta * RHO ** 2]
     t = sol.objects.table if sol.objects is not None else None
     if t is None or "object_points" not in doc:
         return
     by_name = {str(p): i for i, p in enumerate(t["point"].tolist())}
+    net = info.book.net
+    index = {str(n): j for j, n in enumerate(net.names)}
     for p in doc["object_points"]:
         i = by_name.get(p["point"])
         if i is None:
@@ -251,6 +257,9 @@ def json_additions(sol: Solution, doc: dict) -> None:
             p[k] = _num(t[k][i])
         p["outlier"] = bool(t["outlier"][i])
         p["adjustment"] = str(t["adjustment"][i]) or None
+        j = index.get(p["point"])
+        p["covariance_m2"] = None if j is None or net.kind[j] != c.XYZ else \
+            [[_num(v) for v in row] for row in fit.cov_p[j]]
 
 
 def _num(v: Any) -> float | None:

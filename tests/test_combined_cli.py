@@ -62,6 +62,12 @@ def test_json_has_the_keys_of_section_14(capsys, tmp_path):
         assert abs(p["N"] - n) < 5 * p["sigma_N"] + 1e-9
         assert abs(p["H"] - h) < 5 * p["sigma_H"] + 1e-9
     assert cat["K1"]["w_E"] is not None and cat["C1"]["w_E"] is None
+    assert 0 < cat["K1"]["r_E"] < 1
+    cov = np.array(doc["covariance_angles_arcsec2"])
+    assert cov.shape == (6, 6) and np.allclose(cov, cov.T)
+    assert math.sqrt(cov[1, 1]) == pytest.approx(doc["images"]["L"]["sigma_arcsec"]["omega"])
+    p = cat["P1"]
+    assert math.sqrt(p["covariance_m2"][2][2]) == pytest.approx(p["sigma_H"])
 
 
 def test_separate_json_is_unchanged(capsys, tmp_path):
