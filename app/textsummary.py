@@ -112,14 +112,14 @@ def direction_summary(r) -> list[str]:
     has = np.isfinite(p["v_lambda_arcsec"].to_numpy(float))
     if not has.any():
         return []
-    lines = [f"  directions at {r.station}: {'point':>8} {'v_λ ″':>8} {'v_β ″':>8} "
-             f"{'w_λ':>7} {'w_β':>7}"]
+    lines = [f"  directions at {r.station} (combined adjustment):",
+             f"  {'point':>8} {'v_λ ″':>7} {'v_β ″':>7} {'w_λ':>7} {'w_β':>7}"]
     names = [str(v) for v, h in zip(p["point"].tolist(), has, strict=True) if h]
     flags = ["  OUTLIER" if o else "" for o, h in
              zip(p["outlier_direction"].tolist(), has, strict=True) if h]
     cols = [(p[c].to_numpy(float)[has], _w, 1.0, "%7.2f") for c in
             ("v_lambda_arcsec", "v_beta_arcsec", "w_lambda", "w_beta")]
-    lines += ["              " + row for row in _table(names, cols, flags)]
+    lines += _table(names, cols, flags)
     return lines
 
 

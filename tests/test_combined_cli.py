@@ -85,10 +85,10 @@ def test_text_says_which_adjustment_and_shows_the_directions(capsys, tmp_path):
     code, out, _ = _run(capsys, fb, tmp_path)
     assert code == 0
     assert "adjustment: combined" in out
-    assert "directions at L:" in out and "v_λ ″" in out
+    assert "directions at L (combined adjustment):" in out and "v_λ ″" in out
     fb.settings.adjustment = "separate"
     code, out, _ = _run(capsys, fb, tmp_path)
-    assert "adjustment: separate" in out and "directions at L:" not in out
+    assert "adjustment: separate" in out and "directions at L" not in out
 
 
 def test_combined_without_stations_is_one_line_exit_2(capsys, tmp_path):
@@ -168,3 +168,17 @@ def test_bad_settings_name_the_key(capsys, tmp_path, line, reason):
     code = main(["solve", str(path)])
     err = capsys.readouterr().err
     assert code == 2 and reason in err and err.count("\n") == 1
+
+
+def test_points_catalogue_has_the_combined_coordinates_and_sigma(capsys, tmp_path):
+    fb, _ = _book()
+    code, out, err = _run(capsys, fb, tmp_path, "--json", "--points", str(tmp_path / "c.csv"))
+    assert code == 0, err
+    cat = {p["point"]: p for p in json.loads(out)["object_points"]}
+    rows = (tmp_path / "c.csv").read_text().splitlines()
+    assert rows[0] == "point,kind,E,N,H,sigma_E,sigma_N,sigma_H"
+    assert len(rows) == 1 + len(cat)
+    for row in rows[1:]:
+        name, _kind, e, *_rest, s_h = row.split(",")
+        assert float(e) == pytest.approx(cat[name]["E"], abs=1e-4)
+        assert float(s_h) == pytest.approx(cat[name]["sigma_H"], abs=1e-4)
