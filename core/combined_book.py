@@ -123,10 +123,7 @@ def network(fb: FieldBook, obs: dict[str, Observations], separate: Solution) -> 
             kind.append(c.XYZ)
             ray_st.append(0)
             fixed.append(coords is not None and sigma_enh == 0)
-            if coords is not None:
-                p0.append(np.asarray(coords, float))
-            else:
-                p0.append(_start(name, sn, st_, m, f))
+            p0.append(np.asarray(coords, float) if coords is not None else None)
         elif len(sn.image) == 1 and len(sn.direction) == 1:
             (st,) = stations
             kind.append(c.RAY)
@@ -142,6 +139,11 @@ def network(fb: FieldBook, obs: dict[str, Observations], separate: Solution) -> 
         names.append(name)
     if not names:
         raise FieldBookError(msg("combined.nothing"))
+    todo = [j for j, v in enumerate(p0) if v is None]
+    if todo:
+        for j, q in zip(todo, _start([names[j] for j in todo], [seen[names[j]] for j in todo],
+                                     st_, m, f), strict=True):
+            p0[j] = q
     index = {n: j for j, n in enumerate(names)}
     book = Book(c.Network(  # observations are filled in below
         np.array([st_.L, st_.R]), np.array([f["L"], f["R"]]), theta0, _free(separate.model),
@@ -185,14 +187,18 @@ def _fill(book: Book, seen: dict[str, _Seen], index: dict[str, int], prep: Prepa
         net.crd_enh = np.array([v for _, v in crd], float)
 
 
-def _start(name: str, s: _Seen, st_: Stations, m: dict, f: dict) -> np.ndarray:
-    """E, N, H to start a point from: the midpoint of its two rays, with c(D) on the height."""
-    rl, rr = _ray("L", s, m, f)[None], _ray("R", s, m, f)[None]
+def _start(names: list[str], seen: list[_Seen], st_: Stations, m: dict,
+           f: dict) -> np.ndarray:
+    """E, N, H (k, 3) to start points from: the midpoint of each one's two rays, with c(D) on
+    the height; a point whose rays do not meet in front of both stations is named."""
+    rl = np.array([_ray("L", s, m, f) for s in seen])
+    rr = np.array([_ray("R", s, m, f) for s in seen])
     p, sl, sr = ix.midpoint(st_.L, rl, st_.R, rr)
-    gamma = ix.intersection_angle(rl, rr)[0]
-    if not (np.isfinite(p).all() and sl[0] > 0 and sr[0] > 0 and gamma > 1e-3):
-        raise FieldBookError(msg("combined.no_start", point=name))
-    q = p[0].copy()
-    d = [float(np.hypot(*(q - st_[k])[:2])) for k in STATIONS]
-    q[2] += float(np.mean([st_.c(v) for v in d]))
-    return q
+    gamma = ix.intersection_angle(rl, rr)
+    with np.errstate(invalid="ignore"):
+        bad = ~(np.isfinite(p).all(1) & (sl > 0) & (sr > 0) & (gamma > 1e-3))
+    if bad.any():
+        raise FieldBookError(msg("combined.no_start", point=names[int(np.argmax(bad))]))
+    d = [np.hypot(*(p - st_[k])[:, :2].T) for k in STATIONS]
+    p[:, 2] += (st_.c(d[0]) + st_.c(d[1])) / 2.0
+    return p
