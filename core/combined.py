@@ -231,9 +231,8 @@ def normals(net: Network, point: np.ndarray, r: np.ndarray, a_th: np.ndarray,
     for i in range(3):
         for j in range(i, 3):
             nb[:, i, j] = nb[:, j, i] = np.bincount(point, a_p[:, i] * a_p[:, j], n)
-    held = net.fixed | (net.kind == RAY)
-    nb[net.fixed] = np.eye(3)
-    ray = held & ~net.fixed
+    nb[net.fixed] = np.eye(3)  # no unknowns: a block that changes nothing
+    ray = (net.kind == RAY) & ~net.fixed
     # The ray's dummy: a weight on its own diagonal, as large as the others so that the block's
     # condition says something about λ, β alone.
     nb[ray, 2, 2] = np.fmax(nb[ray, 0, 0], nb[ray, 1, 1])
