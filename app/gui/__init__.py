@@ -5,7 +5,7 @@ from __future__ import annotations
 
 SCREENSHOT_SIZE = (1440, 900)
 #: the window's stages in their order of work (stages.py); also the screenshot's ``--view``
-STAGES = ("book", "plates", "orientation", "objects")
+STAGES = ("book", "plates", "orientation", "objects", "report")
 
 
 def preload() -> None:
@@ -103,6 +103,8 @@ def save_screenshot(window, path: str, view: str | None = None,
             plate_ok = False
         QApplication.processEvents()
         window.plots.redraw_all_now()
+        if view == "report":
+            window.report_page.wait_ready()
         QApplication.processEvents()
     elif view is not None:  # "plate-L" / "plate-R": that scan in front, loaded and fitted
         station = view.rsplit("-", 1)[-1]

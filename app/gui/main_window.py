@@ -52,6 +52,7 @@ from .objects_view import ObjectsView
 from .plates import install as install_plates
 from .plots_view import PlotsView
 from .project_panel import ProjectPanel
+from .report_stage import ReportPage
 from .results_view import ResultsView
 from .solution_text import cell_problems, focal_problems, solved_status
 from .solve_runner import SolveRunner, outlier_flags
@@ -149,6 +150,8 @@ class MainWindow(DropOpen):
         orientation.setSizes([330, 420])
         self.stages.add("orientation", orientation)
         self.stages.add("objects", self.objects_view)
+        self.report_page = ReportPage(self)
+        self.stages.add("report", self.report_page)
         self.stages.set_stage_visible("objects", bool(self.document.fieldbook.objects))
         for action in self.stages.actions_by_stage.values():
             self.addAction(action)
@@ -252,6 +255,7 @@ class MainWindow(DropOpen):
         retranslate_actions(self)
         self.stages.retranslate()
         self.book.retranslate()
+        self.report_page.retranslate()
         self.table_boxes["L"].setTitle(self.tr("Left station (L) — field book"))
         self.table_boxes["R"].setTitle(self.tr("Right station (R) — field book"))
         for model in self.table_models.values():
@@ -392,6 +396,7 @@ class MainWindow(DropOpen):
             model.set_findings(cell_problems(solution, st), outlier_flags(solution.images.get(st)))
         self.project_panel.show_problems(focal_problems(solution, self.language))
         self.status.setText(solved_status(solution, seconds, self.language))
+        self.report_page.invalidate()
 
     # -- selection between tables, results and plots -----------------------------------------
 

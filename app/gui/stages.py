@@ -1,6 +1,6 @@
-"""The window by the surveyor's stages: Book, Plates, Orientation, Object points.
+"""The window by the surveyor's stages: Book, Plates, Orientation, Object points, Report.
 
-Each stage is a page with the room it needs; the tab bar is always visible, Ctrl+1 … Ctrl+4
+Each stage is a page with the room it needs; the tab bar is always visible, Ctrl+1 … Ctrl+5
 switch, and the stage shown at closing comes back at the next start. The selected point is the
 window's (``MainWindow.selected``), so it stays selected whichever stage shows it.
 """
@@ -18,7 +18,8 @@ def stage_title(name: str) -> str:
     titles = {"book": QCoreApplication.translate("Stages", "Book"),
               "plates": QCoreApplication.translate("Stages", "Plates"),
               "orientation": QCoreApplication.translate("Stages", "Orientation"),
-              "objects": QCoreApplication.translate("Stages", "Object points")}
+              "objects": QCoreApplication.translate("Stages", "Object points"),
+              "report": QCoreApplication.translate("Stages", "Report")}
     return titles[name]
 
 

@@ -82,63 +82,63 @@
 <context>
     <name>FieldBookTableModel</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="71"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="72"/>
         <source>Kind</source>
         <translation>Вид</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="71"/>
         <source>u (px)</source>
         <translation>u (пикс.)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="71"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="72"/>
         <source>v (px)</source>
         <translation>v (пикс.)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
         <source>Point</source>
         <extracomment>an edit of this station&apos;s table, as an undoable command row → (λ, β) computed from the point&apos;s coordinates (§10): shown, not editable</extracomment>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="69"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
         <source>x (mm)</source>
         <translation>x (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="71"/>
         <source>z (mm)</source>
         <translation>z (мм)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="70"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="71"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="119"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="120"/>
         <source>Use this point in the solution</source>
         <translation>Использовать точку в решении</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="140"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="141"/>
         <source>outlier: |w| = %1 &gt; 3.29</source>
         <translation>грубая ошибка: |w| = %1 &gt; 3,29</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="278"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="279"/>
         <source>this cell is empty</source>
         <translation>ячейка пуста</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="168"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="169"/>
         <source>Computed from the point&apos;s coordinates E, N, H</source>
         <translation>Вычислено по координатам точки E, N, H</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="138"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="139"/>
         <source>A new point: intersected from x, z on both images</source>
         <translation>Новая точка: засекается по x, z на обоих снимках</translation>
     </message>
@@ -172,32 +172,32 @@
 <context>
     <name>FieldBookView</name>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="346"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="347"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="347"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="348"/>
         <source>Paste</source>
         <translation>Вставить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="349"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="350"/>
         <source>Insert row</source>
         <translation>Вставить строку</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="350"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="351"/>
         <source>Delete rows</source>
         <translation>Удалить строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="352"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="353"/>
         <source>Use</source>
         <translation>Использовать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/fieldbook_table.py" line="353"/>
+        <location filename="../../app/gui/fieldbook_table.py" line="354"/>
         <source>Do not use</source>
         <translation>Не использовать</translation>
     </message>
@@ -594,12 +594,12 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="255"/>
+        <location filename="../../app/gui/main_window.py" line="259"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="256"/>
+        <location filename="../../app/gui/main_window.py" line="260"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
@@ -614,7 +614,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="377"/>
+        <location filename="../../app/gui/main_window.py" line="381"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
@@ -805,28 +805,28 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Координатная метка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="183"/>
+        <location filename="../../app/gui/plate_panel.py" line="184"/>
         <source>No scan for station %1.</source>
         <translation>Для станции %1 нет скана.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="201"/>
+        <location filename="../../app/gui/plate_panel.py" line="202"/>
         <source>Open scan</source>
         <translation>Открыть скан</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="202"/>
+        <location filename="../../app/gui/plate_panel.py" line="203"/>
         <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
         <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="217"/>
+        <location filename="../../app/gui/plate_panel.py" line="218"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="229"/>
-        <location filename="../../app/gui/plate_panel.py" line="246"/>
+        <location filename="../../app/gui/plate_panel.py" line="230"/>
+        <location filename="../../app/gui/plate_panel.py" line="247"/>
         <source>Opening was cancelled.</source>
         <translation>Открытие отменено.</translation>
     </message>
@@ -932,152 +932,152 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ProjectPanel</name>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="124"/>
+        <location filename="../../app/gui/project_panel.py" line="128"/>
         <source>Project</source>
         <translation>Проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="124"/>
+        <location filename="../../app/gui/project_panel.py" line="128"/>
         <source>Operator</source>
         <translation>Исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="125"/>
+        <location filename="../../app/gui/project_panel.py" line="129"/>
         <source>Date</source>
         <translation>Дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="125"/>
+        <location filename="../../app/gui/project_panel.py" line="129"/>
         <source>Camera</source>
         <translation>Камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="126"/>
+        <location filename="../../app/gui/project_panel.py" line="130"/>
         <source>Focal length, left</source>
         <translation>Фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="126"/>
+        <location filename="../../app/gui/project_panel.py" line="130"/>
         <source>Focal length, right</source>
         <translation>Фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <location filename="../../app/gui/project_panel.py" line="131"/>
         <source>Plate format</source>
         <translation>Формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="127"/>
+        <location filename="../../app/gui/project_panel.py" line="131"/>
         <source>Angle unit</source>
         <translation>Единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="128"/>
+        <location filename="../../app/gui/project_panel.py" line="132"/>
         <source>Vertical angles</source>
         <translation>Вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="128"/>
+        <location filename="../../app/gui/project_panel.py" line="132"/>
         <source>Frame</source>
         <translation>Система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="129"/>
+        <location filename="../../app/gui/project_panel.py" line="133"/>
         <source>Base azimuth</source>
         <translation>Дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="129"/>
+        <location filename="../../app/gui/project_panel.py" line="133"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="130"/>
+        <location filename="../../app/gui/project_panel.py" line="134"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="131"/>
+        <location filename="../../app/gui/project_panel.py" line="135"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="132"/>
+        <location filename="../../app/gui/project_panel.py" line="136"/>
         <source>Weighting</source>
         <translation>Веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="134"/>
+        <location filename="../../app/gui/project_panel.py" line="138"/>
         <source> mm</source>
         <translation> мм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="135"/>
+        <location filename="../../app/gui/project_panel.py" line="139"/>
         <source> µm</source>
         <translation> мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="139"/>
+        <location filename="../../app/gui/project_panel.py" line="143"/>
         <source>How angles are shown. A bare number is always decimal degrees (gon with gon); type DMS with its marks or spaces: 330°51&apos;29.5&quot; or 330 51 29.5</source>
         <translation>Как показывать углы. Число без знаков — всегда десятичные градусы (при гонах — гоны); градусы, минуты и секунды пишите со знаками или через пробел: 330°51&apos;29.5&quot; или 330 51 29.5</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="142"/>
+        <location filename="../../app/gui/project_panel.py" line="146"/>
         <source>DMS</source>
         <translation>° ′ ″</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="142"/>
+        <location filename="../../app/gui/project_panel.py" line="146"/>
         <source>degrees</source>
         <translation>градусы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="143"/>
+        <location filename="../../app/gui/project_panel.py" line="147"/>
         <source>gon</source>
         <translation>гоны</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="144"/>
+        <location filename="../../app/gui/project_panel.py" line="148"/>
         <source>elevation β</source>
         <translation>угол наклона β</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="145"/>
+        <location filename="../../app/gui/project_panel.py" line="149"/>
         <source>zenith distance Z</source>
         <translation>зенитное расстояние Z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="146"/>
+        <location filename="../../app/gui/project_panel.py" line="150"/>
         <source>azimuth</source>
         <translation>дирекционные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="146"/>
+        <location filename="../../app/gui/project_panel.py" line="150"/>
         <source>base</source>
         <translation>от базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="147"/>
+        <location filename="../../app/gui/project_panel.py" line="151"/>
         <source>general (α, ω, κ)</source>
         <translation>общий случай (α, ω, κ)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="148"/>
+        <location filename="../../app/gui/project_panel.py" line="152"/>
         <source>convergent (α)</source>
         <translation>конвергентный (α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="149"/>
+        <location filename="../../app/gui/project_panel.py" line="153"/>
         <source>uniformly deviated (one α)</source>
         <translation>равномерно отклонённый (один α)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="159"/>
+        <location filename="../../app/gui/project_panel.py" line="163"/>
         <source>propagate direction σ</source>
         <translation>учитывать σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/project_panel.py" line="217"/>
+        <location filename="../../app/gui/project_panel.py" line="261"/>
         <source>%1 is not a plate format: write its size in cm, like 18x24</source>
         <translation>%1 — не формат пластинки: укажите размер в см, например 18x24</translation>
     </message>
@@ -1098,17 +1098,17 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ResultsTable</name>
     <message>
-        <location filename="../../app/gui/results_view.py" line="155"/>
+        <location filename="../../app/gui/results_view.py" line="156"/>
         <source>Copy</source>
         <translation>Копировать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="162"/>
+        <location filename="../../app/gui/results_view.py" line="163"/>
         <source>Use</source>
         <translation>Использовать</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="163"/>
+        <location filename="../../app/gui/results_view.py" line="164"/>
         <source>Do not use</source>
         <translation>Не использовать</translation>
     </message>
@@ -1116,94 +1116,94 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>ResultsView</name>
     <message>
-        <location filename="../../app/gui/results_view.py" line="245"/>
+        <location filename="../../app/gui/results_view.py" line="247"/>
         <source>µm</source>
         <translation>мкм</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="246"/>
+        <location filename="../../app/gui/results_view.py" line="248"/>
         <source>Image</source>
         <translation>Снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="246"/>
-        <location filename="../../app/gui/results_view.py" line="249"/>
+        <location filename="../../app/gui/results_view.py" line="248"/>
+        <location filename="../../app/gui/results_view.py" line="251"/>
         <source>Point</source>
         <translation>Точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="247"/>
         <location filename="../../app/gui/results_view.py" line="249"/>
+        <location filename="../../app/gui/results_view.py" line="251"/>
         <source>Used</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="247"/>
+        <location filename="../../app/gui/results_view.py" line="249"/>
         <source>Outlier</source>
         <translation>Грубая ошибка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="294"/>
+        <location filename="../../app/gui/results_view.py" line="296"/>
         <source>Rows skipped (invalid cells): %1</source>
         <translation>Пропущены строки (ошибочные ячейки): %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="300"/>
+        <location filename="../../app/gui/results_view.py" line="302"/>
         <source>Left image</source>
         <translation>Левый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="300"/>
+        <location filename="../../app/gui/results_view.py" line="302"/>
         <source>Right image</source>
         <translation>Правый снимок</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="302"/>
+        <location filename="../../app/gui/results_view.py" line="304"/>
         <source>no points</source>
         <translation>нет точек</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="311"/>
+        <location filename="../../app/gui/results_view.py" line="313"/>
         <source>fixed</source>
         <translation>фиксирован</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="317"/>
+        <location filename="../../app/gui/results_view.py" line="319"/>
         <source>no redundancy</source>
         <translation>нет избыточных измерений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="319"/>
+        <location filename="../../app/gui/results_view.py" line="321"/>
         <source>accepted</source>
         <translation>принята</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="319"/>
+        <location filename="../../app/gui/results_view.py" line="321"/>
         <source>σ0 too small</source>
         <translation>σ0 слишком мала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="320"/>
+        <location filename="../../app/gui/results_view.py" line="322"/>
         <source>σ0 too large</source>
         <translation>σ0 слишком велика</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="325"/>
+        <location filename="../../app/gui/results_view.py" line="327"/>
         <source>dof</source>
         <translation>число избыточных</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="325"/>
+        <location filename="../../app/gui/results_view.py" line="327"/>
         <source>global χ² test</source>
         <translation>глобальный тест χ²</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="325"/>
+        <location filename="../../app/gui/results_view.py" line="327"/>
         <source>Outliers</source>
         <translation>Грубые ошибки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/results_view.py" line="326"/>
+        <location filename="../../app/gui/results_view.py" line="328"/>
         <source>α from the base normal</source>
         <translation>α от нормали к базису</translation>
     </message>
@@ -1231,14 +1231,39 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Точки объекта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="142"/>
+        <location filename="../../app/gui/stages.py" line="22"/>
+        <source>Report</source>
+        <translation>Отчёт</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stages.py" line="143"/>
         <source>Project and stations</source>
         <translation>Проект и станции</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="143"/>
+        <location filename="../../app/gui/stages.py" line="144"/>
         <source>Show or hide the project&apos;s and the stations&apos; fields beside the tables</source>
         <translation>Показать или скрыть поля проекта и станций рядом с таблицами</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/report_stage.py" line="73"/>
+        <source>Export report…</source>
+        <translation>Экспорт отчёта…</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/report_stage.py" line="74"/>
+        <source>PDF, HTML or an Excel workbook</source>
+        <translation>PDF, HTML или книга Excel</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/report_stage.py" line="93"/>
+        <source>Making the preview…</source>
+        <translation>Готовится просмотр…</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/report_stage.py" line="124"/>
+        <source>The report of the book as it is now</source>
+        <translation>Отчёт по журналу в его нынешнем виде</translation>
     </message>
 </context>
 <context>
@@ -1292,102 +1317,102 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>commands</name>
     <message>
-        <location filename="../../app/gui/commands.py" line="17"/>
+        <location filename="../../app/gui/commands.py" line="18"/>
         <source>point</source>
         <translation>точка</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="17"/>
+        <location filename="../../app/gui/commands.py" line="18"/>
         <source>Use</source>
         <translation>Исп.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="24"/>
+        <location filename="../../app/gui/commands.py" line="25"/>
         <source>the left table</source>
         <translation>левой таблицы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="25"/>
+        <location filename="../../app/gui/commands.py" line="26"/>
         <source>the right table</source>
         <translation>правой таблицы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="30"/>
+        <location filename="../../app/gui/commands.py" line="31"/>
         <source>model</source>
         <translation>модель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="31"/>
+        <location filename="../../app/gui/commands.py" line="32"/>
         <source>frame</source>
         <translation>система отсчёта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="32"/>
+        <location filename="../../app/gui/commands.py" line="33"/>
         <source>base azimuth</source>
         <translation>дирекционный угол базиса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="33"/>
+        <location filename="../../app/gui/commands.py" line="34"/>
         <source>angle unit</source>
         <translation>единица углов</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="34"/>
+        <location filename="../../app/gui/commands.py" line="35"/>
         <source>vertical angles</source>
         <translation>вертикальные углы</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="35"/>
+        <location filename="../../app/gui/commands.py" line="36"/>
         <source>σ of x, z</source>
         <translation>σ координат x, z</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="36"/>
+        <location filename="../../app/gui/commands.py" line="37"/>
         <source>σ of directions</source>
         <translation>σ направлений</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="37"/>
+        <location filename="../../app/gui/commands.py" line="38"/>
         <source>weighting</source>
         <translation>веса</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="38"/>
+        <location filename="../../app/gui/commands.py" line="39"/>
         <source>plate format</source>
         <translation>формат пластинки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="39"/>
+        <location filename="../../app/gui/commands.py" line="40"/>
         <source>focal length, left</source>
         <translation>фокусное расстояние, левый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="40"/>
+        <location filename="../../app/gui/commands.py" line="41"/>
         <source>focal length, right</source>
         <translation>фокусное расстояние, правый</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="41"/>
+        <location filename="../../app/gui/commands.py" line="42"/>
         <source>project name</source>
         <translation>название проекта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="42"/>
+        <location filename="../../app/gui/commands.py" line="43"/>
         <source>operator</source>
         <translation>исполнитель</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="43"/>
+        <location filename="../../app/gui/commands.py" line="44"/>
         <source>date</source>
         <translation>дата</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="44"/>
+        <location filename="../../app/gui/commands.py" line="45"/>
         <source>camera</source>
         <translation>камера</translation>
     </message>
     <message>
-        <location filename="../../app/gui/commands.py" line="60"/>
+        <location filename="../../app/gui/commands.py" line="63"/>
         <source>%1 in row %2 of %3</source>
         <translation>%1 в строке %2 %3</translation>
     </message>

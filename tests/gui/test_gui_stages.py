@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from PySide6.QtCore import Qt
-from PySide6.QtGui import QImage
+from PySide6.QtCore import Qt, QUrl
+from PySide6.QtGui import QImage, QTextDocument
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import (
     QAbstractButton,
@@ -37,15 +37,16 @@ def _survey(make_window):
 def test_the_stages_in_their_order_with_their_names(window):
     tabs = window.stages
     assert [tabs.tabText(i) for i in range(tabs.count())] == [
-        "Book", "Plates", "Orientation", "Object points"]
+        "Book", "Plates", "Orientation", "Object points", "Report"]
     assert list(tabs.pages) == list(STAGES)
     window.set_language("ru")
     assert [tabs.tabText(i) for i in range(tabs.count())] == [
-        "Журнал", "Снимки", "Ориентирование", "Точки объекта"]
+        "Журнал", "Снимки", "Ориентирование", "Точки объекта", "Отчёт"]
 
 
 @pytest.mark.parametrize("key, stage", [(Qt.Key.Key_1, "book"), (Qt.Key.Key_2, "plates"),
-                                        (Qt.Key.Key_3, "orientation"), (Qt.Key.Key_4, "objects")])
+                                        (Qt.Key.Key_3, "orientation"), (Qt.Key.Key_4, "objects"),
+                                        (Qt.Key.Key_5, "report")])
 def test_ctrl_and_a_digit_switches_the_stage(make_window, qtbot, key, stage):
     window = _survey(make_window)
     window.show()
@@ -191,3 +192,24 @@ def test_a_screenshot_of_each_stage_at_the_size_asked(tmp_path, view):
     assert run(str(SAMPLES / "survey_pair.csv"), str(out), "ru", view, (1024, 700)) == 0
     image = QImage(str(out))
     assert (image.width(), image.height()) == (1024, 700)
+
+
+def test_the_report_stage_previews_the_report_with_its_figures(make_window, qtbot):
+    window = _survey(make_window)
+    window.resize(1024, 700)
+    window.show()
+    page = window.report_page
+    assert window.stages.show_stage("report")
+    assert page.wait_ready()
+    text = page.browser.toPlainText()
+    assert "Orientation report" in text or "report" in text.lower()
+    assert "C4" in text
+    document = page.browser.document()
+    figure = document.resource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"))
+    assert isinstance(figure, QImage) and not figure.isNull()
+    assert len({figure.pixel(x, figure.height() // 2) for x in range(0, figure.width(), 7)}) > 2
+    model = window.table_models["L"]  # a new solution: the preview follows it
+    model.setData(model.index(0, 0), "C1x")
+    window.solve_now()
+    assert page.wait_ready()
+    assert "C1x" in page.browser.toPlainText()
