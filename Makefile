@@ -42,11 +42,13 @@ run: $(STAMP_RUN)
 test: $(STAMP_TEST)
 	$(BIN)/ruff check .
 	$(BIN)/mypy core app
+	$(BIN)/lint-imports
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest
 
 lint: $(STAMP_TEST)
 	$(BIN)/ruff check .
 	$(BIN)/mypy core app
+	$(BIN)/lint-imports
 
 bench: $(STAMP_TEST)
 	$(BIN)/python benchmarks/bench_solver.py
