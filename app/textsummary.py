@@ -85,10 +85,11 @@ def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str
                  f"{'v_x µm':>9} {'v_z µm':>9} {'w_x':>7} {'w_z':>7}")
     p = r.table
     measured = p["measured"].tolist() if "measured" in p else [True] * len(p)
-    flags = ["  (not measured: predicted)" if not m else "  OUTLIER" if o else
-             ("" if u else "  (not used)")
-             for o, u, m in zip(p["outlier"].tolist(), p["used"].tolist(), measured,
-                                strict=True)]
+    lone = p["one_image"].tolist() if "one_image" in p else [False] * len(p)
+    flags = ["  (not measured: predicted)" if not m else "  (on one image only)" if one else
+             "  OUTLIER" if o else ("" if u else "  (not used)")
+             for o, u, m, one in zip(p["outlier"].tolist(), p["used"].tolist(), measured, lone,
+                                     strict=True)]
     lines += _table([str(v) for v in p["point"].tolist()],
                     [*((p[c], _mm, 1.0, "%10.4f") for c in ("x", "z", "x0", "z0")),
                      *((p[c], _um, 1000.0, "%9.1f") for c in ("v_x", "v_z")),
@@ -153,6 +154,10 @@ def summary(fb, sol, source: str = "") -> str:
         lines.append("one image only: the uniformly deviated case is the convergent one")
     for p in sol.skipped:
         lines.append(f"skipped: {p}")
+    lone = getattr(sol, "one_image", [])
+    if lone:
+        lines.append("on one image only (not intersected): "
+                     + ", ".join(f"{printable(p)} ({st})" for st, p in lone))
     stated = "sigma_xz_um" in fb.stated
     for r in sol.images.values():
         lines.append("")

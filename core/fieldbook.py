@@ -133,9 +133,13 @@ class Observations:
     #: False for a point with λ, β and no image coordinates: predicted, not used (§9)
     measured: np.ndarray = None  # type: ignore[assignment]
     interior: InteriorResult | None = None  # of the plate, when defined
+    #: True for a new point measured on this image only (no λ, β): listed, never used
+    lone: np.ndarray = None  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
         n = len(self.point)
+        self.lone = (np.zeros(n, dtype=bool) if self.lone is None
+                     else np.asarray(self.lone, dtype=bool))
         if self.rows is None:
             self.rows = np.arange(n)
         for name in ("lam", "beta", "x", "z"):
@@ -278,7 +282,7 @@ class FieldBook:
 
     def observations(self) -> tuple[dict[str, Observations], list[Problem]]:
         """Numbers for the solver, and every problem found (rows with problems are left out)."""
-        from .objects import keep_problem, prepare  # §10: λ, β from coordinates, new points
+        from .objects import keep_problem, prepare, with_one_image  # §10: λ, β, new points
 
         problems = [Problem("", -1, "", "settings", "", m) for m in self.settings.validate()]
         prep = prepare(self)
@@ -293,6 +297,7 @@ class FieldBook:
                                             self.settings, self.source_lines.get(st),
                                             self.plates.get(st), _station_observations)
             problems.extend(p for p in probs if keep_problem(prep, st, p))
+            obs = with_one_image(prep, st, obs, obs.interior if obs is not None else None)
             if obs is not None:
                 result[st] = obs
         return result, problems

@@ -54,6 +54,9 @@ class Prepared:
     computed: dict  # station → {row: (λ, β)} (degrees, β elevation) computed from coordinates
     new_rows: dict  # station → rows that are new points (image coordinates only)
     problems: list = field(default_factory=list)
+    #: station → rows of new points on that image only: listed, never intersected (§13
+    #: finds them on the other plate)
+    one_image: dict = field(default_factory=dict)
 
 
 def prepare(fb: FieldBook) -> Prepared:
@@ -72,6 +75,7 @@ def prepare(fb: FieldBook) -> Prepared:
     tables: dict[str, Table] = {}
     computed: dict[str, dict[int, tuple[float, float]]] = {}
     new_rows: dict[str, set[int]] = {}
+    one_image: dict[str, set[int]] = {}
     names_of: dict[str, set[str]] = {}  # a station's point names, made only when asked
 
     def names(st: str) -> set[str]:
@@ -83,7 +87,7 @@ def prepare(fb: FieldBook) -> Prepared:
     zenith = fb.settings.vertical == "zenith"
     key_trouble = bool(problems)  # a bad station key is said already; no echo on every row
     for st, table in fb.stations.items():
-        computed[st], new_rows[st] = {}, set()
+        computed[st], new_rows[st], one_image[st] = {}, set(), set()
         lam = table["lam"].tolist() if "lam" in table else [""] * len(table)
         beta = table["beta"].tolist() if "beta" in table else [""] * len(table)
         fill = {}
@@ -103,8 +107,7 @@ def prepare(fb: FieldBook) -> Prepared:
                 new_rows[st].add(i)
                 other = "R" if st == "L" else "L"
                 if name not in names(other):
-                    problems.append(Problem(st, i, name, "lam", "",
-                                            msg("objects.one_image", point=name, station=st)))
+                    one_image[st].add(i)
                 elif stations is None and not key_trouble:
                     problems.append(Problem(st, i, name, "lam", "",
                                             msg("objects.new_needs_stations", point=name)))
@@ -120,7 +123,60 @@ def prepare(fb: FieldBook) -> Prepared:
             computed[st] = {i: (float(lv), float(bv))
                             for i, lv, bv in zip(rows, lam_c, beta_c, strict=True)}
         tables[st] = table
-    return Prepared(stations, coords, tables, computed, new_rows, problems)
+    return Prepared(stations, coords, tables, computed, new_rows, problems, one_image)
+
+
+def with_one_image(prep: Prepared, station: str, obs: Observations | None,
+                   interior: InteriorResult | None) -> Observations | None:
+    """``obs`` with the new points measured on this image only appended, in row order: measured,
+    never used, λ, β NaN, ``lone`` True (the solution lists them; nothing intersects them).
+
+    Parameters
+    ----------
+    prep : Prepared
+        ``prepare(fb)`` of the book.
+    station : str
+        ``"L"`` or ``"R"``.
+    obs : Observations or None
+        The station's observations without them (None: nothing valid to append to).
+    interior : InteriorResult or None
+        The plate's interior orientation, for a point given by u, v.
+
+    Returns
+    -------
+    Observations or None
+        The observations with the points appended (``obs`` itself when there are none).
+    """
+    rows = sorted(prep.one_image.get(station, ()))
+    if obs is None or not rows:
+        return obs
+    table = prep.tables[station]
+    add: list[tuple[int, str, float, float, float, float]] = []
+    for i in rows:
+        try:
+            x, z = _new_point_xz(table, i, interior)
+        except (ValueError, InteriorError):
+            continue  # the parser named the bad x, z or u, v already
+        u = v = math.nan
+        if _blank(table["x"].iat[i] if "x" in table else "") and "u" in table:
+            u, v = parse_number(table["u"].iat[i]), parse_number(table["v"].iat[i])
+        add.append((i, str(table["point"].iat[i]).strip(), x, z, u, v))
+    if not add:
+        return obs
+    k = len(add)
+    cat = np.concatenate
+    order = np.argsort(cat([obs.rows, [a[0] for a in add]]), kind="stable")
+    nan = np.full(k, np.nan)
+    cls = type(obs)
+    out = cls(station, cat([obs.point, np.array([a[1] for a in add], dtype=object)])[order],
+              cat([obs.lam, nan])[order], cat([obs.beta, nan])[order],
+              cat([obs.x, [a[2] for a in add]])[order], cat([obs.z, [a[3] for a in add]])[order],
+              cat([obs.use, np.zeros(k, bool)])[order], obs.f,
+              cat([obs.rows, [a[0] for a in add]]).astype(int)[order],
+              cat([obs.u, [a[4] for a in add]])[order], cat([obs.v, [a[5] for a in add]])[order],
+              cat([obs.measured, np.ones(k, bool)])[order], obs.interior)
+    out.lone = cat([obs.lone, np.ones(k, bool)])[order]
+    return out
 
 
 def keep_problem(prep: Prepared, station: str, p: Problem) -> bool:

@@ -65,14 +65,19 @@ def _points(p: Frame, oriented: bool) -> Records:
     keys: tuple[str, ...] = (*_POINT_KEYS, "outlier", "used", "measured")
     cols: list = [_names(p), *(_floats(p, c) for c in _POINT_KEYS[1:]),
                   _bools(p, "outlier"), _bools(p, "used"), _bools(p, "measured", True)]
+    present = {}
+    lone = _bools(p, "one_image", False)
+    if lone.any():  # only in the rows of a new point on this image only: the others unchanged
+        keys += ("one_image",)
+        cols.append(lone)
+        present["one_image"] = lone
     u, v = _floats(p, "u", False), _floats(p, "v", False)
     both = np.isfinite(u) & np.isfinite(v)
-    present = {}
     if both.any():
         keys += ("u", "v")
         cols += [u, v]
         if not both.all():
-            present = {"u": both, "v": both}
+            present.update({"u": both, "v": both})
     keys += ("sigma_x0_mm", "sigma_z0_mm")
     cols += [_floats(p, "sigma_x0", False), _floats(p, "sigma_z0", False)]
     if oriented:
@@ -151,6 +156,8 @@ def solution_doc(sol: Solution, source: str = "") -> dict:
     out["images"] = {st: _image_doc(r) for st, r in sol.images.items()}
     out["parallax"] = _parallax(sol)
     out["skipped"] = [str(p) for p in sol.skipped]
+    # new points measured on one image only: in their image's points, never intersected
+    out["one_image_only"] = [{"point": p, "station": st} for st, p in sol.one_image]
     if sol.objects is not None:  # §10: whenever both stations are known
         from .objects import to_dict
 

@@ -119,6 +119,16 @@ class Solution:
     def status(self) -> int:
         return min((r.status for r in self.images.values()), default=TOO_FEW)
 
+    @property
+    def one_image(self) -> list[tuple[str, str]]:
+        """(station, point) of the new points measured on one image only: not intersected."""
+        out = []
+        for st, r in self.images.items():
+            lone = r.columns.get("one_image")
+            if lone is not None:
+                out += [(st, str(p)) for p, x in zip(r.columns["point"], lone, strict=True) if x]
+        return out
+
     @cached_property
     def parallax_table(self) -> Table:
         """p = x_L − x_R, p° = x°_L − x°_R, v_p = p° − p for the points on both images."""
@@ -244,6 +254,7 @@ def solve(observations: dict[str, Observations], settings: Settings | None = Non
         results.update(_results(group, settings.model, settings.frame, fit, sigma_xz))
     for b in blocks:
         predict.annotate(results[b.station], b.lam, b.beta, observations[b.station])
+        results[b.station].columns["one_image"] = observations[b.station].lone.copy()
     return Solution(settings.model, settings.frame, settings.base_azimuth, results, list(skipped))
 
 

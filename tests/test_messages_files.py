@@ -227,8 +227,8 @@ def test_object_point_problems_are_coded():
                     ["N1", "", "", "1", "2", "", "", "", ""],
                     ["N2", "", "", "1", "2", "", "", "-1", "2"]])
     codes = [p.message.code for p in objects.prepare(fb).problems]
-    assert codes == ["objects.one_image", "objects.new_needs_stations",  # N2 on L and on R
-                     "objects.new_needs_stations"]
+    # N1 on L only is listed, not a problem; N2 (on L and on R) needs the stations
+    assert codes == ["objects.new_needs_stations", "objects.new_needs_stations"]
 
 
 @pytest.mark.parametrize("status, code", [

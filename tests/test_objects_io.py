@@ -216,12 +216,14 @@ def test_nearly_parallel_rays_keep_their_row_without_coordinates(capsys):
     assert json.dumps(solution_to_dict(sol), allow_nan=False)
 
 
-def test_a_new_point_on_one_image_only_is_named(capsys):
+def test_a_new_point_on_one_image_only_is_no_problem():
     fb, _ = objects_pair(2, n_new=1)
     fb.stations["L"].append({"point": "LONE", "x": "3.0", "z": "1.0", "use": True})
     obs, problems = fb.observations()
-    assert any(p.point == "LONE" and "image L only" in p.message for p in problems)
-    assert "LONE" not in list(obs["L"].point)
+    assert not [p for p in problems if p.point == "LONE"]
+    i = list(obs["L"].point).index("LONE")
+    assert obs["L"].lone[i] and obs["L"].measured[i] and not obs["L"].use[i]
+    assert obs["L"].x[i] == 3.0 and np.isnan(obs["L"].lam[i])
 
 
 def test_a_point_behind_a_camera_is_named(capsys):

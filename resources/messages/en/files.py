@@ -81,8 +81,6 @@ MESSAGES: dict[str, str] = {
     "objects.no_stations": "{n} points have coordinates E, N, H (the first is {first!r}) but the "
                            "stations are not given: give station_L and station_R (E N H), or "
                            "base_length and base_azimuth",
-    "objects.one_image": "point {point!r} has no λ, β and is on image {station} only: it is "
-                         "neither a control point nor can it be intersected",
     "objects.new_needs_stations": "point {point!r} has no λ, β: a new point is intersected only "
                                   "when the stations are given (station_L and station_R, or "
                                   "base_length)",

@@ -83,8 +83,6 @@ MESSAGES: dict[str, str] = {
     "objects.no_stations": "у {n} точек есть координаты E, N, H (первая — {first!r}), но "
                            "станции не заданы: укажите station_L и station_R (E N H) или "
                            "base_length и base_azimuth",
-    "objects.one_image": "у точки {point!r} нет λ, β, и она есть только на снимке {station}: "
-                         "она не опорная и не может быть засечена",
     "objects.new_needs_stations": "у точки {point!r} нет λ, β: новая точка засекается только "
                                   "при заданных станциях (station_L и station_R или "
                                   "base_length)",
