@@ -111,6 +111,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --screenshot: that station's scan, fitted, in front")
     from app import cli_gsi  # its own module: `phototheo gsi`, §11
     cli_gsi.add_parser(sub)
+    from app import cli_match  # its own module: `phototheo match`, §13
+    cli_match.add_parser(sub)
     desktop.add_parser(sub)
     return p
 
@@ -263,6 +265,12 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "gsi":
             from app import cli_gsi
             return cli_gsi.run(args)
+        if args.command == "match":
+            from app import cli_match
+            from app.quiet import quiet_command_line
+
+            quiet_command_line()
+            return cli_match.run(args)
         return _cmd_gui(args)
     except UsageError as exc:
         _say(str(exc))
