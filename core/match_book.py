@@ -142,6 +142,10 @@ def _message(m: Match, d: PointMatch, other: str = "") -> Msg:
         return msg("match.weak", sigma=d.extra["sigma"], **args)
     if why == "low":
         return msg("match.low", score=d.score, **args)
+    if why == "part_featureless":
+        return msg("match.part_featureless", share=d.extra["share"], **args)
+    if why == "inconsistent":
+        return msg("match.inconsistent", back=d.extra["round_trip"], **args)
     if why in ("outside", "outside_source", "not_converged", "left_region", "no_region"):
         return msg(f"match.{why}", **args)
     return msg("match.not_converged", **args)

@@ -23,7 +23,15 @@ MIN_SCORE = 0.6
 AMBIGUITY = 2.0
 SEPARATION_PX = 4.0
 MIN_SNR = 3.0
+#: a template with more than this share of its 5 × 5 blocks featureless (their σ below
+#: ``FLAT_SNR`` times the noise: nothing but noise) straddles sky or water: the edge there is
+#: an occluding contour or a shoreline, which moves unlike the surface (not matched)
+MAX_FLAT_SHARE = 0.2
+FLAT_SNR = 1.5
 MAX_SIGMA_PX = 0.5  # an LSM position less certain than this is no better than a click
+#: matched back from the target, the point must come home within this (px): a fit that the
+#: reverse fit does not confirm has found a minimum of the model's misfit, not the point
+ROUND_TRIP_PX = 0.3
 TILE = 256  # candidates are correlated tile by tile: small FFTs along a long line
 #: gradients (per px of the source) of the shift along the epipolar direction that the
 #: correlation tries: a surface receding or turning away shears the patch along the line
@@ -126,12 +134,18 @@ def match_point(source: np.ndarray, target: np.ndarray, u: float, v: float, cu: 
     template = patch(source, c0u, c0v, HALF)
     if template is None:
         return PointMatch(OUTSIDE, "outside_source")
+    cu, cv = np.asarray(cu, int), np.asarray(cv, int)
+    h, w = target.shape
+    if not ((cu >= HALF) & (cv >= HALF) & (cu < w - HALF) & (cv < h - HALF)).any():
+        return PointMatch(OUTSIDE, "outside")
     contrast = float(template.std())
     if contrast < MIN_SNR * noise or contrast == 0.0:
         return PointMatch(LOW, "featureless", extra={"contrast": contrast, "noise": noise})
-    cu, cv = np.asarray(cu, int), np.asarray(cv, int)
-    if not len(cu):
-        return PointMatch(OUTSIDE, "outside")
+    blocks = template[:25, :25].reshape(5, 5, 5, 5).std(axis=(1, 3)) if template.shape[0] >= 25 \
+        else np.full((1, 1), contrast)
+    flat = float((blocks < FLAT_SNR * noise).mean())
+    if flat > MAX_FLAT_SHARE:
+        return PointMatch(LOW, "part_featureless", extra={"share": flat})
     maps = [affine0] if along is None else [affine0 + np.outer(along, g) for g in GRADIENTS]
     maps = [a for a in maps if np.linalg.det(a) > 0.25]
     templates = warped_templates(source, c0u, c0v, HALF, maps)
@@ -176,6 +190,11 @@ def match_point(source: np.ndarray, target: np.ndarray, u: float, v: float, cu: 
         out.status, out.why = LOW, "low"
         out.score = r.rho
         return out
+    back = _round_trip(source, target, u, v, r.u, r.v, r.affine)
+    out.extra["round_trip"] = back
+    if not back <= ROUND_TRIP_PX:
+        out.why = "inconsistent"
+        return out
     if max(r.sigma_u, r.sigma_v) > MAX_SIGMA_PX:
         out.status, out.why = LOW, "weak"
         out.extra = {"sigma": max(r.sigma_u, r.sigma_v)}
@@ -183,3 +202,20 @@ def match_point(source: np.ndarray, target: np.ndarray, u: float, v: float, cu: 
     out.status, out.why = MATCHED, "matched"
     out.u, out.v, out.sigma_u, out.sigma_v, out.score = r.u, r.v, r.sigma_u, r.sigma_v, r.rho
     return out
+
+
+def _round_trip(source: np.ndarray, target: np.ndarray, u: float, v: float, tu: float,
+                tv: float, affine: np.ndarray) -> float:
+    """How far (px) from (u, v) the target's patch at (tu, tv) is matched back on the source
+    (inf when the reverse fit fails)."""
+    cu, cv = int(round(tu)), int(round(tv))
+    tpl = patch(target, cu, cv, HALF)
+    if tpl is None:
+        return math.inf
+    inv = np.linalg.inv(affine)
+    off = np.array([tu - cu, tv - cv])
+    start = np.array([u, v]) - inv @ off
+    r = lsm(tpl, source, float(start[0]), float(start[1]), inv, (off[0], off[1]))
+    if not r.converged:
+        return math.inf
+    return math.hypot(r.u - u, r.v - v)

@@ -25,6 +25,9 @@ HALF = 12
 MAX_ITER = 30
 TOL_PX = 5e-3  # a step of t and of A·(half) below this ends the iteration (σ is ~0.02 px)
 MAX_DRIFT_PX = 3.0  # LSM that walks further from its start than this found something else
+#: LSM weighs the template's pixels by a Gaussian of this σ (in half-windows): the patch's edge,
+#: where a surface that is not a plane departs most from the affine model, counts least
+WEIGHT_SIGMA = 0.6
 #: Immerkær's noise estimator: the Laplacian difference kernel, weight sqrt(π/2)/6
 _NOISE_KERNEL = np.array([[1.0, -2.0, 1.0], [-2.0, 4.0, -2.0], [1.0, -2.0, 1.0]])
 
@@ -169,6 +172,8 @@ def lsm(template: np.ndarray, target: np.ndarray, u0: float, v0: float,
     g1 = np.asarray(template, dtype=float).ravel()
     dv, du = np.mgrid[-half:half + 1, -half:half + 1].astype(float)
     du, dv = du.ravel(), dv.ravel()
+    p = np.exp(-(du * du + dv * dv) / (2.0 * (WEIGHT_SIGMA * half) ** 2))
+    sp = np.sqrt(p)
     a = np.eye(2) if affine0 is None else np.asarray(affine0, dtype=float).copy()
     t = np.array([u0, v0], dtype=float)
     # The target piece the fit can reach, its spline coefficients and its gradients, once.
@@ -199,7 +204,7 @@ def lsm(template: np.ndarray, target: np.ndarray, u0: float, v0: float,
         res = g1 - (r0 + r1 * g2)
         ru, rv = r1 * gx, r1 * gy
         jac = np.column_stack([ru, rv, ru * du, ru * dv, rv * du, rv * dv, np.ones_like(g2), g2])
-        step, *_ = np.linalg.lstsq(jac, res, rcond=None)
+        step, *_ = np.linalg.lstsq(jac * sp[:, None], res * sp, rcond=None)
         t += step[:2]
         a += step[2:6].reshape(2, 2)
         r0 += step[6]
@@ -212,12 +217,17 @@ def lsm(template: np.ndarray, target: np.ndarray, u0: float, v0: float,
             break
     if jac is None or res is None or g2 is None:
         return LsmResult(math.nan, math.nan, math.nan, math.nan, math.nan, False, done, a)
-    dof = len(g1) - 8
-    s0 = math.sqrt(float(res @ res) / dof)
+    # Weighted least squares on white noise: the covariance is the sandwich
+    # N⁻¹ (Jᵀ P² J) N⁻¹ σ², with σ² from vᵀPv, whose expectation is σ² (tr P − tr(N⁻¹ Jᵀ P² J)).
+    jw = jac * p[:, None]
     try:
-        q = np.linalg.inv(jac.T @ jac)
+        ninv = np.linalg.inv(jac.T @ jw)
     except np.linalg.LinAlgError:
-        q = np.full((8, 8), np.nan)
+        ninv = np.full((8, 8), np.nan)
+    meat = jw.T @ jw
+    red = float(p.sum() - np.trace(ninv @ meat))
+    s0 = math.sqrt(float(res @ (p * res)) / red) if red > 0 else math.nan
+    q = ninv @ meat @ ninv
     # the point c + offset maps to t + A·offset: its Jacobian in (t, A)
     jp = np.zeros((2, 8))
     jp[0, 0] = jp[1, 1] = 1.0

@@ -67,15 +67,20 @@ def test_json_has_the_keys_of_section_13(result):
         assert (d["u"] is None) == (d["status"] != MATCHED)
 
 
-def test_sky_and_lake_are_featureless_and_an_edge_point_is_outside(scene):
+def test_sky_lake_and_skyline_are_featureless_and_an_edge_point_is_outside(scene):
     fb, _ = _book(scene)
-    for name, u, v in (("SKY", 240.0, 20.0), ("LAKE", 240.0, 330.0), ("EDGE", 4.0, 150.0)):
+    v = np.arange(0.0, 300.0)
+    _, kind = scene.hit("L", scene.ray("L", np.full_like(v, 240.0), v))
+    crest = float(v[np.argmax(kind == 0)])  # the first row of hill under the sky
+    for name, u, v in (("SKY", 240.0, 20.0), ("LAKE", 240.0, 330.0), ("EDGE", 4.0, 150.0),
+                       ("CREST", 240.0, crest + 1.0)):
         fb.stations["L"].append({"point": name, "u": f"{u}", "v": f"{v}", "use": True})
     got = {m.point: m for m in match_book(fb, scene.images)}
     assert got["SKY"].status == got["LAKE"].status == "low correlation"
     assert "featureless" in got["SKY"].message
+    assert got["CREST"].status == "low correlation" and "sky, water" in got["CREST"].message
     assert got["EDGE"].status == "outside"
-    assert all(math.isnan(got[p].u) for p in ("SKY", "LAKE", "EDGE"))
+    assert all(math.isnan(got[p].u) for p in ("SKY", "LAKE", "EDGE", "CREST"))
 
 
 def test_a_line_beyond_the_scan_is_outside(scene):

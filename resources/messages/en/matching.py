@@ -14,6 +14,9 @@ MESSAGES: dict[str, str] = {
                  "to trust",
     "match.featureless": "point {point!r}: its neighbourhood on plate {src} is featureless "
                          "(contrast {contrast:.1f} against noise {noise:.1f}): nothing to match",
+    "match.part_featureless": "point {point!r}: {share:.0%} of its neighbourhood on plate {src} "
+                              "is featureless (sky, water): an edge against it moves unlike the "
+                              "surface and is not matched",
     "match.weak": "point {point!r}: least-squares matching on plate {to} is too uncertain "
                   "(σ {sigma:.2f} px): measure it by hand",
     "match.outside": "point {point!r}: where it can be lies outside the scan of plate {to}",
@@ -21,6 +24,8 @@ MESSAGES: dict[str, str] = {
                             "for a matching window",
     "match.not_converged": "point {point!r}: least-squares matching on plate {to} did not "
                            "converge",
+    "match.inconsistent": "point {point!r}: matched back from plate {to} it lands {back:.2f} px "
+                          "from where it was measured: not trusted",
     "match.left_region": "point {point!r}: least-squares matching on plate {to} left the "
                          "search region",
     "match.no_region": "point {point!r}: nowhere to search on plate {to}: the stations are not "
