@@ -10,15 +10,16 @@ from __future__ import annotations
 import json
 import sys
 from pathlib import Path
+from typing import cast
 
 import numpy as np
 
 from core.errors import PhotoTheoError, printable
 from core.messages import msg
-from core.vocab import STATIONS, plain
+from core.vocab import PROJECT_SUFFIX, STATIONS, plain
 
 EXIT_OK, EXIT_SOME, EXIT_BAD_INPUT = 0, 1, 2
-OUT_SUFFIXES = (".csv", ".phototheo", ".json")
+OUT_SUFFIXES = (".csv", PROJECT_SUFFIX, ".json")
 
 
 def add_parser(sub) -> None:
@@ -41,16 +42,30 @@ def scan_file(book: Path, scan: str) -> Path:
     return p if p.is_absolute() else book.resolve().parent / p
 
 
+class GreyScan:
+    """A scan as the matcher reads it: each 2-D slice as float32 grey (RGB averaged) from the
+    pixels decoded in their own type, or memory-mapped where the file allows — never a float
+    copy of a whole plate (a 200-Mpx scan would be 800 MB of it). The matcher only slices."""
+
+    def __init__(self, pixels) -> None:
+        self._a = pixels
+        self.shape: tuple[int, int] = (int(pixels.shape[0]), int(pixels.shape[1]))
+
+    def __getitem__(self, key) -> np.ndarray:
+        a = np.asarray(self._a[key])
+        return a.mean(axis=-1, dtype=np.float32) if a.ndim == 3 else a.astype(np.float32)
+
+
 def load_grey(path: Path) -> np.ndarray:
-    """The scan as a float32 grey image (RGB averaged), decoded whole."""
+    """The scan at ``path`` for the matcher (a ``GreyScan``, typed as the array it stands for)."""
     from app.scan.reader import open_scan
 
     src = open_scan(path)
-    info = src.info
-    out = np.empty(info.shape, dtype=info.dtype)
-    src.decode_into(out)
-    grey = out.mean(axis=2, dtype=np.float32) if out.ndim == 3 else out.astype(np.float32)
-    return grey
+    if src.memmappable:
+        return cast(np.ndarray, GreyScan(src.memmap()))
+    pixels = np.empty(src.info.shape, dtype=src.info.dtype)
+    src.decode_into(pixels)
+    return cast(np.ndarray, GreyScan(pixels))
 
 
 def _images(fb, book: Path, need: set[str]) -> dict[str, np.ndarray]:

@@ -201,6 +201,9 @@ def lsm(template: np.ndarray, target: np.ndarray, u0: float, v0: float,
             break
         g2, gx, gy = (ndimage.map_coordinates(c, [pv, pu], order=3, mode="nearest",
                                               prefilter=False) for c in coef)
+        if done == 1 and g2.std() > 0:  # start the radiometry from the patches' moments: a
+            r1 = float(g1.std() / g2.std())  # plate scanned 256× brighter is no worse a start
+            r0 = float(g1.mean() - r1 * g2.mean())
         res = g1 - (r0 + r1 * g2)
         ru, rv = r1 * gx, r1 * gy
         jac = np.column_stack([ru, rv, ru * du, ru * dv, rv * du, rv * dv, np.ones_like(g2), g2])

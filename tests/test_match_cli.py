@@ -98,3 +98,30 @@ def test_bad_output_and_missing_book_are_one_line(book, tmp_path, capsys):
     assert ".csv" in _one_line(capsys)
     assert main(["match", str(tmp_path / "none.csv")]) == 2
     assert "none.csv" in _one_line(capsys)
+
+
+def test_a_16_bit_rgb_tiff_is_read_as_grey_slices(book, tmp_path, capsys):
+    import numpy as np
+    import tifffile
+    from PIL import Image
+
+    from app.cli_match import GreyScan, load_grey
+
+    path, _ = book
+    grey = np.asarray(Image.open(path.parent / "terrain_R.png"), dtype=np.uint16) * 256
+    rgb = np.stack([grey, grey, grey], axis=-1)
+    tifffile.imwrite(tmp_path / "terrain_R.tif", rgb)  # uncompressed: memory-mapped
+    img = load_grey(tmp_path / "terrain_R.tif")
+    assert isinstance(img, GreyScan) and img.shape == grey.shape
+    assert np.array_equal(img[10:20, 30:45], grey[10:20, 30:45].astype(np.float32))
+    text = path.read_text(encoding="utf-8").replace("terrain_R.png", "terrain_R.tif")
+    (tmp_path / "tif.csv").write_text(text, encoding="utf-8")
+    (tmp_path / "terrain_L.png").write_bytes((path.parent / "terrain_L.png").read_bytes())
+    main(["match", str(path), "--json"])
+    png = json.loads(capsys.readouterr().out)["matches"]
+    main(["match", str(tmp_path / "tif.csv"), "--json"])
+    tif = json.loads(capsys.readouterr().out)["matches"]
+    assert [m["status"] for m in tif] == [m["status"] for m in png]
+    for a, b in zip(tif, png, strict=True):
+        if a["status"] == "matched":  # the same picture, 256 times brighter: the same place
+            assert abs(a["u"] - b["u"]) < 0.01 and abs(a["v"] - b["v"]) < 0.01
