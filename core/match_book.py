@@ -11,6 +11,7 @@ The scans are given as grey arrays: reading them is the application's (``app.sca
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Collection
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -19,6 +20,7 @@ import numpy as np
 from .epipolar import Line, View, depth_range, ellipse_pixels, epipolar, local_affine
 from .errors import PhotoTheoError
 from .fieldbook import FieldBook, Observations
+from .interior import InteriorError
 from .match_point import AMBIGUOUS, MATCHED, NOT_FOUND, PointMatch, match_point
 from .matching import noise_sigma
 from .messages import Msg, msg
@@ -28,6 +30,7 @@ from .vocab import STATIONS
 from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
+    from .objects import ObjectResult, Prepared
     from .solver import Solution
     from .stations import Stations
 
@@ -152,7 +155,8 @@ def _message(m: Match, d: PointMatch, other: str = "") -> Msg:
 
 
 def match_book(fb: FieldBook, images: dict[str, np.ndarray], to: str | None = None,
-               source: str = "") -> list[Match]:
+               source: str = "", only: Collection[str] | None = None,
+               progress: Callable[[int, int], None] | None = None) -> list[Match]:
     """Find every point measured on one plate only on the other.
 
     Parameters
@@ -165,6 +169,10 @@ def match_book(fb: FieldBook, images: dict[str, np.ndarray], to: str | None = No
         Only the points still missing on this plate.
     source : str
         The book's file, for messages.
+    only : collection of str, optional
+        Only these points (the others still pending are left alone).
+    progress : callable, optional
+        ``progress(done, total)`` after each point (a window's progress bar).
 
     Returns
     -------
@@ -177,7 +185,7 @@ def match_book(fb: FieldBook, images: dict[str, np.ndarray], to: str | None = No
 
     obs = fb.checked_observations(source)
     pairs = [(s, "R" if s == "L" else "L") for s in STATIONS if to is None or to != s]
-    work = [(s, t, pending(obs, s)) for s, t in pairs]
+    work = [(s, t, [p for p in pending(obs, s) if only is None or p in only]) for s, t in pairs]
     work = [(s, t, pts) for s, t, pts in work if pts]
     if not work:
         return []
@@ -186,19 +194,13 @@ def match_book(fb: FieldBook, images: dict[str, np.ndarray], to: str | None = No
     stations = prep.stations
     objects = object_points(fb, sol, obs, prep) if stations is not None else None
     out: list[Match] = []
+    total = sum(len(pts) for _, _, pts in work)
     for s, t, pts in work:
         for st in (s, t):
             if st not in images:
                 raise MatchError(msg("match.no_scan", station=st))
         src, dst = _view(fb, sol, obs, s, stations), _view(fb, sol, obs, t, stations)
-        depths = None
-        if stations is not None:
-            known = [np.asarray(p, float) for p in prep.coords.values()]
-            if objects is not None:
-                ok = [r for r in objects.table.to_dict("records") if r["status"] == "ok"]
-                known += [np.array([r["E"], r["N"], r["H"]], float) for r in ok]
-            dist = [math.hypot(*(p - src.station)[:2]) for p in known]
-            depths = depth_range(np.array(dist), stations.base)
+        depths = _depths(prep, objects, src)
         o_s, o_t = obs[s], obs.get(t)
         pair = _Pair(s, t, images[s], images[t], src, dst, stations, depths,
                      noise_sigma(images[s]), sol, o_t)
@@ -211,6 +213,8 @@ def match_book(fb: FieldBook, images: dict[str, np.ndarray], to: str | None = No
                 pu, pv = src.interior.to_px(o_s.x[i], o_s.z[i])
                 u, v = float(pu), float(pv)
             out.append(_one(pair, name, u, v, row_t.get(name)))
+            if progress is not None:
+                progress(len(out), total)
     _duplicates(out)
     return out
 
@@ -230,6 +234,57 @@ class _Pair:
     noise: float
     sol: Solution
     o_t: Observations | None
+
+
+def _depths(prep: Prepared, objects: ObjectResult | None, src: View
+            ) -> tuple[float, float] | None:
+    """The horizontal distances from ``src``'s station the scene allows (None: no stations)."""
+    if prep.stations is None:
+        return None
+    known = [np.asarray(p, float) for p in prep.coords.values()]
+    if objects is not None:
+        ok = [r for r in objects.table.to_dict("records") if r["status"] == "ok"]
+        known += [np.array([r["E"], r["N"], r["H"]], float) for r in ok]
+    dist = [math.hypot(*(p - src.station)[:2]) for p in known]
+    return depth_range(np.array(dist), prep.stations.base)
+
+
+def epipolar_of(fb: FieldBook, sol: Solution, station: str, u: float, v: float
+                ) -> np.ndarray | None:
+    """The epipolar line (n, 2) px on the other plate of pixel (u, v) of plate ``station``,
+    between the depths the scene allows; None without both orientations, both interior
+    orientations or the stations (the window draws it for the selected point).
+
+    Parameters
+    ----------
+    fb : FieldBook
+        The book (its valid rows are used).
+    sol : Solution
+        Its solution (``solve_fieldbook``), with ``objects`` for the depths.
+    station : {"L", "R"}
+        The plate the point is on.
+    u, v : float
+        The point (px).
+
+    Returns
+    -------
+    ndarray (n, 2) or None
+    """
+    from .objects import prepare
+
+    obs, _ = fb.observations()
+    prep = prepare(fb)
+    other = "R" if station == "L" else "L"
+    try:
+        src = _view(fb, sol, obs, station, prep.stations)
+        dst = _view(fb, sol, obs, other, prep.stations)
+    except (MatchError, InteriorError):
+        return None
+    depths = _depths(prep, sol.objects, src)
+    if prep.stations is None or depths is None:
+        return None
+    line = epipolar(src, dst, prep.stations, u, v, depths)
+    return None if line is None else line.vertices
 
 
 def _one(pair: _Pair, name: str, u: float, v: float, j: int | None) -> Match:

@@ -164,3 +164,24 @@ def test_nothing_to_match_is_an_empty_list(scene):
     t = fb.stations["L"]
     fb.stations["L"] = t.take([i for i, p in enumerate(t["point"]) if p.startswith("C")])
     assert match_book(fb, scene.images) == []
+
+
+def test_only_some_points_with_progress(scene):
+    fb, _ = _book(scene)
+    seen = []
+    got = match_book(fb, scene.images, only={"P2", "P5"}, progress=lambda i, n: seen.append((i, n)))
+    assert [m.point for m in got] == ["P2", "P5"] and seen == [(1, 2), (2, 2)]
+
+
+def test_the_epipolar_line_for_the_window_passes_through_the_truth(scene):
+    from core.match_book import epipolar_of
+    from core.solver import solve_fieldbook
+
+    fb, truth = _book(scene)
+    t = fb.stations["L"]
+    i = list(t["point"]).index("P1")
+    verts = epipolar_of(fb, solve_fieldbook(fb), "L", float(t["u"].iat[i]), float(t["v"].iat[i]))
+    tu, tv = truth["points"]["P1"]
+    assert np.hypot(verts[:, 0] - tu, verts[:, 1] - tv).min() < 0.5
+    fb.objects.keys = {}
+    assert epipolar_of(fb, solve_fieldbook(fb), "L", 100.0, 100.0) is None
