@@ -48,6 +48,7 @@ from .errors import unexpected_error
 from .export import ReportExport
 from .fieldbook_table import FieldBookTableModel, FieldBookView
 from .files import FileActions
+from .matching import install as install_matching
 from .objects_view import ObjectsView
 from .plates import install as install_plates
 from .plots_view import PlotsView
@@ -89,6 +90,7 @@ class MainWindow(DropOpen):
         if icon.is_file():
             self.setWindowIcon(QIcon(str(icon)))
         self.menu_actions = build_actions(self)
+        self.matching = install_matching(self)  # §13: after the menus it adds to
         self._connect()
         self.setup_drop()
         self.retranslate()
@@ -262,6 +264,7 @@ class MainWindow(DropOpen):
         self.objects_view.retranslate()
         self.plots.retranslate()
         self.plates.retranslate()
+        self.matching.retranslate()
         self.results.retranslate()
         self.update_title()
 

@@ -16,7 +16,7 @@ from app.scan.overlay import Prediction, Residual
 
 COLOURS = {"point": QColor(255, 80, 40), "fiducial": QColor(40, 200, 255),
            "prediction": QColor(255, 220, 0), "residual": QColor(255, 60, 200),
-           "selected": QColor(80, 255, 80)}
+           "selected": QColor(80, 255, 80), "matched": QColor(40, 255, 220)}
 SIZE = 9  # half the marker's size on screen, px
 
 
@@ -27,8 +27,9 @@ def _pen(colour: QColor, width: float = 1.5) -> QPen:
 
 
 class MarkerItem(QGraphicsObject):
-    """A cross in a circle (a point) or a square (a fiducial), its name beside it. Movable ones
-    report where they were dropped through ``on_moved(name, kind, u, v)``."""
+    """A cross in a circle (a point; dashed for one found by matching and not yet accepted) or a
+    square (a fiducial), its name beside it. Movable ones report where they were dropped through
+    ``on_moved(name, kind, u, v)``."""
 
     def __init__(self, name: str, kind: str, movable: bool, on_moved=None):
         super().__init__()
@@ -52,7 +53,10 @@ class MarkerItem(QGraphicsObject):
     def paint(self, painter, _option, _widget=None) -> None:
         colour = COLOURS["selected"] if self.selected else COLOURS[self.kind]
         for width, c in ((3.5, QColor(0, 0, 0, 160)), (1.5, colour)):
-            painter.setPen(_pen(c, width))
+            pen = _pen(c, width)
+            if self.kind == "matched":
+                pen.setStyle(Qt.PenStyle.DashLine)
+            painter.setPen(pen)
             painter.setBrush(Qt.BrushStyle.NoBrush)
             if self.kind == "fiducial":
                 painter.drawRect(QRectF(-SIZE, -SIZE, 2 * SIZE, 2 * SIZE))

@@ -191,6 +191,9 @@ class PlateTabs:
         table = fb.stations.get(st)
         setup = plate_of(fb, st)
         marks = (table_marks(table) if table is not None else []) + fiducial_marks(setup)
+        matching = getattr(self.window, "matching", None)  # §13: found, not yet accepted
+        if matching is not None:
+            marks = matching.mark_kinds(st, marks)
         panel.view.set_marks(marks)
         panel.set_fiducials([f.name for f in getattr(setup, "fiducials", None) or []])
         sol = self.window.solution

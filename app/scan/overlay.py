@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Mark:
-    """A measured point or a fiducial mark at (u, v) px; ``kind`` "point" or "fiducial"."""
+    """A measured point or a fiducial mark at (u, v) px; ``kind`` "point", "matched" (a point
+    found by matching, not yet accepted) or "fiducial"."""
 
     name: str
     u: float

@@ -1401,4 +1401,67 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>импорт направлений</translation>
     </message>
 </context>
+<context>
+    <name>Matching</name>
+    <message>
+        <location filename="../../app/gui/matching.py" line="99"/>
+        <source>Find on the other &amp;plate</source>
+        <translation>Найти на другом &amp;снимке</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="100"/>
+        <source>Find &amp;all on the other plate</source>
+        <translation>Найти &amp;все на другом снимке</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="101"/>
+        <source>Accept matched points</source>
+        <translation>Принять сопоставленные точки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="102"/>
+        <source>Plates side by side</source>
+        <translation>Снимки рядом</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="122"/>
+        <source>Select the row of a point measured on this plate first.</source>
+        <translation>Сначала выберите строку точки, измеренной на этом снимке.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="134"/>
+        <source>Replace?</source>
+        <translation>Заменить?</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="135"/>
+        <source>Point %1 is already measured on plate %2. Replace it by the match?</source>
+        <translation>Точка %1 уже измерена на снимке %2. Заменить её результатом сопоставления?</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="160"/>
+        <source>Matching…</source>
+        <translation>Сопоставление…</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="161"/>
+        <source>Hide</source>
+        <translation>Скрыть</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="222"/>
+        <source>%1 of %2 points found on the other plate.</source>
+        <translation>Найдено на другом снимке: %1 из %2 точек.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="228"/>
+        <source>%1 point(s) found on the other plate</source>
+        <translation>найдено точек на другом снимке: %1</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="295"/>
+        <source>Plates L | R</source>
+        <translation>Снимки L | R</translation>
+    </message>
+</context>
 </TS>
