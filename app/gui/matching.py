@@ -292,6 +292,7 @@ class Matching:
                 plots.removeTab(plots.indexOf(panels[st]))
                 self.split.addWidget(panels[st])
                 panels[st].tabs = None
+                panels[st].show()  # a page taken from the tabs stays hidden otherwise
             plots.addTab(self.split, translate("Matching", "Plates L | R"))
             plots.setCurrentWidget(self.split)
         elif not on and self.split is not None:

@@ -135,6 +135,8 @@ def test_plates_side_by_side_and_back(w):
     assert plots.count() == n - 1
     split = w.matching.split
     assert [split.widget(i) for i in range(2)] == [w.plates.panels["L"], w.plates.panels["R"]]
+    assert plots.currentWidget() is split
+    assert all(w.plates.panels[s].isVisible() for s in ("L", "R"))
     w.matching.side_by_side(False)
     assert plots.count() == n
     assert [plots.tabText(i) for i in range(plots.count())][-2:] == ["Plate L", "Plate R"]
