@@ -7,12 +7,15 @@ farther than ``SEPARATION_PX`` whose misfit 1 − ρ is less than ``AMBIGUITY`` 
 *ambiguous* (1 − ρ is the residual variance of the fit relative to the patch's, so this is a
 ratio of residuals, as Lowe's ratio test is for descriptor distances); a template whose
 contrast is below ``MIN_SNR`` times the plate's noise is featureless (low correlation, with its
-own message); LSM that does not converge, walks off or ends outside the region is *not found*.
+own message), and so is one with more than ``MAX_FLAT_SHARE`` of it at noise level (sky, water);
+LSM that does not converge, walks off, ends outside the region or is not confirmed by the match
+back from the target (``ROUND_TRIP_PX``) is *not found*.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -105,7 +108,8 @@ def _local_maxima(cu: np.ndarray, cv: np.ndarray, s: np.ndarray) -> np.ndarray:
 
 def match_point(source: np.ndarray, target: np.ndarray, u: float, v: float, cu: np.ndarray,
                 cv: np.ndarray, affine0: np.ndarray, noise: float,
-                accept: object = None, along: np.ndarray | None = None) -> PointMatch:
+                accept: Callable[[float, float], bool] | None = None,
+                along: np.ndarray | None = None) -> PointMatch:
     """Match the point (u, v) of ``source`` among candidate target pixels (cu, cv).
 
     Parameters
@@ -183,7 +187,7 @@ def match_point(source: np.ndarray, target: np.ndarray, u: float, v: float, cu: 
     if not r.converged or not (math.isfinite(r.u) and math.isfinite(r.v)):
         out.why = "not_converged"
         return out
-    if accept is not None and not accept(r.u, r.v):  # type: ignore[operator]
+    if accept is not None and not accept(r.u, r.v):
         out.why = "left_region"
         return out
     if not r.rho >= MIN_SCORE:
