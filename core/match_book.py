@@ -249,11 +249,9 @@ def _depths(prep: Prepared, objects: ObjectResult | None, src: View
     return depth_range(np.array(dist), prep.stations.base)
 
 
-def epipolar_of(fb: FieldBook, sol: Solution, station: str, u: float, v: float
-                ) -> np.ndarray | None:
-    """The epipolar line (n, 2) px on the other plate of pixel (u, v) of plate ``station``,
-    between the depths the scene allows; None without both orientations, both interior
-    orientations or the stations (the window draws it for the selected point).
+class Epipolar:
+    """Epipolar lines of one book and its solution, for a window that draws the line of every
+    selected point: the views and the depths are worked out once (None where they cannot be).
 
     Parameters
     ----------
@@ -261,30 +259,39 @@ def epipolar_of(fb: FieldBook, sol: Solution, station: str, u: float, v: float
         The book (its valid rows are used).
     sol : Solution
         Its solution (``solve_fieldbook``), with ``objects`` for the depths.
-    station : {"L", "R"}
-        The plate the point is on.
-    u, v : float
-        The point (px).
-
-    Returns
-    -------
-    ndarray (n, 2) or None
     """
-    from .objects import prepare
 
-    obs, _ = fb.observations()
-    prep = prepare(fb)
-    other = "R" if station == "L" else "L"
-    try:
-        src = _view(fb, sol, obs, station, prep.stations)
-        dst = _view(fb, sol, obs, other, prep.stations)
-    except (MatchError, InteriorError):
-        return None
-    depths = _depths(prep, sol.objects, src)
-    if prep.stations is None or depths is None:
-        return None
-    line = epipolar(src, dst, prep.stations, u, v, depths)
-    return None if line is None else line.vertices
+    def __init__(self, fb: FieldBook, sol: Solution) -> None:
+        from .objects import prepare
+
+        obs, _ = fb.observations()
+        prep = prepare(fb)
+        self.stations = prep.stations
+        self.views: dict[str, View] = {}
+        self.depths: dict[str, tuple[float, float] | None] = {}
+        for st in STATIONS:
+            try:
+                self.views[st] = _view(fb, sol, obs, st, prep.stations)
+            except (MatchError, InteriorError):
+                continue
+            self.depths[st] = _depths(prep, sol.objects, self.views[st])
+
+    def line(self, station: str, u: float, v: float) -> np.ndarray | None:
+        """The line (n, 2) px on the other plate of pixel (u, v) of plate ``station``; None
+        without both orientations, both interior orientations or the stations."""
+        other = "R" if station == "L" else "L"
+        depths = self.depths.get(station)
+        if self.stations is None or depths is None or other not in self.views:
+            return None
+        line = epipolar(self.views[station], self.views[other], self.stations, u, v, depths)
+        return None if line is None else line.vertices
+
+
+def epipolar_of(fb: FieldBook, sol: Solution, station: str, u: float, v: float
+                ) -> np.ndarray | None:
+    """``Epipolar(fb, sol).line(station, u, v)``: the epipolar line (n, 2) px on the other
+    plate of pixel (u, v) of plate ``station``, between the depths the scene allows, or None."""
+    return Epipolar(fb, sol).line(station, u, v)
 
 
 def _one(pair: _Pair, name: str, u: float, v: float, j: int | None) -> Match:

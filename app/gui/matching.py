@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QThread, Signal
@@ -25,6 +26,9 @@ from core.vocab import is_blank
 
 from .plate_items import COLOURS
 from .plates import px, scan_path
+
+if TYPE_CHECKING:
+    from core.match_book import Epipolar
 
 translate = QCoreApplication.translate
 
@@ -75,6 +79,7 @@ class Matching:
         self.dialog: QProgressDialog | None = None
         self.lines: dict[str, QGraphicsPathItem] = {}
         self.split: QSplitter | None = None
+        self._epipolar: tuple[object, Epipolar] | None = None  # (solution, its lines)
         menu = window.menus["solve"]
         menu.addSeparator()
         self.actions: dict[str, QAction] = {}
@@ -252,7 +257,7 @@ class Matching:
 
     def draw_line(self, st: str, row: int) -> None:
         """The epipolar line of the selected row's point on the other plate (or none)."""
-        from core.match_book import epipolar_of
+        from core.match_book import Epipolar
 
         other = _other(st)
         panel = self.window.plates.panels[other]
@@ -266,7 +271,11 @@ class Matching:
         u, v = _number(table["u"].iat[row]), _number(table["v"].iat[row])
         if not (math.isfinite(u) and math.isfinite(v)):
             return
-        verts = epipolar_of(self.window.document.fieldbook, sol, st, u, v)
+        if panel.view.pyramid is None:  # no scan shown there: nothing to draw the line on
+            return
+        if self._epipolar is None or self._epipolar[0] is not sol:  # once per solution
+            self._epipolar = (sol, Epipolar(self.window.document.fieldbook, sol))
+        verts = self._epipolar[1].line(st, u, v)
         if verts is None or len(verts) < 2:
             return
         path = QPainterPath()
