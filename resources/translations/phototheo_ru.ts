@@ -594,12 +594,12 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="259"/>
+        <location filename="../../app/gui/main_window.py" line="261"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="260"/>
+        <location filename="../../app/gui/main_window.py" line="262"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
@@ -614,7 +614,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="381"/>
+        <location filename="../../app/gui/main_window.py" line="384"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
@@ -637,6 +637,59 @@ The previous file is intact; the changes are not saved yet.</source>
         <location filename="../../app/gui/saving.py" line="53"/>
         <source>Saving %1…</source>
         <translation>Сохранение %1…</translation>
+    </message>
+</context>
+<context>
+    <name>Matching</name>
+    <message>
+        <location filename="../../app/gui/matching.py" line="101"/>
+        <source>Find on the other &amp;plate</source>
+        <translation>Найти на другом &amp;снимке</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="102"/>
+        <source>Find &amp;all on the other plate</source>
+        <translation>Найти &amp;все на другом снимке</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="103"/>
+        <source>Accept matched points</source>
+        <translation>Принять сопоставленные точки</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="123"/>
+        <source>Select the row of a point measured on this plate first.</source>
+        <translation>Сначала выберите строку точки, измеренной на этом снимке.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="135"/>
+        <source>Replace?</source>
+        <translation>Заменить?</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="136"/>
+        <source>Point %1 is already measured on plate %2. Replace it by the match?</source>
+        <translation>Точка %1 уже измерена на снимке %2. Заменить её результатом сопоставления?</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="161"/>
+        <source>Matching…</source>
+        <translation>Сопоставление…</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="162"/>
+        <source>Hide</source>
+        <translation>Скрыть</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="223"/>
+        <source>%1 of %2 points found on the other plate.</source>
+        <translation>Найдено на другом снимке: %1 из %2 точек.</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/matching.py" line="229"/>
+        <source>%1 point(s) found on the other plate</source>
+        <translation>найдено точек на другом снимке: %1</translation>
     </message>
 </context>
 <context>
@@ -858,12 +911,12 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Скан %1 лежит вне папки полевого журнала: храните их вместе, иначе путь нарушится при переносе.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="226"/>
+        <location filename="../../app/gui/plates.py" line="229"/>
         <source>u %1, v %2 px (this field book keeps no pixel coordinates)</source>
         <translation>u %1, v %2 пикс. (в этом журнале нет пиксельных координат)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="231"/>
+        <location filename="../../app/gui/plates.py" line="234"/>
         <source>Select the row of the point in the table first.</source>
         <translation>Сначала выберите строку точки в таблице.</translation>
     </message>
@@ -1261,7 +1314,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Готовится просмотр…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/report_stage.py" line="124"/>
+        <location filename="../../app/gui/report_stage.py" line="129"/>
         <source>The report of the book as it is now</source>
         <translation>Отчёт по журналу в его нынешнем виде</translation>
     </message>
