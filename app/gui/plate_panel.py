@@ -74,6 +74,8 @@ class ScanLoader(QThread):
             self.failed.emit(ScanError("memory", self.path))
         except OSError as exc:  # the cache folder: full disk, no permission
             self.failed.emit(f"{self.path}: {exc.strerror or exc}")
+        except Exception as exc:  # a file no check foresaw: said, never left at 'Opening…'
+            self.failed.emit(ScanError("failed", self.path, detail=type(exc).__name__))
 
 
 _RUNNING: set[ScanLoader] = set()  # loaders alive; none may be destroyed while it runs

@@ -92,9 +92,11 @@ def _half_band(band: np.ndarray) -> np.ndarray:
     w2 = w // 2
     # twice as wide as a pixel: a sum of four never overflows
     wide: type[np.unsignedinteger] = np.uint32 if band.dtype == np.uint16 else np.uint16
-    if band.ndim == 2 and w % 2 == 0 and bottom.shape[0] == h2:
-        # grey, even width: read each horizontal pair as one wider integer; its two halves are
-        # the two pixels (a quarter fewer passes over memory than strided column sums)
+    if band.ndim == 2 and w % 2 == 0 and bottom.shape[0] == h2 \
+            and band.strides[1] == band.itemsize:
+        # grey, even width, adjacent pixels (not the grey samples of a grey+alpha file): read
+        # each horizontal pair as one wider integer; its two halves are the two pixels (a
+        # quarter fewer passes over memory than strided column sums)
         bits = 8 * band.dtype.itemsize
         t, b = top.view(wide), bottom.view(wide)
         mask = wide((1 << bits) - 1)

@@ -51,3 +51,36 @@ def test_a_project_nested_too_deeply_is_refused(window, tmp_path, messages):
                     encoding="utf-8")
     assert not window.files.open_file(str(deep))
     assert "nested too deeply" in messages[-1][1]
+
+
+def test_a_grey_alpha_scan_opens_and_an_unforeseen_error_is_said(qtbot, tmp_path, monkeypatch):
+    import numpy as np
+    import tifffile
+
+    from app.gui.plate_panel import PlatePanel
+    from app.scan import pyramid as pyr
+
+    ga = np.random.default_rng(2).integers(0, 256, (600, 800, 2)).astype(np.uint8)
+    path = tmp_path / "ga.tif"
+    tifffile.imwrite(path, ga, photometric="minisblack", extrasamples=[1])
+    p = PlatePanel("L", cache_root=tmp_path / "cache")
+    qtbot.addWidget(p)
+    p.open(str(path))
+    p.wait_loaded()
+    assert p.view.pyramid is not None and p.message.isHidden()
+
+    def broken(*_a, **_k):
+        raise ValueError("a file nobody foresaw")
+
+    monkeypatch.setattr(pyr, "build", broken)
+    (tmp_path / "other.tif").write_bytes(path.read_bytes() + b"\0")  # not in the cache
+    seen = []
+    hook = sys.excepthook
+    sys.excepthook = lambda *a: seen.append(a)
+    try:
+        p.open(str(tmp_path / "other.tif"))
+        p.wait_loaded()
+    finally:
+        sys.excepthook = hook
+    assert not seen and p.loader is None
+    assert "could not be opened" in p.message.text() and "other.tif" in p.message.text()

@@ -1,0 +1,5 @@
+"""English: hostile scans, caches, projects and instrument files (issue 18)."""
+
+MESSAGES: dict[str, str] = {
+    "scan.failed": "{path}: the scan could not be opened ({detail})",
+}
