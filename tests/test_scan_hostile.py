@@ -27,3 +27,62 @@ def test_grey_with_alpha_builds_its_pyramid(tmp_path, compression, extra):
     grey = ga[..., 0].astype(np.int64)
     assert np.array_equal(p.levels[1], ((grey[0::2, 0::2] + grey[1::2, 0::2] + grey[0::2, 1::2]
                                          + grey[1::2, 1::2] + 2) // 4).astype(np.uint8))
+
+
+def _cached(tmp_path):
+    path = tmp_path / "s.tif"
+    a = _noise((700, 900))
+    tifffile.imwrite(path, a, compression="zlib")
+    pyr.build(path, tmp_path / "cache")
+    return path, a, tmp_path / "cache" / pyr.cache_key(path)
+
+
+@pytest.mark.parametrize("meta", [
+    "[1, 2]", "null", "7", '"text"', "{}", "not json", b"\xff\xfe",
+    '{"version": 1}',
+    '{"version": 1, "width": "900", "height": 700, "channels": 1, "dtype": "uint8", '
+    '"format": "TIFF", "levels": 3, "level0": "cache"}',
+    '{"version": 1, "width": 900, "height": 700, "channels": 1, "dtype": "float64", '
+    '"format": "TIFF", "levels": 3, "level0": "cache"}',
+    '{"version": 1, "width": 900, "height": 700, "channels": 1, "dtype": "uint8", '
+    '"format": "TIFF", "levels": 99, "level0": "cache"}',
+    '{"version": 1, "width": 901, "height": 700, "channels": 1, "dtype": "uint8", '
+    '"format": "TIFF", "levels": 3, "level0": "cache"}',
+    '{"version": 1, "width": 900, "height": 700, "channels": [], "dtype": "uint8", '
+    '"format": "TIFF", "levels": 3, "level0": "cache"}',
+])
+def test_a_damaged_meta_json_is_dropped_and_rebuilt(tmp_path, meta):
+    path, a, folder = _cached(tmp_path)
+    target = folder / "meta.json"
+    target.write_bytes(meta if isinstance(meta, bytes) else meta.encode())
+    assert pyr.load_cached(path, tmp_path / "cache") is None
+    assert not folder.exists()
+    p = pyr.open_pyramid(path, tmp_path / "cache")
+    assert np.array_equal(np.asarray(p.levels[0]), a)
+    assert pyr.load_cached(path, tmp_path / "cache") is not None
+
+
+@pytest.mark.parametrize("name", ["level1.npy", "hist.npy", "meta.json"])
+def test_a_fifo_in_the_cache_is_not_opened(tmp_path, name):
+    import os
+    import threading
+
+    path, a, folder = _cached(tmp_path)
+    (folder / name).unlink()
+    os.mkfifo(folder / name)
+    result = []
+    worker = threading.Thread(target=lambda: result.append(
+        pyr.load_cached(path, tmp_path / "cache")), daemon=True)
+    worker.start()
+    worker.join(20)
+    if worker.is_alive():  # release the open() that waits for a writer
+        with open(folder / name, "wb"):
+            pass
+        pytest.fail("load_cached waited on a FIFO")
+    assert result == [None] and not folder.exists()
+
+
+def test_a_level_of_the_wrong_shape_is_dropped(tmp_path):
+    path, a, folder = _cached(tmp_path)
+    np.save(folder / "level1.npy", np.zeros((3, 3), np.uint8))
+    assert pyr.load_cached(path, tmp_path / "cache") is None and not folder.exists()

@@ -16,6 +16,7 @@ import hashlib
 import json
 import os
 import shutil
+import stat
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -23,7 +24,15 @@ from pathlib import Path
 
 import numpy as np
 
-from .reader import Cancelled, GuardedSource, ScanError, ScanInfo, ScanSource, open_scan
+from .reader import (
+    MAX_PIXELS,
+    Cancelled,
+    GuardedSource,
+    ScanError,
+    ScanInfo,
+    ScanSource,
+    open_scan,
+)
 
 TILE = 256
 VERSION = 1
@@ -157,36 +166,76 @@ def _hist_level(levels: list[np.ndarray | GuardedSource]) -> np.ndarray | Guarde
     return levels[-1]
 
 
+def _meta_info(meta: object, path) -> ScanInfo | None:
+    """The scan's description from a cached meta.json, or None when any key is missing or of
+    the wrong kind (a damaged or hand-edited file must not reach the code that trusts it)."""
+    if not isinstance(meta, dict) or meta.get("version") != VERSION:
+        return None
+    w, h, ch, levels = (meta.get(k) for k in ("width", "height", "channels", "levels"))
+    if not all(type(v) is int for v in (w, h, ch, levels)) or ch not in (1, 3):
+        return None
+    if meta.get("dtype") not in ("uint8", "uint16") or not isinstance(meta.get("format"), str) \
+            or meta.get("level0") not in ("source", "cache"):
+        return None
+    assert isinstance(w, int) and isinstance(h, int) and isinstance(ch, int)
+    if not (0 < w and 0 < h and w * h <= MAX_PIXELS):
+        return None
+    info = ScanInfo(str(path), w, h, ch, np.dtype(meta["dtype"]), meta["format"])
+    return info if levels == len(_level_shapes(info)) else None
+
+
+def _regular(path: Path) -> Path:
+    """``path`` when it is a regular file: opening a FIFO put there would wait for a writer."""
+    if not stat.S_ISREG(os.stat(path).st_mode):
+        raise ValueError(f"{path} is not a regular file")
+    return path
+
+
 def load_cached(path, cache_root) -> Pyramid | None:
-    """The cached pyramid of ``path``, or None; reads no pixel of the scan itself."""
+    """The cached pyramid of ``path``, or None; reads no pixel of the scan itself. A damaged
+    entry (meta.json or a level that is not what it says) is removed, to be built again."""
     try:
         folder = Path(cache_root) / cache_key(path)
-        meta = json.loads((folder / "meta.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+    except OSError:
         return None
-    if meta.get("version") != VERSION:
+    try:
+        meta = json.loads(_regular(folder / "meta.json").read_bytes())
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError):  # a FIFO, not JSON: damaged
+        meta = None
+    info = _meta_info(meta, path)
+    pyr = None if info is None else _load_levels(info, meta["level0"] == "source", path,
+                                                   folder)
+    if pyr is None:
+        shutil.rmtree(folder, ignore_errors=True)
         return None
     try:  # the folder's age is its last use: pruning drops the longest unused first
         os.utime(folder / "meta.json")
     except OSError:
         pass
-    info = ScanInfo(str(path), meta["width"], meta["height"], meta["channels"],
-                    np.dtype(meta["dtype"]), meta["format"])
-    levels = []
+    return pyr
+
+
+def _load_levels(info: ScanInfo, in_place: bool, path, folder: Path) -> Pyramid | None:
+    levels: list = []
     try:
-        for k in range(meta["levels"]):
-            if k == 0 and meta["level0"] == "source":
+        for k, shape in enumerate(_level_shapes(info)):
+            if k == 0 and in_place:
                 import tifffile
 
                 a = tifffile.memmap(path, page=0, mode="r")
                 levels.append(GuardedSource(a[..., :3] if a.ndim == 3 and info.channels == 3
                                             else (a[..., 0] if a.ndim == 3 else a), str(path)))
             else:
-                levels.append(np.load(folder / f"level{k}.npy", mmap_mode="r"))
-        hist = np.load(folder / "hist.npy")
+                levels.append(np.load(_regular(folder / f"level{k}.npy"), mmap_mode="r"))
+            if levels[-1].shape != shape or levels[-1].dtype != info.dtype:
+                return None
+        hist = np.load(_regular(folder / "hist.npy"))
     except (OSError, ValueError):
         return None
-    if levels[0].shape != info.shape:
+    bins = 65536 if info.dtype == np.uint16 else 256
+    if hist.shape != (bins,) or hist.dtype.kind not in "iu":
         return None
     return Pyramid(info, levels, hist, folder)
 
