@@ -9,8 +9,11 @@ from .messages import Msg, message_of, msg, render
 from .vocab import COLUMN_NAMES
 
 # Control characters (C0, DEL, C1: a terminal takes ESC [ … and CSI for commands), line and
-# paragraph separators, and the bidirectional overrides that make text read backwards.
-_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069]")
+# paragraph separators, the bidirectional overrides that make text read backwards, and lone
+# surrogates (valid JSON as "\ud800", but no UTF-8 encoder writes them: every output fails).
+_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069"
+                          "\ud800-\udfff]")
+_SURROGATE = re.compile("[\ud800-\udfff]")
 
 
 def _escape(m: re.Match) -> str:
@@ -26,6 +29,10 @@ def printable(text: object) -> str:
 
 def has_unprintable(text: str) -> bool:
     return _UNPRINTABLE.search(text) is not None
+
+
+def has_surrogate(text: str) -> bool:
+    return _SURROGATE.search(text) is not None
 
 
 def quote(text: object) -> str:

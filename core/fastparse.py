@@ -14,13 +14,13 @@ import re
 from typing import TYPE_CHECKING, Any
 
 from .angles import GON
+from .errors import has_unprintable
 
 if TYPE_CHECKING:
     from .fieldbook import Settings
 
 _PLAIN = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
 _DMS = re.compile(r"(-?)(\d+)°(\d+)['′](\d+(?:\.\d*)?)[\"″]", re.ASCII)
-_UNPRINTABLE = re.compile("[\\x00-\\x1f\\x7f-\\x9f\\u2028\\u2029\\u202a-\\u202e\\u2066-\\u2069]")
 _INF = float("inf")
 
 
@@ -55,7 +55,7 @@ def _name(t: object) -> str | None:
     if type(t) is not str:
         return None
     name = t.strip()
-    return name if name and not _UNPRINTABLE.search(name) else None
+    return name if name and not has_unprintable(name) else None
 
 
 def _use(t: object) -> bool | None:

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from .angles import parse_angle, zenith_to_elevation
-from .errors import CellError, FieldBookError, Problem, has_unprintable, quote
+from .errors import CellError, FieldBookError, Problem, has_surrogate, has_unprintable, quote
 from .fastparse import parse_column
 from .hints import Cell, Column
 from .interior import InteriorResult
@@ -200,6 +200,8 @@ def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | boo
         name = "" if text is None else str(text).strip()
         if not name:
             raise CellError(msg("cell.no_name"))
+        if has_surrogate(name):  # half a character: no file or terminal can be given it
+            raise CellError(msg("cell.surrogate", text=quote(name)))
         if has_unprintable(name):  # it would break a message, a CSV row or a terminal
             raise CellError(msg("cell.control", text=quote(name)))
         return name

@@ -126,3 +126,12 @@ def test_an_unclosed_quote_is_named(tmp_path):
 def test_a_quoted_line_break_keeps_the_line_numbers_below(tmp_path):
     fb = io.read_csv_text(TEXT.replace("\n2,", '\n"2\nX",', 1), "nl.csv")
     assert fb.source_lines["L"][:3] == [16, 17, 19]
+
+
+@pytest.mark.parametrize("extra", [[], ["--json"], ["--xlsx", "o.xlsx"], ["--report", "o.html"]])
+def test_a_lone_surrogate_in_a_project_name_is_named(tmp_path, capsys, extra):
+    text = PROJECT.read_text(encoding="utf-8").replace('"point": "1"', '"point": "1\\ud800"', 1)
+    path = _book(tmp_path, "s.phototheo", text)
+    err = _one_clean_line(capsys, ["solve", path, *[tmp_path / a if "." in a else a
+                                                    for a in extra]])
+    assert "1\\ud800" in err and "lone surrogate" in err

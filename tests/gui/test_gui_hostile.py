@@ -84,3 +84,16 @@ def test_a_grey_alpha_scan_opens_and_an_unforeseen_error_is_said(qtbot, tmp_path
         sys.excepthook = hook
     assert not seen and p.loader is None
     assert "could not be opened" in p.message.text() and "other.tif" in p.message.text()
+
+
+
+def test_a_lone_surrogate_in_a_name_is_named_not_an_abort(tmp_path):
+    import subprocess
+
+    text = (ROOT / "resources" / "samples" / "example.phototheo").read_text(encoding="utf-8")
+    path = tmp_path / "s.phototheo"
+    path.write_text(text.replace('"point": "1"', '"point": "1\\ud800"', 1), encoding="utf-8")
+    run = subprocess.run([sys.executable, "-m", "app", "gui", str(path), "--screenshot",
+                          str(tmp_path / "s.png")], cwd=ROOT, capture_output=True, text=True,
+                         timeout=120, env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+    assert run.returncode == 0 and "Traceback" not in run.stderr, run.stderr[-1500:]
