@@ -86,3 +86,94 @@ def test_a_level_of_the_wrong_shape_is_dropped(tmp_path):
     path, a, folder = _cached(tmp_path)
     np.save(folder / "level1.npy", np.zeros((3, 3), np.uint8))
     assert pyr.load_cached(path, tmp_path / "cache") is None and not folder.exists()
+
+
+# -- SIGBUS: a mapped page that is not there kills the process; every case runs in a child ------
+
+def _child(code: str, *args, timeout=120):
+    import subprocess
+    import sys
+    import textwrap
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    return subprocess.run([sys.executable, "-c", textwrap.dedent(code), *map(str, args)],
+                          cwd=root, capture_output=True, text=True, timeout=timeout)
+
+
+def test_a_full_disk_under_the_cache_is_an_oserror_not_sigbus(tmp_path):
+    import os
+    import subprocess
+
+    if os.geteuid() != 0:
+        pytest.skip("mounting a small tmpfs (a full disk) needs root")
+    cache = tmp_path / "full"
+    cache.mkdir()
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(cache)], check=True)
+    try:
+        run = _child("""
+            import errno, sys
+            import numpy as np, tifffile
+            from app.scan import pyramid as pyr
+            path, cache = sys.argv[1], sys.argv[2]
+            y, x = np.mgrid[0:3000, 0:3000]
+            tifffile.imwrite(path, ((x + y) % 256).astype(np.uint8), compression="zlib")
+            try:
+                pyr.build(path, cache)  # 9 MB of level 0 and 3 MB of levels on 2 MB
+            except OSError as exc:
+                print(errno.errorcode[exc.errno])
+            import os
+            print(sorted(os.listdir(cache)))
+            """, tmp_path / "smooth.tif", cache)
+    finally:
+        subprocess.run(["umount", str(cache)], check=True)
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:])  # -7 is SIGBUS
+    assert run.stdout.split("\n")[:2] == ["ENOSPC", "[]"]  # the half-built folder is gone
+
+
+def test_a_scan_cut_short_while_a_band_is_read_raises(tmp_path):
+    run = _child("""
+        import os, sys
+        import numpy as np, tifffile
+        from app.scan import pyramid as pyr
+        from app.scan.reader import ScanError
+        path, cache = sys.argv[1], sys.argv[2]
+        a = np.arange(1500 * 1200, dtype=np.uint32).astype(np.uint8).reshape(1500, 1200)
+        tifffile.imwrite(path, a)  # uncompressed: level 0 is read in place
+        real = pyr._half_band
+        def cutting(band):  # the band was checked and handed over; then the file is cut
+            os.truncate(path, 4096)
+            return real(band)
+        pyr._half_band = cutting
+        try:
+            pyr.build(path, cache)
+        except ScanError as exc:
+            print(exc.kind)
+        """, tmp_path / "s.tif", tmp_path / "cache")
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:])
+    assert run.stdout.split("\n")[0] == "changed"
+
+
+def test_a_cached_level_cut_short_while_shown_raises_and_is_rebuilt(tmp_path):
+    run = _child("""
+        import os, sys
+        import numpy as np, tifffile
+        from app.scan import pyramid as pyr
+        from app.scan.reader import ScanError
+        path, cache = sys.argv[1], sys.argv[2]
+        a = np.random.default_rng(3).integers(0, 256, (2000, 2000)).astype(np.uint8)
+        tifffile.imwrite(path, a, compression="zlib")  # level 0 is cached, decoded
+        p = pyr.build(path, cache)
+        folder = os.path.join(cache, pyr.cache_key(path))
+        for k in (0, 1):
+            os.truncate(os.path.join(folder, f"level{k}.npy"), 200)  # a clean-up, a full disk
+            try:
+                int(p.tile(k, 3, 3).sum())  # as the view reads it into its picture
+            except ScanError as exc:
+                print(exc.kind)
+        print(pyr.load_cached(path, cache))  # cut short: dropped
+        p = pyr.open_pyramid(path, cache)
+        print(np.array_equal(p.tile(0, 3, 3), a[768:1024, 768:1024]))
+        """, tmp_path / "s.tif", tmp_path / "cache")
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:])
+    assert run.stdout.split("\n")[:4] == ["cache_changed", "cache_changed", "None", "True"]

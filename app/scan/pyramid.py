@@ -1,9 +1,11 @@
 """The multi-resolution pyramid of a scan, built once and cached on disk.
 
 Level 0 is the scan itself; level k+1 averages 2×2 pixels of level k (an odd last row or column
-is paired with itself), down to one tile. Every level is a ``.npy`` file opened memory-mapped, so
-a tile is a view of a few rows, nothing is decoded twice and reopening maps files instead of
-reading them. An uncompressed TIFF is its own level 0 (memory-mapped in place, not copied).
+is paired with itself), down to one tile. Every level is a ``.npy`` file read with ``pread``
+(``filearray``), never through a map, so a file cut short under us is an error and not SIGBUS;
+a tile is a copy of a few rows, nothing is decoded twice and reopening reads headers only. An
+uncompressed TIFF is its own level 0 (read in place, not copied). Levels are written through a
+map whose blocks are allocated first (a full disk is then an OSError, not SIGBUS).
 
 The cache folder holds one sub-folder per scan, keyed by the resolved path, size and mtime: a
 changed or replaced file gets a new key. The folder is built under a temporary name and renamed
@@ -24,6 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .filearray import open_npy
 from .reader import (
     MAX_PIXELS,
     Cancelled,
@@ -222,13 +225,9 @@ def _load_levels(info: ScanInfo, in_place: bool, path, folder: Path) -> Pyramid 
     try:
         for k, shape in enumerate(_level_shapes(info)):
             if k == 0 and in_place:
-                import tifffile
-
-                a = tifffile.memmap(path, page=0, mode="r")
-                levels.append(GuardedSource(a[..., :3] if a.ndim == 3 and info.channels == 3
-                                            else (a[..., 0] if a.ndim == 3 else a), str(path)))
+                levels.append(GuardedSource.of_tiff(path, info.channels))
             else:
-                levels.append(np.load(_regular(folder / f"level{k}.npy"), mmap_mode="r"))
+                levels.append(open_npy(_regular(folder / f"level{k}.npy")))
             if levels[-1].shape != shape or levels[-1].dtype != info.dtype:
                 return None
         hist = np.load(_regular(folder / "hist.npy"))
@@ -238,6 +237,22 @@ def _load_levels(info: ScanInfo, in_place: bool, path, folder: Path) -> Pyramid 
     if hist.shape != (bins,) or hist.dtype.kind not in "iu":
         return None
     return Pyramid(info, levels, hist, folder)
+
+
+def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
+    """A new ``.npy`` mapped for writing, its blocks allocated first: a write into a page of a
+    sparse mapped file on a full disk is SIGBUS, not an error; the allocation is an OSError
+    (ENOSPC) before a pixel is written."""
+    out = np.lib.format.open_memmap(path, "w+", dtype, shape)
+    size = out.offset + out.nbytes
+    with open(path, "r+b") as fh:
+        if hasattr(os, "posix_fallocate"):
+            os.posix_fallocate(fh.fileno(), 0, size)
+        else:  # write the zeros: the blocks are the file's then
+            fh.seek(out.offset)
+            for start in range(out.offset, size, 1 << 24):
+                fh.write(bytes(min(1 << 24, size - start)))
+    return out
 
 
 def build(source: ScanSource | str | os.PathLike, cache_root, *,
@@ -271,8 +286,7 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         if source.memmappable:
             levels = [source.memmap()]  # guarded: a truncation while building is caught
         else:
-            level0 = np.lib.format.open_memmap(part / "level0.npy", "w+", info.dtype,
-                                               shapes[0])
+            level0 = _reserved(part / "level0.npy", info.dtype, shapes[0])
             source.decode_into(level0, lambda f: report(decode_share * f), cancelled)
             levels = [level0]
         if cancelled is not None and cancelled():
@@ -280,7 +294,7 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         fine_pixels = sum(s[0] * s[1] for s in shapes[:-1]) or 1
         done = 0
         for k, shape in enumerate(shapes[1:], 1):
-            out = np.lib.format.open_memmap(part / f"level{k}.npy", "w+", info.dtype, shape)
+            out = _reserved(part / f"level{k}.npy", info.dtype, shape)
             n = shapes[k - 1][0] * shapes[k - 1][1]
             downsample(levels[-1], out, cancelled, lambda f, d=done, n=n: report(
                 decode_share + (1 - decode_share) * (d + f * n) / fine_pixels))

@@ -22,24 +22,11 @@ from pathlib import Path
 
 import numpy as np
 
-from core.messages import msg
+from .errors import Cancelled, ScanError
+from .filearray import FileArray
 
 MAX_PIXELS = 1_000_000_000  # 1 Gpx: a 16-bit RGB at that size is already 6 GB decoded
 
-
-
-class ScanError(Exception):
-    """A scan that cannot be shown; its message is the code ``scan.<kind>`` of the catalogues
-    (resources/messages), ``params`` its values."""
-
-    def __init__(self, kind: str, path, **params):
-        self.kind = kind
-        self.params = {"path": str(path), **params}
-        super().__init__(msg(f"scan.{kind}", **self.params))
-
-
-class Cancelled(Exception):
-    pass
 
 
 Progress = Callable[[float], None]
@@ -111,21 +98,30 @@ def _normalize(a: np.ndarray, channels: int) -> np.ndarray:
     return a
 
 
-class GuardedSource:
-    """Level 0 when it is the scan itself, memory-mapped in place: every read first checks that
-    the file is still the one mapped. Reading a page of a mapped file that another program has
-    truncated (a scanner or an editor saving over the scan) kills the process with SIGBUS, which
-    Python cannot catch; a changed size, mtime or inode raises ``ScanError("changed")`` instead.
-    (A rewrite between the check and the read is not caught; one ``stat`` per tile is cheap.)
+class GuardedSource(FileArray):
+    """Level 0 when it is the scan itself, read in place (an uncompressed TIFF is never
+    copied). Reads go through ``pread`` (``FileArray``), so a file truncated under us is a
+    ``ScanError("changed")``, never SIGBUS; a file replaced whole (a new inode, size or mtime)
+    is one too, though its old bytes would still read."""
 
-    Reads return views, not copies: every caller reads them at once (a tile into its picture, a
-    band into the next level), and a copy would not narrow that gap but would add a pass over
-    the memory to each build of the pyramid (about a quarter of it, measured on 100 Mpx)."""
+    kind = "changed"
 
-    def __init__(self, array: np.ndarray, path: str):
-        self._a, self.path = array, path
-        self._stamp = _stamp(path)
-        self.shape, self.dtype, self.ndim = array.shape, array.dtype, array.ndim
+    def __init__(self, path, offset: int, shape: tuple[int, ...], dtype, keep: int | None):
+        super().__init__(path, offset, shape, dtype, keep)
+        self._stamp = _stamp(self.path)
+
+    @classmethod
+    def of_tiff(cls, path, channels: int) -> GuardedSource:
+        """The first page of an uncompressed, contiguous TIFF; tifffile finds where its pixels
+        are (the map it makes for that is dropped unread)."""
+        import tifffile
+
+        m = tifffile.memmap(path, page=0, mode="r")
+        offset, shape, dtype = m.offset, m.shape, m.dtype
+        del m
+        samples = shape[2] if len(shape) == 3 else 1
+        keep = None if samples == channels else (0 if channels == 1 else 3)
+        return cls(path, offset, shape, dtype, keep)
 
     def intact(self) -> bool:
         try:
@@ -136,14 +132,6 @@ class GuardedSource:
     def _check(self) -> None:
         if not self.intact():
             raise ScanError("changed", self.path)
-
-    def __getitem__(self, key) -> np.ndarray:
-        self._check()
-        return self._a[key]
-
-    def __array__(self, dtype=None, copy=None) -> np.ndarray:
-        self._check()
-        return np.asarray(self._a, dtype=dtype)
 
 
 def _stamp(path: str) -> tuple[int, int, int]:
@@ -202,13 +190,13 @@ class TiffSource(ScanSource):
         return self._memmappable
 
     def memmap(self) -> GuardedSource:
-        import tifffile
-
         try:
-            a = tifffile.memmap(self.path, page=0, mode="r")
+            source = GuardedSource.of_tiff(self.path, self.info.channels)
         except (OSError, ValueError):  # shorter than its header says: cut since it was opened
             raise ScanError("truncated", self.path) from None
-        return GuardedSource(_normalize(a, self.info.channels), str(self.path))
+        if os.path.getsize(self.path) < source.nbytes_in_file:
+            raise ScanError("truncated", self.path)
+        return source
 
     def _fix(self, a: np.ndarray) -> np.ndarray:
         a = _normalize(a, self.info.channels)

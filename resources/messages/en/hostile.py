@@ -4,4 +4,6 @@ MESSAGES: dict[str, str] = {
     "scan.failed": "{path}: the scan could not be opened ({detail})",
     "cell.surrogate": "the point name {text} has half a character (a lone surrogate) that no "
                       "file can hold",
+    "scan.cache_changed": "{path}: a cached level of the scan was cut short on disk while it "
+                          "was shown; open the plate again (the level is built anew)",
 }
