@@ -16,12 +16,10 @@ from core.gsi import (
     OTHER_STATION,
     GsiError,
     average_faces,
-    decode,
-    read_gsi,
+    read_gsi_file,
     station_directions,
     table_csv,
 )
-from core.limits import read_limited
 from core.vocab import STATIONS, plain
 
 EXIT_OK, EXIT_BAD_INPUT = 0, 2
@@ -43,11 +41,12 @@ def run(args) -> int:
     path = Path(args.file)
     try:
         try:
-            text = decode(read_limited(path))  # a regular file, bounded: never a FIFO's hang
+            gsi = read_gsi_file(path)  # a regular file, bounded, streamed: never a FIFO's hang
         except FieldBookError as exc:
             print(f"phototheo: {printable(exc.one_line())}", file=sys.stderr)
             return EXIT_BAD_INPUT
-        gsi = read_gsi(text, str(path))
+        if gsi.problems:
+            raise GsiError(gsi.problems[0], str(path), gsi.problem_count)
         rows = station_directions(average_faces(gsi.readings), args.station, args.ref,
                                   args.ref_azimuth, str(path))
     except GsiError as exc:

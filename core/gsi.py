@@ -16,11 +16,17 @@ point, and turned into λ, β of one station (``station_directions``). Pure: no 
 
 from __future__ import annotations
 
+import io as _io
 import math
+import os
+import re
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
-from .angles import wrap180, wrap360
-from .errors import PhotoTheoError
+from .angles import wrap360
+from .errors import FieldBookError, PhotoTheoError
+from .gsi_table import Direction, average_faces, table_csv  # noqa: F401 — part of gsi's face
+from .limits import MAX_INPUT_BYTES, mib, open_limited
 from .messages import message_of, msg, render
 
 #: unit digit (position 6) → (name, degrees per unit, implied decimals)
@@ -30,6 +36,37 @@ WI_POINT, WI_HZ, WI_V = "11", "21", "22"
 #: words that say a block is a station set-up or coordinates, not a sighting (WI 81–88)
 COORDINATE_WORDS = {"81", "82", "83", "84", "85", "86", "87", "88"}
 OTHER_STATION = {"L": "R", "R": "L"}
+#: problems kept with their text; more are only counted (a 48 MB line of bad words made 24
+#: million of them, 3.6 GB)
+MAX_PROBLEMS = 1000
+MAX_WORDS = 64  # a block has a dozen words; beyond this many the line is not a block
+_TOKEN = re.compile(r"\S+")
+_FILLED = re.compile(r"[^\n]*?\S[^\n]*")  # a line with something on it (from its start)
+CHUNK = 1 << 20  # characters read at a time
+
+
+def _blocks(chunks: Iterable[str]) -> Iterator[tuple[int, str]]:
+    """(line number, line) of every line with something on it, from text in chunks with
+    ``\\n`` line ends; blank lines are skipped at C speed (60 MB of them took 13 s line by
+    line)."""
+    n, parts = 1, []
+    for chunk in chunks:
+        cut = chunk.rfind("\n") + 1
+        if not cut:  # no line ends in this chunk: a long line goes on
+            parts.append(chunk)
+            continue
+        buf = "".join(parts) + chunk if parts else chunk
+        cut += len(buf) - len(chunk)
+        pos = 0
+        for m in _FILLED.finditer(buf, 0, cut):
+            n += buf.count("\n", pos, m.start())
+            pos = m.end()
+            yield n, m.group()
+        n += buf.count("\n", pos, cut)
+        parts = [buf[cut:]] if cut < len(buf) else []
+    last = "".join(parts)
+    if last.strip():
+        yield n, last
 BASE_FRAME_REF = {"L": 90.0, "R": 270.0}  # direction of the other station in the base frame, §5
 
 
@@ -112,6 +149,16 @@ class GsiFile:
     readings: list[Reading] = field(default_factory=list)
     problems: list[GsiProblem] = field(default_factory=list)
     ignored_lines: list[int] = field(default_factory=list)  # set-ups, codes: not sightings
+    problem_count: int = 0  # all problems found; ``problems`` keeps the first MAX_PROBLEMS
+
+    def add_problem(self, line: int, word: str, kind: str, code: str,
+                    say: dict | None = None, **args: object) -> None:
+        """Count a problem; keep it, its message made, while fewer than MAX_PROBLEMS are
+        kept. ``say``: the message's arguments where they differ from the problem's."""
+        self.problem_count += 1
+        if len(self.problems) < MAX_PROBLEMS:
+            self.problems.append(GsiProblem(line, word, kind,
+                                            msg(code, **(args if say is None else say)), args))
 
     def points(self) -> list[str]:
         """Point names in the order of their first sighting."""
@@ -136,40 +183,47 @@ def _angle(data: str, unit: str) -> float:
     return n / 10**decimals * per_unit
 
 
-def parse_gsi(text: str) -> GsiFile:
-    """Read GSI text; never raises: what does not parse is in ``problems`` with its line."""
+def parse_gsi(text: str | Iterable[str]) -> GsiFile:
+    """Read GSI text or its lines, one pass; never raises: what does not parse is in
+    ``problems`` with its line (the first MAX_PROBLEMS; ``problem_count`` counts them all)."""
     out = GsiFile()
-    blocks = [(n, line.strip()) for n, line in enumerate(text.splitlines(), start=1)]
-    blocks = [(n, b) for n, b in blocks if b and b != "\x1a"]  # blank lines, DOS end of file
-    if not blocks:
-        out.problems.append(_problem(0, "", "empty", msg("gsi.empty")))
-        return out
-    first_line, first = blocks[0]
-    out.format = "GSI-16" if first.startswith("*") else "GSI-8"
-    width = 23 if out.format == "GSI-16" else 15
+    if isinstance(text, str):
+        stream = _io.StringIO(text, newline=None)
+        text = iter(lambda: stream.read(CHUNK), "")
+    width, first_line = 0, 0
     unit_at = (0, "")
-    for n, block in blocks:
+    add = out.add_problem
+    for n, line in _blocks(text):
+        block = line.strip()
+        if block == "\x1a":  # DOS end of file
+            continue
+        if not out.format:
+            first_line = n
+            out.format = "GSI-16" if block.startswith("*") else "GSI-8"
+            width = 23 if out.format == "GSI-16" else 15
         star = block.startswith("*")
         if star != (out.format == "GSI-16"):
             which = "GSI-16" if star else "GSI-8"
-            out.problems.append(_problem(
-                n, block.split()[0], "mixed_format",
-                msg("gsi.mixed_format", which=which, format=out.format, first=first_line),
-                which=which, format=out.format, first=first_line))
+            first_word = _TOKEN.search(block)
+            add(n, first_word.group() if first_word else "", "mixed_format",
+                "gsi.mixed_format", which=which, format=out.format, first=first_line)
             continue
         words: dict[str, str] = {}
         bad = False
-        for token in block.lstrip("*").split():
+        start = len(block) - len(block.lstrip("*"))
+        for k, match in enumerate(_TOKEN.finditer(block, start)):  # a line may be 60 MB
+            if k == MAX_WORDS:
+                add(n, "", "long_block", "gsi.long_block", n=MAX_WORDS)
+                bad = True
+                break
+            token = match.group()
             if len(token) != width or not token[:2].isdigit() or token[6] not in "+-":
-                out.problems.append(_problem(
-                    n, token, "bad_word",
-                    msg("gsi.bad_word", format=out.format, data=width - 7),
-                    format=out.format, data=width - 7))
+                add(n, token, "bad_word", "gsi.bad_word", format=out.format, data=width - 7)
                 bad = True
                 continue
             wi = token[:2]
             if wi in words:
-                out.problems.append(_problem(n, token, "twice", msg("gsi.twice", wi=wi), wi=wi))
+                add(n, token, "twice", "gsi.twice", wi=wi)
                 bad = True
                 continue
             words[wi] = token
@@ -183,48 +237,46 @@ def parse_gsi(text: str) -> GsiFile:
                    if wi not in words]
         if missing:
             for kind in missing:
-                out.problems.append(_problem(n, "", kind, msg(f"gsi.{kind}")))
+                add(n, "", kind, f"gsi.{kind}")
             continue
         values = {}
         for wi in (WI_HZ, WI_V):
             token = words[wi]
             unit = token[5]
             if unit not in ANGLE_UNITS:
-                out.problems.append(_problem(
-                    n, token, "unit", msg("gsi.unit", digit=unit), digit=unit))
+                add(n, token, "unit", "gsi.unit", digit=unit)
                 break
             name = ANGLE_UNITS[unit][0]
             if not unit_at[1]:
                 unit_at = (n, name)
                 out.unit = name
             elif name != unit_at[1]:
-                out.problems.append(_problem(
-                    n, token, "mixed_units",
-                    msg("gsi.mixed_units", unit=msg(f"gsi.unit_name.{name}"), first=unit_at[0],
-                        first_unit=msg(f"gsi.unit_name.{unit_at[1]}")),
-                    unit=name, first_unit=unit_at[1], first=unit_at[0]))
+                add(n, token, "mixed_units", "gsi.mixed_units",
+                    say={"unit": msg(f"gsi.unit_name.{name}"), "first": unit_at[0],
+                         "first_unit": msg(f"gsi.unit_name.{unit_at[1]}")},
+                    unit=name, first_unit=unit_at[1], first=unit_at[0])
                 break
             try:
                 value = _angle(token[7:], unit)
             except ValueError as exc:
-                out.problems.append(_problem(n, token, "bad_angle",
-                                             msg("gsi.bad_angle", reason=message_of(exc)),
-                                             reason=str(exc)))
+                add(n, token, "bad_angle", "gsi.bad_angle", say={"reason": message_of(exc)},
+                    reason=str(exc))
                 break
             if token[6] == "-" or value > 360.0:  # the full circle in every unit
-                out.problems.append(_problem(n, token, "range",
-                                             msg("gsi.range_v" if wi == WI_V else "gsi.range")))
+                add(n, token, "range", "gsi.range_v" if wi == WI_V else "gsi.range")
                 break
             values[wi] = value % 360.0
         else:
             v = values[WI_V]
             if v == 0.0 or v == 180.0:
-                out.problems.append(_problem(n, words[WI_V], "vertical", msg("gsi.vertical")))
+                add(n, words[WI_V], "vertical", "gsi.vertical")
                 continue
             name = words[WI_POINT][7:].lstrip("0") or "0"
             out.readings.append(Reading(n, name, values[WI_HZ], v))
-    if not out.problems and not out.readings:
-        out.problems.append(_problem(0, "", "no_sightings", msg("gsi.no_sightings")))
+    if not out.format:
+        add(0, "", "empty", "gsi.empty")
+    elif not out.problems and not out.readings:
+        add(0, "", "no_sightings", "gsi.no_sightings")
     return out
 
 
@@ -232,8 +284,33 @@ def read_gsi(text: str, source: str = "") -> GsiFile:
     """``parse_gsi`` for the command line: the first problem raises ``GsiError``."""
     gsi = parse_gsi(text)
     if gsi.problems:
-        raise GsiError(gsi.problems[0], source, len(gsi.problems))
+        raise GsiError(gsi.problems[0], source, gsi.problem_count)
     return gsi
+
+
+def read_gsi_file(path: str | os.PathLike) -> GsiFile:
+    """``parse_gsi`` of a file, streamed: a regular file of at most MAX_INPUT_BYTES (as a CSV),
+    read a line at a time, so 60 MB of blank lines never become 60 million strings.
+    ``FieldBookError`` for a file that is not one, or too big."""
+    # Latin-1 reads ASCII as ASCII, and an accented name as ``decode`` does
+    with open_limited(path) as fh:
+        text = _io.TextIOWrapper(fh, encoding="latin-1", newline=None)
+        try:
+            chunks = iter(lambda: text.read(CHUNK), "")
+            return parse_gsi(_capped(chunks, MAX_INPUT_BYTES, str(path)))
+        except OSError as exc:
+            raise FieldBookError(msg("read.cannot", reason=str(exc.strerror or exc)),
+                                 source=str(path)) from None
+
+
+def _capped(chunks: Iterable[str], limit: int, source: str) -> Iterator[str]:
+    """The text, until more than ``limit`` characters have come (a file still growing)."""
+    total = 0
+    for chunk in chunks:
+        total += len(chunk)
+        if total > limit:
+            raise FieldBookError(msg("limit.file_more", limit=mib(limit)), source=source)
+        yield chunk
 
 
 def decode(data: bytes) -> str:
@@ -242,84 +319,6 @@ def decode(data: bytes) -> str:
         return data.decode("ascii")
     except UnicodeDecodeError:
         return data.decode("latin-1")
-
-
-# -- one direction per point: faces and repeated readings averaged ---------------------------
-
-
-def _circular_mean(values: list[float]) -> tuple[float, float]:
-    """Mean of directions near each other across the 0/360 wrap, and their spread (max − min)."""
-    ref = values[0]
-    offsets = [wrap180(v - ref) for v in values]
-    return wrap360(ref + sum(offsets) / len(offsets)), max(offsets) - min(offsets)
-
-
-@dataclass(frozen=True)
-class Direction:
-    """One point's sightings reduced to face I and averaged (degrees; spreads in arc-seconds).
-
-    Each face is averaged first and the two face means then with equal weight, so that the
-    collimation and index errors cancel also when a face was read more often than the other.
-    """
-
-    point: str
-    hz: float
-    zenith: float
-    n_face1: int
-    n_face2: int
-    spread_hz_arcsec: float | None  # largest max − min of the readings of one face; None: 1 each
-    spread_v_arcsec: float | None
-    hz_faces_arcsec: float | None  # (Hz_I − (Hz_II − 180°)) / 2: 2c / sin z halved, both faces
-    index_arcsec: float | None  # (V_I + V_II − 360°) / 2: the index error, both faces
-    lines: tuple[int, ...]
-
-    @property
-    def both_faces(self) -> bool:
-        return self.n_face1 > 0 and self.n_face2 > 0
-
-    @property
-    def faces(self) -> str:
-        """'I+II', 'I', 'II'; with a count where a face was read more than once: '2I+II'."""
-        parts = []
-        for n, name in ((self.n_face1, "I"), (self.n_face2, "II")):
-            if n:
-                parts.append(f"{n}{name}" if n > 1 else name)
-        return "+".join(parts)
-
-
-def average_faces(readings: list[Reading]) -> list[Direction]:
-    """One ``Direction`` per point name, in the order of the first sighting."""
-    by_point: dict[str, list[Reading]] = {}
-    for r in readings:
-        by_point.setdefault(r.point, []).append(r)
-    out = []
-    for point, rs in by_point.items():
-        means, spreads_hz, spreads_v = {}, [], []
-        for face in (1, 2):
-            red = [r.reduced() for r in rs if r.face == face]
-            if not red:
-                continue
-            hz, s_hz = _circular_mean([h for h, _ in red])
-            vs = [v for _, v in red]
-            means[face] = (hz, sum(vs) / len(vs))
-            if len(red) > 1:
-                spreads_hz.append(s_hz * 3600.0)
-                spreads_v.append((max(vs) - min(vs)) * 3600.0)
-        if len(means) == 2:
-            (h1, v1), (h2, v2) = means[1], means[2]
-            hz = wrap360(h2 + wrap180(h1 - h2) / 2.0)
-            zenith = (v1 + v2) / 2.0
-            d_hz: float | None = wrap180(h1 - h2) / 2.0 * 3600.0
-            d_v: float | None = (v1 - v2) / 2.0 * 3600.0
-        else:
-            hz, zenith = next(iter(means.values()))
-            d_hz = d_v = None
-        n1 = sum(r.face == 1 for r in rs)
-        out.append(Direction(point, hz, zenith, n1, len(rs) - n1,
-                             max(spreads_hz) if spreads_hz else None,
-                             max(spreads_v) if spreads_v else None, d_hz, d_v,
-                             tuple(r.line for r in rs)))
-    return out
 
 
 # -- λ, β of one station ---------------------------------------------------------------------
@@ -362,24 +361,3 @@ def station_directions(directions: list[Direction], station: str, ref: str | Non
     skip = {"L", "R"} | ({ref} if ref_azimuth is None else set())
     return [StationDirection(d.point, wrap360(d.hz - hz_ref + a_ref), 90.0 - d.zenith, d)
             for d in directions if d.point not in skip]
-
-
-def table_csv(rows: list[StationDirection], station: str, comment: str = "",
-              base_frame: bool = False) -> str:
-    """The station's table as a field-book CSV: point, λ, β in decimal degrees, x and z left
-    empty for the plate measurements, and the faces and spreads (ignored by the reader)."""
-    s = station
-    lines = [f"# gsi: {comment}"] if comment else []
-    if base_frame:  # base-frame directions are azimuths with the base at 90°
-        lines.append("# base_azimuth: 90.0")
-    lines.append(f"point,lambda_{s},beta_{s},x_{s},z_{s},faces_{s},spread_hz_{s},spread_v_{s}")
-
-    def sec(v: float | None) -> str:
-        return "" if v is None else f"{v:.1f}"
-
-    for r in rows:
-        name = r.point if not any(c in r.point for c in ',"') else '"' + \
-            r.point.replace('"', '""') + '"'
-        lines.append(f"{name},{r.lam:.8f},{r.beta:.8f},,,{r.source.faces},"
-                     f"{sec(r.source.spread_hz_arcsec)},{sec(r.source.spread_v_arcsec)}")
-    return "\n".join(lines) + "\n"

@@ -11,6 +11,7 @@ import os
 import stat
 import zipfile
 from pathlib import Path
+from typing import BinaryIO
 
 from .errors import FieldBookError
 from .messages import Msg, msg
@@ -23,9 +24,9 @@ MAX_ROWS = 1_000_000
 MAX_COLUMNS = 256
 FOCAL_MAX = FOCAL_MM[1]  # mm; 1e308 made the solver overflow (LinAlgError)
 
-def read_limited(path: str | os.PathLike, limit: int | None = None) -> bytes:
-    """The bytes of a regular file of at most ``limit`` bytes. A FIFO or a device is refused
-    before it is read (reading /dev/zero or a pipe would never end)."""
+def open_limited(path: str | os.PathLike, limit: int | None = None) -> BinaryIO:
+    """A regular file of at most ``limit`` bytes, opened for reading. A FIFO or a device is
+    refused before it is read (reading /dev/zero or a pipe would never end)."""
     path = Path(path)
     limit = MAX_INPUT_BYTES if limit is None else limit
     try:
@@ -39,25 +40,33 @@ def read_limited(path: str | os.PathLike, limit: int | None = None) -> bytes:
     if stat.S_ISDIR(info.st_mode):  # before fdopen, which refuses a folder with its own error
         os.close(fd)
         raise FieldBookError(msg("read.folder"), source=str(path))
-    with os.fdopen(fd, "rb") as fh:
-        if not stat.S_ISREG(info.st_mode):
-            raise FieldBookError(msg("read.not_regular"),
-                                 source=str(path))
-        if info.st_size > limit:
-            raise FieldBookError(msg("limit.file_size", size=_mib(info.st_size),
-                                     limit=_mib(limit)), source=str(path))
+    fh = os.fdopen(fd, "rb")
+    if not stat.S_ISREG(info.st_mode):
+        fh.close()
+        raise FieldBookError(msg("read.not_regular"), source=str(path))
+    if info.st_size > limit:
+        fh.close()
+        raise FieldBookError(msg("limit.file_size", size=mib(info.st_size), limit=mib(limit)),
+                             source=str(path))
+    return fh
+
+
+def read_limited(path: str | os.PathLike, limit: int | None = None) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes (``open_limited``)."""
+    limit = MAX_INPUT_BYTES if limit is None else limit
+    with open_limited(path, limit) as fh:
         try:
             data = fh.read(limit + 1)
         except OSError as exc:
             raise FieldBookError(msg("read.cannot", reason=str(exc.strerror or exc)),
-                             source=str(path)) from None
+                                 source=str(path)) from None
     if len(data) > limit:
-        raise FieldBookError(msg("limit.file_more", limit=_mib(limit)),
+        raise FieldBookError(msg("limit.file_more", limit=mib(limit)),
                              source=str(path))
     return data
 
 
-def _mib(n: int) -> Msg:
+def mib(n: int) -> Msg:
     return msg("limit.mib", n=n / 1024 / 1024) if n >= 1024 * 1024 else msg("limit.bytes", n=n)
 
 
@@ -72,8 +81,8 @@ def check_workbook(path: Path) -> None:
         raise FieldBookError(msg("read.not_zip"), source=str(path)) from None
     total = sum(p.file_size for p in parts)
     if total > MAX_XLSX_INFLATED:
-        raise FieldBookError(msg("limit.workbook", size=_mib(total),
-                                 limit=_mib(MAX_XLSX_INFLATED)),
+        raise FieldBookError(msg("limit.workbook", size=mib(total),
+                                 limit=mib(MAX_XLSX_INFLATED)),
                              source=str(path))
 
 
@@ -90,8 +99,8 @@ def regular_file(path: Path) -> None:
         raise FieldBookError(msg("read.not_regular"),
                              source=str(path))
     if info.st_size > MAX_INPUT_BYTES:
-        raise FieldBookError(msg("limit.file_size", size=_mib(info.st_size),
-                                 limit=_mib(MAX_INPUT_BYTES)),
+        raise FieldBookError(msg("limit.file_size", size=mib(info.st_size),
+                                 limit=mib(MAX_INPUT_BYTES)),
                              source=str(path))
 
 

@@ -120,7 +120,7 @@ def test_the_gsi_dialog_words_every_problem_the_reader_makes():
     tree = ast.parse((ROOT / "core" / "gsi.py").read_text(encoding="utf-8"))
     kinds = set()
     for node in ast.walk(tree):
-        if isinstance(node, ast.Call) and getattr(node.func, "id", "") == "_problem":
+        if isinstance(node, ast.Call) and getattr(node.func, "id", "") in ("_problem", "add"):
             kind = node.args[2]
             if isinstance(kind, ast.Constant):
                 kinds.add(kind.value)

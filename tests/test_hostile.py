@@ -135,3 +135,27 @@ def test_a_lone_surrogate_in_a_project_name_is_named(tmp_path, capsys, extra):
     err = _one_clean_line(capsys, ["solve", path, *[tmp_path / a if "." in a else a
                                                     for a in extra]])
     assert "1\\ud800" in err and "lone surrogate" in err
+
+
+@pytest.mark.parametrize("name,body", [
+    ("blank.gsi", b"\n" * 60_000_000),  # 60 million blank lines: 3.8 GB as a list of lines
+    ("line.gsi", b"x " * 24_000_000),  # one 48 MB line of bad words: 3.6 GB of problems
+    ("lines.gsi", b"x\n" * 2_000_000),  # a problem on every line: only the first are kept
+])
+def test_a_hostile_gsi_file_is_read_in_bounded_memory(tmp_path, name, body):
+    path = tmp_path / name
+    path.write_bytes(body)
+    # 1 GB of address space: the program itself takes ~0.7 GB of it, the file must not add
+    run = subprocess.run(["prlimit", "--as=1000000000", sys.executable, "-m", "app", "gsi",
+                          str(path), "--station", "L"], cwd=ROOT, capture_output=True,
+                         text=True, timeout=300)
+    assert run.returncode == 2 and run.stderr.count("\n") == 1, run.stderr[-1500:]
+    assert name in run.stderr and "Traceback" not in run.stderr
+
+
+def test_gsi_problems_beyond_the_first_thousand_are_counted():
+    from core.gsi import MAX_PROBLEMS, parse_gsi
+
+    gsi = parse_gsi("x\n" * 5000 + "y " * 100)  # the last: 64 bad words, then too many
+    assert len(gsi.problems) == MAX_PROBLEMS and gsi.problem_count == 5000 + 64 + 1
+    assert gsi.problems[0].line == 1 and gsi.problems[-1].line == MAX_PROBLEMS

@@ -7,8 +7,6 @@ The reading and the merge are pure (core.gsi, app.gsi_merge); this module only s
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from PySide6.QtCore import QAbstractTableModel, QCoreApplication, QModelIndex, QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QComboBox,
@@ -31,7 +29,7 @@ from PySide6.QtWidgets import (
 from app.gsi_merge import plan_merge
 from app.i18n import current_language
 from core.angles import format_angle, parse_angle
-from core.errors import AngleError
+from core.errors import AngleError, FieldBookError
 from core.gsi import (
     OTHER_STATION,
     GsiError,
@@ -39,8 +37,7 @@ from core.gsi import (
     GsiProblem,
     StationDirection,
     average_faces,
-    decode,
-    parse_gsi,
+    read_gsi_file,
     station_directions,
 )
 from core.messages import msg, render
@@ -234,11 +231,11 @@ class GsiImportDialog(QDialog):
     def load(self, path: str) -> None:
         self.path_edit.setText(str(path))
         try:
-            self.gsi = parse_gsi(decode(Path(path).read_bytes()))
+            self.gsi = read_gsi_file(path)  # bounded and streamed, as the command line
             self.error = ""
-        except OSError as exc:
+        except FieldBookError as exc:  # not a regular file, too big, unreadable
             self.gsi = None
-            self.error = self.tr("Cannot read the file: %1").replace("%1", str(exc.strerror))
+            self.error = exc.one_line(current_language())
         with QSignalBlocker(self.ref_combo):
             self.ref_combo.clear()
             if self.gsi is not None:
@@ -247,6 +244,9 @@ class GsiImportDialog(QDialog):
         self.problems.clear()
         if self.gsi is not None:
             self.problems.addItems([problem_text(p) for p in self.gsi.problems])
+            if self.gsi.problem_count > len(self.gsi.problems):
+                self.problems.addItem(render(msg("gsi.dialog.more", n=self.gsi.problem_count
+                                                 - len(self.gsi.problems)), current_language()))
         shown = self.problems.count() > 0  # the list takes room only when there is a bad line
         self.problems.setVisible(shown)
         self.problems_label.setVisible(shown)

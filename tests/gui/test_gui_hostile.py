@@ -97,3 +97,19 @@ def test_a_lone_surrogate_in_a_name_is_named_not_an_abort(tmp_path):
                           str(tmp_path / "s.png")], cwd=ROOT, capture_output=True, text=True,
                          timeout=120, env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
     assert run.returncode == 0 and "Traceback" not in run.stderr, run.stderr[-1500:]
+
+
+def test_the_gsi_dialog_lists_the_first_problems_and_refuses_a_fifo(qtbot, window, tmp_path):
+    from app.gui.gsi_import import GsiImportDialog
+    from core.gsi import MAX_PROBLEMS
+
+    path = tmp_path / "bad.gsi"
+    path.write_text("x\n" * (MAX_PROBLEMS + 500), encoding="ascii")
+    dialog = GsiImportDialog(window.document.fieldbook, "L", str(path), window)
+    qtbot.addWidget(dialog)
+    assert dialog.problems.count() == MAX_PROBLEMS + 1
+    assert "500 more" in dialog.problems.item(MAX_PROBLEMS).text()
+    fifo = tmp_path / "pipe.gsi"
+    os.mkfifo(fifo)
+    dialog.load(str(fifo))  # read_bytes() waited for a writer for ever
+    assert "not a regular file" in dialog.error

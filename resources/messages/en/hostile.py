@@ -6,4 +6,7 @@ MESSAGES: dict[str, str] = {
                       "file can hold",
     "scan.cache_changed": "{path}: a cached level of the scan was cut short on disk while it "
                           "was shown; open the plate again (the level is built anew)",
+    "gsi.dialog.more": "… and {n} more problems, not listed",
+    "gsi.long_block": "more than {n} words on one line: not a GSI block",
+    "gsi.dialog.long_block": "more than 64 words on one line: not a GSI block",
 }
