@@ -22,6 +22,9 @@ MAX_INPUT_BYTES = 64 * 1024 * 1024  # a CSV or project (100 000 points, two stat
 MAX_XLSX_INFLATED = 128 * 1024 * 1024  # all parts of a workbook together, unpacked
 MAX_ROWS = 1_000_000
 MAX_COLUMNS = 256
+#: fiducial marks of one plate: a camera has 4 to 8, a réseau plate a few dozen to a hundred
+#: or so; 300 000 took 62 s and 2.1 GB in the window
+MAX_FIDUCIALS = 256
 FOCAL_MAX = FOCAL_MM[1]  # mm; 1e308 made the solver overflow (LinAlgError)
 
 def open_limited(path: str | os.PathLike, limit: int | None = None) -> BinaryIO:

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 from .errors import FieldBookError
 from .interior import MODELS, Fiducial, InteriorError, InteriorResult, fit_interior
+from .limits import MAX_FIDUCIALS
 from .messages import message_of, msg, term
 
 __all__ = ["PlateSetup", "Fiducial", "plate_key", "apply_plate_lines", "plate_lines",
@@ -95,6 +96,8 @@ def apply_plate_line(plates: dict, key: str, value: str) -> None:
             raise ValueError(msg("plate.principal"))
         setup.principal_px = (nums[0], nums[1])
     else:
+        if len(setup.fiducials) >= MAX_FIDUCIALS:
+            raise ValueError(msg("plate.too_many_marks", limit=MAX_FIDUCIALS))
         parts = value.split()
         if len(parts) not in (3, 5):
             raise ValueError(msg("plate.fiducial"))

@@ -20,7 +20,7 @@ from .fieldbook import (
 )
 from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
-from .limits import read_limited
+from .limits import MAX_FIDUCIALS, read_limited
 from .messages import message_of, msg
 from .plate import plate_from_dict, plate_to_dict
 
@@ -82,6 +82,9 @@ def project_from_json(text: str, source: str = "") -> FieldBook:
             part = f"plates.{st}"
             if st not in STATIONS:
                 raise ValueError(st)
+            marks = d.get("fiducials") if isinstance(d, dict) else None
+            if isinstance(marks, list) and len(marks) > MAX_FIDUCIALS:
+                raise _Invalid(msg("plate.too_many_marks", limit=MAX_FIDUCIALS))
             plates[st] = plate_from_dict(d)
         part = "focal"
         focal = {k: focal_value(v) for k, v in _mapping(doc, "focal").items() if k in STATIONS}

@@ -159,3 +159,16 @@ def test_gsi_problems_beyond_the_first_thousand_are_counted():
     gsi = parse_gsi("x\n" * 5000 + "y " * 100)  # the last: 64 bad words, then too many
     assert len(gsi.problems) == MAX_PROBLEMS and gsi.problem_count == 5000 + 64 + 1
     assert gsi.problems[0].line == 1 and gsi.problems[-1].line == MAX_PROBLEMS
+
+
+def test_a_plate_with_300000_fiducial_marks_is_refused(tmp_path, capsys):
+    doc = json.loads(PROJECT.read_text(encoding="utf-8"))
+    doc["plates"] = {"L": {"interior": "affine", "fiducials": [
+        {"name": f"F{i}", "x_mm": i % 7, "z_mm": i % 5, "u_px": i, "v_px": 2 * i}
+        for i in range(300_000)]}}
+    path = _book(tmp_path, "marks.phototheo", json.dumps(doc))
+    assert "at most 256 fiducial marks" in _one_clean_line(capsys, ["solve", path])
+    marks = "".join(f"# fiducial_L: F{i} {i % 7} {i % 5} {i} {2 * i}\n" for i in range(300))
+    book = _book(tmp_path, "marks.csv", "# interior_L: affine\n" + marks + TEXT)
+    err = _one_clean_line(capsys, ["solve", book])
+    assert "line 258" in err and "at most 256 fiducial marks" in err

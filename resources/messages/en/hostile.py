@@ -9,4 +9,5 @@ MESSAGES: dict[str, str] = {
     "gsi.dialog.more": "… and {n} more problems, not listed",
     "gsi.long_block": "more than {n} words on one line: not a GSI block",
     "gsi.dialog.long_block": "more than 64 words on one line: not a GSI block",
+    "plate.too_many_marks": "a plate has at most {limit} fiducial marks",
 }

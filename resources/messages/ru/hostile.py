@@ -9,4 +9,5 @@ MESSAGES: dict[str, str] = {
     "gsi.dialog.more": "… и ещё {n} ошибок, не показанных здесь",
     "gsi.long_block": "больше {n} слов в одной строке: это не блок GSI",
     "gsi.dialog.long_block": "больше 64 слов в одной строке: это не блок GSI",
+    "plate.too_many_marks": "на снимке не больше {limit} координатных меток",
 }
