@@ -22,6 +22,7 @@ from matplotlib.patches import Patch, Rectangle
 from matplotlib.ticker import AutoLocator, ScalarFormatter
 
 from core.angles import format_angle, format_dms  # noqa: F401 - format_dms for callers
+from core.errors import elide
 from core.messages import render, text
 from core.vocab import DEFAULT_PLATE, PLATE_MM, STATIONS, plate_mm
 
@@ -194,6 +195,7 @@ def auto_exaggeration(solution, half_x: float = PLATE_X) -> float:
 # quarter of a redraw's time, to avoid a top axis these plots never have.
 TITLE_Y = 1.01
 LABEL_ALL = 30  # points per image that are all named on the plate
+LABEL_CHARS = 20  # a name longer than this is cut with "…" on a plot (the tables show it all)
 
 
 def _labelled(names, kinds, station, selected) -> np.ndarray:
@@ -250,7 +252,8 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
                           scale_units="xy", scale=1, color=color, width=0.004, zorder=3)
         _scatter_points(ax, x, z, names, st, kinds, lang=lang)
         for i in np.flatnonzero(_labelled(names, kinds, st, selected) & finite):
-            ax.annotate(names[i], (x[i], z[i]), xytext=(3, 3), textcoords="offset points",
+            ax.annotate(elide(names[i], LABEL_CHARS), (x[i], z[i]), xytext=(3, 3),
+                        textcoords="offset points",
                         fontsize=7, color="#333333")
         _ring(ax, x, z, names, st, selected)
         _scale_bar(ax, factor, hx, hz, text("plot.um", lang))
@@ -277,7 +280,8 @@ def _point_axis(ax, names, lang) -> None:
     n = len(names)
     step = max(1, math.ceil(n / 40))  # at most ~40 names under the axis
     ax.set_xticks(range(0, n, step))
-    ax.set_xticklabels(names[::step], rotation=90 if n > 12 else 0, fontsize=6 if n > 40 else 7)
+    ax.set_xticklabels([elide(str(v), LABEL_CHARS) for v in names[::step]],
+                       rotation=90 if n > 12 else 0, fontsize=6 if n > 40 else 7)
     ax.set_xlim(-0.7, n - 0.3)
     ax.set_xlabel(text("plot.point", lang), fontsize=8)
 

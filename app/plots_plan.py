@@ -16,7 +16,8 @@ from matplotlib.collections import EllipseCollection, LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from app.plots import COLOR_SELECTED, LABEL_ALL, TITLE_Y, _axes, _message, _nice
+from app.plots import COLOR_SELECTED, LABEL_ALL, LABEL_CHARS, TITLE_Y, _axes, _message, _nice
+from core.errors import elide
 from core.messages import render, text
 from core.vocab import STATIONS
 
@@ -96,7 +97,8 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
     chosen = selected[1] if isinstance(selected, tuple) else selected
     label = np.ones(len(names), bool) if len(names) <= LABEL_ALL else names == str(chosen)
     for i in np.flatnonzero(label & ok):
-        ax.annotate(names[i], (e[i], n[i]), xytext=(3, 3), textcoords="offset points",
+        ax.annotate(elide(str(names[i]), LABEL_CHARS), (e[i], n[i]), xytext=(3, 3),
+                    textcoords="offset points",
                     fontsize=7, color="#333333")
     hit: np.ndarray | list[int] = (np.flatnonzero(ok & (names == str(chosen)))
                                    if chosen is not None else [])

@@ -35,6 +35,12 @@ def has_surrogate(text: str) -> bool:
     return _SURROGATE.search(text) is not None
 
 
+def elide(text: str, limit: int = 40) -> str:
+    """``text`` cut to ``limit`` characters with "…" where it was longer (a name in a message,
+    a label on a plot: the full name is in the tables)."""
+    return text if len(text) <= limit else text[:limit - 1] + "…"
+
+
 def quote(text: object) -> str:
     """Typed text in a message, as typed: “330°51'60"” (repr would escape the quote marks);
     control characters and line breaks escaped."""
@@ -76,7 +82,7 @@ class Problem:
             col = col if col in ("point", "") or not self.station \
                 or col.startswith(("focal", "settings")) else f"{col}_{self.station}"
             where = [msg("problem.line", line=self.line)] \
-                + ([msg("problem.point", point=self.point)] if self.point else []) \
+                + ([msg("problem.point", point=elide(self.point))] if self.point else []) \
                 + [msg("problem.column", column=col)]
         else:
             if self.station:
@@ -84,7 +90,7 @@ class Problem:
             if self.row >= 0:
                 where.append(msg("problem.row", row=self.row + 1))
             if self.point:
-                where.append(msg("problem.point", point=self.point))
+                where.append(msg("problem.point", point=elide(self.point)))
             if self.column:
                 where.append(msg("problem.column", column=self.column))
         return render(msg("problem.at", where=", ".join(render(w, lang) for w in where),

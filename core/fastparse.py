@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from .angles import GON
 from .errors import has_unprintable
+from .limits import MAX_NAME
 
 if TYPE_CHECKING:
     from .fieldbook import Settings
@@ -55,7 +56,7 @@ def _name(t: object) -> str | None:
     if type(t) is not str:
         return None
     name = t.strip()
-    return name if name and not has_unprintable(name) else None
+    return name if name and len(name) <= MAX_NAME and not has_unprintable(name) else None
 
 
 def _use(t: object) -> bool | None:

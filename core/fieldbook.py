@@ -21,7 +21,7 @@ from .errors import CellError, FieldBookError, Problem, has_surrogate, has_unpri
 from .fastparse import parse_column
 from .hints import Cell, Column
 from .interior import InteriorResult
-from .limits import FOCAL_MAX
+from .limits import FOCAL_MAX, MAX_NAME
 from .messages import message_of, msg, term
 from .plate import PlateSetup
 from .plate_rows import plate_observations
@@ -200,6 +200,9 @@ def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | boo
         name = "" if text is None else str(text).strip()
         if not name:
             raise CellError(msg("cell.no_name"))
+        if len(name) > MAX_NAME:  # quoted by its start: the message stays a line
+            raise CellError(msg("cell.name_long", text=quote(name[:24] + "…"), n=len(name),
+                                limit=MAX_NAME))
         if has_surrogate(name):  # half a character: no file or terminal can be given it
             raise CellError(msg("cell.surrogate", text=quote(name)))
         if has_unprintable(name):  # it would break a message, a CSV row or a terminal

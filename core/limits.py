@@ -25,6 +25,9 @@ MAX_COLUMNS = 256
 #: fiducial marks of one plate: a camera has 4 to 8, a réseau plate a few dozen to a hundred
 #: or so; 300 000 took 62 s and 2.1 GB in the window
 MAX_FIDUCIALS = 256
+#: characters of a point name: a name is a label on a plate, a cell, a DXF TEXT (AutoCAD takes
+#: 2049 bytes); a 100 000-character one took 61 s to draw
+MAX_NAME = 100
 FOCAL_MAX = FOCAL_MM[1]  # mm; 1e308 made the solver overflow (LinAlgError)
 
 def open_limited(path: str | os.PathLike, limit: int | None = None) -> BinaryIO:

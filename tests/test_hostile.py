@@ -172,3 +172,26 @@ def test_a_plate_with_300000_fiducial_marks_is_refused(tmp_path, capsys):
     book = _book(tmp_path, "marks.csv", "# interior_L: affine\n" + marks + TEXT)
     err = _one_clean_line(capsys, ["solve", book])
     assert "line 258" in err and "at most 256 fiducial marks" in err
+
+
+def test_a_100000_character_name_is_refused_and_a_long_one_elided_on_plots(tmp_path, capsys):
+    lines = TEXT.split("\n")
+    row = next(i for i, line in enumerate(lines) if line.startswith("1,"))
+    lines[row] = "N" * 100_000 + lines[row][1:]
+    err = _one_clean_line(capsys, ["solve", _book(tmp_path, "long.csv", "\n".join(lines))])
+    assert "100000 characters" in err and "100 a name may have" in err and len(err) < 400
+
+    from matplotlib.figure import Figure
+
+    from app import plots
+    from core.solver import solve_fieldbook
+
+    lines[row] = "M" * 100 + lines[row][100_000:]
+    fb = io.read_csv(_book(tmp_path, "ok.csv", "\n".join(lines)))
+    sol = solve_fieldbook(fb)
+    assert "M" * 100 in list(sol.images["L"].columns["point"])  # the tables keep it whole
+    for draw in (plots.draw_residual_vectors, plots.draw_residuals_per_point):
+        fig = Figure(figsize=(8, 5))
+        draw(fig, sol)
+        labels = [t.get_text() for ax in fig.axes for t in ax.texts + ax.get_xticklabels()]
+        assert "M" * 19 + "…" in labels and max(map(len, labels)) < 60

@@ -10,4 +10,6 @@ MESSAGES: dict[str, str] = {
     "gsi.long_block": "more than {n} words on one line: not a GSI block",
     "gsi.dialog.long_block": "more than 64 words on one line: not a GSI block",
     "plate.too_many_marks": "a plate has at most {limit} fiducial marks",
+    "cell.name_long": "the point name {text} has {n} characters, more than the {limit} a name "
+                      "may have",
 }

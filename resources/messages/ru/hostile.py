@@ -10,4 +10,6 @@ MESSAGES: dict[str, str] = {
     "gsi.long_block": "больше {n} слов в одной строке: это не блок GSI",
     "gsi.dialog.long_block": "больше 64 слов в одной строке: это не блок GSI",
     "plate.too_many_marks": "на снимке не больше {limit} координатных меток",
+    "cell.name_long": "в имени точки {text} {n} символов — больше {limit}, допустимых для "
+                      "имени",
 }
