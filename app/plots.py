@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import math
 import textwrap
-from dataclasses import replace
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -21,6 +20,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 from matplotlib.ticker import AutoLocator, ScalarFormatter
 
+# the sample of a large book: the window, the report and tests find it here
+from app.plots_sample import PLOT_LIMIT, plot_sample  # noqa: F401
 from core.angles import format_angle, format_dms  # noqa: F401 - format_dms for callers
 from core.errors import elide
 from core.messages import render, text
@@ -48,10 +49,15 @@ def plate_half(plate: str | None) -> tuple[float, float]:
 
 
 def _sample_note(r, lang) -> str:
-    """'' or a second title line saying the plot shows a sample of the image's points."""
+    """'' or a second title line saying the plot shows a sample of the image's points, and how
+    many of its outliers are not drawn."""
     total = getattr(r, "sample_of", None)
     if not total:
         return ""
+    hidden = getattr(r, "outliers_hidden", 0)
+    if hidden:
+        return "\n" + text("plot.sample_outliers", lang, shown=len(r.columns["point"]),
+                           total=total, hidden=hidden)
     return "\n" + text("plot.sample", lang, shown=len(r.columns["point"]), total=total)
 
 
@@ -436,33 +442,3 @@ def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
     ax.set_ylabel(text("plot.v_p_um", lang), fontsize=8)
     ax.tick_params(axis="y", labelsize=7)
     return [ax]
-
-
-PLOT_LIMIT = 300  # points per image drawn; beyond this a plot is unreadable and slow to draw
-
-
-def plot_sample(solution, limit: int = PLOT_LIMIT, keep=None):
-    """The solution with at most about ``limit`` points per image for drawing: every outlier, the
-    selected point and points spread evenly over the whole book, the same names on both images
-    so parallaxes still pair up. Each sampled image carries ``sample_of`` (its number of points)
-    so the plots say they show a sample. The tables keep every point."""
-    if all(len(r.columns.get("point", ())) <= limit for r in solution.images.values()):
-        return solution
-    names: set[str] = set()
-    share = max(1, limit // max(1, len(solution.images)))
-    for r in solution.images.values():
-        point = np.asarray(r.columns["point"]).astype(str)
-        even = np.unique(np.linspace(0, len(point) - 1, min(share, len(point))).round().astype(int))
-        names |= set(point[even])
-        names |= set(point[np.asarray(r.columns["outlier"], dtype=bool)])
-    if keep:
-        names.add(str(keep[1]))
-    images = {}
-    for st, r in solution.images.items():
-        point = np.asarray(r.columns["point"]).astype(str)
-        take = np.isin(point, list(names))
-        columns = {k: np.asarray(v)[take] for k, v in r.columns.items()}
-        images[st] = replace(r, columns=columns)
-        if take.sum() < len(point):
-            images[st].sample_of = len(point)
-    return replace(solution, images=images)

@@ -12,4 +12,5 @@ MESSAGES: dict[str, str] = {
     "plate.too_many_marks": "a plate has at most {limit} fiducial marks",
     "cell.name_long": "the point name {text} has {n} characters, more than the {limit} a name "
                       "may have",
+    "plot.sample_outliers": "a sample: {shown} of {total} points; {hidden} outliers not drawn",
 }

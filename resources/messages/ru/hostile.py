@@ -12,4 +12,5 @@ MESSAGES: dict[str, str] = {
     "plate.too_many_marks": "на снимке не больше {limit} координатных меток",
     "cell.name_long": "в имени точки {text} {n} символов — больше {limit}, допустимых для "
                       "имени",
+    "plot.sample_outliers": "выборка: {shown} из {total} точек; {hidden} выбросов не показано",
 }

@@ -1,0 +1,54 @@
+"""The points of a large book that the plots draw: an even sample of the whole book and a
+bounded number of its outliers (each drawn point may be labelled; 33 335 labelled outliers of
+a 100 000-point book took 8 minutes on the window's thread). The tables keep every point."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+PLOT_LIMIT = 300  # points per image drawn; beyond this a plot is unreadable and slow to draw
+
+
+def plot_sample(solution, limit: int = PLOT_LIMIT, keep=None):
+    """The solution with at most about ``limit`` points per image for drawing: the selected
+    point, points spread evenly over the whole book and the worst outliers, at most a third
+    of ``limit`` of them (largest standardized residual first), the same names on both images
+    so parallaxes still pair up. Each sampled image carries ``sample_of`` (its number of points)
+    and ``outliers_hidden`` (its outliers not drawn), so the plots say what they leave out."""
+    if all(len(r.columns.get("point", ())) <= limit for r in solution.images.values()):
+        return solution
+    names: set[str] = set()
+    share = max(1, limit // max(1, len(solution.images)))
+    for r in solution.images.values():
+        point = np.asarray(r.columns["point"]).astype(str)
+        even = np.unique(np.linspace(0, len(point) - 1, min(share, len(point))).round().astype(int))
+        names |= set(point[even])
+        names |= set(point[_worst_outliers(r.columns, max(1, limit // 3))])
+    if keep:
+        names.add(str(keep[1]))
+    images = {}
+    for st, r in solution.images.items():
+        point = np.asarray(r.columns["point"]).astype(str)
+        take = np.isin(point, list(names))
+        columns = {k: np.asarray(v)[take] for k, v in r.columns.items()}
+        images[st] = replace(r, columns=columns)
+        if take.sum() < len(point):
+            images[st].sample_of = len(point)
+            outlier = np.asarray(r.columns["outlier"], dtype=bool)
+            images[st].outliers_hidden = int(np.count_nonzero(outlier & ~take))
+    return replace(solution, images=images)
+
+
+def _worst_outliers(columns, n: int) -> np.ndarray:
+    """Indices of at most ``n`` outliers, the largest |w| first (ties: book order)."""
+    outlier = np.flatnonzero(np.asarray(columns["outlier"], dtype=bool))
+    if len(outlier) <= n:
+        return outlier
+    w = np.zeros(len(outlier))
+    for key in ("w_x", "w_z"):
+        if key in columns:
+            a = np.abs(np.asarray(columns[key], dtype=float)[outlier])
+            w = np.fmax(w, np.nan_to_num(a, nan=0.0))
+    return outlier[np.argsort(-w, kind="stable")[:n]]

@@ -1,0 +1,44 @@
+"""Hostile books on the plots (issue 18): a sample bounds the outliers drawn and says how many
+it leaves out."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from app import plots
+from core.solver import solve_fieldbook
+from core.synth import synthetic_pair
+
+
+def test_a_third_of_the_book_outliers_draws_a_bounded_sample_and_says_so():
+    fb, _ = synthetic_pair(5, 3000)
+    t = fb.stations["L"]
+    rng = np.random.default_rng(1)
+    xs = t["x"].tolist()
+    for i in rng.choice(3000, 1000, replace=False):
+        xs[i] = f"{float(xs[i]) + rng.choice([-1, 1]) * 0.3:.4f}"
+    t["x"] = xs
+    sol = solve_fieldbook(fb)
+    outliers = int(np.sum(sol.images["L"].columns["outlier"]))
+    assert outliers > 900
+    shown = plots.plot_sample(sol)
+    r = shown.images["L"]
+    drawn = int(np.sum(r.columns["outlier"]))
+    # the worst third of the limit, and those the even sample meets (a third of it here)
+    assert len(r.columns["point"]) <= plots.PLOT_LIMIT and drawn <= plots.PLOT_LIMIT // 2 + 10
+    assert r.outliers_hidden == outliers - drawn
+    w = np.fmax(np.abs(sol.images["L"].columns["w_x"]), np.abs(sol.images["L"].columns["w_z"]))
+    worst = set(np.asarray(sol.images["L"].columns["point"])[np.argsort(-w)[:20]].astype(str))
+    assert worst <= set(np.asarray(r.columns["point"]).astype(str))  # the worst are drawn
+    fig = Figure(figsize=(8, 5))
+    FigureCanvasAgg(fig)
+    start = time.perf_counter()
+    plots.draw_residual_vectors(fig, shown)
+    fig.canvas.draw()
+    assert time.perf_counter() - start < 5  # 1000 labelled outliers: 11 s at 6000
+    title = fig.axes[0].get_title().replace("\n", " ")
+    assert f"{outliers - drawn} outliers not drawn" in title
