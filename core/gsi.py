@@ -24,7 +24,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
 from .angles import wrap360
-from .errors import FieldBookError, PhotoTheoError
+from .errors import FieldBookError, PhotoTheoError, has_unprintable, printable
 from .gsi_table import Direction, average_faces, table_csv  # noqa: F401 — part of gsi's face
 from .limits import MAX_INPUT_BYTES, mib, open_limited
 from .messages import message_of, msg, render
@@ -116,8 +116,8 @@ class GsiError(PhotoTheoError):
         text = self.problem.render(lang)
         if self.count > 1:
             text = render(msg("problem.more", text=text, n=self.count - 1), lang)
-        return render(msg("problem.source", source=self.source, text=text), lang) \
-            if self.source else text
+        return printable(render(msg("problem.source", source=self.source, text=text), lang)
+                         if self.source else text)
 
 
 @dataclass(frozen=True)
@@ -272,6 +272,9 @@ def parse_gsi(text: str | Iterable[str]) -> GsiFile:
                 add(n, words[WI_V], "vertical", "gsi.vertical")
                 continue
             name = words[WI_POINT][7:].lstrip("0") or "0"
+            if has_unprintable(name):  # ESC, BEL, NUL: raw into a table, a terminal, a file
+                add(n, words[WI_POINT], "name_control", "gsi.name_control")
+                continue
             out.readings.append(Reading(n, name, values[WI_HZ], v))
     if not out.format:
         add(0, "", "empty", "gsi.empty")

@@ -195,3 +195,18 @@ def test_a_100000_character_name_is_refused_and_a_long_one_elided_on_plots(tmp_p
         draw(fig, sol)
         labels = [t.get_text() for ax in fig.axes for t in ax.texts + ax.get_xticklabels()]
         assert "M" * 19 + "…" in labels and max(map(len, labels)) < 60
+
+
+@pytest.mark.parametrize("char", ["\x1b", "\x07", "\x00"])
+def test_a_gsi_point_number_with_a_control_character_is_named_not_written(tmp_path, capsys,
+                                                                           char):
+    gsi = (ROOT / "resources" / "samples" / "general_pair_L.gsi").read_text(encoding="ascii")
+    bad = gsi.replace("110003+00000001", f"110003+0000{char}001", 1)
+    path = tmp_path / "bad.gsi"
+    path.write_text(bad, encoding="latin-1")
+    out = tmp_path / "out.csv"
+    err = _one_clean_line(capsys, ["gsi", path, "--station", "L", "-o", out])
+    assert "line 3" in err and "control character" in err and char not in err
+    assert not out.exists()
+    assert main(["gsi", str(path), "--station", "L"]) == 2
+    assert char not in capsys.readouterr().out

@@ -29,7 +29,7 @@ from PySide6.QtWidgets import (
 from app.gsi_merge import plan_merge
 from app.i18n import current_language
 from core.angles import format_angle, parse_angle
-from core.errors import AngleError, FieldBookError
+from core.errors import AngleError, FieldBookError, printable
 from core.gsi import (
     OTHER_STATION,
     GsiError,
@@ -57,7 +57,7 @@ def problem_text(p: GsiProblem) -> str:
     lang = current_language()
     if code not in ENGLISH:
         return p.render(lang)
-    text = render(msg(code, word=p.word, format=p.args.get("format", ""),
+    text = render(msg(code, word=printable(p.word), format=p.args.get("format", ""),
                       first=p.args.get("first", ""), ref=p.args.get("ref", "")), lang)
     return render(msg("gsi.dialog.line", line=p.line, text=text), lang) if p.line else text
 

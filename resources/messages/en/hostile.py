@@ -13,4 +13,6 @@ MESSAGES: dict[str, str] = {
     "cell.name_long": "the point name {text} has {n} characters, more than the {limit} a name "
                       "may have",
     "plot.sample_outliers": "a sample: {shown} of {total} points; {hidden} outliers not drawn",
+    "gsi.name_control": "the point number has a control character",
+    "gsi.dialog.name_control": "“{word}”: the point number has a control character",
 }

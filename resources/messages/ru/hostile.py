@@ -13,4 +13,6 @@ MESSAGES: dict[str, str] = {
     "cell.name_long": "в имени точки {text} {n} символов — больше {limit}, допустимых для "
                       "имени",
     "plot.sample_outliers": "выборка: {shown} из {total} точек; {hidden} выбросов не показано",
+    "gsi.name_control": "в номере точки есть управляющий символ",
+    "gsi.dialog.name_control": "«{word}»: в номере точки есть управляющий символ",
 }
