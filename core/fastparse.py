@@ -14,6 +14,7 @@ import re
 from typing import TYPE_CHECKING, Any
 
 from .angles import GON
+from .csv_cells import name_from_csv
 from .errors import has_unprintable
 from .limits import MAX_NAME
 
@@ -55,7 +56,7 @@ def _number(t: object) -> float | None:
 def _name(t: object) -> str | None:
     if type(t) is not str:
         return None
-    name = t.strip()
+    name = name_from_csv(t.strip())
     return name if name and len(name) <= MAX_NAME and not has_unprintable(name) else None
 
 

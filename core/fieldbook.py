@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from .angles import parse_angle, zenith_to_elevation
+from .csv_cells import name_from_csv
 from .errors import CellError, FieldBookError, Problem, has_surrogate, has_unprintable, quote
 from .fastparse import parse_column
 from .hints import Cell, Column
@@ -197,7 +198,7 @@ def parse_use(text: Cell) -> bool:
 def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | bool:
     """The value of one typed cell; raises ValueError/AngleError with a message for the person."""
     if column == "point":
-        name = "" if text is None else str(text).strip()
+        name = "" if text is None else name_from_csv(str(text).strip())
         if not name:
             raise CellError(msg("cell.no_name"))
         if len(name) > MAX_NAME:  # quoted by its start: the message stays a line
@@ -366,8 +367,8 @@ def _station_observations(st: str, table: Table, f: Cell, settings: Settings,
             v = np.array([np.nan if e is None else e for e in parsed[c][0]], dtype=float)
             with np.errstate(invalid="ignore"):
                 off |= np.abs(v) > limit
-    names = [t.strip() if type(t) is str else "" if _blank(t) else str(t).strip()
-             for t in cols["point"]]
+    names = [name_from_csv(t.strip()) if type(t) is str else "" if _blank(t)
+             else str(t).strip() for t in cols["point"]]
     seen: dict[str, int] = {}
     repeated = np.zeros(n, dtype=bool)
     for i in np.flatnonzero(~blank).tolist():

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from .angles import wrap180, wrap360
+from .csv_cells import csv_name
 
 if TYPE_CHECKING:
     from .gsi import Reading, StationDirection
@@ -104,8 +105,8 @@ def table_csv(rows: list[StationDirection], station: str, comment: str = "",
         return "" if v is None else f"{v:.1f}"
 
     for r in rows:
-        name = r.point if not any(c in r.point for c in ',"') else '"' + \
-            r.point.replace('"', '""') + '"'
+        name = csv_name(r.point)
+        name = name if not any(c in name for c in ',"') else '"' + name.replace('"', '""') + '"'
         lines.append(f"{name},{r.lam:.8f},{r.beta:.8f},,,{r.source.faces},"
                      f"{sec(r.source.spread_hz_arcsec)},{sec(r.source.spread_v_arcsec)}")
     return "\n".join(lines) + "\n"

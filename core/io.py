@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 
 from . import atomic
 from . import stations as objects_keys
+from .csv_cells import csv_name
 from .errors import FieldBookError, printable, quote
 from .fieldbook import (
     PIXEL_COLUMNS,
@@ -410,7 +411,10 @@ def write_csv(fb: FieldBook, path: str | Path) -> None:
     for k, v in fb.objects.keys.items():
         if str(v).strip():
             buf.write(f"# {k}: {v}\n")
-    wide_table(fb).to_csv(buf, index=False, lineterminator="\n")
+    table = wide_table(fb)
+    if "point" in table.columns:
+        table["point"] = [csv_name(v) if isinstance(v, str) else v for v in table["point"]]
+    table.to_csv(buf, index=False, lineterminator="\n")
     atomic.write_text(path, buf.getvalue())
 
 

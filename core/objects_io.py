@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from . import atomic
+from .csv_cells import csv_name
 from .errors import PhotoTheoError
 from .hints import StrPath
 from .messages import message_of, msg
@@ -52,8 +53,8 @@ def catalogue_csv(result: ObjectResult) -> str:
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(CSV_COLUMNS)
     for r in result.table.to_dict("records"):
-        w.writerow([r["point"], r["kind"], _fmt(r["E"], 4), _fmt(r["N"], 4), _fmt(r["H"], 4),
-                    _fmt(r["sigma_E"], 4), _fmt(r["sigma_N"], 4), _fmt(r["sigma_H"], 4)])
+        w.writerow([csv_name(str(r["point"])), r["kind"],
+                    *(_fmt(r[c], 4) for c in CSV_COLUMNS[2:])])
     return buf.getvalue()
 
 

@@ -1,0 +1,64 @@
+"""What the program writes, from hostile names (issue 18): no CSV cell a spreadsheet would run
+as a formula, no DXF text AutoCAD refuses or reads as a control code, no writer that fails on a
+long file name."""
+
+from __future__ import annotations
+
+import csv
+
+import pytest
+
+from app.cli import main
+from core import io
+from core.csv_cells import csv_name, name_from_csv
+from core.solver import solve_fieldbook
+from core.synth_objects import objects_pair
+
+FORMULAS = ["=cmd|' /C calc'!A0", "+SUM(1,1)", "@A1", "-2+3", "'=already quoted", "''@x"]
+
+
+def _named(names):
+    fb, _ = objects_pair(1)
+    for t in fb.stations.values():
+        points = t["point"].tolist()
+        for i, name in enumerate(names):
+            points[i] = name
+        t["point"] = points
+    return fb
+
+
+@pytest.mark.parametrize("name", FORMULAS + ["plain", "A-1", "'quoted"])
+def test_a_csv_name_reads_back_as_written(name):
+    cell = csv_name(name)
+    assert not cell.startswith(("=", "+", "-", "@")) and name_from_csv(cell) == name
+
+
+def test_every_csv_written_quotes_a_formula_name_and_reads_it_back(tmp_path, capsys):
+    fb = _named(FORMULAS)
+    book = tmp_path / "book.csv"
+    io.write_csv(fb, book)
+    rows = [r for r in csv.reader(line for line in book.read_text(encoding="utf-8")
+                                  .splitlines() if not line.startswith("#"))]
+    assert all(not r[0].startswith(("=", "+", "-", "@")) for r in rows)
+    back = io.read_csv(book)
+    assert set(FORMULAS) <= set(solve_fieldbook(back).objects.table["point"])
+    points = tmp_path / "points.csv"
+    assert main(["solve", str(book), "--points", str(points)]) in (0, 1)
+    rows = list(csv.reader(points.read_text(encoding="utf-8").splitlines()))
+    names = [r[0] for r in rows[1:]]
+    assert all(not n.startswith(("=", "+", "-", "@")) for n in names)
+    assert set(FORMULAS) <= {name_from_csv(n) for n in names}
+    capsys.readouterr()
+
+
+def test_the_gsi_table_quotes_a_formula_name(tmp_path):
+    from core.gsi import Direction, StationDirection, table_csv
+
+    d = Direction("=1+1", 10.0, 90.0, 1, 0, None, None, None, None, (1,))
+    text = table_csv([StationDirection("=1+1", 10.0, 0.0, d)], "L")
+    row = text.splitlines()[-1]
+    assert row.startswith("'=1+1,")
+    book = tmp_path / "g.csv"
+    book.write_text(text, encoding="utf-8")
+    obs, problems = io.read_csv(book).observations()
+    assert not problems and obs["L"].point.tolist() == ["=1+1"]
