@@ -16,6 +16,7 @@ from . import atomic
 from .csv_cells import csv_name
 from .errors import PhotoTheoError
 from .hints import StrPath
+from .limits import MAX_NAME
 from .messages import message_of, msg
 from .vocab import STATIONS
 
@@ -62,6 +63,24 @@ def write_csv(result: ObjectResult, path: StrPath) -> None:
     _atomic_write(Path(path), catalogue_csv(result).encode("utf-8"))
 
 
+#: AutoCAD refuses a TEXT value over 2049 bytes (the DXF is UTF-8 from R2007)
+DXF_TEXT_BYTES = 2049
+
+
+def dxf_text(name: str) -> str:
+    """``name`` as a DXF TEXT value that shows it as typed: every % written %%% (AutoCAD reads
+    %%c, %%d, %%p, %%u as a diameter, degree or plus-minus sign or underlining, and %%% as a
+    percent sign), and cut with "…" to fit DXF_TEXT_BYTES (names are at most MAX_NAME
+    characters when read; a result built otherwise is still written)."""
+    out = name.replace("%", "%%%")
+    if len(out.encode("utf-8")) <= DXF_TEXT_BYTES:
+        return out
+    keep = name[:MAX_NAME]
+    while len((keep.replace("%", "%%%") + "…").encode("utf-8")) > DXF_TEXT_BYTES:
+        keep = keep[:-1]
+    return keep.replace("%", "%%%") + "…"
+
+
 def catalogue_dxf(result: ObjectResult) -> Drawing:
     """An ezdxf document: a 3-D POINT and a TEXT label per point on layers ``control`` and
     ``new``; the stations (points and labels) and the base (a line) on layer ``base``."""
@@ -86,7 +105,7 @@ def catalogue_dxf(result: ObjectResult) -> Drawing:
         layer = "control" if r["kind"] == "control" else "new"
         where = (float(r["E"]), float(r["N"]), float(r["H"]))
         msp.add_point(where, dxfattribs={"layer": layer})
-        msp.add_text(str(r["point"]), height=height,
+        msp.add_text(dxf_text(str(r["point"])), height=height,
                      dxfattribs={"layer": layer, "insert": (where[0] + height / 2, where[1],
                                                             where[2])})
     return doc

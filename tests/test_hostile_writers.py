@@ -62,3 +62,22 @@ def test_the_gsi_table_quotes_a_formula_name(tmp_path):
     book.write_text(text, encoding="utf-8")
     obs, problems = io.read_csv(book).observations()
     assert not problems and obs["L"].point.tolist() == ["=1+1"]
+
+
+def test_dxf_labels_show_percent_codes_as_typed_and_fit_autocads_limit(tmp_path):
+    import ezdxf
+
+    from core.objects_io import DXF_TEXT_BYTES, write_points
+
+    fb = _named(["%%c%%d%%p%%u", "50%", "Ж" * 100])
+    result = solve_fieldbook(fb).objects
+    points = result.table["point"].tolist()
+    points[3] = "Щ" * 5000  # beyond any name read: built by a caller, still written
+    result.table["point"] = points
+    path = tmp_path / "p.dxf"
+    write_points(result, path)
+    texts = [e for e in ezdxf.readfile(path).modelspace() if e.dxftype() == "TEXT"]
+    shown = {t.plain_text() for t in texts}
+    assert {"%%c%%d%%p%%u", "50%", "Ж" * 100} <= shown
+    assert max(len(t.dxf.text.encode("utf-8")) for t in texts) <= DXF_TEXT_BYTES
+    assert any(s.startswith("Щ" * 50) and s.endswith("…") for s in shown)
