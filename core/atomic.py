@@ -82,6 +82,16 @@ def _fsync_folder(folder: Path) -> None:
         os.close(fd)
 
 
+NAME_MAX = 255  # bytes of one file name on every file system in use (ext4, APFS, NTFS, FAT)
+
+
+def _beside(target: Path, tail: str) -> Path:
+    """A hidden temporary name beside ``target``: "." + its name + ``tail``, the name cut so
+    the whole stays within NAME_MAX bytes (a valid 250-byte name made every writer fail)."""
+    room = NAME_MAX - len(os.fsencode("." + tail))
+    return target.with_name("." + os.fsdecode(os.fsencode(target.name)[:room]) + tail)
+
+
 class AtomicFile:
     """A temporary file that becomes ``path`` on ``commit()`` and vanishes on ``abort()``."""
 
@@ -89,7 +99,7 @@ class AtomicFile:
         self.path = os.fspath(path)
         self.encoding = encoding
         self.target = _target(path)
-        self.tmp = self.target.with_name(f".{self.target.name}.{secrets.token_hex(4)}.tmp")
+        self.tmp = _beside(self.target, f".{secrets.token_hex(4)}.tmp")
         try:
             # 0o666 less the umask, like any new file (mkstemp would make it 0600)
             self.fd = os.open(self.tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL
@@ -171,7 +181,7 @@ def scratch_beside(path: StrPath, suffix: str = "") -> Path:
     writer of its own (a report library) fills and ``replace_with`` then puts in place; raises
     ``WriteError`` at once when ``path`` is a device, FIFO or folder."""
     target = _target(path)
-    return target.with_name(f".{target.stem}.{secrets.token_hex(4)}.part{suffix}")
+    return _beside(target.with_name(target.stem), f".{secrets.token_hex(4)}.part{suffix}")
 
 
 def replace_with(path: StrPath, finished: StrPath) -> None:

@@ -81,3 +81,30 @@ def test_dxf_labels_show_percent_codes_as_typed_and_fit_autocads_limit(tmp_path)
     assert {"%%c%%d%%p%%u", "50%", "Ж" * 100} <= shown
     assert max(len(t.dxf.text.encode("utf-8")) for t in texts) <= DXF_TEXT_BYTES
     assert any(s.startswith("Щ" * 50) and s.endswith("…") for s in shown)
+
+
+def _name_of_250_bytes(letter: str, suffix: str) -> str:
+    room = 250 - len(suffix)
+    width = len(letter.encode())
+    return letter * (room // width) + "n" * (room % width) + suffix
+
+
+@pytest.mark.parametrize("letter", ["n", "ж"])
+def test_every_writer_takes_a_250_byte_file_name(tmp_path, capsys, letter):
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    book = tmp_path / "book.csv"
+    io.write_csv(objects_pair(1)[0], book)
+    outs = {s: tmp_path / _name_of_250_bytes(letter, s)
+            for s in (".xlsx", ".html", ".dxf", ".csv", ".phototheo")}
+    assert {len(p.name.encode()) for p in outs.values()} == {250}
+    assert main(["solve", str(book), "--xlsx", str(outs[".xlsx"]), "--report",
+                 str(outs[".html"]), "--points", str(outs[".dxf"])]) in (0, 1), \
+        capsys.readouterr().err
+    assert main(["gsi", str(root / "resources" / "samples" / "general_pair_L.gsi"),
+                 "--station", "L", "-o", str(outs[".csv"])]) == 0, capsys.readouterr().err
+    io.save_project(io.read_csv(book), outs[".phototheo"])
+    for path in outs.values():
+        assert path.stat().st_size > 0
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
