@@ -138,14 +138,21 @@ class Recovery:
 
     def write(self, project_text: str, info: dict) -> None:
         """Write this window's copy (all or nothing), holding its lock from the first write."""
-        self.folder.mkdir(parents=True, exist_ok=True)
-        if self.own.lock_fd is None:
-            fd = _lock(self.own.lock_path)
-            if fd is None:  # cannot happen for our own name unless the folder is shared oddly
-                raise atomic.WriteError(self.own.lock_path, "locked by another process")
-            os.ftruncate(fd, 0)
-            os.write(fd, f"{os.getpid()}\n".encode())
-            self.own.lock_fd = fd
+        try:  # a full disk fails here first: the error names the file, not only its errno
+            self.folder.mkdir(parents=True, exist_ok=True)
+            if self.own.lock_fd is None:
+                fd = _lock(self.own.lock_path)
+                if fd is None:  # cannot happen for our own name unless the folder is shared
+                    raise atomic.WriteError(self.own.lock_path, "locked by another process")
+                try:
+                    os.ftruncate(fd, 0)
+                    os.write(fd, f"{os.getpid()}\n".encode())
+                except OSError:
+                    _unlock(fd)
+                    raise
+                self.own.lock_fd = fd
+        except OSError as exc:
+            raise atomic.WriteError(self.own.lock_path, atomic.describe(exc)) from None
         atomic.write_text(self.own.path, project_text)
         atomic.write_text(self.own.info_path, json.dumps(info))
 

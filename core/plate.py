@@ -14,7 +14,7 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 
-from .errors import FieldBookError
+from .errors import FieldBookError, has_unprintable, printable
 from .interior import MODELS, Fiducial, InteriorError, InteriorResult, fit_interior
 from .limits import MAX_FIDUCIALS
 from .messages import message_of, msg, term
@@ -79,6 +79,8 @@ def apply_plate_line(plates: dict, key: str, value: str) -> None:
     setup = plates.setdefault(st, PlateSetup())
     value = value.strip()
     if kind == "scan":
+        if has_unprintable(value):  # a NUL is no path; ESC would reach a terminal or a label
+            raise ValueError(msg("plate.scan_control", path=printable(value)))
         setup.scan = value or None
     elif kind == "interior":
         model = value.lower()
@@ -173,6 +175,8 @@ def plate_from_dict(d: dict) -> PlateSetup:
     scan = d.get("scan")
     if scan is not None and not isinstance(scan, str):
         raise TypeError(scan)
+    if scan is not None and has_unprintable(scan):
+        raise ValueError(scan)
     pp = d.get("principal_px")
     if pp is not None:
         if not isinstance(pp, list) or len(pp) != 2:

@@ -210,3 +210,43 @@ def test_a_gsi_point_number_with_a_control_character_is_named_not_written(tmp_pa
     assert not out.exists()
     assert main(["gsi", str(path), "--station", "L"]) == 2
     assert char not in capsys.readouterr().out
+
+
+def test_a_control_character_in_a_scan_path_is_named_escaped(tmp_path, capsys):
+    book = _book(tmp_path, "scan.csv", "# scan_L: sc\x00an\x1b[31m.tif\n" + TEXT)
+    err = _one_clean_line(capsys, ["solve", book])
+    assert "\\x00" in err and "\\x1b[31m" in err and "control character" in err
+    doc = json.loads(PROJECT.read_text(encoding="utf-8"))
+    doc["plates"] = {"L": {"scan": "a\x00b.tif"}}
+    err = _one_clean_line(capsys, ["solve", _book(tmp_path, "s.phototheo", json.dumps(doc))])
+    assert "plates.L" in err
+    from app.scan.reader import ScanError, open_scan
+
+    with pytest.raises(ScanError) as caught:
+        open_scan(tmp_path / "gone\x1b[2J.tif")
+    assert "\x1b" not in str(caught.value) and "\\x1b[2J" in str(caught.value)
+
+
+def test_an_autosave_on_a_full_disk_names_the_file(tmp_path):
+    if os.geteuid() != 0:
+        pytest.skip("mounting a small tmpfs (a full disk) needs root")
+    from app.recovery import Recovery
+    from core.atomic import WriteError
+
+    full = tmp_path / "full"
+    full.mkdir()
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(full)], check=True)
+    try:
+        with open(full / "filler", "wb") as fh:  # the disk is full before the first copy
+            try:
+                fh.write(b"\0" * (1 << 20))
+            except OSError:
+                pass
+        recovery = Recovery(full / "recovery")
+        with pytest.raises(WriteError) as caught:
+            recovery.write(PROJECT.read_text(encoding="utf-8"), {"path": None})
+        said = str(caught.value)
+        assert str(full / "recovery") in said and "no space left" in said, said
+        assert "Errno" not in said
+    finally:
+        subprocess.run(["umount", "-l", str(full)], check=True)  # -l: even with a file open

@@ -126,7 +126,7 @@ def test_a_full_disk_under_the_cache_is_an_oserror_not_sigbus(tmp_path):
             print(sorted(os.listdir(cache)))
             """, tmp_path / "smooth.tif", cache)
     finally:
-        subprocess.run(["umount", str(cache)], check=True)
+        subprocess.run(["umount", "-l", str(cache)], check=True)  # -l: even with a file open
     assert run.returncode == 0, (run.returncode, run.stderr[-2000:])  # -7 is SIGBUS
     assert run.stdout.split("\n")[:2] == ["ENOSPC", "[]"]  # the half-built folder is gone
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from core.errors import printable
 from core.messages import msg
 
 
@@ -11,7 +12,8 @@ class ScanError(Exception):
 
     def __init__(self, kind: str, path, **params):
         self.kind = kind
-        self.params = {"path": str(path), **params}
+        # a path from a book may hold anything: a message never carries a control character
+        self.params = {"path": printable(path), **params}
         super().__init__(msg(f"scan.{kind}", **self.params))
 
 

@@ -15,4 +15,5 @@ MESSAGES: dict[str, str] = {
     "plot.sample_outliers": "a sample: {shown} of {total} points; {hidden} outliers not drawn",
     "gsi.name_control": "the point number has a control character",
     "gsi.dialog.name_control": "“{word}”: the point number has a control character",
+    "plate.scan_control": "the scan's path {path} has a control character",
 }

@@ -15,4 +15,5 @@ MESSAGES: dict[str, str] = {
     "plot.sample_outliers": "выборка: {shown} из {total} точек; {hidden} выбросов не показано",
     "gsi.name_control": "в номере точки есть управляющий символ",
     "gsi.dialog.name_control": "«{word}»: в номере точки есть управляющий символ",
+    "plate.scan_control": "в пути к скану {path} есть управляющий символ",
 }
