@@ -17,6 +17,7 @@ from core.gsi import (
     GsiError,
     average_faces,
     read_gsi_file,
+    reference_note,
     station_directions,
     table_csv,
 )
@@ -47,15 +48,16 @@ def run(args) -> int:
             return EXIT_BAD_INPUT
         if gsi.problems:
             raise GsiError(gsi.problems[0], str(path), gsi.problem_count)
-        rows = station_directions(average_faces(gsi.readings), args.station, args.ref,
-                                  args.ref_azimuth, str(path))
+        directions = average_faces(gsi.readings)
+        rows = station_directions(directions, args.station, args.ref, args.ref_azimuth,
+                                  str(path))
     except GsiError as exc:
         print(f"phototheo: {exc.one_line()}", file=sys.stderr)
         return EXIT_BAD_INPUT
     ref = args.ref or OTHER_STATION[args.station]
     frame = "base frame" if args.ref_azimuth is None else f"azimuth of {ref} {args.ref_azimuth:g}°"
-    comment = f"{path.name}, {gsi.format} {gsi.unit}, station {args.station}, reference {ref}, " \
-              f"{frame}"
+    note = next((reference_note(d) for d in directions if d.point == ref), ref)
+    comment = f"{path.name}, {gsi.format} {gsi.unit}, station {args.station}, {note}, {frame}"
     out = table_csv(rows, args.station, comment, base_frame=args.ref_azimuth is None)
     if args.output:
         try:

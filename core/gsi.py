@@ -23,9 +23,14 @@ import re
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
-from .angles import wrap360
+from .angles import format_dms, wrap360
 from .errors import FieldBookError, PhotoTheoError, has_unprintable, printable
-from .gsi_table import Direction, average_faces, table_csv  # noqa: F401 — part of gsi's face
+from .gsi_table import (  # noqa: F401 — part of gsi's face
+    Direction,
+    average_faces,
+    reference_note,
+    table_csv,
+)
 from .limits import MAX_INPUT_BYTES, mib, open_limited
 from .messages import message_of, msg, render
 
@@ -337,6 +342,31 @@ class StationDirection:
     source: Direction
 
 
+#: how far the readings of one point may differ (arc-seconds): repeated sightings in one face,
+#: and face I against face II (twice the collimation or index error). A reference sighted a
+#: second time 12° off was averaged in silently and shifted every λ by 6°.
+SPREAD_LIMIT_ARCSEC = 60.0
+FACES_LIMIT_ARCSEC = 600.0
+
+
+def spread_problem(d: Direction) -> GsiProblem | None:
+    """The problem of a point whose readings differ by more than an instrument's would."""
+    for what, value, limit in (("hz", d.spread_hz_arcsec, SPREAD_LIMIT_ARCSEC),
+                               ("v", d.spread_v_arcsec, SPREAD_LIMIT_ARCSEC),
+                               ("faces_hz", _twice(d.hz_faces_arcsec), FACES_LIMIT_ARCSEC),
+                               ("faces_v", _twice(d.index_arcsec), FACES_LIMIT_ARCSEC)):
+        if value is not None and abs(value) > limit:
+            lines = ", ".join(map(str, d.lines[:6])) + ("…" if len(d.lines) > 6 else "")
+            args = {"point": d.point, "what": msg(f"gsi.spread_{what}"), "lines": lines,
+                    "spread": format_dms(abs(value) / 3600.0, 0), "limit": f"{limit:g}"}
+            return _problem(d.lines[-1], "", "spread", msg("gsi.spread", **args), **args)
+    return None
+
+
+def _twice(half: float | None) -> float | None:
+    return None if half is None else 2.0 * half
+
+
 def station_directions(directions: list[Direction], station: str, ref: str | None = None,
                        ref_azimuth: float | None = None,
                        source: str = "") -> list[StationDirection]:
@@ -360,6 +390,10 @@ def station_directions(directions: list[Direction], station: str, ref: str | Non
     a_ref = BASE_FRAME_REF[station] if ref_azimuth is None else float(ref_azimuth)
     if not math.isfinite(a_ref):
         raise ValueError(msg("gsi.ref_azimuth"))
+    spread = [p for p in map(spread_problem, directions) if p is not None]
+    if spread:  # the reference's first of all: a bad one shifts every λ
+        spread.sort(key=lambda p: p.args["point"] != ref)
+        raise GsiError(spread[0], source, len(spread))
     hz_ref = by_name[ref].hz
     skip = {"L", "R"} | ({ref} if ref_azimuth is None else set())
     return [StationDirection(d.point, wrap360(d.hz - hz_ref + a_ref), 90.0 - d.zenith, d)

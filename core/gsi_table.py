@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 from .angles import wrap180, wrap360
 from .csv_cells import csv_name
+from .messages import Msg, msg
 
 if TYPE_CHECKING:
     from .gsi import Reading, StationDirection
@@ -89,6 +90,18 @@ def average_faces(readings: list[Reading]) -> list[Direction]:
                              max(spreads_v) if spreads_v else None, d_hz, d_v,
                              tuple(r.line for r in rs)))
     return out
+
+
+def reference_note(d: Direction) -> Msg:
+    """How well the reference's own readings agree: a λ is only as good as its reference."""
+    hz = [v for v in (d.spread_hz_arcsec, d.hz_faces_arcsec and 2 * abs(d.hz_faces_arcsec))
+          if v is not None]
+    zen = [v for v in (d.spread_v_arcsec, d.index_arcsec and 2 * abs(d.index_arcsec))
+           if v is not None]
+    if not hz:
+        return msg("gsi.reference_single", ref=d.point, faces=d.faces)
+    return msg("gsi.reference_spread", ref=d.point, faces=d.faces, hz=f"{max(hz):.1f}",
+               v=f"{max(zen, default=0.0):.1f}")
 
 
 def table_csv(rows: list[StationDirection], station: str, comment: str = "",

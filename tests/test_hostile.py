@@ -250,3 +250,18 @@ def test_an_autosave_on_a_full_disk_names_the_file(tmp_path):
         assert "Errno" not in said
     finally:
         subprocess.run(["umount", "-l", str(full)], check=True)  # -l: even with a file open
+
+
+def test_a_reference_sighted_again_12_degrees_off_is_named_not_averaged(tmp_path, capsys):
+    gsi = (ROOT / "resources" / "samples" / "general_pair_L.gsi").read_text(encoding="ascii")
+    lines = gsi.splitlines(keepends=True)
+    again = "110002+0000000R 21.102+07583703 22.102+10021975 \n"  # Hz + 13.33333 gon = 12°
+    path = tmp_path / "twice.gsi"
+    path.write_text("".join(lines[:5] + [again] + lines[5:]), encoding="ascii")
+    err = _one_clean_line(capsys, ["gsi", path, "--station", "L"])
+    assert "point 'R'" not in err and "point R" in err and "12°00′00″" in err
+    assert "lines 2, 6" in err and "60″" in err
+    assert main(["gsi", str(ROOT / "resources" / "samples" / "general_pair_L.gsi"),
+                 "--station", "L"]) == 0
+    head = capsys.readouterr().out.splitlines()[0]
+    assert "reference R: faces I+II" in head and "24.0″ in Hz" in head  # its own spread shown

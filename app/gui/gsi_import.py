@@ -38,6 +38,7 @@ from core.gsi import (
     StationDirection,
     average_faces,
     read_gsi_file,
+    reference_note,
     station_directions,
 )
 from core.messages import msg, render
@@ -57,8 +58,10 @@ def problem_text(p: GsiProblem) -> str:
     lang = current_language()
     if code not in ENGLISH:
         return p.render(lang)
-    text = render(msg(code, word=printable(p.word), format=p.args.get("format", ""),
-                      first=p.args.get("first", ""), ref=p.args.get("ref", "")), lang)
+    text = render(msg(code, **{**p.args, "word": printable(p.word),
+                               "format": p.args.get("format", ""),
+                               "first": p.args.get("first", ""), "ref": p.args.get("ref", "")}),
+                  lang)
     return render(msg("gsi.dialog.line", line=p.line, text=text), lang) if p.line else text
 
 
@@ -279,13 +282,16 @@ class GsiImportDialog(QDialog):
             self.frame_label.setText(self.tr("Direction angles: λ = Hz − Hz_ref + the "
                                              "reference's direction angle."))
         self.directions, message = [], self.error
+        reference = None
         if self.gsi is not None and self.gsi.readings and valid:
             if self.ref:
+                averaged = average_faces(self.gsi.readings)
                 try:
-                    self.directions = station_directions(average_faces(self.gsi.readings),
-                                                         self.station, self.ref, azimuth)
+                    self.directions = station_directions(averaged, self.station, self.ref,
+                                                         azimuth)
                 except GsiError as exc:
                     message = problem_text(exc.problem)
+                reference = next((d for d in averaged if d.point == self.ref), None)
             else:
                 message = self.tr("Pick the reference sight: the file has no sighting of %1.") \
                     .replace("%1", OTHER_STATION[self.station])
@@ -298,6 +304,8 @@ class GsiImportDialog(QDialog):
                 .replace("%1", str(len(self.directions))) \
                 .replace("%2", str(sum(v == self.tr("new") for v in status.values()))) \
                 .replace("%3", str(sum(v == self.tr("differs") for v in status.values())))
+        if reference is not None:  # a λ is only as good as its reference: say how good
+            message += "\n" + render(reference_note(reference), current_language())
         self.summary.setText(message)
         self.buttons.button(QDialogButtonBox.StandardButton.Ok).setEnabled(bool(self.directions))
 

@@ -113,3 +113,20 @@ def test_the_gsi_dialog_lists_the_first_problems_and_refuses_a_fifo(qtbot, windo
     os.mkfifo(fifo)
     dialog.load(str(fifo))  # read_bytes() waited for a writer for ever
     assert "not a regular file" in dialog.error
+
+
+def test_the_gsi_dialog_names_a_spread_reference_and_shows_a_good_ones_spread(qtbot, window,
+                                                                             tmp_path):
+    from app.gui.gsi_import import GsiImportDialog
+
+    gsi = (ROOT / "resources" / "samples" / "general_pair_L.gsi").read_text(encoding="ascii")
+    path = tmp_path / "good.gsi"
+    path.write_text(gsi, encoding="ascii")
+    dialog = GsiImportDialog(window.document.fieldbook, "L", str(path), window)
+    qtbot.addWidget(dialog)
+    assert dialog.directions and "reference R: faces I+II" in dialog.summary.text()
+    lines = gsi.splitlines(keepends=True)
+    again = "110002+0000000R 21.102+07583703 22.102+10021975 \n"
+    path.write_text("".join(lines[:5] + [again] + lines[5:]), encoding="ascii")
+    dialog.load(str(path))
+    assert not dialog.directions and "12°00′00″" in dialog.summary.text()

@@ -16,4 +16,17 @@ MESSAGES: dict[str, str] = {
     "gsi.name_control": "the point number has a control character",
     "gsi.dialog.name_control": "“{word}”: the point number has a control character",
     "plate.scan_control": "the scan's path {path} has a control character",
+    "gsi.spread": "point {point}: {what} differ by {spread}, more than the {limit}″ an "
+                  "instrument's readings may (lines {lines}): a wrong sighting, or one point "
+                  "number given to two points",
+    "gsi.spread_hz": "the repeated Hz readings of one face",
+    "gsi.spread_v": "the repeated V readings of one face",
+    "gsi.spread_faces_hz": "Hz in face I and face II",
+    "gsi.spread_faces_v": "V in face I and face II",
+    "gsi.dialog.spread": "point {point}: {what} differ by {spread}, more than {limit}″ "
+                         "(lines {lines})",
+    "gsi.reference_spread": "reference {ref}: faces {faces}, its readings agree within {hz}″ "
+                            "in Hz and {v}″ in V",
+    "gsi.reference_single": "reference {ref}: one sighting ({faces}), nothing to check it "
+                            "against",
 }

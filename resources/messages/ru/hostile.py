@@ -16,4 +16,17 @@ MESSAGES: dict[str, str] = {
     "gsi.name_control": "в номере точки есть управляющий символ",
     "gsi.dialog.name_control": "«{word}»: в номере точки есть управляющий символ",
     "plate.scan_control": "в пути к скану {path} есть управляющий символ",
+    "gsi.spread": "точка {point}: {what} расходятся на {spread} — больше {limit}″, "
+                  "допустимых для прибора (строки {lines}): ошибочное наведение или один номер "
+                  "у двух точек",
+    "gsi.spread_hz": "повторные отсчёты Hz при одном круге",
+    "gsi.spread_v": "повторные отсчёты V при одном круге",
+    "gsi.spread_faces_hz": "Hz при КЛ и КП",
+    "gsi.spread_faces_v": "V при КЛ и КП",
+    "gsi.dialog.spread": "точка {point}: {what} расходятся на {spread} — больше {limit}″ "
+                         "(строки {lines})",
+    "gsi.reference_spread": "начальное направление {ref}: круги {faces}, отсчёты сходятся в "
+                            "пределах {hz}″ по Hz и {v}″ по V",
+    "gsi.reference_single": "начальное направление {ref}: одно наведение ({faces}), не с чем "
+                            "сравнить",
 }
