@@ -300,7 +300,7 @@ def read_gsi_file(path: str | os.PathLike) -> GsiFile:
     """``parse_gsi`` of a file, streamed: a regular file of at most MAX_INPUT_BYTES (as a CSV),
     read a line at a time, so 60 MB of blank lines never become 60 million strings.
     ``FieldBookError`` for a file that is not one, or too big."""
-    # Latin-1 reads ASCII as ASCII, and an accented name as ``decode`` does
+    # GSI is ASCII; Latin-1 reads it as such, and a name typed with an accent is never refused
     with open_limited(path) as fh:
         text = _io.TextIOWrapper(fh, encoding="latin-1", newline=None)
         try:
@@ -319,14 +319,6 @@ def _capped(chunks: Iterable[str], limit: int, source: str) -> Iterator[str]:
         if total > limit:
             raise FieldBookError(msg("limit.file_more", limit=mib(limit)), source=source)
         yield chunk
-
-
-def decode(data: bytes) -> str:
-    """GSI is ASCII; a point name typed with an accent is read as Latin-1, never refused."""
-    try:
-        return data.decode("ascii")
-    except UnicodeDecodeError:
-        return data.decode("latin-1")
 
 
 # -- λ, β of one station ---------------------------------------------------------------------
