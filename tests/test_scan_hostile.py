@@ -177,3 +177,94 @@ def test_a_cached_level_cut_short_while_shown_raises_and_is_rebuilt(tmp_path):
         """, tmp_path / "s.tif", tmp_path / "cache")
     assert run.returncode == 0, (run.returncode, run.stderr[-2000:])
     assert run.stdout.split("\n")[:4] == ["cache_changed", "cache_changed", "None", "True"]
+
+
+# -- decompression bombs: refused from the header, in bounded memory; out of memory said so ----
+
+def _png_of_zeros(path, side: int) -> None:
+    """A grey PNG of side² zeros, written row by row (never the whole image in memory)."""
+    import struct
+    import zlib
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(
+            ">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+    z = zlib.compressobj(9)
+    row = bytes(side + 1)
+    idat = b"".join(z.compress(row) for _ in range(side)) + z.flush()
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", side, side,
+                                                                       8, 0, 0, 0, 0))
+                     + chunk(b"IDAT", idat) + chunk(b"IEND", b""))
+
+
+def _jpeg_claiming(path, side: int) -> None:
+    """A tiny JPEG whose frame header claims side × side pixels."""
+    import io as _io
+    import struct
+
+    from PIL import Image
+
+    buf = _io.BytesIO()
+    Image.new("RGB", (8, 8), (90, 90, 90)).save(buf, "JPEG")
+    data = bytearray(buf.getvalue())
+    sof = data.index(b"\xff\xc0")
+    data[sof + 5:sof + 9] = struct.pack(">HH", side, side)
+    path.write_bytes(bytes(data))
+
+
+def _tiff_of_zeros(path, side: int) -> None:
+    import itertools
+
+    tiles = itertools.repeat(np.zeros((256, 256), np.uint8))  # as many as it takes
+    tifffile.imwrite(path, tiles, shape=(side, side), dtype=np.uint8, tile=(256, 256),
+                     compression="zlib")
+
+
+@pytest.mark.parametrize("make,name", [(_png_of_zeros, "zeros.png"),
+                                       (_jpeg_claiming, "claims.jpg"),
+                                       (_tiff_of_zeros, "zeros.tif")])
+def test_a_decompression_bomb_is_refused_before_it_is_decoded(tmp_path, make, name):
+    path = tmp_path / name
+    make(path, 12000)  # 144 Mpx from a few hundred bytes or KB
+    run = _child("""
+        import resource, sys
+        from app.scan import pyramid as pyr
+        from app.scan.reader import ScanError
+        soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+        used = int(open("/proc/self/statm").read().split()[0]) * resource.getpagesize()
+        resource.setrlimit(resource.RLIMIT_AS, (used + (120 << 20), hard))  # not the image
+        try:
+            pyr.build(sys.argv[1], sys.argv[2])
+        except ScanError as exc:
+            print(exc.kind)
+            print(exc)
+        import os
+        print(os.listdir(sys.argv[2]) if os.path.isdir(sys.argv[2]) else [])
+        """, path, tmp_path / "cache")
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:])
+    kind, said, cache = run.stdout.split("\n")[:3]
+    assert kind == "bomb" and "144 Mpx" in said and "decompression bomb" in said
+    assert cache == "[]"  # no 144 MB level 0 written for it
+
+
+def test_out_of_memory_while_decoding_is_said_as_such(tmp_path):
+    from PIL import Image
+
+    path = tmp_path / "noise.png"
+    Image.fromarray(_noise((3000, 4000, 3))).save(path, compress_level=0)  # 36 MB, ratio 1
+    run = _child("""
+        import resource, sys
+        from app.scan import pyramid as pyr
+        from app.scan.reader import ScanError
+        import PIL.PngImagePlugin  # loaded before the limit
+        soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+        used = int(open("/proc/self/statm").read().split()[0]) * resource.getpagesize()
+        resource.setrlimit(resource.RLIMIT_AS, (used + (30 << 20), hard))  # less than the image
+        try:
+            pyr.build(sys.argv[1], sys.argv[2])
+        except ScanError as exc:
+            print(exc.kind)
+        """, path, tmp_path / "cache")
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:])
+    assert run.stdout.split("\n")[0] == "memory"

@@ -14,6 +14,7 @@ when complete (``meta.json`` last), so a cancelled or crashed build never looks 
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
@@ -310,8 +311,10 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         (part / "meta.json").write_text(json.dumps(meta), encoding="utf-8")
         shutil.rmtree(final, ignore_errors=True)
         os.replace(part, final)
-    except BaseException:
+    except BaseException as exc:
         shutil.rmtree(part, ignore_errors=True)
+        if isinstance(exc, MemoryError) or getattr(exc, "errno", None) == errno.ENOMEM:
+            raise ScanError("memory", info.path) from None  # a map can fail so too
         raise
     prune(root, keep={key})
     pyr = load_cached(info.path, root)

@@ -58,6 +58,21 @@ def _check_size(path, width: int, height: int) -> None:
                         mpx=f"{width * height / 1e6:.0f}", limit=f"{MAX_PIXELS / 1e6:.0f}")
 
 
+#: A scan compresses a few times (film grain is noise); a file that would unpack to more than
+#: this many times its packed bytes, and to more than BOMB_FLOOR, is refused before decoding:
+#: an 875 KB PNG of 30000² zeros took 3.6 GB and 1.2 GB of cache, and a 379-byte JPEG claiming
+#: 30000² 1.95 GB, only to end as "truncated".
+BOMB_RATIO = 256
+BOMB_FLOOR = 64 * 2**20
+
+
+def _check_bomb(info: ScanInfo, packed: int) -> None:
+    if info.nbytes > BOMB_FLOOR and info.nbytes > BOMB_RATIO * max(packed, 1):
+        raise ScanError("bomb", info.path, mpx=f"{info.width * info.height / 1e6:.0f}",
+                        packed=f"{packed / 2**20:.1f} MiB" if packed >= 2**20 else f"{packed} B",
+                        ratio=f"{info.nbytes / max(packed, 1):.0f}")
+
+
 def open_scan(path) -> ScanSource:
     """Read the header of ``path`` and check it; no pixel is decoded yet."""
     path = Path(path)
@@ -184,6 +199,7 @@ class TiffSource(ScanSource):
         self.seg_w = page.tilewidth if page.is_tiled else w
         self.info = ScanInfo(str(path), w, h, channels, np.dtype(np.uint16 if bits == 16
                                                                  else np.uint8), "TIFF")
+        _check_bomb(self.info, int(np.asarray(page.databytecounts, np.int64).sum()))
 
     @property
     def memmappable(self) -> bool:
@@ -239,6 +255,8 @@ class TiffSource(ScanSource):
 
                 with ThreadPoolExecutor(max_workers=2) as pool:
                     list(pool.map(one, chunks))
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:
             raise ScanError("truncated", self.path) from exc
         return out
@@ -284,6 +302,8 @@ class TiffSource(ScanSource):
                         progress(k / n)
         except (Cancelled, ScanError):
             raise
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:
             raise ScanError("truncated", self.path) from exc
 
@@ -336,6 +356,7 @@ class PillowSource(ScanSource):
         self.info = ScanInfo(str(path), w, h, channels,
                              np.dtype(np.uint16 if sixteen else np.uint8), "PNG" if fmt == "PNG"
                              else "JPEG")
+        _check_bomb(self.info, os.path.getsize(path))
 
     def _open(self):
         return _pillow().open(self.path)
@@ -356,15 +377,21 @@ class PillowSource(ScanSource):
                 img.draft("L" if self.info.channels == 1 else "RGB",
                           (max(1, self.info.width // 8), max(1, self.info.height // 8)))
                 return self._array(img)
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:
             raise ScanError("truncated", self.path) from exc
 
     def decode_into(self, out, progress=None, cancelled=None) -> None:
         if progress is not None:
             progress(0.0)
+        w, h = self.info.width, self.info.height
         try:
             with self._open() as img:
                 img.load()
-                out[...] = self._array(img)
+                for y in range(0, h, 512):  # a band at a time: no second copy of the image
+                    out[y:y + 512] = self._array(img.crop((0, y, w, min(y + 512, h))))
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:  # truncated JPEG/PNG: OSError from the decoder
             raise ScanError("truncated", self.path) from exc

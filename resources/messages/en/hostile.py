@@ -29,4 +29,7 @@ MESSAGES: dict[str, str] = {
                             "in Hz and {v}″ in V",
     "gsi.reference_single": "reference {ref}: one sighting ({faces}), nothing to check it "
                             "against",
+    "scan.bomb": "{path}: {mpx} Mpx would unpack from {packed}, {ratio} times its size (a "
+                 "scan compresses a few times): a damaged file or a decompression bomb, not "
+                 "opened",
 }
