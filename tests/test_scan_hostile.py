@@ -268,3 +268,39 @@ def test_out_of_memory_while_decoding_is_said_as_such(tmp_path):
         """, path, tmp_path / "cache")
     assert run.returncode == 0, (run.returncode, run.stderr[-2000:])
     assert run.stdout.split("\n")[0] == "memory"
+
+
+@pytest.mark.parametrize("name,shape,mode", [
+    ("g8.png", (301, 407), None), ("g16.png", (301, 407), None), ("rgb.png", (301, 407, 3), None),
+    ("rgba.png", (301, 407, 4), None), ("la.png", (301, 407, 2), "LA"),
+    ("p.png", (301, 407, 3), "P"), ("g.jpg", (301, 407), None), ("rgb.jpg", (301, 407, 3), None),
+])
+def test_a_png_or_jpeg_decoded_into_the_cache_equals_pillows_picture(tmp_path, name, shape,
+                                                                     mode):
+    from PIL import Image
+
+    from app.scan import direct
+    from app.scan.reader import open_scan
+
+    a = _noise(shape, np.uint16 if "16" in name else np.uint8, seed=4)
+    image = Image.fromarray(a, mode) if mode in ("LA", None) else \
+        Image.fromarray(a).convert(mode)
+    path = tmp_path / name
+    image.save(path)
+    source = open_scan(path)
+    want = np.zeros(source.info.shape, source.info.dtype)
+    with pytest.MonkeyPatch.context() as mp:  # Pillow's own reading, for the reference
+        mp.setattr("app.scan.reader.decode_direct", lambda *_a: False)
+        source.decode_into(want)
+    got = np.zeros_like(want)
+    used = direct.decode_direct(path, source.info.format, source.mode, got)
+    assert used == (name in ("g8.png", "g16.png", "rgb.png", "g.jpg", "rgb.jpg"))
+    if used:
+        assert np.array_equal(got, want)
+    truncated = tmp_path / ("cut" + path.suffix)
+    truncated.write_bytes(path.read_bytes()[:len(path.read_bytes()) // 2])
+    from app.scan.reader import ScanError
+
+    with pytest.raises(ScanError) as caught:  # a damaged stream: named, never grey or a crash
+        open_scan(truncated).decode_into(np.zeros_like(want))
+    assert caught.value.kind == "truncated"

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .direct import decode_direct
 from .errors import Cancelled, ScanError
 from .filearray import FileArray
 
@@ -59,9 +60,8 @@ def _check_size(path, width: int, height: int) -> None:
 
 
 #: A scan compresses a few times (film grain is noise); a file that would unpack to more than
-#: this many times its packed bytes, and to more than BOMB_FLOOR, is refused before decoding:
-#: an 875 KB PNG of 30000² zeros took 3.6 GB and 1.2 GB of cache, and a 379-byte JPEG claiming
-#: 30000² 1.95 GB, only to end as "truncated".
+#: this many times its packed bytes, and to more than BOMB_FLOOR, is refused before decoding (an
+#: 875 KB PNG of 30000² zeros took 3.6 GB and 1.2 GB of cache only to end as "truncated").
 BOMB_RATIO = 256
 BOMB_FLOOR = 64 * 2**20
 
@@ -387,6 +387,8 @@ class PillowSource(ScanSource):
             progress(0.0)
         w, h = self.info.width, self.info.height
         try:
+            if decode_direct(self.path, self.info.format, self.mode, out):
+                return
             with self._open() as img:
                 img.load()
                 for y in range(0, h, 512):  # a band at a time: no second copy of the image
