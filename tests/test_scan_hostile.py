@@ -304,3 +304,19 @@ def test_a_png_or_jpeg_decoded_into_the_cache_equals_pillows_picture(tmp_path, n
     with pytest.raises(ScanError) as caught:  # a damaged stream: named, never grey or a crash
         open_scan(truncated).decode_into(np.zeros_like(want))
     assert caught.value.kind == "truncated"
+
+
+def test_the_tiles_of_one_row_of_a_repaint_share_one_read(tmp_path, monkeypatch):
+    from app.scan import filearray
+
+    a = _noise((1000, 3000))
+    path = tmp_path / "raw.tif"
+    tifffile.imwrite(path, a)  # read in place
+    p = pyr.build(path, tmp_path / "cache")
+    reads = []
+    real = filearray._pread
+    monkeypatch.setattr(filearray, "_pread", lambda fd, n, off: reads.append(n) or real(fd, n,
+                                                                                        off))
+    for tx in range(p.tiles(0)[0]):
+        assert np.array_equal(p.tile(0, tx, 1), a[256:512, tx * 256:(tx + 1) * 256])
+    assert len(reads) == 1  # was one read per row of each tile: 256 × 12

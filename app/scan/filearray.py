@@ -18,6 +18,7 @@ import numpy as np
 from .errors import ScanError
 
 _SEEK_LOCK = threading.Lock()  # only where the system has no pread (Windows)
+BAND_BYTES = 16 << 20  # rows read whole for a tile, at most (256 rows of 16 000 px RGB 16-bit)
 
 
 def _pread(fd: int, n: int, offset: int) -> bytes:
@@ -56,6 +57,8 @@ class FileArray:
             tail = (3,)
         self.shape = (self._h, self._w) + tail
         self.ndim = len(self.shape)
+        self._lock = threading.Lock()
+        self._kept: tuple[tuple[int, int], np.ndarray] | None = None
 
     @property
     def nbytes_in_file(self) -> int:
@@ -107,6 +110,8 @@ class FileArray:
             data = self._read(self._offset + r0 * self._row_bytes, n_rows * self._row_bytes)
             out = np.frombuffer(data, self._file_dtype).reshape(
                 n_rows, self._w, self._samples)[:, c0:c1:cs]
+        elif rs == 1 and n_rows * self._row_bytes <= BAND_BYTES:
+            out = self._band(r0, r1)[:, c0:c1:cs]  # a tile: its neighbours share the read
         else:
             buf = bytearray(n_rows * span * pixel)
             step = span * pixel
@@ -130,6 +135,18 @@ class FileArray:
             raise IndexError(f"index {i} is outside 0 … {size - 1}")
         i %= size
         return slice(i, i + 1)
+
+    def _band(self, r0: int, r1: int) -> np.ndarray:
+        """Rows r0…r1 whole, kept for the next tile of the same rows (a repaint asks for a row
+        of tiles; 256 short reads a tile were 0.75 ms, most of a settled repaint)."""
+        with self._lock:
+            if self._kept is not None and self._kept[0] == (r0, r1):
+                return self._kept[1]
+        data = self._read(self._offset + r0 * self._row_bytes, (r1 - r0) * self._row_bytes)
+        band = np.frombuffer(data, self._file_dtype).reshape(r1 - r0, self._w, self._samples)
+        with self._lock:
+            self._kept = ((r0, r1), band)
+        return band
 
     def __array__(self, dtype=None, copy=None) -> np.ndarray:
         a = self[:, :]
