@@ -206,8 +206,10 @@ class Document:
     def title(self) -> str:
         return Path(self.path).name if self.path else self.fieldbook.meta.get("name") or "untitled"
 
-    def replace(self, fb: FieldBook, path: str | None, source: str | None = None) -> None:
-        self.fieldbook = normalised(fb)
+    def replace(self, fb: FieldBook, path: str | None, source: str | None = None,
+                ready: bool = False) -> None:
+        """``ready``: ``fb`` is ``normalised`` already (done off the GUI thread)."""
+        self.fieldbook = fb if ready else normalised(fb)
         self.path = path
         self.source = source or path
         self.modified = False

@@ -159,7 +159,9 @@ class FileActions(QObject):
 
         title = translate("MainWindow", "Cannot open the file")
         try:
-            fb = read_long(self.parent_widget, io.load, path)  # off the GUI thread
+            # read and given both tables off the GUI thread (normalising 1 000 000 rows
+            # cell by cell stalled the window for seconds)
+            fb = read_long(self.parent_widget, lambda p: normalised(io.load(p)), path)
         except Cancelled:
             return False
         except PhotoTheoError as exc:
@@ -171,7 +173,7 @@ class FileActions(QObject):
         is_project = Path(path).suffix.lower() == PROJECT_SUFFIX
         # A field book just read is what is on disk: not an unsaved change (Save asks for a
         # project name, as there is none yet).
-        self.document.replace(fb, path if is_project else None, source=path)
+        self.document.replace(fb, path if is_project else None, source=path, ready=True)
         self.settings.setValue("last_folder", str(Path(path).parent))
         self.add_recent(path)
         self.replaced.emit()

@@ -83,10 +83,15 @@ def table_marks(table) -> list[Mark]:
     if "u" not in table.columns or "v" not in table.columns:
         return []
     marks = []
-    for point, u, v in zip(table["point"], table["u"], table["v"], strict=True):
-        u, v = _number(u), _number(v)
-        if str(point).strip() and math.isfinite(u) and math.isfinite(v):
-            marks.append(Mark(str(point).strip(), u, v))
+    us, vs = table["u"].tolist(), table["v"].tolist()
+    # only rows with both cells typed are parsed: a big book measured on no scan had its
+    # 2 × 1 000 000 empty cells parsed on the GUI thread at every refresh
+    typed = [i for i, (u, v) in enumerate(zip(us, vs, strict=True))
+             if u not in (None, "") and v not in (None, "")]
+    for i in typed:
+        u, v, point = _number(us[i]), _number(vs[i]), str(table["point"][i]).strip()
+        if point and math.isfinite(u) and math.isfinite(v):
+            marks.append(Mark(point, u, v))
     return marks
 
 

@@ -130,3 +130,32 @@ def test_the_gsi_dialog_names_a_spread_reference_and_shows_a_good_ones_spread(qt
     path.write_text("".join(lines[:5] + [again] + lines[5:]), encoding="ascii")
     dialog.load(str(path))
     assert not dialog.directions and "12°00′00″" in dialog.summary.text()
+
+
+def test_a_big_book_is_normalised_off_the_gui_thread_and_empty_pixels_not_parsed(
+        window, tmp_path, monkeypatch):
+    import threading
+
+    import app.gui.files as files
+    from app.gui import plates
+    from core import io
+    from core.synth import synthetic_pair
+
+    fb, _ = synthetic_pair(5, 2000)
+    path = tmp_path / "big.csv"
+    io.write_csv(fb, path)
+    threads = []
+    real = files.normalised
+
+    def spy(book):
+        threads.append(threading.current_thread() is threading.main_thread())
+        return real(book)
+
+    monkeypatch.setattr(files, "normalised", spy)
+    monkeypatch.setattr("app.model.normalised", spy)
+    assert window.files.open_file(str(path))
+    assert threads == [False]  # once, on the reading thread (1 000 000 rows: seconds)
+    parsed = []
+    monkeypatch.setattr(plates, "_number", lambda t: parsed.append(t) or float(t))
+    table = window.document.fieldbook.stations["L"]
+    assert plates.table_marks(table) == [] and parsed == []  # 2 × 2000 empty cells skipped
