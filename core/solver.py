@@ -127,10 +127,8 @@ class Solution:
                           **{c: np.array([]) for c in ("p", "p0", "v_p")},
                           "used": np.array([], dtype=bool)})
         left, right = self.images["L"].columns, self.images["R"].columns
-        at = {str(p): i for i, p in enumerate(right["point"])}
-        pairs = [(i, at[str(p)]) for i, p in enumerate(left["point"]) if str(p) in at]
-        li = np.array([i for i, _ in pairs], dtype=int)
-        ri = np.array([j for _, j in pairs], dtype=int)
+        li, ri = _pairs(np.asarray(left["point"]).astype(str),
+                        np.asarray(right["point"]).astype(str))
 
         def both(c: str) -> tuple[np.ndarray, np.ndarray]:
             return np.asarray(left[c])[li], np.asarray(right[c])[ri]
@@ -143,6 +141,19 @@ class Solution:
     @cached_property
     def parallax(self) -> pd.DataFrame:  # ``parallax_table`` for library users
         return self.parallax_table.to_frame()
+
+
+def _pairs(left: np.ndarray, right: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (i, j) with left[i] == right[j], in the order of ``left`` (the last j of a name
+    given twice), by sorting: a dict a name a row took 0.4 s of the window's thread at 200 000
+    points."""
+    if not len(left) or not len(right):
+        return np.array([], dtype=int), np.array([], dtype=int)
+    order = np.argsort(right, kind="stable")
+    ranked = right[order]
+    pos = np.searchsorted(ranked, left, side="right") - 1
+    found = (pos >= 0) & (ranked[np.clip(pos, 0, None)] == left)
+    return np.flatnonzero(found), order[pos[found]]
 
 
 def _block(obs: Observations, frame: str, base_azimuth: float) -> k.Block:

@@ -42,3 +42,20 @@ def test_a_third_of_the_book_outliers_draws_a_bounded_sample_and_says_so():
     assert time.perf_counter() - start < 5  # 1000 labelled outliers: 11 s at 6000
     title = fig.axes[0].get_title().replace("\n", " ")
     assert f"{outliers - drawn} outliers not drawn" in title
+
+
+def test_the_parallax_pairs_match_the_names_as_a_dict_did_and_take_no_python_loop():
+    from core.solver import _pairs
+
+    rng = np.random.default_rng(3)
+    for _ in range(300):
+        left = rng.integers(0, 40, rng.integers(0, 25)).astype(str)
+        right = rng.integers(0, 40, rng.integers(0, 25)).astype(str)
+        at = {str(p): i for i, p in enumerate(right)}
+        want = [(i, at[str(p)]) for i, p in enumerate(left) if str(p) in at]
+        li, ri = _pairs(left, right)
+        assert list(zip(li.tolist(), ri.tolist(), strict=True)) == want
+    names = np.arange(1_000_000).astype(str)
+    start = time.perf_counter()
+    li, ri = _pairs(names, names[::-1].copy())
+    assert time.perf_counter() - start < 3 and (ri == 999_999 - li).all()  # a dict: ~2 s
