@@ -17,12 +17,12 @@ from typing import Any
 import numpy as np
 
 from .angles import parse_angle, zenith_to_elevation
-from .csv_cells import name_from_csv
-from .errors import CellError, FieldBookError, Problem, has_surrogate, has_unprintable, quote
+from .csv_cells import name_from_csv, point_name
+from .errors import CellError, FieldBookError, Problem, quote
 from .fastparse import parse_column
 from .hints import Cell, Column
 from .interior import InteriorResult
-from .limits import FOCAL_MAX, MAX_NAME
+from .limits import FOCAL_MAX
 from .messages import message_of, msg, term
 from .plate import PlateSetup
 from .plate_rows import plate_observations
@@ -198,17 +198,7 @@ def parse_use(text: Cell) -> bool:
 def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | bool:
     """The value of one typed cell; raises ValueError/AngleError with a message for the person."""
     if column == "point":
-        name = "" if text is None else name_from_csv(str(text).strip())
-        if not name:
-            raise CellError(msg("cell.no_name"))
-        if len(name) > MAX_NAME:  # quoted by its start: the message stays a line
-            raise CellError(msg("cell.name_long", text=quote(name[:24] + "…"), n=len(name),
-                                limit=MAX_NAME))
-        if has_surrogate(name):  # half a character: no file or terminal can be given it
-            raise CellError(msg("cell.surrogate", text=quote(name)))
-        if has_unprintable(name):  # it would break a message, a CSV row or a terminal
-            raise CellError(msg("cell.control", text=quote(name)))
-        return name
+        return point_name(text)
     if column == "lam":
         return parse_angle(text, settings.angle_unit)
     if column == "beta":

@@ -411,7 +411,7 @@ def write_csv(fb: FieldBook, path: str | Path) -> None:
     for k, v in fb.objects.keys.items():
         if str(v).strip():
             buf.write(f"# {k}: {v}\n")
-    table = wide_table(fb)
+    table = wide_table(fb)  # names that a spreadsheet would run as formulas quoted
     if "point" in table.columns:
         table["point"] = [csv_name(v) if isinstance(v, str) else v for v in table["point"]]
     table.to_csv(buf, index=False, lineterminator="\n")
