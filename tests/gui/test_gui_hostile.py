@@ -159,3 +159,35 @@ def test_a_big_book_is_normalised_off_the_gui_thread_and_empty_pixels_not_parsed
     monkeypatch.setattr(plates, "_number", lambda t: parsed.append(t) or float(t))
     table = window.document.fieldbook.stations["L"]
     assert plates.table_marks(table) == [] and parsed == []  # 2 × 2000 empty cells skipped
+
+
+def test_a_cached_level_cut_short_while_shown_is_let_go_with_a_message(qtbot, tmp_path):
+    import numpy as np
+    import tifffile
+
+    from app.gui.plate_panel import PlatePanel
+    from app.scan import pyramid as pyr
+
+    a = np.random.default_rng(5).integers(0, 256, (1800, 2400)).astype(np.uint8)
+    path = tmp_path / "z.tif"
+    tifffile.imwrite(path, a, compression="zlib")  # every level is the cache's
+    p = PlatePanel("L", cache_root=tmp_path / "cache")
+    qtbot.addWidget(p)
+    p.resize(900, 700)
+    p.show()
+    qtbot.waitExposed(p)
+    p.open(str(path))
+    p.wait_loaded()
+    p.view.centre_on(1200, 900, scale=0.5)  # level 1
+    p.view.viewport().repaint()
+    folder = tmp_path / "cache" / pyr.cache_key(path)
+    os.truncate(folder / "level1.npy", 128)  # a clean-up of the cache, a full disk
+    p.view._tiles.clear()
+    p.view.pyramid.levels[1]._kept = None  # the rows read before are a copy: read again
+    with qtbot.waitSignal(p.view.source_lost, timeout=5000):
+        p.view.viewport().repaint()
+    qtbot.waitUntil(lambda: p.message.isVisible())
+    assert "cut short" in p.message.text() and "level1.npy" in p.message.text()
+    p.open(str(path))  # the damaged entry is dropped and built again
+    p.wait_loaded()
+    assert p.view.pyramid is not None and p.message.isHidden()
