@@ -16,12 +16,11 @@ from core.gsi import (
     OTHER_STATION,
     GsiError,
     average_faces,
-    decode,
-    read_gsi,
+    read_gsi_file,
+    reference_note,
     station_directions,
     table_csv,
 )
-from core.limits import read_limited
 from core.vocab import STATIONS, plain
 
 EXIT_OK, EXIT_BAD_INPUT = 0, 2
@@ -43,20 +42,22 @@ def run(args) -> int:
     path = Path(args.file)
     try:
         try:
-            text = decode(read_limited(path))  # a regular file, bounded: never a FIFO's hang
+            gsi = read_gsi_file(path)  # a regular file, bounded, streamed: never a FIFO's hang
         except FieldBookError as exc:
             print(f"phototheo: {printable(exc.one_line())}", file=sys.stderr)
             return EXIT_BAD_INPUT
-        gsi = read_gsi(text, str(path))
-        rows = station_directions(average_faces(gsi.readings), args.station, args.ref,
-                                  args.ref_azimuth, str(path))
+        if gsi.problems:
+            raise GsiError(gsi.problems[0], str(path), gsi.problem_count)
+        directions = average_faces(gsi.readings)
+        rows = station_directions(directions, args.station, args.ref, args.ref_azimuth,
+                                  str(path))
     except GsiError as exc:
         print(f"phototheo: {exc.one_line()}", file=sys.stderr)
         return EXIT_BAD_INPUT
     ref = args.ref or OTHER_STATION[args.station]
     frame = "base frame" if args.ref_azimuth is None else f"azimuth of {ref} {args.ref_azimuth:g}°"
-    comment = f"{path.name}, {gsi.format} {gsi.unit}, station {args.station}, reference {ref}, " \
-              f"{frame}"
+    note = next((reference_note(d) for d in directions if d.point == ref), ref)
+    comment = f"{path.name}, {gsi.format} {gsi.unit}, station {args.station}, {note}, {frame}"
     out = table_csv(rows, args.station, comment, base_frame=args.ref_azimuth is None)
     if args.output:
         try:

@@ -9,8 +9,11 @@ from .messages import Msg, message_of, msg, render
 from .vocab import COLUMN_NAMES
 
 # Control characters (C0, DEL, C1: a terminal takes ESC [ … and CSI for commands), line and
-# paragraph separators, and the bidirectional overrides that make text read backwards.
-_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069]")
+# paragraph separators, the bidirectional overrides that make text read backwards, and lone
+# surrogates (valid JSON as "\ud800", but no UTF-8 encoder writes them: every output fails).
+_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069"
+                          "\ud800-\udfff]")
+_SURROGATE = re.compile("[\ud800-\udfff]")
 
 
 def _escape(m: re.Match) -> str:
@@ -26,6 +29,16 @@ def printable(text: object) -> str:
 
 def has_unprintable(text: str) -> bool:
     return _UNPRINTABLE.search(text) is not None
+
+
+def has_surrogate(text: str) -> bool:
+    return _SURROGATE.search(text) is not None
+
+
+def elide(text: str, limit: int = 40) -> str:
+    """``text`` cut to ``limit`` characters with "…" where it was longer (a name in a message,
+    a label on a plot: the full name is in the tables)."""
+    return text if len(text) <= limit else text[:limit - 1] + "…"
 
 
 def quote(text: object) -> str:
@@ -69,7 +82,7 @@ class Problem:
             col = col if col in ("point", "") or not self.station \
                 or col.startswith(("focal", "settings")) else f"{col}_{self.station}"
             where = [msg("problem.line", line=self.line)] \
-                + ([msg("problem.point", point=self.point)] if self.point else []) \
+                + ([msg("problem.point", point=elide(self.point))] if self.point else []) \
                 + [msg("problem.column", column=col)]
         else:
             if self.station:
@@ -77,7 +90,7 @@ class Problem:
             if self.row >= 0:
                 where.append(msg("problem.row", row=self.row + 1))
             if self.point:
-                where.append(msg("problem.point", point=self.point))
+                where.append(msg("problem.point", point=elide(self.point)))
             if self.column:
                 where.append(msg("problem.column", column=self.column))
         return render(msg("problem.at", where=", ".join(render(w, lang) for w in where),

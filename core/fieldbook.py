@@ -17,7 +17,8 @@ from typing import Any
 import numpy as np
 
 from .angles import parse_angle, zenith_to_elevation
-from .errors import CellError, FieldBookError, Problem, has_unprintable, quote
+from .csv_cells import name_from_csv, point_name
+from .errors import CellError, FieldBookError, Problem, quote
 from .fastparse import parse_column
 from .hints import Cell, Column
 from .interior import InteriorResult
@@ -214,12 +215,7 @@ def parse_use(text: Cell) -> bool:
 def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | bool:
     """The value of one typed cell; raises ValueError/AngleError with a message for the person."""
     if column == "point":
-        name = "" if text is None else str(text).strip()
-        if not name:
-            raise CellError(msg("cell.no_name"))
-        if has_unprintable(name):  # it would break a message, a CSV row or a terminal
-            raise CellError(msg("cell.control", text=quote(name)))
-        return name
+        return point_name(text)
     if column == "lam":
         return parse_angle(text, settings.angle_unit)
     if column == "beta":
@@ -382,8 +378,8 @@ def _station_observations(st: str, table: Table, f: Cell, settings: Settings,
             v = np.array([np.nan if e is None else e for e in parsed[c][0]], dtype=float)
             with np.errstate(invalid="ignore"):
                 off |= np.abs(v) > limit
-    names = [t.strip() if type(t) is str else "" if _blank(t) else str(t).strip()
-             for t in cols["point"]]
+    names = [name_from_csv(t.strip()) if type(t) is str else "" if _blank(t)
+             else str(t).strip() for t in cols["point"]]
     seen: dict[str, int] = {}
     repeated = np.zeros(n, dtype=bool)
     for i in np.flatnonzero(~blank).tolist():

@@ -7,8 +7,6 @@ The reading and the merge are pure (core.gsi, app.gsi_merge); this module only s
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from PySide6.QtCore import QAbstractTableModel, QCoreApplication, QModelIndex, QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QComboBox,
@@ -31,7 +29,7 @@ from PySide6.QtWidgets import (
 from app.gsi_merge import plan_merge
 from app.i18n import current_language
 from core.angles import format_angle, parse_angle
-from core.errors import AngleError
+from core.errors import AngleError, FieldBookError, printable
 from core.gsi import (
     OTHER_STATION,
     GsiError,
@@ -39,8 +37,8 @@ from core.gsi import (
     GsiProblem,
     StationDirection,
     average_faces,
-    decode,
-    parse_gsi,
+    read_gsi_file,
+    reference_note,
     station_directions,
 )
 from core.messages import msg, render
@@ -60,8 +58,10 @@ def problem_text(p: GsiProblem) -> str:
     lang = current_language()
     if code not in ENGLISH:
         return p.render(lang)
-    text = render(msg(code, word=p.word, format=p.args.get("format", ""),
-                      first=p.args.get("first", ""), ref=p.args.get("ref", "")), lang)
+    text = render(msg(code, **{**p.args, "word": printable(p.word),
+                               "format": p.args.get("format", ""),
+                               "first": p.args.get("first", ""), "ref": p.args.get("ref", "")}),
+                  lang)
     return render(msg("gsi.dialog.line", line=p.line, text=text), lang) if p.line else text
 
 
@@ -234,11 +234,11 @@ class GsiImportDialog(QDialog):
     def load(self, path: str) -> None:
         self.path_edit.setText(str(path))
         try:
-            self.gsi = parse_gsi(decode(Path(path).read_bytes()))
+            self.gsi = read_gsi_file(path)  # bounded and streamed, as the command line
             self.error = ""
-        except OSError as exc:
+        except FieldBookError as exc:  # not a regular file, too big, unreadable
             self.gsi = None
-            self.error = self.tr("Cannot read the file: %1").replace("%1", str(exc.strerror))
+            self.error = exc.one_line(current_language())
         with QSignalBlocker(self.ref_combo):
             self.ref_combo.clear()
             if self.gsi is not None:
@@ -247,6 +247,9 @@ class GsiImportDialog(QDialog):
         self.problems.clear()
         if self.gsi is not None:
             self.problems.addItems([problem_text(p) for p in self.gsi.problems])
+            if self.gsi.problem_count > len(self.gsi.problems):
+                self.problems.addItem(render(msg("gsi.dialog.more", n=self.gsi.problem_count
+                                                 - len(self.gsi.problems)), current_language()))
         shown = self.problems.count() > 0  # the list takes room only when there is a bad line
         self.problems.setVisible(shown)
         self.problems_label.setVisible(shown)
@@ -279,13 +282,16 @@ class GsiImportDialog(QDialog):
             self.frame_label.setText(self.tr("Direction angles: λ = Hz − Hz_ref + the "
                                              "reference's direction angle."))
         self.directions, message = [], self.error
+        reference = None
         if self.gsi is not None and self.gsi.readings and valid:
             if self.ref:
+                averaged = average_faces(self.gsi.readings)
                 try:
-                    self.directions = station_directions(average_faces(self.gsi.readings),
-                                                         self.station, self.ref, azimuth)
+                    self.directions = station_directions(averaged, self.station, self.ref,
+                                                         azimuth)
                 except GsiError as exc:
                     message = problem_text(exc.problem)
+                reference = next((d for d in averaged if d.point == self.ref), None)
             else:
                 message = self.tr("Pick the reference sight: the file has no sighting of %1.") \
                     .replace("%1", OTHER_STATION[self.station])
@@ -298,6 +304,8 @@ class GsiImportDialog(QDialog):
                 .replace("%1", str(len(self.directions))) \
                 .replace("%2", str(sum(v == self.tr("new") for v in status.values()))) \
                 .replace("%3", str(sum(v == self.tr("differs") for v in status.values())))
+        if reference is not None:  # a λ is only as good as its reference: say how good
+            message += "\n" + render(reference_note(reference), current_language())
         self.summary.setText(message)
         self.buttons.button(QDialogButtonBox.StandardButton.Ok).setEnabled(bool(self.directions))
 

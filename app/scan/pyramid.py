@@ -1,9 +1,11 @@
 """The multi-resolution pyramid of a scan, built once and cached on disk.
 
 Level 0 is the scan itself; level k+1 averages 2×2 pixels of level k (an odd last row or column
-is paired with itself), down to one tile. Every level is a ``.npy`` file opened memory-mapped, so
-a tile is a view of a few rows, nothing is decoded twice and reopening maps files instead of
-reading them. An uncompressed TIFF is its own level 0 (memory-mapped in place, not copied).
+is paired with itself), down to one tile. Every level is a ``.npy`` file read with ``pread``
+(``filearray``), never through a map, so a file cut short under us is an error and not SIGBUS;
+a tile is a copy of a few rows, nothing is decoded twice and reopening reads headers only. An
+uncompressed TIFF is its own level 0 (read in place, not copied). Levels are written through a
+map whose blocks are allocated first (a full disk is then an OSError, not SIGBUS).
 
 The cache folder holds one sub-folder per scan, keyed by the resolved path, size and mtime: a
 changed or replaced file gets a new key. The folder is built under a temporary name and renamed
@@ -12,10 +14,12 @@ when complete (``meta.json`` last), so a cancelled or crashed build never looks 
 
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
 import shutil
+import stat
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -23,7 +27,16 @@ from pathlib import Path
 
 import numpy as np
 
-from .reader import Cancelled, GuardedSource, ScanError, ScanInfo, ScanSource, open_scan
+from .filearray import open_npy
+from .reader import (
+    MAX_PIXELS,
+    Cancelled,
+    GuardedSource,
+    ScanError,
+    ScanInfo,
+    ScanSource,
+    open_scan,
+)
 
 TILE = 256
 VERSION = 1
@@ -92,9 +105,11 @@ def _half_band(band: np.ndarray) -> np.ndarray:
     w2 = w // 2
     # twice as wide as a pixel: a sum of four never overflows
     wide: type[np.unsignedinteger] = np.uint32 if band.dtype == np.uint16 else np.uint16
-    if band.ndim == 2 and w % 2 == 0 and bottom.shape[0] == h2:
-        # grey, even width: read each horizontal pair as one wider integer; its two halves are
-        # the two pixels (a quarter fewer passes over memory than strided column sums)
+    if band.ndim == 2 and w % 2 == 0 and bottom.shape[0] == h2 \
+            and band.strides[1] == band.itemsize:
+        # grey, even width, adjacent pixels (not the grey samples of a grey+alpha file): read
+        # each horizontal pair as one wider integer; its two halves are the two pixels (a
+        # quarter fewer passes over memory than strided column sums)
         bits = 8 * band.dtype.itemsize
         t, b = top.view(wide), bottom.view(wide)
         mask = wide((1 << bits) - 1)
@@ -155,38 +170,90 @@ def _hist_level(levels: list[np.ndarray | GuardedSource]) -> np.ndarray | Guarde
     return levels[-1]
 
 
+def _meta_info(meta: object, path) -> ScanInfo | None:
+    """The scan's description from a cached meta.json, or None when any key is missing or of
+    the wrong kind (a damaged or hand-edited file must not reach the code that trusts it)."""
+    if not isinstance(meta, dict) or meta.get("version") != VERSION:
+        return None
+    w, h, ch, levels = (meta.get(k) for k in ("width", "height", "channels", "levels"))
+    if not all(type(v) is int for v in (w, h, ch, levels)) or ch not in (1, 3):
+        return None
+    if meta.get("dtype") not in ("uint8", "uint16") or not isinstance(meta.get("format"), str) \
+            or meta.get("level0") not in ("source", "cache"):
+        return None
+    assert isinstance(w, int) and isinstance(h, int) and isinstance(ch, int)
+    if not (0 < w and 0 < h and w * h <= MAX_PIXELS):
+        return None
+    info = ScanInfo(str(path), w, h, ch, np.dtype(meta["dtype"]), meta["format"])
+    return info if levels == len(_level_shapes(info)) else None
+
+
+def _regular(path: Path) -> Path:
+    """``path`` when it is a regular file: opening a FIFO put there would wait for a writer."""
+    if not stat.S_ISREG(os.stat(path).st_mode):
+        raise ValueError(f"{path} is not a regular file")
+    return path
+
+
 def load_cached(path, cache_root) -> Pyramid | None:
-    """The cached pyramid of ``path``, or None; reads no pixel of the scan itself."""
+    """The cached pyramid of ``path``, or None; reads no pixel of the scan itself. A damaged
+    entry (meta.json or a level that is not what it says) is removed, to be built again."""
     try:
         folder = Path(cache_root) / cache_key(path)
-        meta = json.loads((folder / "meta.json").read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+    except OSError:
         return None
-    if meta.get("version") != VERSION:
+    try:
+        meta = json.loads(_regular(folder / "meta.json").read_bytes())
+    except FileNotFoundError:
+        return None
+    except (OSError, ValueError):  # a FIFO, not JSON: damaged
+        meta = None
+    info = _meta_info(meta, path)
+    pyr = None if info is None else _load_levels(info, meta["level0"] == "source", path,
+                                                   folder)
+    if pyr is None:
+        shutil.rmtree(folder, ignore_errors=True)
         return None
     try:  # the folder's age is its last use: pruning drops the longest unused first
         os.utime(folder / "meta.json")
     except OSError:
         pass
-    info = ScanInfo(str(path), meta["width"], meta["height"], meta["channels"],
-                    np.dtype(meta["dtype"]), meta["format"])
-    levels = []
-    try:
-        for k in range(meta["levels"]):
-            if k == 0 and meta["level0"] == "source":
-                import tifffile
+    return pyr
 
-                a = tifffile.memmap(path, page=0, mode="r")
-                levels.append(GuardedSource(a[..., :3] if a.ndim == 3 and info.channels == 3
-                                            else (a[..., 0] if a.ndim == 3 else a), str(path)))
+
+def _load_levels(info: ScanInfo, in_place: bool, path, folder: Path) -> Pyramid | None:
+    levels: list = []
+    try:
+        for k, shape in enumerate(_level_shapes(info)):
+            if k == 0 and in_place:
+                levels.append(GuardedSource.of_tiff(path, info.channels))
             else:
-                levels.append(np.load(folder / f"level{k}.npy", mmap_mode="r"))
-        hist = np.load(folder / "hist.npy")
+                levels.append(open_npy(_regular(folder / f"level{k}.npy")))
+            if levels[-1].shape != shape or levels[-1].dtype != info.dtype:
+                return None
+        hist = np.load(_regular(folder / "hist.npy"))
     except (OSError, ValueError):
         return None
-    if levels[0].shape != info.shape:
+    bins = 65536 if info.dtype == np.uint16 else 256
+    if hist.shape != (bins,) or hist.dtype.kind not in "iu":
         return None
     return Pyramid(info, levels, hist, folder)
+
+
+def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
+    """A new ``.npy`` mapped for writing, its blocks allocated first: a write into a page of a
+    sparse mapped file on a full disk is SIGBUS, not an error; the allocation is an OSError
+    (ENOSPC) before a pixel is written."""
+    out = np.lib.format.open_memmap(path, "w+", dtype, shape)
+    size = out.offset + out.nbytes
+    with open(path, "r+b") as fh:
+        if hasattr(os, "posix_fallocate"):
+            os.posix_fallocate(fh.fileno(), 0, size)
+        else:  # write the zeros: the blocks are the file's then
+            fh.seek(out.offset)
+            for start in range(out.offset, size, 1 << 24):
+                fh.write(bytes(min(1 << 24, size - start)))
+    return out
 
 
 def build(source: ScanSource | str | os.PathLike, cache_root, *,
@@ -220,8 +287,7 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         if source.memmappable:
             levels = [source.memmap()]  # guarded: a truncation while building is caught
         else:
-            level0 = np.lib.format.open_memmap(part / "level0.npy", "w+", info.dtype,
-                                               shapes[0])
+            level0 = _reserved(part / "level0.npy", info.dtype, shapes[0])
             source.decode_into(level0, lambda f: report(decode_share * f), cancelled)
             levels = [level0]
         if cancelled is not None and cancelled():
@@ -229,7 +295,7 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         fine_pixels = sum(s[0] * s[1] for s in shapes[:-1]) or 1
         done = 0
         for k, shape in enumerate(shapes[1:], 1):
-            out = np.lib.format.open_memmap(part / f"level{k}.npy", "w+", info.dtype, shape)
+            out = _reserved(part / f"level{k}.npy", info.dtype, shape)
             n = shapes[k - 1][0] * shapes[k - 1][1]
             downsample(levels[-1], out, cancelled, lambda f, d=done, n=n: report(
                 decode_share + (1 - decode_share) * (d + f * n) / fine_pixels))
@@ -245,8 +311,10 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         (part / "meta.json").write_text(json.dumps(meta), encoding="utf-8")
         shutil.rmtree(final, ignore_errors=True)
         os.replace(part, final)
-    except BaseException:
+    except BaseException as exc:
         shutil.rmtree(part, ignore_errors=True)
+        if isinstance(exc, MemoryError) or getattr(exc, "errno", None) == errno.ENOMEM:
+            raise ScanError("memory", info.path) from None  # a map can fail so too
         raise
     prune(root, keep={key})
     pyr = load_cached(info.path, root)

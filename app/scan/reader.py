@@ -22,24 +22,12 @@ from pathlib import Path
 
 import numpy as np
 
-from core.messages import msg
+from .direct import decode_direct
+from .errors import Cancelled, ScanError
+from .filearray import FileArray
 
 MAX_PIXELS = 1_000_000_000  # 1 Gpx: a 16-bit RGB at that size is already 6 GB decoded
 
-
-
-class ScanError(Exception):
-    """A scan that cannot be shown; its message is the code ``scan.<kind>`` of the catalogues
-    (resources/messages), ``params`` its values."""
-
-    def __init__(self, kind: str, path, **params):
-        self.kind = kind
-        self.params = {"path": str(path), **params}
-        super().__init__(msg(f"scan.{kind}", **self.params))
-
-
-class Cancelled(Exception):
-    pass
 
 
 Progress = Callable[[float], None]
@@ -69,6 +57,20 @@ def _check_size(path, width: int, height: int) -> None:
     if width * height > MAX_PIXELS:
         raise ScanError("too_big", path, width=width, height=height,
                         mpx=f"{width * height / 1e6:.0f}", limit=f"{MAX_PIXELS / 1e6:.0f}")
+
+
+#: A scan compresses a few times (film grain is noise); a file that would unpack to more than
+#: this many times its packed bytes, and to more than BOMB_FLOOR, is refused before decoding (an
+#: 875 KB PNG of 30000² zeros took 3.6 GB and 1.2 GB of cache only to end as "truncated").
+BOMB_RATIO = 256
+BOMB_FLOOR = 64 * 2**20
+
+
+def _check_bomb(info: ScanInfo, packed: int) -> None:
+    if info.nbytes > BOMB_FLOOR and info.nbytes > BOMB_RATIO * max(packed, 1):
+        raise ScanError("bomb", info.path, mpx=f"{info.width * info.height / 1e6:.0f}",
+                        packed=f"{packed / 2**20:.1f} MiB" if packed >= 2**20 else f"{packed} B",
+                        ratio=f"{info.nbytes / max(packed, 1):.0f}")
 
 
 def open_scan(path) -> ScanSource:
@@ -111,21 +113,30 @@ def _normalize(a: np.ndarray, channels: int) -> np.ndarray:
     return a
 
 
-class GuardedSource:
-    """Level 0 when it is the scan itself, memory-mapped in place: every read first checks that
-    the file is still the one mapped. Reading a page of a mapped file that another program has
-    truncated (a scanner or an editor saving over the scan) kills the process with SIGBUS, which
-    Python cannot catch; a changed size, mtime or inode raises ``ScanError("changed")`` instead.
-    (A rewrite between the check and the read is not caught; one ``stat`` per tile is cheap.)
+class GuardedSource(FileArray):
+    """Level 0 when it is the scan itself, read in place (an uncompressed TIFF is never
+    copied). Reads go through ``pread`` (``FileArray``), so a file truncated under us is a
+    ``ScanError("changed")``, never SIGBUS; a file replaced whole (a new inode, size or mtime)
+    is one too, though its old bytes would still read."""
 
-    Reads return views, not copies: every caller reads them at once (a tile into its picture, a
-    band into the next level), and a copy would not narrow that gap but would add a pass over
-    the memory to each build of the pyramid (about a quarter of it, measured on 100 Mpx)."""
+    kind = "changed"
 
-    def __init__(self, array: np.ndarray, path: str):
-        self._a, self.path = array, path
-        self._stamp = _stamp(path)
-        self.shape, self.dtype, self.ndim = array.shape, array.dtype, array.ndim
+    def __init__(self, path, offset: int, shape: tuple[int, ...], dtype, keep: int | None):
+        super().__init__(path, offset, shape, dtype, keep)
+        self._stamp = _stamp(self.path)
+
+    @classmethod
+    def of_tiff(cls, path, channels: int) -> GuardedSource:
+        """The first page of an uncompressed, contiguous TIFF; tifffile finds where its pixels
+        are (the map it makes for that is dropped unread)."""
+        import tifffile
+
+        m = tifffile.memmap(path, page=0, mode="r")
+        offset, shape, dtype = m.offset, m.shape, m.dtype
+        del m
+        samples = shape[2] if len(shape) == 3 else 1
+        keep = None if samples == channels else (0 if channels == 1 else 3)
+        return cls(path, offset, shape, dtype, keep)
 
     def intact(self) -> bool:
         try:
@@ -136,14 +147,6 @@ class GuardedSource:
     def _check(self) -> None:
         if not self.intact():
             raise ScanError("changed", self.path)
-
-    def __getitem__(self, key) -> np.ndarray:
-        self._check()
-        return self._a[key]
-
-    def __array__(self, dtype=None, copy=None) -> np.ndarray:
-        self._check()
-        return np.asarray(self._a, dtype=dtype)
 
 
 def _stamp(path: str) -> tuple[int, int, int]:
@@ -196,19 +199,20 @@ class TiffSource(ScanSource):
         self.seg_w = page.tilewidth if page.is_tiled else w
         self.info = ScanInfo(str(path), w, h, channels, np.dtype(np.uint16 if bits == 16
                                                                  else np.uint8), "TIFF")
+        _check_bomb(self.info, int(np.asarray(page.databytecounts, np.int64).sum()))
 
     @property
     def memmappable(self) -> bool:
         return self._memmappable
 
     def memmap(self) -> GuardedSource:
-        import tifffile
-
         try:
-            a = tifffile.memmap(self.path, page=0, mode="r")
+            source = GuardedSource.of_tiff(self.path, self.info.channels)
         except (OSError, ValueError):  # shorter than its header says: cut since it was opened
             raise ScanError("truncated", self.path) from None
-        return GuardedSource(_normalize(a, self.info.channels), str(self.path))
+        if os.path.getsize(self.path) < source.nbytes_in_file:
+            raise ScanError("truncated", self.path)
+        return source
 
     def _fix(self, a: np.ndarray) -> np.ndarray:
         a = _normalize(a, self.info.channels)
@@ -251,6 +255,8 @@ class TiffSource(ScanSource):
 
                 with ThreadPoolExecutor(max_workers=2) as pool:
                     list(pool.map(one, chunks))
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:
             raise ScanError("truncated", self.path) from exc
         return out
@@ -296,6 +302,8 @@ class TiffSource(ScanSource):
                         progress(k / n)
         except (Cancelled, ScanError):
             raise
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:
             raise ScanError("truncated", self.path) from exc
 
@@ -348,6 +356,7 @@ class PillowSource(ScanSource):
         self.info = ScanInfo(str(path), w, h, channels,
                              np.dtype(np.uint16 if sixteen else np.uint8), "PNG" if fmt == "PNG"
                              else "JPEG")
+        _check_bomb(self.info, os.path.getsize(path))
 
     def _open(self):
         return _pillow().open(self.path)
@@ -368,15 +377,23 @@ class PillowSource(ScanSource):
                 img.draft("L" if self.info.channels == 1 else "RGB",
                           (max(1, self.info.width // 8), max(1, self.info.height // 8)))
                 return self._array(img)
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:
             raise ScanError("truncated", self.path) from exc
 
     def decode_into(self, out, progress=None, cancelled=None) -> None:
         if progress is not None:
             progress(0.0)
+        w, h = self.info.width, self.info.height
         try:
+            if decode_direct(self.path, self.info.format, self.mode, out):
+                return
             with self._open() as img:
                 img.load()
-                out[...] = self._array(img)
+                for y in range(0, h, 512):  # a band at a time: no second copy of the image
+                    out[y:y + 512] = self._array(img.crop((0, y, w, min(y + 512, h))))
+        except MemoryError:
+            raise ScanError("memory", self.path) from None
         except Exception as exc:  # truncated JPEG/PNG: OSError from the decoder
             raise ScanError("truncated", self.path) from exc

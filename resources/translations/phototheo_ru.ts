@@ -205,7 +205,7 @@
 <context>
     <name>GsiImportDialog</name>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="274"/>
+        <location filename="../../app/gui/gsi_import.py" line="277"/>
         <source>For direction angles like the book&apos;s (base azimuth %1), enter %2.</source>
         <translation>Для дирекционных углов, как в журнале (азимут базиса %1), введите %2.</translation>
     </message>
@@ -270,59 +270,54 @@
         <translation>Leica GSI (*.gsi *.GSI *.txt);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="241"/>
-        <source>Cannot read the file: %1</source>
-        <translation>Не удаётся прочитать файл: %1</translation>
-    </message>
-    <message>
-        <location filename="../../app/gui/gsi_import.py" line="266"/>
+        <location filename="../../app/gui/gsi_import.py" line="269"/>
         <source>Not an angle</source>
         <translation>Это не угол</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="268"/>
+        <location filename="../../app/gui/gsi_import.py" line="271"/>
         <source>Base frame: λ counted from the normal to the base; the reference sight must be the other station.</source>
         <translation>Система базиса: λ отсчитываются от перпендикуляра к базису; начальным направлением должна быть другая станция.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="279"/>
+        <location filename="../../app/gui/gsi_import.py" line="282"/>
         <source>Direction angles: λ = Hz − Hz_ref + the reference&apos;s direction angle.</source>
         <translation>Дирекционные углы: λ = Hz − Hz_нач + дирекционный угол начального направления.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="290"/>
+        <location filename="../../app/gui/gsi_import.py" line="296"/>
         <source>Pick the reference sight: the file has no sighting of %1.</source>
         <translation>Выберите начальное направление: в файле нет наведения на %1.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="293"/>
+        <location filename="../../app/gui/gsi_import.py" line="299"/>
         <source>Nothing to import.</source>
         <translation>Импортировать нечего.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="297"/>
+        <location filename="../../app/gui/gsi_import.py" line="303"/>
         <source>%1 points: %2 new to the book, %3 differ from typed values.</source>
         <translation>Точек: %1; новых для журнала: %2; отличаются от введённых: %3.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="299"/>
-        <location filename="../../app/gui/gsi_import.py" line="308"/>
+        <location filename="../../app/gui/gsi_import.py" line="305"/>
+        <location filename="../../app/gui/gsi_import.py" line="316"/>
         <source>new</source>
         <translation>новая</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="300"/>
-        <location filename="../../app/gui/gsi_import.py" line="312"/>
+        <location filename="../../app/gui/gsi_import.py" line="306"/>
+        <location filename="../../app/gui/gsi_import.py" line="320"/>
         <source>differs</source>
         <translation>отличается</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="309"/>
+        <location filename="../../app/gui/gsi_import.py" line="317"/>
         <source>same</source>
         <translation>совпадает</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="311"/>
+        <location filename="../../app/gui/gsi_import.py" line="319"/>
         <source>to fill</source>
         <translation>заполнить</translation>
     </message>
@@ -467,12 +462,12 @@
     </message>
     <message>
         <location filename="../../app/gui/files.py" line="121"/>
-        <location filename="../../app/gui/files.py" line="218"/>
+        <location filename="../../app/gui/files.py" line="220"/>
         <source>A save is under way</source>
         <translation>Идёт сохранение</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="231"/>
+        <location filename="../../app/gui/files.py" line="233"/>
         <source>Could not save %1: %2.
 
 The previous file is intact; the changes are not saved yet.</source>
@@ -506,49 +501,49 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Не удаётся открыть файл</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="189"/>
+        <location filename="../../app/gui/files.py" line="191"/>
         <source>Import a field book</source>
         <translation>Импорт полевого журнала</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="190"/>
+        <location filename="../../app/gui/files.py" line="192"/>
         <source>Field books (*.csv *.xlsx);;All files (*)</source>
         <translation>Полевые журналы (*.csv *.xlsx);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="205"/>
+        <location filename="../../app/gui/files.py" line="207"/>
         <source>Save project</source>
         <translation>Сохранить проект</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="206"/>
+        <location filename="../../app/gui/files.py" line="208"/>
         <source>PhotoTheo projects (*.phototheo)</source>
         <translation>Проекты PhotoTheo (*.phototheo)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="227"/>
+        <location filename="../../app/gui/files.py" line="229"/>
         <source>Save cancelled; the changes are not saved yet</source>
         <translation>Сохранение отменено; изменения пока не сохранены</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="235"/>
-        <location filename="../../app/gui/files.py" line="238"/>
+        <location filename="../../app/gui/files.py" line="237"/>
+        <location filename="../../app/gui/files.py" line="240"/>
         <source>Cannot save</source>
         <translation>Не удаётся сохранить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="249"/>
-        <location filename="../../app/gui/files.py" line="263"/>
+        <location filename="../../app/gui/files.py" line="251"/>
+        <location filename="../../app/gui/files.py" line="265"/>
         <source>Saved %1</source>
         <translation>Сохранено: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="257"/>
+        <location filename="../../app/gui/files.py" line="259"/>
         <source>Saved %1; changes made during the save are not saved yet</source>
         <translation>Сохранено в %1; изменения, сделанные во время сохранения, пока не сохранены</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="352"/>
+        <location filename="../../app/gui/files.py" line="354"/>
         <source>The window closes when the save is done</source>
         <translation>Окно закроется, когда сохранение завершится</translation>
     </message>
@@ -584,12 +579,12 @@ The previous file is intact; the changes are not saved yet.</source>
     </message>
     <message>
         <location filename="../../app/gui/autosave.py" line="83"/>
-        <location filename="../../app/gui/files.py" line="303"/>
+        <location filename="../../app/gui/files.py" line="305"/>
         <source>Autosave failed: %1</source>
         <translation>Автосохранение не удалось: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/files.py" line="325"/>
+        <location filename="../../app/gui/files.py" line="327"/>
         <source>Cannot recover</source>
         <translation>Не удаётся восстановить</translation>
     </message>
@@ -798,88 +793,88 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>PlatePanel</name>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="166"/>
+        <location filename="../../app/gui/plate_panel.py" line="168"/>
         <source>Open scan…</source>
         <translation>Открыть скан…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="167"/>
+        <location filename="../../app/gui/plate_panel.py" line="169"/>
         <source>Fit</source>
         <translation>Целиком</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="168"/>
+        <location filename="../../app/gui/plate_panel.py" line="170"/>
         <source>Loupe</source>
         <translation>Лупа</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="169"/>
+        <location filename="../../app/gui/plate_panel.py" line="171"/>
         <source>Centre on the mark</source>
         <translation>Центрировать на марке</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="170"/>
+        <location filename="../../app/gui/plate_panel.py" line="172"/>
         <source>A click finds the centre of the mark near it (sub-pixel)</source>
         <translation>Щелчок находит центр ближайшей марки (с субпиксельной точностью)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="172"/>
+        <location filename="../../app/gui/plate_panel.py" line="174"/>
         <source>Next unmeasured</source>
         <translation>Следующая неизмеренная</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="173"/>
+        <location filename="../../app/gui/plate_panel.py" line="175"/>
         <source>Contrast</source>
         <translation>Контраст</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="174"/>
+        <location filename="../../app/gui/plate_panel.py" line="176"/>
         <source>Per cent of the values clipped at each end</source>
         <translation>Процент значений, отсекаемых с каждого края</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="175"/>
+        <location filename="../../app/gui/plate_panel.py" line="177"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="176"/>
+        <location filename="../../app/gui/plate_panel.py" line="178"/>
         <source>What a click on the scan measures</source>
         <translation>Что измеряет щелчок по скану</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="178"/>
+        <location filename="../../app/gui/plate_panel.py" line="180"/>
         <source>Point of the selected row</source>
         <translation>Точка выбранной строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="180"/>
+        <location filename="../../app/gui/plate_panel.py" line="182"/>
         <source>Fiducial %1</source>
         <translation>Координатная метка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="184"/>
+        <location filename="../../app/gui/plate_panel.py" line="186"/>
         <source>No scan for station %1.</source>
         <translation>Для станции %1 нет скана.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="202"/>
+        <location filename="../../app/gui/plate_panel.py" line="204"/>
         <source>Open scan</source>
         <translation>Открыть скан</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="203"/>
+        <location filename="../../app/gui/plate_panel.py" line="205"/>
         <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
         <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="218"/>
+        <location filename="../../app/gui/plate_panel.py" line="220"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="230"/>
-        <location filename="../../app/gui/plate_panel.py" line="247"/>
+        <location filename="../../app/gui/plate_panel.py" line="232"/>
+        <location filename="../../app/gui/plate_panel.py" line="249"/>
         <source>Opening was cancelled.</source>
         <translation>Открытие отменено.</translation>
     </message>
@@ -901,22 +896,22 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>координатная метка %1 снимка %2</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="170"/>
+        <location filename="../../app/gui/plates.py" line="175"/>
         <source>Plate %1</source>
         <translation>Снимок %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="192"/>
+        <location filename="../../app/gui/plates.py" line="197"/>
         <source>The scan %1 lies outside the folder of the field book: keep them together, or the path breaks when they move.</source>
         <translation>Скан %1 лежит вне папки полевого журнала: храните их вместе, иначе путь нарушится при переносе.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="229"/>
+        <location filename="../../app/gui/plates.py" line="234"/>
         <source>u %1, v %2 px (this field book keeps no pixel coordinates)</source>
         <translation>u %1, v %2 пикс. (в этом журнале нет пиксельных координат)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="234"/>
+        <location filename="../../app/gui/plates.py" line="239"/>
         <source>Select the row of the point in the table first.</source>
         <translation>Сначала выберите строку точки в таблице.</translation>
     </message>
@@ -1492,32 +1487,32 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>gsi_import</name>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="320"/>
+        <location filename="../../app/gui/gsi_import.py" line="328"/>
         <source>Typed values differ</source>
         <translation>Введённые значения отличаются</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="324"/>
+        <location filename="../../app/gui/gsi_import.py" line="332"/>
         <source>%1 typed value(s) differ from the file:</source>
         <translation>Введённых значений, отличающихся от файла: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="327"/>
+        <location filename="../../app/gui/gsi_import.py" line="335"/>
         <source>Overwrite</source>
         <translation>Заменить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="329"/>
+        <location filename="../../app/gui/gsi_import.py" line="337"/>
         <source>Keep typed</source>
         <translation>Оставить введённые</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="347"/>
+        <location filename="../../app/gui/gsi_import.py" line="355"/>
         <source>The book already holds these directions.</source>
         <translation>Эти направления уже есть в журнале.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/gsi_import.py" line="349"/>
+        <location filename="../../app/gui/gsi_import.py" line="357"/>
         <source>import directions</source>
         <translation>импорт направлений</translation>
     </message>
