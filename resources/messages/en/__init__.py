@@ -1,9 +1,9 @@
 """English: every message code there is, with its template (see core/messages.py)."""
 
-from . import files, solve, words
+from . import files, marks, solve, words
 
 #: one per part of the program, each small enough to read; a code is in one part only
 PARTS: dict[str, dict[str, str]] = {"solve": solve.MESSAGES, "files": files.MESSAGES,
-                                    "words": words.MESSAGES}
+                                    "words": words.MESSAGES, "marks": marks.MESSAGES}
 MESSAGES: dict[str, str] = {code: text for part in PARTS.values()
                             for code, text in part.items()}

@@ -1,0 +1,264 @@
+"""The coarse search for fiducial marks: templates, their consensus, a robust similarity (§12).
+
+Around each predicted position a window of a few hundred px is reduced (block means) so that a
+mark of the size tried is 8–16 px across its half, and correlated with the template of every
+shape (a corner in each of its four turns), normalised so that one map answers both polarities:
++1 dark on bright… −1 the reverse, as the template's ink is the mark's. The plate's shape, size and
+polarity are the ones whose marks agree best (the median over the marks of each one's best peak),
+so the picture's own structure beside one mark does not decide. Then a similarity from the
+calibrated layout to the peaks, chosen by RANSAC over pairs of marks (each with its few best
+peaks), predicts every mark to a few px; a mark whose peak is not there is searched for again
+close to where the others put it.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import fft
+
+from .locate import Pixels, grey_window
+from .shapes import SYMMETRIC, TYPES, WIDTH_RATIO, template
+
+HALF_AT_LEVEL = 8.0  # px: a mark's half-size on the reduced window is 8 … 16 px
+PEAKS = 3  # best peaks kept per mark for the consensus of the similarity
+
+
+@dataclass(frozen=True)
+class Config:
+    """A plate's kind of mark: the shape, its half-size in px, the polarity (+1 dark ink)."""
+
+    kind: str
+    half: float
+    polarity: int
+
+    @property
+    def width(self) -> float:
+        return max(2.0, WIDTH_RATIO * 2 * self.half)
+
+
+@dataclass
+class Peak:
+    u: float
+    v: float
+    score: float  # the normalised correlation, in the plate's polarity
+    quadrant: int = 0
+
+
+def level_of(half: float) -> int:
+    return max(1, int(half // HALF_AT_LEVEL))
+
+
+def reduced(image: Pixels, u: float, v: float, radius: float,
+            k: int) -> tuple[np.ndarray, int, int]:
+    """Block means k×k of the window of ``radius`` px around (u, v), and its corner (u0, v0) in
+    full-scale px; empty when the window misses the scan."""
+    h, w = image.shape[:2]
+    u0 = max(int(u - radius) // k * k, 0)
+    v0 = max(int(v - radius) // k * k, 0)
+    u1, v1 = min(int(u + radius) + 1, w), min(int(v + radius) + 1, h)
+    u1, v1 = u0 + (u1 - u0) // k * k, v0 + (v1 - v0) // k * k
+    if u1 <= u0 or v1 <= v0:
+        return np.zeros((0, 0)), u0, v0
+    a = grey_window(image, u0, v0, u1, v1)
+    return a.reshape(a.shape[0] // k, k, a.shape[1] // k, k).mean(axis=(1, 3)), u0, v0
+
+
+class Correlator:
+    """Normalised correlation of one picture with templates of one size (the picture's FFT and
+    its box sums shared by all of them)."""
+
+    def __init__(self, picture: np.ndarray, m: int):
+        self.m, (h, w) = m, picture.shape
+        self.ok = h >= m and w >= m
+        if not self.ok:
+            return
+        self.size = (fft.next_fast_len(h + m), fft.next_fast_len(w + m))
+        self.spec = fft.rfft2(picture, self.size)
+        c1 = np.pad(picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
+        c2 = np.pad(picture * picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
+
+        def box(c: np.ndarray) -> np.ndarray:
+            return c[m:, m:] - c[:-m, m:] - c[m:, :-m] + c[:-m, :-m]
+
+        n = m * m
+        var = box(c2) - box(c1) ** 2 / n
+        self.den = np.sqrt(np.maximum(var, 0.0))
+        self.flat = var <= 1e-9 * max(float(var.max()), 1e-300) + 1e-12
+        self.shape = var.shape
+
+    def ncc(self, t: np.ndarray) -> np.ndarray:
+        """The map of correlation coefficients; entry (i, j) puts the template's centre at
+        (j + (m − 1)/2, i + (m − 1)/2) of the picture."""
+        full = fft.irfft2(self.spec * np.conj(fft.rfft2(t, self.size)), self.size)
+        num = full[:self.shape[0], :self.shape[1]]
+        out = num / (np.where(self.flat, 1.0, self.den) * math.sqrt(float((t * t).sum())))
+        out[self.flat] = 0.0
+        return out
+
+
+@functools.lru_cache(maxsize=64)
+def _templates(kind: str, half_level: float, width_level: float
+               ) -> tuple[tuple[int, np.ndarray], ...]:
+    quads = range(4) if kind == "corner" else range(1)
+    return tuple((q, template(kind, half_level, width_level, q)) for q in quads)
+
+
+def _peaks(score: np.ndarray, n: int, sep: int) -> list[tuple[int, int, float]]:
+    """The n best local maxima of ``score``, at least ``sep`` cells apart."""
+    out: list[tuple[int, int, float]] = []
+    s = score.copy()
+    for _ in range(n):
+        i = int(np.argmax(s))
+        iy, ix = divmod(i, s.shape[1])
+        best = float(s[iy, ix])
+        if not best > 0:
+            break
+        out.append((ix, iy, best))
+        s[max(iy - sep, 0):iy + sep + 1, max(ix - sep, 0):ix + sep + 1] = -np.inf
+    return out
+
+
+class Windows:
+    """The reduced windows around the predicted marks and their correlators, made once for
+    all the shapes tried at one size."""
+
+    def __init__(self, image: Pixels) -> None:
+        self.image = image
+        self._cache: dict[tuple[float, float, float, float], tuple[Correlator, int, int]] = {}
+
+    def correlator(self, u: float, v: float, radius: float,
+                   half: float) -> tuple[Correlator, int, int]:
+        key = (u, v, radius, half)
+        if key not in self._cache:
+            k = level_of(half)
+            pic, u0, v0 = reduced(self.image, u, v, radius, k)
+            m = 2 * (math.ceil(half / k * 1.5) + 2) + 1
+            self._cache[key] = (Correlator(pic, m), u0, v0)
+        return self._cache[key]
+
+
+def mark_peaks(image: Pixels, u: float, v: float, radius: float, kind: str, half: float,
+               n: int = PEAKS, windows: Windows | None = None) -> dict[int, list[Peak]]:
+    """Per polarity (+1, −1): the n best peaks of the shape ``kind`` of half-size ``half`` px in
+    the window of ``radius`` around (u, v), as full-scale px (best turn of a corner)."""
+    k = level_of(half)
+    cor, u0, v0 = (windows or Windows(image)).correlator(u, v, radius, half)
+    hl = half / k
+    wl = max(1.5, WIDTH_RATIO * 2 * hl)
+    out: dict[int, list[Peak]] = {1: [], -1: []}
+    if not cor.ok:
+        return out
+    temps = _templates(kind, hl, wl)
+    m = temps[0][1].shape[0]
+    maps = np.array([cor.ncc(-t) for _, t in temps])  # −t: the template's ink dark on bright
+    for pol in (1, -1):
+        signed = pol * maps
+        best, which = signed.max(axis=0), signed.argmax(axis=0)
+        for ix, iy, s in _peaks(best, n, max(2, int(hl))):
+            pu = u0 + (ix + (m - 1) / 2) * k + (k - 1) / 2
+            pv = v0 + (iy + (m - 1) / 2) * k + (k - 1) / 2
+            out[pol].append(Peak(pu, pv, s, temps[int(which[iy, ix])][0]))
+    return out
+
+
+def choose_config(image: Pixels, predicted: np.ndarray, layout: np.ndarray,
+                  nominal: complex, radius: float, tol_of: Callable[[float], float],
+                  kinds: Sequence[str], halves: Sequence[float]
+                  ) -> tuple[Config, list[list[Peak]], float, Fit | None]:
+    """The plate's shape, size and polarity by the consensus of its marks: the median over the
+    marks of the peak each one has where the robust similarity of that shape puts it (0 for a
+    mark without one), so that a blob or an edge beside one mark, or beside all of them at
+    places that do not agree, does not decide. Returns the shape, every mark's peaks for it,
+    the consensus and the similarity (None when no pair of marks agreed)."""
+    best: tuple[float, Config, list[list[Peak]], Fit | None] | None = None
+    windows = Windows(image)
+    for half in halves:
+        for kind in kinds:
+            found = [mark_peaks(image, u, v, radius, kind, half, windows=windows)
+                     for u, v in predicted]
+            for pol in (1, -1):
+                peaks = [p[pol] for p in found]
+                fit = robust_similarity(layout, peaks, nominal, tol_of(half))
+                tops = [0.0 if fit is None or c is None else peaks[i][c].score
+                        for i, c in enumerate(fit[2] if fit else [None] * len(peaks))]
+                s = float(np.median(tops))
+                if best is None or s > best[0]:
+                    best = (s, Config(kind, half, pol), peaks, fit)
+    assert best is not None  # kinds and halves are never empty
+    return best[1], best[2], best[0], best[3]
+
+
+Fit = tuple[complex, complex, list[int | None]]
+
+
+def _similarity(p: np.ndarray, w: np.ndarray) -> tuple[complex, complex]:
+    """w ≈ a·p + b in the least-squares sense (complex numbers: a rotation and scale)."""
+    pm, wm = p.mean(), w.mean()
+    dp = p - pm
+    a = complex((np.conj(dp) * (w - wm)).sum() / (np.abs(dp) ** 2).sum())
+    return a, complex(wm - a * pm)
+
+
+def robust_similarity(layout: np.ndarray, peaks: list[list[Peak]], nominal: complex,
+                      tol: float) -> Fit | None:
+    """The similarity (u + iv) = a·(x − iz) + b best agreed on by the peaks: RANSAC over pairs of
+    marks and their peaks, scale within 5 % and turn within 6° of ``nominal`` (a of the nominal
+    pitch); per mark the peak it chose (an index) or None. None when no pair agrees."""
+    p = layout[:, 0] - 1j * layout[:, 1]
+    n = len(p)
+    best: tuple[float, complex, complex] | None = None
+    for i in range(n):
+        for j in range(i + 1, n):
+            if abs(p[i] - p[j]) < 1e-9:
+                continue
+            for pi in peaks[i]:
+                for pj in peaks[j]:
+                    wi, wj = complex(pi.u, pi.v), complex(pj.u, pj.v)
+                    a = (wi - wj) / (p[i] - p[j])
+                    ratio = a / nominal
+                    turn = math.atan2(ratio.imag, ratio.real)
+                    if abs(abs(ratio) - 1) > 0.05 or abs(turn) > 0.105:
+                        continue
+                    b = wi - a * p[i]
+                    s = 0.0
+                    for k in range(n):
+                        pred = a * p[k] + b
+                        s += max((q.score for q in peaks[k]
+                                  if abs(complex(q.u, q.v) - pred) < tol), default=0.0)
+                    if best is None or s > best[0]:
+                        best = (s, a, b)
+    if best is None:
+        return None
+    _, a, b = best
+    for _ in range(2):  # least squares on the agreeing peaks, then choose again
+        chosen = _choose(p, peaks, a, b, tol)
+        idx = [k for k in range(n) if chosen[k] is not None]
+        if len(idx) < 2:
+            break
+        w = np.array([complex(peaks[k][chosen[k]].u, peaks[k][chosen[k]].v)  # type: ignore[index]
+                      for k in idx])
+        a, b = _similarity(p[idx], w)
+    return a, b, _choose(p, peaks, a, b, tol)
+
+
+def _choose(p: np.ndarray, peaks: list[list[Peak]], a: complex, b: complex,
+            tol: float) -> list[int | None]:
+    out: list[int | None] = []
+    for k in range(len(p)):
+        pred = a * p[k] + b
+        near = [(q.score, i) for i, q in enumerate(peaks[k]) if abs(complex(q.u, q.v) - pred) < tol]
+        out.append(max(near)[1] if near else None)
+    return out
+
+
+def symmetric(kind: str) -> bool:
+    return SYMMETRIC[kind]
+
+
+__all__ = ["TYPES", "Config", "Peak", "choose_config", "mark_peaks", "robust_similarity",
+           "level_of"]
