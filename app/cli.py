@@ -1,4 +1,5 @@
-"""The command line (§8): ``phototheo solve`` and ``phototheo gui``.
+"""The command line (§8): ``phototheo solve`` and ``phototheo gui`` (``gsi``, ``fiducials``
+in modules of their own).
 
 Exit codes: 0 solved, 1 a solution did not converge, 2 bad input (one line on stderr naming the
 file, point and column), 3 an unexpected internal error (one line, no traceback).
@@ -111,6 +112,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --screenshot: that station's scan, fitted, in front")
     from app import cli_gsi  # its own module: `phototheo gsi`, §11
     cli_gsi.add_parser(sub)
+    from app import cli_fiducials  # `phototheo fiducials`, §12
+    cli_fiducials.add_parser(sub)
     desktop.add_parser(sub)
     return p
 
@@ -263,6 +266,12 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "gsi":
             from app import cli_gsi
             return cli_gsi.run(args)
+        if args.command == "fiducials":
+            from app import cli_fiducials
+            from app.quiet import quiet_command_line
+
+            quiet_command_line()
+            return cli_fiducials.run(args)
         return _cmd_gui(args)
     except UsageError as exc:
         _say(str(exc))

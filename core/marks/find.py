@@ -28,8 +28,9 @@ FOUND, NOT_FOUND, REJECTED = "found", "not found", "rejected"
 HALVES_MM = tuple(0.2 * 2 ** (k / 2) for k in range(7))  # halves 0.2 … 1.6 mm, steps of √2
 MIN_CONSENSUS = 0.35  # median best correlation of a plate's marks below which it has none
 MIN_PEAK = 0.3  # a mark's own correlation with the plate's template
-MIN_SCORE = 0.6  # its symmetry (or its model's correlation) after the sub-pixel fit
+MIN_SCORE = 0.8  # its symmetry (or its model's correlation) after the sub-pixel fit
 CHI2_2_3SIGMA = 11.83  # χ²(2) at the probability of 3σ (99.73 %)
+MAX_SIGMA = 0.2  # px: a mark located worse than this is a smudge, not a mark
 FLOOR_PX = 0.1  # the scatter a fit of the marks may have even when each is exact
 
 
@@ -165,9 +166,12 @@ def _judge(image: Pixels, name: str, config: Config, peak: Peak | None, pu: floa
                                max_shift=max(3.0, 1.5 * max(1, int(config.half // 8))))
     if got is None:
         return MarkResult(name, NOT_FOUND, msg("marks.no_fit", u=peak.u, v=peak.v))
-    if got.score < MIN_SCORE or got.signal < MIN_SIGNAL:
+    if got.score < MIN_SCORE or got.signal < MIN_SIGNAL or max(got.sigma_u,
+                                                               got.sigma_v) > MAX_SIGMA:
         return MarkResult(name, NOT_FOUND, msg("marks.faint", score=got.score,
-                                               signal=got.signal), score=got.score)
+                                               signal=got.signal,
+                                               sigma=max(got.sigma_u, got.sigma_v)),
+                          score=got.score)
     if abs(complex(got.u - pu, got.v - pv)) > tol:
         return MarkResult(name, NOT_FOUND, msg("marks.elsewhere", d=abs(complex(got.u - pu,
                                                                              got.v - pv))))
@@ -198,7 +202,9 @@ def _agree(marks: list[MarkResult], xz: np.ndarray, tol: float) -> None:
     """Keep the found marks that one similarity puts within ``tol`` px (the most of them, by
     trying every pair): a few px for real marks, whose film and scanner differ from a
     similarity by parts per thousand; patches or stains that only resemble marks do not agree
-    to that. Fewer than three that agree (of a layout of three or more) are none."""
+    to that. Fewer than four that agree (three for a layout of under six) are none: a pair
+    fixes the similarity, and a third of random stains falls within a few px of it by chance
+    one time in a few."""
     idx = [k for k, m in enumerate(marks) if m.found]
     if len(idx) < 2:
         return
@@ -216,7 +222,7 @@ def _agree(marks: list[MarkResult], xz: np.ndarray, tol: float) -> None:
                 best = key
     if best is None:
         return
-    need = min(3, len(marks))
+    need = min(4 if len(marks) >= 6 else 3, len(marks))
     for j, k in enumerate(idx):
         if best[0] < need or best[2][j] >= tol:
             marks[k] = MarkResult(marks[k].name, NOT_FOUND,

@@ -15,7 +15,7 @@ MESSAGES: dict[str, str] = {
                      "{score:.2f})",
     "marks.no_fit": "the sub-pixel fit at {u:.1f}, {v:.1f} px did not converge",
     "marks.faint": "too faint or covered (symmetry {score:.2f}, contrast {signal:.1f}× the "
-                   "noise)",
+                   "noise, σ {sigma:.2f} px)",
     "marks.elsewhere": "the fit ran {d:.1f} px away from where the other marks put it",
     "marks.found": "found (match {score:.3f})",
     "marks.disagree": "{d:.1f} px off the similarity that the most marks ({n}) agree on: "
