@@ -30,6 +30,7 @@ MIN_CONSENSUS = 0.35  # median best correlation of a plate's marks below which i
 MIN_PEAK = 0.3  # a mark's own correlation with the plate's template
 MIN_SCORE = 0.8  # its symmetry (or its model's correlation) after the sub-pixel fit
 CHI2_2_3SIGMA = 11.83  # χ²(2) at the probability of 3σ (99.73 %)
+SHIFT_PX = 300.0  # how far the plate may lie from the scan's centre, besides its turn
 MAX_SIGMA = 0.2  # px: a mark located worse than this is a smudge, not a mark
 FLOOR_PX = 0.1  # the scatter a fit of the marks may have even when each is exact
 
@@ -92,7 +93,7 @@ def find_marks(image: Pixels, layout: Sequence[Fiducial], pitch: float, *,
 
     ``kind`` (cross, dot, ring, corner) and ``size_mm`` (the mark's full size) are hints; without
     them every shape and size is tried. ``search_px``: how far from the nominal place a mark may
-    be (default: a 3° turn of the layout's farthest mark and 400 px of shift)."""
+    be (default: a 3° turn of the layout's farthest mark and SHIFT_PX of shift)."""
     if not layout:
         raise MarksError(msg("marks.no_layout"))
     if kind is not None and kind not in TYPES:
@@ -105,7 +106,7 @@ def find_marks(image: Pixels, layout: Sequence[Fiducial], pitch: float, *,
     p = xz[:, 0] - 1j * xz[:, 1]
     pred = nominal * p + centre
     reach = float(np.abs(p).max()) / pitch
-    radius = search_px or (math.radians(3.0) * reach + 400.0)
+    radius = search_px or (math.radians(3.0) * reach + SHIFT_PX)
     kinds = [kind] if kind else list(TYPES)
     halves = [size_mm / 2 / pitch] if size_mm else [hm / pitch for hm in HALVES_MM]
     predicted = np.column_stack([pred.real, pred.imag])

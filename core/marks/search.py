@@ -24,7 +24,7 @@ from scipy import fft
 from .locate import Pixels, grey_window
 from .shapes import SYMMETRIC, TYPES, WIDTH_RATIO, template
 
-HALF_AT_LEVEL = 8.0  # px: a mark's half-size on the reduced window is 8 … 16 px
+HALF_AT_LEVEL = 5.0  # px: a mark's half-size on the reduced window is 5 … 10 px
 PEAKS = 3  # best peaks kept per mark for the consensus of the similarity
 
 
@@ -77,8 +77,10 @@ class Correlator:
         self.ok = h >= m and w >= m
         if not self.ok:
             return
-        self.size = (fft.next_fast_len(h + m), fft.next_fast_len(w + m))
-        self.spec = fft.rfft2(picture, self.size)
+        self.size = (fft.next_fast_len(h + m, real=True), fft.next_fast_len(w + m, real=True))
+        # less its mean: the rounding error of the product scales with the picture, not with
+        # the contrast of the window (single precision gave |r| > 1 on smooth backgrounds)
+        self.spec = fft.rfft2(picture - picture.mean(), self.size)
         c1 = np.pad(picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
         c2 = np.pad(picture * picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
 
@@ -88,30 +90,47 @@ class Correlator:
         n = m * m
         var = box(c2) - box(c1) ** 2 / n
         self.den = np.sqrt(np.maximum(var, 0.0))
-        self.flat = var <= 1e-9 * max(float(var.max()), 1e-300) + 1e-12
+        self.flat = var <= 1e-6 * max(float(var.max()), 1e-300) + 1e-12
         self.shape = var.shape
 
     def ncc(self, t: np.ndarray) -> np.ndarray:
         """The map of correlation coefficients; entry (i, j) puts the template's centre at
         (j + (m − 1)/2, i + (m − 1)/2) of the picture."""
-        full = fft.irfft2(self.spec * np.conj(fft.rfft2(t, self.size)), self.size)
+        full = fft.irfft2(self.spec * _spectrum(t, self.size), self.size)
         num = full[:self.shape[0], :self.shape[1]]
         out = num / (np.where(self.flat, 1.0, self.den) * math.sqrt(float((t * t).sum())))
         out[self.flat] = 0.0
-        return out
+        return np.clip(out, -1.0, 1.0)
 
 
 @functools.lru_cache(maxsize=64)
 def _templates(kind: str, half_level: float, width_level: float
                ) -> tuple[tuple[int, np.ndarray], ...]:
     quads = range(4) if kind == "corner" else range(1)
-    return tuple((q, template(kind, half_level, width_level, q)) for q in quads)
+    # −template: its ink dark on bright, polarity +1
+    return tuple((q, -template(kind, half_level, width_level, q)) for q in quads)
+
+
+_SPECTRA: dict[tuple[int, tuple[int, int]], tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _spectrum(t: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """conj(FFT) of a template, cached (the same few templates meet windows of one size); the
+    entry keeps its template, so that its id is not reused by another array."""
+    key = (id(t), size)
+    got = _SPECTRA.get(key)
+    if got is None or got[0] is not t:
+        if len(_SPECTRA) > 256:
+            _SPECTRA.clear()
+        got = _SPECTRA[key] = (t, np.conj(fft.rfft2(t, size)))
+    return got[1]
 
 
 def _peaks(score: np.ndarray, n: int, sep: int) -> list[tuple[int, int, float]]:
-    """The n best local maxima of ``score``, at least ``sep`` cells apart."""
+    """The n best local maxima of ``score``, at least ``sep`` cells apart (``score`` is
+    overwritten)."""
     out: list[tuple[int, int, float]] = []
-    s = score.copy()
+    s = score
     for _ in range(n):
         i = int(np.argmax(s))
         iy, ix = divmod(i, s.shape[1])
@@ -155,14 +174,15 @@ def mark_peaks(image: Pixels, u: float, v: float, radius: float, kind: str, half
         return out
     temps = _templates(kind, hl, wl)
     m = temps[0][1].shape[0]
-    maps = np.array([cor.ncc(-t) for _, t in temps])  # −t: the template's ink dark on bright
-    for pol in (1, -1):
-        signed = pol * maps
-        best, which = signed.max(axis=0), signed.argmax(axis=0)
-        for ix, iy, s in _peaks(best, n, max(2, int(hl))):
+    maps = [cor.ncc(t) for _, t in temps]
+    top = maps[0].copy() if len(maps) == 1 else np.max(maps, axis=0)
+    low = maps[0] if len(maps) == 1 else np.min(maps, axis=0)
+    for pol, score in ((1, top), (-1, -low)):
+        for ix, iy, s in _peaks(score, n, max(2, int(hl))):
             pu = u0 + (ix + (m - 1) / 2) * k + (k - 1) / 2
             pv = v0 + (iy + (m - 1) / 2) * k + (k - 1) / 2
-            out[pol].append(Peak(pu, pv, s, temps[int(which[iy, ix])][0]))
+            which = int(np.argmax([pol * a[iy, ix] for a in maps]))
+            out[pol].append(Peak(pu, pv, s, temps[which][0]))
     return out
 
 
