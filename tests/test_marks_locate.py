@@ -92,3 +92,16 @@ def test_click_centring_on_a_cross_is_unbiased_anywhere_on_the_mark(off):
 def test_a_click_on_nothing_finds_nothing():
     flat = np.full((200, 200), 120.0) + np.random.default_rng(1).normal(0, 2, (200, 200))
     assert centre_on_click(flat, 100, 100) is None
+
+
+def test_sigma_of_the_corner_model_agrees_with_monte_carlo():
+    u, v = 60.37, 59.81
+    base = _mark("corner", u, v, quadrant=1)
+    rng = np.random.default_rng(9)
+    err, sig = [], []
+    for _ in range(30):
+        got = corner_fit(base + rng.normal(0, 6.0, base.shape), 61, 59, 20.0, 4.0, 1)
+        err.append((got.u - u, got.v - v))
+        sig.append((got.sigma_u, got.sigma_v))
+    ratio = np.array(err).std(axis=0) / np.array(sig).mean(axis=0)
+    assert np.all((ratio > 0.6) & (ratio < 1.6)), ratio
