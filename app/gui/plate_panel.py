@@ -27,7 +27,7 @@ from PySide6.QtWidgets import (
 from app.i18n import current_language
 from app.scan import pyramid as pyr
 from app.scan.reader import Cancelled, ScanError, open_scan
-from core.messages import message_of, render
+from core.messages import message_of, render, text
 
 from .plate_view import PlateView
 
@@ -121,6 +121,7 @@ class PlatePanel(QWidget):
         self.tabs = None  # the QTabWidget holding this panel, for its title
         self.next_button = QPushButton()
         self.next_button.clicked.connect(self.go_to_next)
+        self.find_button = QPushButton()  # app/gui/find_marks.py: every fiducial, no click
         self.contrast_label = QLabel()
         self.contrast = QSlider(Qt.Orientation.Horizontal)
         self.contrast.setRange(0, 100)  # tenths of a percent clipped at each end
@@ -135,7 +136,7 @@ class PlatePanel(QWidget):
         # its last tools behind an arrow instead of widening the window's right half
         tools = QToolBar()
         for w in (self.open_button, self.fit_button, self.loupe_box, self.refine_box,
-                  self.target, self.next_button):
+                  self.target, self.next_button, self.find_button):
             tools.addWidget(w)
         self.progress = QProgressBar()
         self.progress.setRange(0, 1000)
@@ -171,6 +172,8 @@ class PlatePanel(QWidget):
         self.refine_box.setToolTip(self.tr("A click finds the centre of the mark near it "
                                            "(sub-pixel)"))
         self.next_button.setText(self.tr("Next unmeasured"))
+        self.find_button.setText(text("marks.find_button", current_language()))
+        self.find_button.setToolTip(text("marks.find_tip", current_language()))
         self.contrast_label.setText(self.tr("Contrast"))
         self.contrast.setToolTip(self.tr("Per cent of the values clipped at each end"))
         self.cancel_button.setText(self.tr("Cancel"))

@@ -145,6 +145,7 @@ class PlateTabs:
                 lambda name, u, v, s=st: self.move_fiducial(s, name, u, v))
             panel.loaded.connect(lambda s=st: self._loaded(s))
             panel.next_button.clicked.connect(lambda _c=False, s=st: self._went_next(s))
+            panel.find_button.clicked.connect(lambda _c=False, s=st: self.find_marks(s))
             window.table_views[st].selectionModel().currentRowChanged.connect(
                 lambda cur, _prev, s=st: self.row_selected(s, cur.row()))
             self.panels[st] = panel
@@ -248,6 +249,11 @@ class PlateTabs:
         old = marks[index]
         self.window.push(SetFiducial(st, index, old, replace(old, u_px=u, v_px=v)))
         self.panels[st].next_fiducial()
+
+    def find_marks(self, st: str):
+        from .find_marks import find_on_plate
+
+        return find_on_plate(self, st)
 
     def row_selected(self, st: str, row: int) -> None:
         table = self.window.document.fieldbook.stations.get(st)

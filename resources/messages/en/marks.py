@@ -35,6 +35,14 @@ MESSAGES: dict[str, str] = {
     "marks.none_found": "no marks found: {why}",
     "marks.too_few_fit": "too few for the {model}",
     # shapes
+    # the window (app/gui/find_marks.py)
+    "marks.find_button": "Find marks",
+    "marks.find_tip": "Find every fiducial mark of the plate on the scan (no click)",
+    "marks.finding": "Finding the fiducial marks of plate {station}…",
+    "marks.undo": "fiducial marks of plate {station} found",
+    "marks.placed_all": "All {n} fiducial marks found and placed.",
+    "marks.placed_some": "{found} of {n} fiducial marks found and placed; click the others: "
+                         "{missing}",
     "term.mark.cross": "cross",
     "term.mark.dot": "dot",
     "term.mark.ring": "ring",

@@ -32,6 +32,13 @@ MESSAGES: dict[str, str] = {
                         "проверьте: {missing}",
     "marks.none_found": "метки не найдены: {why}",
     "marks.too_few_fit": "мало для модели «{model}»",
+    "marks.find_button": "Найти метки",
+    "marks.find_tip": "Найти на скане все координатные метки снимка (без щелчка)",
+    "marks.finding": "Поиск координатных меток снимка {station}…",
+    "marks.undo": "найдены координатные метки снимка {station}",
+    "marks.placed_all": "Все {n} координатных меток найдены и поставлены.",
+    "marks.placed_some": "Найдено и поставлено {found} из {n} координатных меток; "
+                         "остальные укажите щелчком: {missing}",
     "term.mark.cross": "крест",
     "term.mark.dot": "точка",
     "term.mark.ring": "кольцо",
