@@ -12,16 +12,18 @@ import json
 import math
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from core import atomic, jsonout
 from core.errors import PhotoTheoError, printable
-from core.interior import InteriorError, fit_interior
 from core.limits import read_limited
-from core.marks.book import fill_csv, hints
-from core.marks.find import FOUND, MarksError, PlateMarks, find_marks
 from core.messages import Msg, msg, term
-from core.serialize import interior_to_dict
 from core.vocab import PROJECT_SUFFIX, STATIONS, plain
+
+if TYPE_CHECKING:
+    from core.marks.find import PlateMarks
+
+FOUND = "found"  # core.marks.find.FOUND, which loads scipy: only a run of the command does
 
 EXIT_OK, EXIT_SOME_MISSING, EXIT_BAD_INPUT = 0, 1, 2
 MARK_MODELS = ("similarity", "affine", "projective")
@@ -66,6 +68,7 @@ def read_scan(path: Path):
 
 def _pitch(plate, scan_path: Path, station: str) -> float:
     from app.scan.resolution import tagged_pixel_mm
+    from core.marks.find import MarksError
 
     if plate.pixel_mm:
         return float(plate.pixel_mm)
@@ -76,6 +79,8 @@ def _pitch(plate, scan_path: Path, station: str) -> float:
 
 
 def _stations(fb, wanted: str | None) -> list[str]:
+    from core.marks.find import MarksError
+
     if wanted:
         plate = fb.plates.get(wanted)
         if plate is None or not plate.scan:
@@ -90,6 +95,8 @@ def _stations(fb, wanted: str | None) -> list[str]:
 
 
 def _interior(plate, marks: PlateMarks, pitch: float):
+    from core.interior import InteriorError, fit_interior
+
     model = plate.interior if plate.interior in MARK_MODELS else "affine"
     try:
         res = fit_interior(model, marks.fiducials, pitch)
@@ -122,6 +129,9 @@ def _mark_doc(m) -> dict:
 
 def _one(path: Path, args, many: bool) -> tuple[dict, int, list[str]]:
     from core import io
+    from core.marks.book import hints
+    from core.marks.find import MarksError, find_marks
+    from core.serialize import interior_to_dict
 
     suffix = path.suffix.lower()
     if args.output and suffix not in (".csv", ".txt", ".tsv", PROJECT_SUFFIX, ".json"):
@@ -166,6 +176,8 @@ def _out(template: str, src: Path, many: bool) -> Path:
 
 
 def _write(path: Path, fb, text: str, enc: str, filled: dict, out: Path) -> None:
+    from core.marks.book import fill_csv
+
     if text:
         for st, fids in filled.items():
             text = fill_csv(text, st, fids)

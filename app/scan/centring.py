@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from core.marks.locate import centre_on_click
-
 
 def refine_mark(image: np.ndarray, u: float, v: float,
                 radius: int = 7) -> tuple[float, float] | None:
@@ -15,5 +13,7 @@ def refine_mark(image: np.ndarray, u: float, v: float,
     the picture unchanged, to sub-pixel, dark or bright, for crosses, dots, rings and targets
     alike. A window that cuts a cross's arms cuts both ends, so a click anywhere on the mark
     gives its centre (a thresholded centroid was pulled 0.9 px towards the click)."""
+    from core.marks.locate import centre_on_click  # scipy: loaded at the first click
+
     got = centre_on_click(image, u, v, radius)
     return None if got is None else (got.u, got.v)
