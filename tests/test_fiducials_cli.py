@@ -157,3 +157,33 @@ def test_a_scan_without_marks_is_a_verdict_not_an_error(tmp_path, capsys):
                      np.full((1150, 1500), 30000, np.uint16))
     code, text, err = _run(capsys, path, "--station", "L")
     assert code == 1 and "no marks found" in text and err == ""
+
+
+def test_an_rgb_tiff_read_in_place_and_a_project_written_whole(tmp_path, capsys):
+    """An uncompressed RGB TIFF is memory-mapped (only the windows are read); a project file's
+    -o is the project with the marks measured."""
+    from core.interior import Fiducial
+    from core.plate import PlateSetup
+    from core.project_file import save_project
+
+    pl = _plate(4)
+    grey = as_uint8(pl.image)
+    tifffile.imwrite(tmp_path / "rgb.tif", np.dstack([grey, grey, grey]), photometric="rgb")
+    fb = io.load(str(_book(tmp_path)[0]))
+    fb.plates = {"L": PlateSetup("rgb.tif", "affine", PITCH, None,
+                                 [Fiducial(n, x, z) for n, (x, z) in LAYOUT.items()])}
+    project = tmp_path / "p.phototheo"
+    save_project(fb, project)
+    out = tmp_path / "out.phototheo"
+    code, text, err = _run(capsys, project, "-o", out)
+    assert code == 0, err
+    for f in io.load(str(out)).plates["L"].fiducials:
+        assert math.hypot(f.u_px - pl.truth[f.name][0], f.v_px - pl.truth[f.name][1]) < 0.2
+
+
+def test_json_of_several_books_is_an_array(tmp_path, capsys):
+    a, _ = _book(tmp_path, "a.csv")
+    b, _ = _book(tmp_path, "b.csv")
+    code, out, err = _run(capsys, a, b, "--station", "L", "--json")
+    docs = json.loads(out)
+    assert code == 0 and [d["book"] for d in docs] == [str(a), str(b)]
