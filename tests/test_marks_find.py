@@ -105,3 +105,19 @@ def test_a_mark_cut_off_by_the_scan_s_edge_is_not_found():
     res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
     by = {m.name: m for m in res.marks}
     assert by["B"].status == NOT_FOUND and "edge" in by["B"].message
+
+
+@pytest.mark.parametrize("kind", ["cross", "dot", "ring"])
+def test_a_partly_covered_mark_is_left_out_or_still_within_a_pixel(kind):
+    """Labels over all but a sliver, half, and the edge of three marks: each is not found,
+    rejected, or (what is left being symmetric enough) found within a pixel of the truth."""
+    plate = _plate(kind=kind, noise=2.0)
+    half = 0.6 / PITCH
+    for name, frac in (("A", 0.0), ("B", 0.5), ("D", 0.8)):
+        u, v = plate.truth[name]
+        plate.image[int(v - 2 * half):int(v + 2 * half), int(u + frac * half):int(u + 2.5 * half)] \
+            = 180
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
+    err = _errors(plate, res)
+    assert err.max() < 1.0
+    assert sum(m.found for m in res.marks if m.name in "CEF") >= 2

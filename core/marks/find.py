@@ -203,9 +203,7 @@ def _agree(marks: list[MarkResult], xz: np.ndarray, tol: float) -> None:
     """Keep the found marks that one similarity puts within ``tol`` px (the most of them, by
     trying every pair): a few px for real marks, whose film and scanner differ from a
     similarity by parts per thousand; patches or stains that only resemble marks do not agree
-    to that. Fewer than four that agree (three for a layout of under six) are none: a pair
-    fixes the similarity, and a third of random stains falls within a few px of it by chance
-    one time in a few."""
+    to that. Fewer than three that agree are none (a pair alone fixes the similarity)."""
     idx = [k for k, m in enumerate(marks) if m.found]
     if len(idx) < 2:
         return
@@ -223,7 +221,7 @@ def _agree(marks: list[MarkResult], xz: np.ndarray, tol: float) -> None:
                 best = key
     if best is None:
         return
-    need = min(4 if len(marks) >= 6 else 3, len(marks))
+    need = min(3, len(marks))
     for j, k in enumerate(idx):
         if best[0] < need or best[2][j] >= tol:
             marks[k] = MarkResult(marks[k].name, NOT_FOUND,
@@ -268,6 +266,12 @@ def _reject(marks: list[MarkResult], xz: np.ndarray) -> None:
         worst = int(np.argmax(chi))
         if chi[worst] <= CHI2_2_3SIGMA:
             return
+        if len(idx) == 4:
+            # four marks and an affine leave one misclosure: every leave-one-out residual is
+            # the same misfit seen from another mark, so χ² cannot say which is wrong; the one
+            # least like a whole mark (a label over its edge) is the suspect
+            failing = [j for j in range(4) if chi[j] > CHI2_2_3SIGMA]
+            worst = min(failing, key=lambda j: marks[idx[j]].score)
         m = marks[idx[worst]]
         d = float(np.hypot(*loo[worst][0]))  # type: ignore[index]
         marks[idx[worst]] = MarkResult(m.name, REJECTED, msg(
