@@ -23,6 +23,7 @@ from ..interior import Fiducial
 from ..messages import Msg, msg, term
 from .locate import MIN_SIGNAL, Located, Pixels, corner_fit, symmetric_centre
 from .search import TYPES, Config, Peak, choose_config, level_of, mark_peaks
+from .shapes import SYMMETRIC
 
 FOUND, NOT_FOUND, REJECTED = "found", "not found", "rejected"
 HALVES_MM = tuple(0.2 * 2 ** (k / 2) for k in range(7))  # halves 0.2 … 1.6 mm, steps of √2
@@ -160,7 +161,7 @@ def _judge(image: Pixels, name: str, config: Config, peak: Peak | None, pu: floa
         return MarkResult(name, NOT_FOUND, msg("marks.nothing", u=pu, v=pv,
                                                score=0.0 if peak is None else peak.score))
     got: Located | None
-    if config.kind == "corner":
+    if not SYMMETRIC[config.kind]:
         got = corner_fit(image, peak.u, peak.v, config.half, config.width, peak.quadrant)
     else:
         got = symmetric_centre(image, peak.u, peak.v, r_need,

@@ -1,14 +1,14 @@
 """The coarse search for fiducial marks: templates, their consensus, a robust similarity (§12).
 
 Around each predicted position a window of a few hundred px is reduced (block means) so that a
-mark of the size tried is 8–16 px across its half, and correlated with the template of every
+mark of the size tried is 4.5–9 px across its half, and correlated with the template of every
 shape (a corner in each of its four turns), normalised so that one map answers both polarities:
-+1 dark on bright… −1 the reverse, as the template's ink is the mark's. The plate's shape, size and
-polarity are the ones whose marks agree best (the median over the marks of each one's best peak),
-so the picture's own structure beside one mark does not decide. Then a similarity from the
-calibrated layout to the peaks, chosen by RANSAC over pairs of marks (each with its few best
-peaks), predicts every mark to a few px; a mark whose peak is not there is searched for again
-close to where the others put it.
++1 dark on bright… −1 the reverse, as the template's ink is the mark's. For every shape, size and
+polarity a similarity from the calibrated layout to the peaks is chosen by RANSAC over pairs of
+marks (each with its few best peaks); the plate's are those with the best median peak where
+their similarity puts the marks, so the picture's own structure beside a mark does not decide.
+That similarity predicts every mark to a few px; a mark whose peak is not there is searched for
+again close to where the others put it.
 """
 
 from __future__ import annotations
@@ -22,9 +22,10 @@ import numpy as np
 from scipy import fft
 
 from .locate import Pixels, grey_window
-from .shapes import SYMMETRIC, TYPES, WIDTH_RATIO, template
+from .shapes import TYPES, WIDTH_RATIO, template
 
-HALF_AT_LEVEL = 5.0  # px: a mark's half-size on the reduced window is 5 … 10 px
+HALF_AT_LEVEL = 6.0  # px: a mark's half-size on the reduced window is 4.5 … 9 px
+M_MAX = 2 * (math.ceil(1.5 * 1.5 * HALF_AT_LEVEL) + 2) + 1  # the largest template (shapes.py)
 PEAKS = 3  # best peaks kept per mark for the consensus of the similarity
 
 
@@ -50,7 +51,7 @@ class Peak:
 
 
 def level_of(half: float) -> int:
-    return max(1, int(half // HALF_AT_LEVEL))
+    return max(1, round(half / HALF_AT_LEVEL))
 
 
 def reduced(image: Pixels, u: float, v: float, radius: float,
@@ -69,37 +70,43 @@ def reduced(image: Pixels, u: float, v: float, radius: float,
 
 
 class Correlator:
-    """Normalised correlation of one picture with templates of one size (the picture's FFT and
-    its box sums shared by all of them)."""
+    """Normalised correlation of one picture with templates up to ``m_max`` px square: the
+    picture's FFT made once for all of them, its box sums once per template size."""
 
-    def __init__(self, picture: np.ndarray, m: int):
-        self.m, (h, w) = m, picture.shape
-        self.ok = h >= m and w >= m
+    def __init__(self, picture: np.ndarray, m_max: int):
+        self.picture, (h, w) = picture, picture.shape
+        self.ok = h >= m_max and w >= m_max
         if not self.ok:
             return
-        self.size = (fft.next_fast_len(h + m, real=True), fft.next_fast_len(w + m, real=True))
+        # size ≥ h + m − 1: no template of up to m_max wraps round into the valid region
+        self.size = (fft.next_fast_len(h + m_max, real=True),
+                     fft.next_fast_len(w + m_max, real=True))
         # less its mean: the rounding error of the product scales with the picture, not with
         # the contrast of the window (single precision gave |r| > 1 on smooth backgrounds)
         self.spec = fft.rfft2(picture - picture.mean(), self.size)
-        c1 = np.pad(picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
-        c2 = np.pad(picture * picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
+        self._c1 = np.pad(picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
+        self._c2 = np.pad(picture * picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
+        self._boxes: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
-        def box(c: np.ndarray) -> np.ndarray:
-            return c[m:, m:] - c[:-m, m:] - c[m:, :-m] + c[:-m, :-m]
+    def _box(self, m: int) -> tuple[np.ndarray, np.ndarray]:
+        """σ·√n of the picture under an m × m template at each place, and where it is flat."""
+        if m not in self._boxes:
+            def box(c: np.ndarray) -> np.ndarray:
+                return c[m:, m:] - c[:-m, m:] - c[m:, :-m] + c[:-m, :-m]
 
-        n = m * m
-        var = box(c2) - box(c1) ** 2 / n
-        self.den = np.sqrt(np.maximum(var, 0.0))
-        self.flat = var <= 1e-6 * max(float(var.max()), 1e-300) + 1e-12
-        self.shape = var.shape
+            var = box(self._c2) - box(self._c1) ** 2 / (m * m)
+            flat = var <= 1e-6 * max(float(var.max()), 1e-300) + 1e-12
+            self._boxes[m] = (np.sqrt(np.maximum(var, 0.0)), flat)
+        return self._boxes[m]
 
     def ncc(self, t: np.ndarray) -> np.ndarray:
-        """The map of correlation coefficients; entry (i, j) puts the template's centre at
-        (j + (m − 1)/2, i + (m − 1)/2) of the picture."""
+        """The map of correlation coefficients with the (zero-mean, m × m) template ``t``; entry
+        (i, j) puts its centre at (j + (m − 1)/2, i + (m − 1)/2) of the picture."""
+        den, flat = self._box(t.shape[0])
         full = fft.irfft2(self.spec * _spectrum(t, self.size), self.size)
-        num = full[:self.shape[0], :self.shape[1]]
-        out = num / (np.where(self.flat, 1.0, self.den) * math.sqrt(float((t * t).sum())))
-        out[self.flat] = 0.0
+        num = full[:den.shape[0], :den.shape[1]]
+        out = num / (np.where(flat, 1.0, den) * math.sqrt(float((t * t).sum())))
+        out[flat] = 0.0
         return np.clip(out, -1.0, 1.0)
 
 
@@ -152,12 +159,11 @@ class Windows:
 
     def correlator(self, u: float, v: float, radius: float,
                    half: float) -> tuple[Correlator, int, int]:
-        key = (u, v, radius, half)
+        k = level_of(half)
+        key = (u, v, radius, k)  # the sizes that share a level share its correlator
         if key not in self._cache:
-            k = level_of(half)
             pic, u0, v0 = reduced(self.image, u, v, radius, k)
-            m = 2 * (math.ceil(half / k * 1.5) + 2) + 1
-            self._cache[key] = (Correlator(pic, m), u0, v0)
+            self._cache[key] = (Correlator(pic, M_MAX), u0, v0)
         return self._cache[key]
 
 
@@ -274,10 +280,6 @@ def _choose(p: np.ndarray, peaks: list[list[Peak]], a: complex, b: complex,
         near = [(q.score, i) for i, q in enumerate(peaks[k]) if abs(complex(q.u, q.v) - pred) < tol]
         out.append(max(near)[1] if near else None)
     return out
-
-
-def symmetric(kind: str) -> bool:
-    return SYMMETRIC[kind]
 
 
 __all__ = ["TYPES", "Config", "Peak", "choose_config", "mark_peaks", "robust_similarity",
