@@ -793,88 +793,88 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>PlatePanel</name>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="168"/>
+        <location filename="../../app/gui/plate_panel.py" line="169"/>
         <source>Open scan…</source>
         <translation>Открыть скан…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="169"/>
+        <location filename="../../app/gui/plate_panel.py" line="170"/>
         <source>Fit</source>
         <translation>Целиком</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="170"/>
+        <location filename="../../app/gui/plate_panel.py" line="171"/>
         <source>Loupe</source>
         <translation>Лупа</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="171"/>
+        <location filename="../../app/gui/plate_panel.py" line="172"/>
         <source>Centre on the mark</source>
         <translation>Центрировать на марке</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="172"/>
+        <location filename="../../app/gui/plate_panel.py" line="173"/>
         <source>A click finds the centre of the mark near it (sub-pixel)</source>
         <translation>Щелчок находит центр ближайшей марки (с субпиксельной точностью)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="174"/>
+        <location filename="../../app/gui/plate_panel.py" line="175"/>
         <source>Next unmeasured</source>
         <translation>Следующая неизмеренная</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="175"/>
+        <location filename="../../app/gui/plate_panel.py" line="178"/>
         <source>Contrast</source>
         <translation>Контраст</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="176"/>
+        <location filename="../../app/gui/plate_panel.py" line="179"/>
         <source>Per cent of the values clipped at each end</source>
         <translation>Процент значений, отсекаемых с каждого края</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="177"/>
+        <location filename="../../app/gui/plate_panel.py" line="180"/>
         <source>Cancel</source>
         <translation>Отмена</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="178"/>
+        <location filename="../../app/gui/plate_panel.py" line="181"/>
         <source>What a click on the scan measures</source>
         <translation>Что измеряет щелчок по скану</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="180"/>
+        <location filename="../../app/gui/plate_panel.py" line="183"/>
         <source>Point of the selected row</source>
         <translation>Точка выбранной строки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="182"/>
+        <location filename="../../app/gui/plate_panel.py" line="185"/>
         <source>Fiducial %1</source>
         <translation>Координатная метка %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="186"/>
+        <location filename="../../app/gui/plate_panel.py" line="189"/>
         <source>No scan for station %1.</source>
         <translation>Для станции %1 нет скана.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="204"/>
+        <location filename="../../app/gui/plate_panel.py" line="207"/>
         <source>Open scan</source>
         <translation>Открыть скан</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="205"/>
+        <location filename="../../app/gui/plate_panel.py" line="208"/>
         <source>Scans (*.tif *.tiff *.jpg *.jpeg *.png);;All files (*)</source>
         <translation>Сканы (*.tif *.tiff *.jpg *.jpeg *.png);;Все файлы (*)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="220"/>
+        <location filename="../../app/gui/plate_panel.py" line="223"/>
         <source>Opening %1…</source>
         <translation>Открывается %1…</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plate_panel.py" line="232"/>
-        <location filename="../../app/gui/plate_panel.py" line="249"/>
+        <location filename="../../app/gui/plate_panel.py" line="235"/>
+        <location filename="../../app/gui/plate_panel.py" line="252"/>
         <source>Opening was cancelled.</source>
         <translation>Открытие отменено.</translation>
     </message>
@@ -896,22 +896,22 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>координатная метка %1 снимка %2</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="175"/>
+        <location filename="../../app/gui/plates.py" line="176"/>
         <source>Plate %1</source>
         <translation>Снимок %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="197"/>
+        <location filename="../../app/gui/plates.py" line="198"/>
         <source>The scan %1 lies outside the folder of the field book: keep them together, or the path breaks when they move.</source>
         <translation>Скан %1 лежит вне папки полевого журнала: храните их вместе, иначе путь нарушится при переносе.</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="234"/>
+        <location filename="../../app/gui/plates.py" line="235"/>
         <source>u %1, v %2 px (this field book keeps no pixel coordinates)</source>
         <translation>u %1, v %2 пикс. (в этом журнале нет пиксельных координат)</translation>
     </message>
     <message>
-        <location filename="../../app/gui/plates.py" line="239"/>
+        <location filename="../../app/gui/plates.py" line="240"/>
         <source>Select the row of the point in the table first.</source>
         <translation>Сначала выберите строку точки в таблице.</translation>
     </message>
