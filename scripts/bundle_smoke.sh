@@ -127,6 +127,20 @@ if "$INSTALLED" gsi --help > /dev/null 2>&1; then
         fi
     done
 fi
+# the commands that carry scipy into the bundle: the marks found and the points matched
+for cmd in "fiducials" "match"; do
+    sample="$SAMPLES/scanned_pair.csv"
+    set +e
+    "$INSTALLED" $cmd "$sample" --json > "$WORK/want.json" 2> "$WORK/want.err"; want=$?
+    clean_env "$(mktemp -d "$WORK/home.XXXX")" "$BUNDLE/phototheo" $cmd "$sample" --json \
+        > "$WORK/got.json" 2> "$WORK/got.err"; got=$?
+    set -e
+    if [ "$want" = "$got" ] && [ -s "$WORK/got.json" ] && cmp -s "$WORK/want.json" "$WORK/got.json"; then
+        ok "$cmd scanned_pair.csv prints what the installed program prints (exit $got)"
+    else
+        fail "$cmd scanned_pair.csv: exit $got (installed $want): $(head -c 300 "$WORK/got.err")"
+    fi
+done
 mkdir -p "$WORK/home1"
 
 # 2. the window's picture
