@@ -106,7 +106,7 @@ class MainWindow(DropOpen):
         self.table_models: dict[str, FieldBookTableModel] = {}
         self.table_views: dict[str, FieldBookView] = {}
         self.table_boxes: dict[str, QGroupBox] = {}
-        tables = QSplitter(Qt.Orientation.Horizontal)
+        tables = self.tables_split = QSplitter(Qt.Orientation.Horizontal)
         for st in STATIONS:
             model = FieldBookTableModel(self.document, st, self)
             view = FieldBookView()
@@ -146,7 +146,7 @@ class MainWindow(DropOpen):
         self.stages.add("book", self.book)
         self.plates_split = QSplitter(Qt.Orientation.Horizontal)  # install_plates fills it
         self.stages.add("plates", self.plates_split)
-        orientation = QSplitter(Qt.Orientation.Vertical)
+        orientation = self.orientation_split = QSplitter(Qt.Orientation.Vertical)
         orientation.addWidget(self.results)
         orientation.addWidget(self.plots)
         orientation.setSizes([330, 420])
@@ -207,6 +207,10 @@ class MainWindow(DropOpen):
 
     # -- the window's own state: geometry, closing -----------------------------------------
 
+    def _splitters(self) -> dict[str, QSplitter]:
+        return {"book": self.book.splitter, "tables": self.tables_split,
+                "plates": self.plates_split, "orientation": self.orientation_split}
+
     def restore_window(self) -> None:
         geometry = self.settings.value("geometry")
         if geometry is not None:
@@ -215,6 +219,10 @@ class MainWindow(DropOpen):
         if state is not None:
             self.restoreState(state)
         self.stages.restore()
+        for name, split in self._splitters().items():  # the layout of each stage, as left
+            state = self.settings.value(f"splitter/{name}")
+            if state is not None and split.restoreState(state) and name == "book":
+                self.book.decided = True  # the person's own split, not the width's
 
     def closeEvent(self, event: QCloseEvent) -> None:
         if not self.files.may_close():  # asked and cancelled, or a save still running
@@ -223,6 +231,8 @@ class MainWindow(DropOpen):
         self.settings.setValue("geometry", self.saveGeometry())
         self.settings.setValue("window_state", self.saveState())
         self.stages.remember()
+        for name, split in self._splitters().items():
+            self.settings.setValue(f"splitter/{name}", split.saveState())
         self.settings.setValue("angle_unit", self.document.fieldbook.settings.angle_unit)
         self.files.closing()
         self.runner.timer.stop()

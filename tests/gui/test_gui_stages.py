@@ -213,3 +213,20 @@ def test_the_report_stage_previews_the_report_with_its_figures(make_window, qtbo
     window.solve_now()
     assert page.wait_ready()
     assert "C1x" in page.browser.toPlainText()
+
+
+def test_the_layout_of_each_stage_is_kept_for_the_next_start(make_window, qtbot):
+    first = make_window()
+    first.resize(1440, 900)
+    first.show()
+    qtbot.waitExposed(first)
+    first.orientation_split.setSizes([200, 500])
+    first.book.show_panel(False)  # the person folds the fields away on a wide screen
+    sizes = first.orientation_split.sizes()
+    assert first.close()
+    second = make_window()
+    second.resize(1440, 900)
+    second.show()
+    qtbot.waitExposed(second)
+    assert second.orientation_split.sizes() == sizes
+    assert not second.book.panel_shown()
