@@ -12,6 +12,8 @@ import json
 import math
 import re
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 from app import desktop, paths
@@ -160,12 +162,45 @@ def _out_path(template: str, src: Path, many: bool) -> Path:
 
 def _solve_one(path: Path, args, many: bool):
     from core import io
+
+    fb = io.load(path)
+    with notes_on_failure(fb):
+        result = _solve_loaded(fb, path, args, many)
+    say_notices(fb, path)
+    return result
+
+
+@contextmanager
+def notes_on_failure(fb) -> Iterator[None]:
+    """A book that fails names, on its one line, the first thing reading it ignored (a typo in
+    a key or a column is the likely cause); a book that is used says them after (say_notices)."""
+    try:
+        yield
+    except PhotoTheoError as exc:
+        if fb.ignored and not getattr(exc, "notes", None):
+            exc.notes = list(fb.ignored)  # type: ignore[attr-defined]
+        raise
+
+
+def say_notices(fb, path: Path) -> None:
+    for notice in fb.ignored:  # said, not fatal: the rest of the book is read as typed
+        _say(f"{path}: {notice}")
+
+
+def one_line(exc: BaseException, path: Path) -> str:
+    """The one stderr line of a failed book, with the first of its reading's notices."""
+    text = exc.one_line() if hasattr(exc, "one_line") else f"{path}: {exc}"
+    notes = getattr(exc, "notes", None)
+    if notes:
+        more = f" (+{len(notes) - 1})" if len(notes) > 1 else ""
+        text += f"; note: {notes[0]}{more}"
+    return text
+
+
+def _solve_loaded(fb, path: Path, args, many: bool):
     from core.errors import FieldBookError
     from core.solver import BEHIND, CONVERGED, SINGULAR, solve
 
-    fb = io.load(path)
-    for notice in fb.ignored:  # said, not fatal: the rest of the book is read as typed
-        _say(f"{path}: {notice}")
     _apply_options(fb, args)
     obs = _observations(fb, path)
     sol = solve(obs, fb.settings)
@@ -257,8 +292,7 @@ def _cmd_solve(args) -> int:
         try:
             fb, sol, code = _solve_one(path, args, many)
         except PhotoTheoError as exc:
-            one = exc.one_line() if hasattr(exc, "one_line") else f"{path}: {exc}"
-            _say(one)
+            _say(one_line(exc, path))
             worst = max(worst, EXIT_BAD_INPUT)
             continue
         if code == EXIT_NOT_CONVERGED:

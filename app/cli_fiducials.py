@@ -128,15 +128,25 @@ def _mark_doc(m) -> dict:
 
 
 def _one(path: Path, args, many: bool) -> tuple[dict, int, list[str]]:
+    from app.cli import notes_on_failure, say_notices
     from core import io
-    from core.marks.book import hints
-    from core.marks.find import MarksError, find_marks
-    from core.serialize import interior_to_dict
+    from core.marks.find import MarksError
 
     suffix = path.suffix.lower()
     if args.output and suffix not in (".csv", ".txt", ".tsv", PROJECT_SUFFIX, ".json"):
         raise MarksError(msg("marks.output_format", suffix=suffix or path.name))
     fb = io.load(path)
+    with notes_on_failure(fb):
+        result = _one_loaded(fb, path, suffix, args, many)
+    say_notices(fb, path)
+    return result
+
+
+def _one_loaded(fb, path: Path, suffix: str, args, many: bool) -> tuple[dict, int, list[str]]:
+    from core.marks.book import hints
+    from core.marks.find import find_marks
+    from core.serialize import interior_to_dict
+
     text, enc = ("", "utf-8")
     if suffix in (".csv", ".txt", ".tsv"):
         text, enc = _decode(read_limited(path))
@@ -205,6 +215,7 @@ def _table(doc: dict) -> list[str]:
 
 
 def run(args) -> int:
+    from app.cli import one_line
     from app.scan.reader import ScanError
 
     many = len(args.books) > 1
@@ -214,8 +225,7 @@ def run(args) -> int:
         try:
             doc, code, lines = _one(path, args, many)
         except (PhotoTheoError, ScanError, atomic.WriteError) as exc:
-            one = (exc.one_line() if hasattr(exc, "one_line")
-                   else str(exc) if isinstance(exc, ScanError) else f"{path}: {exc}")
+            one = str(exc) if isinstance(exc, ScanError) else one_line(exc, path)
             _say(one)
             worst = max(worst, EXIT_BAD_INPUT)
             continue

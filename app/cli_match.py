@@ -88,6 +88,7 @@ def _images(fb, book: Path, need: set[str]) -> dict[str, np.ndarray]:
 
 
 def run(args) -> int:
+    from app.cli import notes_on_failure, one_line, say_notices
     from core import io
     from core.match_book import MATCHED, fill, match_book, pending, to_dict
 
@@ -98,20 +99,21 @@ def run(args) -> int:
         return EXIT_BAD_INPUT
     try:
         fb = io.load(book)
-        obs = fb.checked_observations(str(book))
-        todo = {s for s in STATIONS if (args.to is None or args.to != s) and pending(obs, s)}
-        need = todo | {("R" if s == "L" else "L") for s in todo}
-        matches = match_book(fb, _images(fb, book, need), args.to, str(book)) if todo else []
-        if out is not None:
-            filled, _ = fill(fb, matches)
-            if out.suffix.lower() == ".csv":
-                io.write_csv(filled, out)
-            else:
-                io.save_project(filled, out)
+        with notes_on_failure(fb):
+            obs = fb.checked_observations(str(book))
+            todo = {s for s in STATIONS if (args.to is None or args.to != s) and pending(obs, s)}
+            need = todo | {("R" if s == "L" else "L") for s in todo}
+            matches = match_book(fb, _images(fb, book, need), args.to, str(book)) if todo else []
+            if out is not None:
+                filled, _ = fill(fb, matches)
+                if out.suffix.lower() == ".csv":
+                    io.write_csv(filled, out)
+                else:
+                    io.save_project(filled, out)
     except PhotoTheoError as exc:
-        one = exc.one_line() if hasattr(exc, "one_line") else f"{book}: {exc}"
-        _say(one)
+        _say(one_line(exc, book))
         return EXIT_BAD_INPUT
+    say_notices(fb, book)
     found = sum(m.status == MATCHED for m in matches)
     if args.json:
         print(json.dumps({"file": str(book), "matches": [to_dict(m) for m in matches]},

@@ -104,6 +104,9 @@ class FieldBookError(PhotoTheoError):
                  source: str = "") -> None:
         self.problems = list(problems or [])
         self.source = source
+        #: what reading the book ignored (an unknown key or column): the likely cause, said
+        #: beside the error on its one line by the command line
+        self.notes: list = []
         super().__init__(message)
 
     def one_line(self, lang: str = "en") -> str:

@@ -41,7 +41,7 @@ from .limits import (
     regular_file,
 )
 from .messages import Msg, message_of, msg
-from .plate import PLATE_KEYS, apply_plate_lines, plate_key, plate_lines
+from .plate import PLATE_HINTS, PLATE_KEYS, apply_plate_lines, plate_key, plate_lines
 from .project_file import (  # noqa: F401 — the project file is part of io's public face
     PROJECT_FORMAT,
     PROJECT_VERSION,
@@ -129,6 +129,8 @@ def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
 
     point = [_cell_text(v).strip() for v in column(where["point", ""])]
     by_coordinates = any(objects_keys.coordinate_column(name) for name in names)
+    unknown = [n for n in names if n.strip() and _column_key(n) is None
+               and objects_keys.coordinate_column(n) is None]
     stations, source_lines = {}, {}
     for st in STATIONS:
         cols = {k[0]: j for k, j in where.items() if k[1] == st}
@@ -141,8 +143,10 @@ def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
             missing = []  # λ, β computed from E, N, H, or a new point (§10): the classic case
         if missing:
             names_ = ", ".join(f"{m if m != 'lam' else 'lambda'}_{st}" for m in missing)
-            raise FieldBookError(msg("read.station_columns", station=st, columns=names_),
-                                 source=source)
+            error = FieldBookError(msg("read.station_columns", station=st, columns=names_),
+                                   source=source)
+            error.notes = [_unknown_column(n) for n in unknown]  # the likely typo
+            raise error
         texts = {c: [v if type(v) is str else _cell_text(v) for v in column(cols[c])]
                  for c in (*TEXT_COLUMNS[1:], *PIXEL_COLUMNS) if c in cols}
         # A point the other station saw but this one did not is an empty row here, not an error.
@@ -169,6 +173,7 @@ def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
         raise FieldBookError(msg("read.no_stations"), source=source)
     fb = FieldBook(stations, {s: DEFAULT_FOCAL for s in stations}, Settings(), {},
                    source_lines=source_lines, objects=coords)
+    fb.ignored.extend(_unknown_column(n) for n in unknown)
     _apply_meta(fb, meta_lines or {}, source)
     fb.plates = apply_plate_lines(plate_meta or [], source)
     return fb
@@ -216,6 +221,8 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str) -> None:
                 fb.meta[k] = str(value).strip()
             elif (name := objects_keys.canonical_key(k)) is not None:  # §10, checked later
                 fb.objects.keys[name] = str(value).strip()
+            elif k in _HINT_KEYS:
+                pass  # the fiducial finder's hints (§12): it reads them from the text
             elif re.fullmatch(r"[a-z_]\w*", k):  # a key, not a comment with a colon in it
                 fb.ignored.append(_unknown_key(key))
         except _Invalid as exc:
@@ -226,17 +233,34 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str) -> None:
                                  source=source) from None
 
 
+_HINT_KEYS = {f"{h}_{s}".lower() for h in PLATE_HINTS for s in STATIONS}
+
+
 def _unknown_key(key: str) -> Msg:
     """A header key the program does not know (a typo, or a newer program's setting): said,
     with the known key it most resembles."""
     import difflib
 
     known = ["focal", "focal_L", "focal_R", *sorted(_SETTING_KEYS), *sorted(_META_KEYS),
-             *objects_keys.KEYS, *(f"{k}_{s}" for k in PLATE_KEYS for s in STATIONS)]
+             *objects_keys.KEYS,
+             *(f"{k}_{s}" for k in (*PLATE_KEYS, *PLATE_HINTS) for s in STATIONS)]
     like = difflib.get_close_matches(key.strip(), known, n=1, cutoff=0.75)
     if like:
         return msg("read.unknown_key_like", key=printable(key.strip()), like=like[0])
     return msg("read.unknown_key", key=printable(key.strip()))
+
+
+def _unknown_column(name: str) -> Msg:
+    """A column the program does not read (a typo such as uu_L, or a note): said, with the
+    column it most resembles among those a field book has."""
+    import difflib
+
+    known = ["point", *(f"{'lambda' if f == 'lam' else f}_{s}" for f in _FIELD_NAMES
+                        for s in STATIONS), *objects_keys.COORDINATES]
+    like = difflib.get_close_matches(name.strip(), known, n=1, cutoff=0.75)
+    if like:
+        return msg("read.unknown_column_like", column=printable(name.strip()), like=like[0])
+    return msg("read.unknown_column", column=printable(name.strip()))
 
 
 def _decode(data: bytes) -> str:

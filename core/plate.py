@@ -24,6 +24,8 @@ __all__ = ["PlateSetup", "Fiducial", "plate_key", "apply_plate_lines", "plate_li
 
 #: the plate's header keys, each followed by _L or _R
 PLATE_KEYS = ("scan", "interior", "pixel_mm", "principal_px", "fiducial")
+#: optional hints for finding the marks (§12), read by core.marks.book from the text
+PLATE_HINTS = ("fiducial_mark", "fiducial_size")
 _KEY = re.compile(rf"^({'|'.join(PLATE_KEYS)})_?([LR])$", re.IGNORECASE)
 
 

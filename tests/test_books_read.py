@@ -129,3 +129,43 @@ def test_a_screenshot_of_a_bad_book_says_why_and_never_waits(tmp_path):
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and "model" in lines[0] and "Traceback" not in out.stderr
     assert not (tmp_path / "shot.png").exists()
+
+
+def test_a_misspelt_column_is_named_with_the_column_it_resembles(tmp_path):
+    text = (SAMPLES / "general_pair.csv").read_text(encoding="utf-8")
+    bad = tmp_path / "typo.csv"
+    bad.write_text(text.replace("point,lambda_L,", "point,lamda_L,", 1), encoding="utf-8")
+    out = _run("solve", bad)
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1  # the error and the likely cause on one line
+    assert "no column lambda_L" in lines[0] and "'lamda_L'" in lines[0]
+    assert "did you mean 'lambda_L'" in lines[0]
+
+
+def test_a_note_column_is_said_and_the_book_solved(tmp_path):
+    text = (SAMPLES / "general_pair.csv").read_text(encoding="utf-8")
+    lines = text.splitlines()
+    head = next(i for i, line in enumerate(lines) if line.startswith("point,"))
+    lines = [*lines[:head], lines[head] + ",remark",
+             *(line + ",seen twice" for line in lines[head + 1:])]
+    book = tmp_path / "remark.csv"
+    book.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    out = _run("solve", book, "--json")
+    assert out.returncode == 0
+    said = out.stderr.strip().splitlines()
+    assert len(said) == 1 and "'remark'" in said[0] and "ignored" in said[0]
+
+
+@pytest.mark.parametrize("command", ["fiducials", "match"])
+def test_the_plate_commands_say_an_unknown_key_too(tmp_path, command):
+    import shutil
+
+    for f in SAMPLES.glob("scanned_pair*"):
+        shutil.copy(f, tmp_path / f.name)
+    book = tmp_path / "scanned_pair.csv"
+    book.write_text("# fiducal_note: typo\n" + book.read_text(encoding="utf-8"),
+                    encoding="utf-8")
+    out = _run(command, book, "--json", timeout=300)
+    assert out.returncode in (0, 1), out.stderr
+    assert "'fiducal_note'" in out.stderr and len(out.stderr.strip().splitlines()) == 1

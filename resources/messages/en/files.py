@@ -24,6 +24,9 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "read.header_value": "header line {key!r}: {value} is not valid",
     "read.unknown_key": "header key {key!r} is not known: ignored",
     "read.unknown_key_like": "header key {key!r} is not known: ignored (did you mean {like!r}?)",
+    "read.unknown_column": "column {column!r} is not one the program reads: ignored",
+    "read.unknown_column_like": ("column {column!r} is not one the program reads: ignored "
+                                 "(did you mean {like!r}?)"),
     "read.key_twice": "line {line}: {key} is given twice (also on line {first})",
     "read.no_table": "the file has no table",
     "read.not_csv": "not a CSV table: {reason}",

@@ -25,6 +25,9 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "read.header_value": "строка заголовка {key!r}: недопустимое значение {value}",
     "read.unknown_key": "ключ заголовка {key!r} неизвестен: пропущен",
     "read.unknown_key_like": "ключ заголовка {key!r} неизвестен: пропущен (может быть, {like!r}?)",
+    "read.unknown_column": "столбец {column!r} программа не читает: пропущен",
+    "read.unknown_column_like": ("столбец {column!r} программа не читает: пропущен "
+                                 "(может быть, {like!r}?)"),
     "read.key_twice": "строка {line}: {key} задан дважды (ещё в строке {first})",
     "read.no_table": "в файле нет таблицы",
     "read.not_csv": "не таблица CSV: {reason}",
