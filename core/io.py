@@ -466,6 +466,8 @@ def load(path: StrPath) -> FieldBook:
     p = Path(path)
     if not p.exists():
         raise FieldBookError(msg("read.no_file"), source=str(p))
+    if p.is_dir():  # before the suffix: a folder has none, and "unknown kind" misleads
+        raise FieldBookError(msg("read.folder"), source=str(p))
     suffix = p.suffix.lower()
     if suffix in (PROJECT_SUFFIX, ".json"):
         return read_project(p)

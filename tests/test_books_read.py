@@ -169,3 +169,10 @@ def test_the_plate_commands_say_an_unknown_key_too(tmp_path, command):
     out = _run(command, book, "--json", timeout=300)
     assert out.returncode in (0, 1), out.stderr
     assert "'fiducal_note'" in out.stderr and len(out.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.parametrize("command", ["solve", "fiducials", "match"])
+def test_a_folder_given_for_a_book_is_called_a_folder(command):
+    out = _run(command, SAMPLES)
+    assert out.returncode == 2
+    assert out.stderr.count("\n") == 1 and "folder" in out.stderr
