@@ -121,6 +121,8 @@ excludes = [
 # unless our own code starts to import scipy.
 if not _imports("scipy"):
     excludes.append("scipy")
+else:  # scipy's own modules import numpy.f2py (fiducials and matching failed without it)
+    excludes.remove("numpy.f2py")
 
 a = Analysis(  # noqa: F821 — the names below are PyInstaller's spec globals
     [str(ROOT / "packaging" / "phototheo_main.py")],
