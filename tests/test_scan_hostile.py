@@ -320,3 +320,25 @@ def test_the_tiles_of_one_row_of_a_repaint_share_one_read(tmp_path, monkeypatch)
     for tx in range(p.tiles(0)[0]):
         assert np.array_equal(p.tile(0, tx, 1), a[256:512, tx * 256:(tx + 1) * 256])
     assert len(reads) == 1  # was one read per row of each tile: 256 × 12
+
+
+def test_a_codec_missing_from_the_install_falls_back_to_pillow(tmp_path, monkeypatch):
+    """A trimmed bundle lacked imagecodecs' PNG codec: every PNG scan was 'truncated'."""
+    import imagecodecs
+    from PIL import Image
+
+    from app.scan import direct
+    from app.scan.reader import open_scan
+
+    path = tmp_path / "g8.png"
+    Image.fromarray((np.arange(64 * 48) % 251).astype(np.uint8).reshape(48, 64)).save(path)
+
+    def missing(*_a, **_k):
+        raise imagecodecs.DelayedImportError("could not import name 'png_decode'")
+
+    monkeypatch.setattr(imagecodecs, "png_decode", missing)
+    source = open_scan(path)
+    out = np.zeros(source.info.shape, source.info.dtype)
+    assert direct.decode_direct(path, source.info.format, source.mode, out) is False
+    source.decode_into(out)  # Pillow reads it instead
+    assert np.array_equal(out, np.asarray(Image.open(path)))

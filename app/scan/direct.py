@@ -10,6 +10,7 @@ Pillow reads the rest.
 
 from __future__ import annotations
 
+import logging
 from pathlib import Path
 
 import numpy as np
@@ -47,6 +48,10 @@ def decode_direct(path: Path, fmt: str, mode: str, out: np.ndarray) -> bool:
         decode(data, out=out)
     except MemoryError:
         raise
+    except ImportError as exc:  # the codec's library is not there (a trimmed bundle): Pillow
+        logging.getLogger("phototheo.scan").debug("%s: %r", path, exc)
+        return False
     except Exception as exc:  # the codecs' own errors: a damaged or truncated stream
+        logging.getLogger("phototheo.scan").debug("%s: %r", path, exc)
         raise ScanError("truncated", path) from exc
     return True

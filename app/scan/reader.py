@@ -13,6 +13,7 @@ Every refusal is a ``ScanError`` with a kind and the values its message names: t
 
 from __future__ import annotations
 
+import logging
 import math
 import os
 from collections.abc import Callable
@@ -25,6 +26,9 @@ import numpy as np
 from .direct import decode_direct
 from .errors import Cancelled, ScanError
 from .filearray import FileArray
+
+#: the decoder's own words behind "truncated or damaged" (PHOTOTHEO_LOG=debug shows them)
+_LOG = logging.getLogger("phototheo.scan")
 
 MAX_PIXELS = 1_000_000_000  # 1 Gpx: a 16-bit RGB at that size is already 6 GB decoded
 
@@ -166,6 +170,7 @@ class TiffSource(ScanSource):
         except ScanError:
             raise
         except Exception as exc:  # tifffile's errors are many kinds of "not a valid TIFF"
+            _LOG.debug("%s: %r", path, exc)
             raise ScanError("truncated", path) from exc
 
     def _read_header(self, page, size: int) -> None:
@@ -258,6 +263,7 @@ class TiffSource(ScanSource):
         except MemoryError:
             raise ScanError("memory", self.path) from None
         except Exception as exc:
+            _LOG.debug("%s: %r", self.path, exc)
             raise ScanError("truncated", self.path) from exc
         return out
 
@@ -305,6 +311,7 @@ class TiffSource(ScanSource):
         except MemoryError:
             raise ScanError("memory", self.path) from None
         except Exception as exc:
+            _LOG.debug("%s: %r", self.path, exc)
             raise ScanError("truncated", self.path) from exc
 
 
@@ -340,6 +347,7 @@ class PillowSource(ScanSource):
                 raise ScanError("empty", path, width=size[0], height=size[1]) from exc
             raise ScanError("not_image", path) from exc
         except Exception as exc:  # a broken header: Pillow raises SyntaxError, OSError, …
+            _LOG.debug("%s: %r", path, exc)
             raise ScanError("truncated", path) from exc
         if fmt not in ("JPEG", "PNG", "MPO"):
             raise ScanError("not_image", path)
@@ -380,6 +388,7 @@ class PillowSource(ScanSource):
         except MemoryError:
             raise ScanError("memory", self.path) from None
         except Exception as exc:
+            _LOG.debug("%s: %r", self.path, exc)
             raise ScanError("truncated", self.path) from exc
 
     def decode_into(self, out, progress=None, cancelled=None) -> None:
@@ -396,4 +405,5 @@ class PillowSource(ScanSource):
         except MemoryError:
             raise ScanError("memory", self.path) from None
         except Exception as exc:  # truncated JPEG/PNG: OSError from the decoder
+            _LOG.debug("%s: %r", self.path, exc)
             raise ScanError("truncated", self.path) from exc
