@@ -177,8 +177,8 @@ def notes_on_failure(fb) -> Iterator[None]:
     try:
         yield
     except PhotoTheoError as exc:
-        if fb.ignored and not getattr(exc, "notes", None):
-            exc.notes = list(fb.ignored)  # type: ignore[attr-defined]
+        if fb.ignored and not exc.notes:
+            exc.notes = list(fb.ignored)
         raise
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .messages import Msg, message_of, msg, render
@@ -49,6 +50,10 @@ def quote(text: object) -> str:
 
 class PhotoTheoError(Exception):
     """Base of all errors the program expects and explains."""
+
+    #: what reading the book ignored (an unknown key or column): the likely cause, said
+    #: beside the error on its one line by the command line
+    notes: Sequence[object] = ()
 
 
 class AngleError(PhotoTheoError, ValueError):
@@ -104,9 +109,6 @@ class FieldBookError(PhotoTheoError):
                  source: str = "") -> None:
         self.problems = list(problems or [])
         self.source = source
-        #: what reading the book ignored (an unknown key or column): the likely cause, said
-        #: beside the error on its one line by the command line
-        self.notes: list = []
         super().__init__(message)
 
     def one_line(self, lang: str = "en") -> str:

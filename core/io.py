@@ -239,28 +239,31 @@ _HINT_KEYS = {f"{h}_{s}".lower() for h in PLATE_HINTS for s in STATIONS}
 def _unknown_key(key: str) -> Msg:
     """A header key the program does not know (a typo, or a newer program's setting): said,
     with the known key it most resembles."""
-    import difflib
-
     known = ["focal", "focal_L", "focal_R", *sorted(_SETTING_KEYS), *sorted(_META_KEYS),
              *objects_keys.KEYS,
              *(f"{k}_{s}" for k in (*PLATE_KEYS, *PLATE_HINTS) for s in STATIONS)]
-    like = difflib.get_close_matches(key.strip(), known, n=1, cutoff=0.75)
-    if like:
-        return msg("read.unknown_key_like", key=printable(key.strip()), like=like[0])
-    return msg("read.unknown_key", key=printable(key.strip()))
+    return _unknown("read.unknown_key", key=key, known=known)
 
 
 def _unknown_column(name: str) -> Msg:
     """A column the program does not read (a typo such as uu_L, or a note): said, with the
     column it most resembles among those a field book has."""
-    import difflib
-
     known = ["point", *(f"{'lambda' if f == 'lam' else f}_{s}" for f in _FIELD_NAMES
                         for s in STATIONS), *objects_keys.COORDINATES]
-    like = difflib.get_close_matches(name.strip(), known, n=1, cutoff=0.75)
+    return _unknown("read.unknown_column", column=name, known=known)
+
+
+def _unknown(code: str, known: list[str], **name: str) -> Msg:
+    """``code`` naming the one thing not known, with ``code_like`` when it resembles one of
+    ``known`` (a typo: 'modle' for 'model')."""
+    import difflib
+
+    ((arg, value),) = name.items()
+    value = value.strip()
+    like = difflib.get_close_matches(value, known, n=1, cutoff=0.75)
     if like:
-        return msg("read.unknown_column_like", column=printable(name.strip()), like=like[0])
-    return msg("read.unknown_column", column=printable(name.strip()))
+        return msg(f"{code}_like", **{arg: printable(value)}, like=like[0])
+    return msg(code, **{arg: printable(value)})
 
 
 def _decode(data: bytes) -> str:
