@@ -118,7 +118,11 @@ class BookPage(QWidget):
         return self.splitter.sizes()[0] > 0
 
     def show_panel(self, shown: bool) -> None:
+        """The person's choice (the button, or a restored layout): kept from now on."""
         self.decided = True
+        self._set_panel(shown)
+
+    def _set_panel(self, shown: bool) -> None:
         total = max(1, self.splitter.width())
         panel = min(self.PANEL, total // 2) if shown else 0
         self.splitter.setSizes([panel, total - panel])
@@ -135,9 +139,8 @@ class BookPage(QWidget):
 
     def resizeEvent(self, event):  # noqa: N802 - Qt's name
         super().resizeEvent(event)
-        if not self.decided and self.window().width() > 0:
-            self.show_panel(self.window().width() >= self.WIDE)
-            self.decided = False  # until the person acts, a larger window shows the pane
+        if not self.decided and self.window().width() > 0:  # until the person acts
+            self._set_panel(self.window().width() >= self.WIDE)
 
     def retranslate(self) -> None:
         self.toggle.setText(QCoreApplication.translate("Stages", "Project and stations"))
