@@ -8,7 +8,6 @@ file, point and column), 3 an unexpected internal error (one line, no traceback)
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import re
 import sys
@@ -25,7 +24,15 @@ from core.vocab import FRAMES, MODELS, UNITS, VERTICALS, plain
 from resources.messages import LANGUAGES
 
 EXIT_OK, EXIT_NOT_CONVERGED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
-JSON_INDENT_POINTS = 10_000
+
+
+def print_json(doc: object) -> None:
+    """The document as §8's JSON on stdout (bytes straight to the stream)."""
+    from core import jsonout
+
+    sys.stdout.flush()
+    jsonout.write(doc, sys.stdout.buffer)
+    sys.stdout.buffer.flush()
 
 
 class UsageError(Exception):
@@ -276,8 +283,7 @@ def _write_points(sol, path: Path, args, many: bool) -> None:
 
 def _cmd_solve(args) -> int:
     from app.textsummary import summary
-    from core import jsonout
-    from core.serialize import point_rows, solution_doc
+    from core.serialize import solution_to_dict
 
     if args.report and Path(args.report).suffix.lower() not in (".pdf", ".html", ".htm"):
         raise UsageError(f"--report {args.report}: the report is .pdf or .html")
@@ -299,23 +305,14 @@ def _cmd_solve(args) -> int:
             bad = [r for r in sol.images.values() if not r.success]
             _say(f"{path}: image {bad[0].station}: {bad[0].message}")
         worst = max(worst, code)
-        results.append(solution_doc(sol, str(path)) if args.json else None)
+        results.append(solution_to_dict(sol, str(path)) if args.json else None)
         kept.append((fb, sol, code))
         if not args.json:
             texts.append(summary(fb, sol, str(path)))
     if args.json:
         data = results if many else (results[0] if results else None)
         if data is not None:
-            # Indented for reading; a big book compact, its point tables written column by
-            # column (core.jsonout: json.dumps took 2.5 s for 100 000 points and building its
-            # 300 000 dicts 1.2 s). Both are the same JSON as json.dumps of solution_to_dict.
-            points = sum(point_rows(s) for _, s, _ in kept)
-            if points <= JSON_INDENT_POINTS:
-                print(json.dumps(jsonout.plain(data), indent=1, **jsonout.OPTIONS))
-            else:
-                pieces = list(jsonout.iterencode(data))  # any error before the first byte out
-                sys.stdout.writelines(pieces)
-                sys.stdout.write("\n")
+            print_json(data)
     elif texts:
         print("\n\n".join(texts))
     return worst

@@ -8,13 +8,12 @@ input (one line on stderr, never a traceback). ``-o`` writes only when a mark wa
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from core import atomic, jsonout
+from core import atomic
 from core.errors import PhotoTheoError, printable
 from core.limits import read_limited
 from core.messages import Msg, msg, term
@@ -215,7 +214,7 @@ def _table(doc: dict) -> list[str]:
 
 
 def run(args) -> int:
-    from app.cli import one_line
+    from app.cli import one_line, print_json
     from app.scan.reader import ScanError
 
     many = len(args.books) > 1
@@ -235,7 +234,7 @@ def run(args) -> int:
     if args.json:
         if docs:
             data = docs if many else docs[0]
-            print(json.dumps(jsonout.plain(data), indent=1, **jsonout.OPTIONS))
+            print_json(data)
     elif out_lines:
         print("\n".join(printable(str(s)) for s in out_lines))
     return worst

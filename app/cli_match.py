@@ -7,7 +7,6 @@ still written), 2 bad input (one line on stderr), never a traceback.
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 from typing import cast
@@ -88,7 +87,7 @@ def _images(fb, book: Path, need: set[str]) -> dict[str, np.ndarray]:
 
 
 def run(args) -> int:
-    from app.cli import notes_on_failure, one_line, say_notices
+    from app.cli import notes_on_failure, one_line, print_json, say_notices
     from core import io
     from core.match_book import MATCHED, fill, match_book, pending, to_dict
 
@@ -116,8 +115,7 @@ def run(args) -> int:
     say_notices(fb, book)
     found = sum(m.status == MATCHED for m in matches)
     if args.json:
-        print(json.dumps({"file": str(book), "matches": [to_dict(m) for m in matches]},
-                         indent=1, ensure_ascii=False, allow_nan=False))
+        print_json({"file": str(book), "matches": [to_dict(m) for m in matches]})
     else:
         print(_text(matches, book) if matches else msg("match.nothing"))
     return EXIT_OK if found == len(matches) else EXIT_SOME

@@ -4,10 +4,10 @@ Run: .venv/bin/python benchmarks/bench_read.py [N_POINTS] [--before CHECKOUT]
 (default 100 000 points, two stations). Times are CPU seconds (the machine is shared: compare the
 ratios, not the seconds). Peers, the least any program writing the same must do: pandas.read_csv
 of the file as text (reading), numpy.savetxt of the numbers in the summary's tables, points and
-parallaxes (the text), json.dumps of ``solution_to_dict``, the dict ``--json`` prints (the JSON:
-``core.jsonout`` writes the same bytes from ``solution_doc``'s columns, checked here). Then
+parallaxes (the text), json.dumps of ``solution_to_dict``, the dict ``--json`` prints
+(``core.jsonout``, orjson, writes it; the text read back is checked against the peer's). Then
 ``phototheo solve big.csv`` and ``… --json`` as the command line runs them, in a child each: CPU
-time (user + system) and peak RSS (issue 7: < 5 s, 800 MB); with ``--before``, the same two of
+time (user + system) and peak RSS (budget: < 5 s, 800 MB); with ``--before``, the same two of
 another checkout (e.g. the main branch) in the same sitting, interleaved.
 """
 
@@ -30,7 +30,7 @@ import pandas as pd  # noqa: E402
 
 from app.textsummary import summary  # noqa: E402
 from core import io, jsonout  # noqa: E402
-from core.serialize import solution_doc, solution_to_dict  # noqa: E402
+from core.serialize import solution_to_dict  # noqa: E402
 from core.solver import solve  # noqa: E402
 from core.synth import synthetic_pair  # noqa: E402
 
@@ -100,12 +100,10 @@ def main() -> int:
                                      for a in numbers])
         # The JSON as --json makes it: a fresh solution (the summary built its DataFrames).
         sol = solve(obs, book.settings)
-        doc, as_doc = _cpu(lambda: solution_doc(sol, "big.csv"))
-        out, written = _cpu(lambda: jsonout.dumps(doc))
-        doc = None
         plain, as_dict = _cpu(lambda: solution_to_dict(sol, "big.csv"))
+        out, written = _cpu(lambda: jsonout.dumps(plain))
         peer, dumps = _cpu(lambda: json.dumps(plain, **options))
-        same = out == peer
+        same = json.loads(out) == json.loads(peer)
         plain = peer = out = None  # their memory back before the children run
         runs = [("phototheo solve big.csv", ["solve", str(path)], ROOT),
                 ("phototheo solve big.csv --json", ["solve", str(path), "--json"], ROOT)]
@@ -124,13 +122,10 @@ def main() -> int:
     _row("text summary", text, peer_text)
     _row("--json: peer solution_to_dict", as_dict)
     _row("--json: peer json.dumps of it", dumps)
-    _row("--json: solution_doc (columns)", as_doc, as_dict)
-    _row("--json: jsonout.dumps of it", written, dumps)
-    _row("--json: doc + dumps", as_doc + written, as_dict + dumps)
-    print(f"  --json: the same bytes as the peer's   {'yes' if same else 'NO'}"
-          f" (orjson for floats: {'yes' if jsonout.REPRS else 'no'})")
+    _row("--json: jsonout.dumps of it (orjson)", written, dumps)
+    print(f"  --json: read back, the peer's JSON     {'yes' if same else 'NO'}")
     _row("total, text", read + check + solved + text)
-    _row("total, --json", read + check + solved + as_doc + written)
+    _row("total, --json", read + check + solved + as_dict + written)
     for name, (cpu, rss) in cli:
         print(f"  {name:34s} {cpu:6.2f} s CPU, peak RSS {rss:5.0f} MB")
     return 0 if same else 1

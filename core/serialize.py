@@ -7,8 +7,6 @@ from typing import TYPE_CHECKING, Any, SupportsFloat, Union
 
 import numpy as np
 
-from .jsonout import Records, plain
-
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -28,8 +26,7 @@ Frame = Union["pd.DataFrame", "Table"]  # an image's points: its DataFrame or it
 
 
 def _floats(table: Frame, name: str, required: bool = True) -> np.ndarray:
-    """A column as JSON numbers: a float array, which ``Records`` writes as ``null`` where not
-    finite (None becomes NaN here)."""
+    """A column as a float array (None becomes NaN here, JSON's ``null`` in ``_column``)."""
     if not required and name not in table:
         return np.full(len(table), np.nan)
     return np.asarray(table[name], dtype=float)
@@ -39,6 +36,28 @@ def _bools(table: Frame, name: str, default: bool | None = None) -> np.ndarray:
     if default is not None and name not in table:
         return np.full(len(table), default)
     return np.asarray(table[name], dtype=bool)
+
+
+def _column(c: np.ndarray | list) -> list:
+    """A column's cells as JSON values: a number, ``None`` where a float is not finite."""
+    if not isinstance(c, np.ndarray):
+        return list(c)
+    out = c.tolist()
+    if c.dtype.kind == "f":
+        for i in np.flatnonzero(~np.isfinite(c)).tolist():
+            out[i] = None
+    return out
+
+
+def _rows(keys: tuple[str, ...], cols: list, present: dict[str, np.ndarray] | None = None,
+          ) -> list[dict]:
+    """Row ``i`` is ``{keys[j]: cols[j][i]}``; a key in ``present`` only where its mask is True
+    (the others keep their order)."""
+    rows = [dict(zip(keys, row, strict=True)) for row in zip(*map(_column, cols), strict=True)]
+    for k, m in (present or {}).items():
+        for i in np.flatnonzero(~m).tolist():
+            del rows[i][k]
+    return rows
 
 
 def _names(table: Frame) -> list[str]:
@@ -54,12 +73,7 @@ def _table(r: ImageResult) -> Frame:
     return r.points if "points" in vars(r) else r.table
 
 
-def point_rows(sol: Solution) -> int:
-    """How many point rows the images of ``sol`` have (without building their DataFrames)."""
-    return sum(len(_table(r)) for r in sol.images.values())
-
-
-def _points(p: Frame, oriented: bool) -> Records:
+def _points(p: Frame, oriented: bool) -> list[dict]:
     """The §9 points of one image, each key in the order ``plate_point`` gives it; u, v only in
     the rows that have both."""
     keys: tuple[str, ...] = (*_POINT_KEYS, "outlier", "used", "measured")
@@ -87,21 +101,21 @@ def _points(p: Frame, oriented: bool) -> Records:
     keys += ("sigma_x0_mm", "sigma_z0_mm")
     cols += [_floats(p, "sigma_x0", False), _floats(p, "sigma_z0", False)]
     if oriented:
-        ellipse = Records(("a", "b", "angle_deg"), [
+        ellipse = _rows(("a", "b", "angle_deg"), [
             _floats(p, c, False) for c in ("ellipse_a_px", "ellipse_b_px", "ellipse_angle_deg")])
         keys += ("u0", "v0", "sigma_u0_px", "sigma_v0_px", "ellipse_px")
         cols += [*(_floats(p, c, False) for c in ("u0", "v0", "sigma_u0", "sigma_v0")), ellipse]
-    return Records(keys, cols, present, n=len(p))
+    return _rows(keys, cols, present)
 
 
 _PARALLAX_KEYS = ("point", "p", "p0", "v_p", "used")
 
 
-def _parallax(sol: Solution) -> Records:
+def _parallax(sol: Solution) -> list[dict]:
     """§8's parallaxes: the DataFrame if one was built, else ``Solution.parallax_table``."""
     t = sol.parallax if "parallax" in vars(sol) else sol.parallax_table
-    return Records(_PARALLAX_KEYS, [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
-                                    _bools(t, "used")], n=len(t))
+    return _rows(_PARALLAX_KEYS, [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
+                                  _bools(t, "used")])
 
 
 def interior_to_dict(ior: InteriorResult) -> dict:
@@ -121,10 +135,6 @@ def interior_to_dict(ior: InteriorResult) -> dict:
 
 
 def image_to_dict(r: ImageResult) -> dict:
-    return plain(_image_doc(r))
-
-
-def _image_doc(r: ImageResult) -> dict:
     pts = _points(_table(r), r.interior is not None)
     chi2 = None
     if r.chi2 is not None:
@@ -147,19 +157,13 @@ def _image_doc(r: ImageResult) -> dict:
 
 
 def solution_to_dict(sol: Solution, source: str = "") -> dict:
-    """The §8–§10 JSON object as plain dicts and lists."""
-    return plain(solution_doc(sol, source))
-
-
-def solution_doc(sol: Solution, source: str = "") -> dict:
-    """``solution_to_dict`` with its point tables as ``core.jsonout.Records`` (columns, no
-    per-point dicts): ``jsonout.dumps`` writes it as ``json.dumps`` writes the plain one."""
+    """The §8–§10 JSON object as plain dicts and lists (``core.jsonout.dumps`` writes it)."""
     out: dict[str, Any] = {"model": sol.model, "frame": sol.frame}
     if source:
         out["file"] = source
     if sol.frame == "base":
         out["base_azimuth_deg"] = _num(sol.base_azimuth)
-    out["images"] = {st: _image_doc(r) for st, r in sol.images.items()}
+    out["images"] = {st: image_to_dict(r) for st, r in sol.images.items()}
     out["parallax"] = _parallax(sol)
     out["skipped"] = [str(p) for p in sol.skipped]
     # new points measured on one image only: in their image's points, never intersected
