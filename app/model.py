@@ -13,10 +13,14 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from core.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
 from core.table import Table, concat
 from core.vocab import PROJECT_SUFFIX  # the window imports it from here too
+
+if TYPE_CHECKING:
+    from app.recovery import Recovery
 
 #: The one place for defaults of what the window remembers (QSettings keys).
 DEFAULTS = {
@@ -233,12 +237,13 @@ class Document:
     # -- recovery after a crash: this window's own copy (``app.recovery``) ------------------
 
     @property
-    def recovery(self):
-        if getattr(self, "_recovery", None) is None or self._recovery.folder != self.recovery_dir:
+    def recovery(self) -> Recovery:
+        own: Recovery | None = getattr(self, "_recovery", None)
+        if own is None or own.folder != self.recovery_dir:
             from app.recovery import Recovery
 
-            self._recovery = Recovery(self.recovery_dir)
-        return self._recovery
+            own = self._recovery = Recovery(self.recovery_dir)
+        return own
 
     @property
     def recovery_path(self) -> Path:

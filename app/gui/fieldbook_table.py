@@ -182,6 +182,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         if not index.isValid():
             return False
         row, col = index.row(), MODEL_COLUMNS[index.column()]
+        new: bool | str
         if col == "use":
             if role != Qt.ItemDataRole.CheckStateRole:
                 return False

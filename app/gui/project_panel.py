@@ -10,6 +10,7 @@ from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
     QFormLayout,
+    QLabel,
     QLineEdit,
     QWidget,
 )
@@ -38,6 +39,14 @@ from core.vocab import (
 from .spinbox import NumberBox
 
 _W = TypeVar("_W", bound=QWidget)
+
+
+def form_label(form: QFormLayout, field: QWidget) -> QLabel:
+    """The label a form row of ``field`` was made with (``addRow(text, field)`` makes a QLabel)."""
+    label = form.labelForField(field)
+    if not isinstance(label, QLabel):
+        raise TypeError(f"{field!r} has no label in its form")
+    return label
 
 
 FIELD_MIN_WIDTH = 110  # px
@@ -100,7 +109,7 @@ class ProjectPanel(QWidget):
     def _add(self, key, widget):
         self.widgets[key] = widget
         self.form.addRow(key, widget)
-        self.form.labelForField(widget).setWordWrap(True)  # a narrow panel: two lines, not cut
+        form_label(self.form, widget).setWordWrap(True)  # a narrow panel: two lines, not cut
 
     def _line(self, key):
         edit = QLineEdit()
@@ -118,8 +127,8 @@ class ProjectPanel(QWidget):
             box.addItem(v, v)
         box.currentIndexChanged.connect(
             lambda _i, k=key, b=box: self._emit(k, b.currentData() or b.currentText()))
-        if editable:
-            box.lineEdit().editingFinished.connect(
+        if editable and (line := box.lineEdit()) is not None:
+            line.editingFinished.connect(
                 lambda k=key, b=box: self._plate_done(k, b))
         self._add(key, box)
 
@@ -153,9 +162,7 @@ class ProjectPanel(QWidget):
                                "uniform": self.tr("uniformly deviated (one α)")},
         }
         for key, text in labels.items():
-            label = self.form.labelForField(self.widgets[key])
-            if label is not None:
-                label.setText(text)
+            form_label(self.form, self.widgets[key]).setText(text)
         for key, names in items.items():
             box = self._widget(key, QComboBox)
             for i in range(box.count()):
@@ -187,9 +194,7 @@ class ProjectPanel(QWidget):
         window's language as the rest of the panel does."""
         lang = current_language()
         box = self._widget("settings.adjustment", QComboBox)
-        label = self.form.labelForField(box)
-        if label is not None:
-            label.setText(catalogue_text("gui.adjustment", lang))
+        form_label(self.form, box).setText(catalogue_text("gui.adjustment", lang))
         for i in range(box.count()):
             code = f"gui.adjustment.{box.itemData(i)}"
             box.setItemText(i, catalogue_text(code, lang) if box.itemData(i) in ADJUSTMENTS
@@ -197,9 +202,7 @@ class ProjectPanel(QWidget):
         box.setToolTip(catalogue_text("gui.adjustment.tip", lang))
         for key, code in (("settings.sigma_enh_m", "gui.sigma_enh"),
                           ("settings.variance_components", "gui.variance_components")):
-            label = self.form.labelForField(self.widgets[key])
-            if label is not None:
-                label.setText(catalogue_text(code, lang))
+            form_label(self.form, self.widgets[key]).setText(catalogue_text(code, lang))
             self.widgets[key].setToolTip(catalogue_text(f"{code}.tip", lang))
 
     def load(self, fb) -> None:
@@ -237,7 +240,7 @@ class ProjectPanel(QWidget):
 
     def _line_done(self, key, text):
         if key == "settings.base_azimuth":
-            edit = self.widgets[key]
+            edit = self._widget(key, QLineEdit)
             unit = self.fieldbook.settings.angle_unit if self.fieldbook else "deg"
             try:
                 value = parse_angle(text, unit)

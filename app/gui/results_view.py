@@ -187,7 +187,7 @@ class ResultsTable(QTableView):
             QApplication.clipboard().setText("\n".join(lines))
 
 
-def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
+def _sorted_view(model) -> tuple[ResultsTable, QSortFilterProxyModel]:
     proxy = QSortFilterProxyModel()
     proxy.setSourceModel(model)
     proxy.setSortRole(SORT_ROLE)
@@ -287,6 +287,8 @@ class ResultsView(QWidget):
     def _texts(self) -> None:
         """The summaries and the skipped rows, in the language of the moment."""
         solution = self.solution
+        if solution is None:
+            return
         for st in STATIONS:
             self.summary[st].setText(self._summary_html(st, solution.images.get(st)))
         skipped = [p for p in solution.skipped if p.row >= 0]

@@ -11,7 +11,7 @@ from PySide6.QtWidgets import QCheckBox, QFormLayout, QGroupBox, QLineEdit
 
 from app.model import project_value
 
-from .project_panel import FIELD_MIN_WIDTH
+from .project_panel import FIELD_MIN_WIDTH, form_label
 
 FIELDS = ("station_L", "station_R", "base_length", "base_dh", "refraction_k")
 
@@ -35,7 +35,7 @@ class StationsPanel(QGroupBox):
             edit.editingFinished.connect(lambda k=key, e=edit: self._done(k, e.text()))
             self.edits[key] = edit
             self.form.addRow(key, edit)
-            self.form.labelForField(edit).setWordWrap(True)
+            form_label(self.form, edit).setWordWrap(True)
         self.curvature = QCheckBox()
         self.curvature.toggled.connect(self._curvature)
         self.form.addRow("curvature", self.curvature)
@@ -49,9 +49,9 @@ class StationsPanel(QGroupBox):
                   "base_dh": self.tr("base height difference, m"),
                   "refraction_k": self.tr("Refraction coefficient k")}
         for key, edit in self.edits.items():
-            self.form.labelForField(edit).setText(labels[key])
+            form_label(self.form, edit).setText(labels[key])
             edit.setPlaceholderText(self.tr("0.13") if key == "refraction_k" else "")
-        self.form.labelForField(self.curvature).setText(self.tr("Earth curvature"))
+        form_label(self.form, self.curvature).setText(self.tr("Earth curvature"))
         self.edits["base_length"].setToolTip(self.tr(
             "With a base length (and the base azimuth of the project) station L stands at "
             "0, 0, 0 and station R follows from them"))

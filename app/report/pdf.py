@@ -178,7 +178,9 @@ def _draw_figures(painter, figs, width, caption_h) -> None:
 
 def _figure_pages(figs, width, height, caption_h):
     """Figures packed onto pages, as many as fit one under another (two, at A4 and 7.2×3.9″)."""
-    pages, current, used = [], [], 0.0
+    pages: list[list] = []
+    current: list = []
+    used = 0.0
     for fig in figs:
         need = caption_h * 1.6 + _figure_height(fig, width)
         if current and used + need > height:
