@@ -1,4 +1,4 @@
-"""Every write is all or nothing (issue 7, item 9): a real full disk, /dev/full, a file-size
+"""Every write is all or nothing: a real full disk, /dev/full, a file-size
 limit and a short write leave the previous file whole, name the path and fail loudly."""
 
 from __future__ import annotations

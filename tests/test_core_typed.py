@@ -1,4 +1,4 @@
-"""core is fully annotated (issue 8): every function states its parameters and its result.
+"""core is fully annotated: every function states its parameters and its result.
 
 mypy in ``make test`` enforces it through pyproject's override for ``core.*``; this test says the
 same without mypy, names the function, and fails if the override is dropped.

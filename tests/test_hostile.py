@@ -1,4 +1,4 @@
-"""Hostile and odd files (issue 7, item 12): exit 2 with one clean line, never 3, never a hang."""
+"""Hostile and odd files: exit 2 with one clean line, never 3, never a hang."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Hostile books on the plots (issue 18): a sample bounds the outliers drawn and says how many
+"""Hostile books on the plots: a sample bounds the outliers drawn and says how many
 it leaves out."""
 
 from __future__ import annotations

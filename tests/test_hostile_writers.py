@@ -1,4 +1,4 @@
-"""What the program writes, from hostile names (issue 18): no CSV cell a spreadsheet would run
+"""What the program writes, from hostile names: no CSV cell a spreadsheet would run
 as a formula, no DXF text AutoCAD refuses or reads as a control code, no writer that fails on a
 long file name."""
 

@@ -1,4 +1,4 @@
-"""Bounded resources (issue 7, item 13): a file is refused by its declared size before it is
+"""Bounded resources: a file is refused by its declared size before it is
 read, with a message naming the limit; a sheet's claimed dimension is never believed."""
 
 from __future__ import annotations

@@ -78,7 +78,7 @@ def test_a_corner_mark_is_matched_to_a_few_hundredths():
 
 @pytest.mark.parametrize("off", [(3, 0), (0, -3), (3, 3), (8, 1), (1, 15), (-17, 0)])
 def test_click_centring_on_a_cross_is_unbiased_anywhere_on_the_mark(off):
-    """Issue 17: the centroid was 0.86 px off on a cross clicked 3 px off; the symmetric centre
+    """A centroid is 0.86 px off on a cross clicked 3 px off; the symmetric centre
     is within 0.1 px wherever on the cross (its arms are 20 px long) the click falls."""
     u, v = 100.3, 99.6
     img = _mark("cross", u, v, shape=(200, 200), noise=2.0)

@@ -1,4 +1,4 @@
-"""A new point measured on one plate only (issue 22, item 2): listed, never intersected, and no
+"""A new point measured on one plate only: listed, never intersected, and no
 reason for ``solve`` to refuse the book."""
 
 import json

@@ -1,5 +1,5 @@
 """Large books: the plots show an even sample of the whole book and say so; outliers colour only
-their flagged component; the legend never covers the data (issue 7, item 6)."""
+their flagged component; the legend never covers the data."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The command line prints nothing on stderr but its own one line (issue 7, item 14): Qt's and
+"""The command line prints nothing on stderr but its own one line: Qt's and
 matplotlib's chatter (missing glyphs, QPainter notes, start-up notes) goes to logging."""
 
 from __future__ import annotations

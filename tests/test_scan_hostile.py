@@ -1,4 +1,4 @@
-"""Hostile scans and caches (issue 18): a named refusal or a picture, never a crash, a
+"""Hostile scans and caches: a named refusal or a picture, never a crash, a
 traceback or a hang. Whatever could kill the process (SIGBUS) or take the machine's memory runs
 in a child process, under a memory limit where memory is the point."""
 

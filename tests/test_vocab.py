@@ -1,4 +1,4 @@
-"""One vocabulary: typed settings, every constant once, the synthetic scene and σ = 0 (issue 8)."""
+"""One vocabulary: typed settings, every constant once, the synthetic scene and σ = 0."""
 
 import json
 import re
@@ -79,7 +79,7 @@ def test_plate_sizes_are_read_in_one_place():
     assert not is_plate("huge") and is_plate(vocab.DEFAULT_PLATE)
 
 
-# Literals that must be written only in core/vocab.py (issue 8 part 3).
+# Literals that must be written only in core/vocab.py.
 _ONCE = [r"180\.0 / math\.pi \* 3600", r"206264\.8", r'"\.phototheo"', r'\{"lam": "lambda"\}',
          r'= \(?"13x18"', r"\(180\.0, 130\.0\)", r"PLATE_X, PLATE_Z = 90\.0", r"def _blank\(",
          r'MODELS = \("general"', r'UNITS = \("deg"']

@@ -1,4 +1,4 @@
-"""Edit → Add new point (Ctrl+Shift+N): the quick way to a new point (§10, issue 9) — a row
+"""Edit → Add new point (Ctrl+Shift+N): the quick way to a new point (§10) — a row
 with a fresh name at the end of both station tables in one undo step, the cursor on its x."""
 
 from __future__ import annotations

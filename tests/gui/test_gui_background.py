@@ -1,4 +1,4 @@
-"""Long work runs off the GUI thread; the export can be cancelled (issue 7, items 15, 17)."""
+"""Long work runs off the GUI thread; the export can be cancelled."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The window's parts are collaborators given what they need (issue 8 part 4): FileActions works
+"""The window's parts are collaborators given what they need: FileActions works
 with any parent widget, and edits arrive at the undo stack by a signal, not a callable poked into
 the models."""
 

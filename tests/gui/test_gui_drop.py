@@ -70,7 +70,7 @@ def test_dropped_field_book_opens_with_no_project_name_and_no_unsaved_change(win
     window.files.new_file()
     _drop(window, _mime(SAMPLES / "convergent_pair.csv"))
     qtbot.waitUntil(lambda: window.table_models["L"].rowCount() == 10, timeout=3000)
-    # as File → Open: a field book just read is what is on disk (issue 7, item 11)
+    # as File → Open: a field book just read is what is on disk
     assert window.document.path is None and not window.document.modified
 
 

@@ -1,4 +1,4 @@
-"""The project panel's number fields take typing as typed (issue 7, items 1 and 2)."""
+"""The project panel's number fields take typing as typed."""
 
 from __future__ import annotations
 

@@ -36,7 +36,7 @@ def test_save_and_open_round_trip(window, tmp_path, make_window):
 
 @pytest.mark.parametrize("kind", ["csv", "xlsx"])
 def test_opening_a_field_book_is_not_an_unsaved_change(window, qtbot, tmp_path, kind):
-    """Issue 7 item 11: opening a CSV marked the book modified and asked to save on close."""
+    """Opening a CSV leaves the book unmodified: nothing to save on close."""
     from core import io
 
     sample = files("resources.samples") / "general_pair.csv"
@@ -208,7 +208,7 @@ def test_a_clean_close_leaves_no_recovery_copy(window):
 
 
 def test_a_save_on_a_full_disk_says_so_and_keeps_the_previous_file(window, tiny_disk, messages):
-    """Issue 7 item 9: QSaveFile ignored the short write and said "Saved" over a truncated file."""
+    """QSaveFile can write fewer bytes with no error: never "Saved" over a truncated file."""
     target = tiny_disk / "p.phototheo"
     assert window.files.save_to(str(target))
     before = target.read_bytes()

@@ -1,4 +1,4 @@
-"""What the window shows of a solution keeps to what the book means (issue 7, items 3-5, 7)."""
+"""What the window shows of a solution keeps to what the book means."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Hostile files in the window (issue 7, item 12): a titled message naming the problem, never
+"""Hostile files in the window: a titled message naming the problem, never
 "Unexpected error" with a traceback, never a hang; the book on screen is kept."""
 
 from __future__ import annotations

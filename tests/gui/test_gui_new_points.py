@@ -1,4 +1,4 @@
-"""Object points in the window (issue 9 part 3): the point kind column (control / new) and
+"""Object points in the window: the point kind column (control / new) and
 Edit → Add new point (Ctrl+Shift+N), one undo step over both station tables."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Row actions act on the table in use and say which (issue 7, item 10)."""
+"""Row actions act on the table in use and say which."""
 
 from __future__ import annotations
 

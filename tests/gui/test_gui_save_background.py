@@ -1,6 +1,6 @@
-"""Save / Save As make the project text and write it on a worker (issue 7 item 15, issue 8 part
-4): the window keeps handling events, an edit made during the save stays unsaved, a failed write
-leaves the previous file whole, Cancel writes nothing, and closing waits for the save."""
+"""Save / Save As make the project text and write it on a worker: the window keeps handling events,
+an edit made during the save stays unsaved, a failed write leaves the previous file whole,
+Cancel writes nothing, and closing waits for the save."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Spreadsheet habits on every table (issue 7, item 16)."""
+"""Spreadsheet habits on every table."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The window's cold start loads only what the first solved picture needs (issue 7, item 19).
+"""The window's cold start loads only what the first solved picture needs.
 
 A fresh interpreter builds the window on the bundled example offscreen, solves and draws, as
 benchmarks/bench_gui.py does, then lists sys.modules: the libraries for reports, workbooks, DXF,

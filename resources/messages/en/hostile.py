@@ -1,4 +1,4 @@
-"""English: hostile scans, caches, projects and instrument files (issue 18)."""
+"""English: hostile scans, caches, projects and instrument files."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
     "scan.failed": "{path}: the scan could not be opened ({detail})",
