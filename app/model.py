@@ -8,14 +8,15 @@ from __future__ import annotations
 
 import math
 import os
-import re
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from core.angles import GON
 from core.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
+from core.numbers import is_plain, typed
 from core.table import Table, concat
 from core.vocab import PROJECT_SUFFIX  # the window imports it from here too
 
@@ -297,7 +298,6 @@ class Document:
 
 # -- the angle unit: a unit of display and entry, not a new meaning for numbers already typed ---
 
-_PLAIN_NUMBER = re.compile(r"^\s*[+\-\u2212]?(?:\d+(?:[.,]\d*)?|[.,]\d+)(?:[eE][+-]?\d+)?\s*$")
 
 
 def _bare_number(value) -> bool:
@@ -305,7 +305,7 @@ def _bare_number(value) -> bool:
         return False
     if isinstance(value, (int, float)):
         return math.isfinite(value)
-    return isinstance(value, str) and bool(_PLAIN_NUMBER.match(value))
+    return isinstance(value, str) and is_plain(typed(value))
 
 
 def _number_text(value: float) -> str:
@@ -342,4 +342,3 @@ def angle_unit_changes(fb: FieldBook, old: str, new: str) -> list[SetCells]:
     return commands
 
 
-GON = 0.9  # degrees per gon (core.angles.GON)

@@ -14,13 +14,14 @@ import numpy as np
 
 from .errors import AngleError, quote
 from .messages import msg
+from .numbers import UNSIGNED
 from .vocab import UNITS, plain
 
 _Angle = TypeVar("_Angle", float, np.ndarray)  # a scalar or an array (n,) of degrees
 
 GON = 0.9  # degrees per gon
 
-_NUM = r"\d+(?:\.\d*)?|\.\d+"
+_NUM = UNSIGNED
 _PLAIN = re.compile(rf"^([+-]?)({_NUM})(?:[eE]([+-]?\d+))?$", re.ASCII)
 _GON = re.compile(rf"^([+-]?)({_NUM})\s*(?:g|gon|ᵍ|град)$", re.IGNORECASE | re.ASCII)
 # 123°45'06.7"   123°45′06,7″   123°45'   123°   (prime/double-prime variants and '' for ")

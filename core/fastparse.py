@@ -17,11 +17,12 @@ from .angles import GON
 from .csv_cells import name_from_csv
 from .errors import has_unprintable
 from .limits import MAX_NAME
+from .numbers import PLAIN_NUMBER
 
 if TYPE_CHECKING:
     from .fieldbook import Settings
 
-_PLAIN = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?", re.ASCII)
+_PLAIN = PLAIN_NUMBER
 _DMS = re.compile(r"(-?)(\d+)°(\d+)['′](\d+(?:\.\d*)?)[\"″]", re.ASCII)
 _INF = float("inf")
 

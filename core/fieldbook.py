@@ -9,7 +9,6 @@ are left out of the solution, never silently changed.
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -24,6 +23,7 @@ from .hints import Cell, Column
 from .interior import InteriorResult
 from .limits import FOCAL_MAX
 from .messages import Msg, message_of, msg, term
+from .numbers import is_plain, typed
 from .plate import PlateSetup
 from .plate_rows import plate_observations
 from .stations import ObjectBook
@@ -56,7 +56,6 @@ TEXT_COLUMNS = ("point", "lam", "beta", "x", "z")
 #: ``COLUMNS`` in a table stay as they were; a row gives x, z or u, v.
 PIXEL_COLUMNS = ("u", "v")
 
-_NUMBER = re.compile(r"^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$", re.ASCII)
 _TRUE = {"", "1", "true", "yes", "y", "+", "x", "да", "д", "used", "use"}
 _FALSE = {"0", "false", "no", "n", "-", "нет", "н", "off", "unused"}
 
@@ -187,10 +186,10 @@ def parse_number(text: Cell) -> float:
     if isinstance(text, (int, float)):
         value = float(text)
     else:
-        t = str(text).strip().replace("\u2212", "-").replace(",", ".").replace(" ", "")
+        t = typed(text).replace(" ", "")  # a thousands space: 12 345.6
         if not t:
             raise CellError(msg("cell.blank_number"))
-        if not _NUMBER.match(t):
+        if not is_plain(t):
             raise CellError(msg("cell.not_number", text=quote(text)))
         value = float(t)
     if not math.isfinite(value):

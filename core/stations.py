@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike
 from .errors import Problem, quote
 from .hints import Cell
 from .messages import message_of, msg
+from .numbers import is_plain, typed
 from .table import Table
 from .vocab import STATIONS
 
@@ -34,7 +35,6 @@ COORDINATES = ("E", "N", "H")
 _KEY_BY_LOWER = {k.lower(): k for k in KEYS}
 _TRUE = {"on", "yes", "true", "1", "да", "вкл"}
 _FALSE = {"off", "no", "false", "0", "нет", "выкл"}
-_NUMBER = re.compile(r"^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$", re.ASCII)
 
 
 def canonical_key(key: str) -> str | None:
@@ -104,8 +104,8 @@ def _text(v: Cell) -> str:
 
 
 def _number(text: Cell) -> float:
-    t = str(text).strip().replace("\u2212", "-").replace(",", ".")
-    if not _NUMBER.match(t):
+    t = typed(text)
+    if not is_plain(t):
         raise ValueError(msg("stations.not_number", text=quote(text)))
     value = float(t)
     if not math.isfinite(value):
