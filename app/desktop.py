@@ -17,6 +17,7 @@ import sys
 from importlib.resources import files
 from pathlib import Path
 
+from core import atomic
 from core.vocab import PROJECT_SUFFIX
 
 MIME_TYPE = "application/x-phototheo"
@@ -128,9 +129,7 @@ def install(base: Path | None = None, command: list[str] | None = None, say=prin
                       (ICON_APP, icon), (ICON_MIME, icon)):
         path = base / rel
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_bytes(data)
-        os.replace(tmp, path)  # never a half-written entry the menu would choke on
+        atomic.write_bytes(path, data)  # never a half-written entry the menu would choke on
         written.append(path)
         say(f"wrote {path}")
     _refresh(base, say)

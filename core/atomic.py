@@ -92,6 +92,22 @@ def _beside(target: Path, tail: str) -> Path:
     return target.with_name("." + os.fsdecode(os.fsencode(target.name)[:room]) + tail)
 
 
+def _put_in_place(finished: StrPath, target: Path) -> None:
+    """Rename the finished, fsynced file over ``target``, keeping the permissions it had."""
+    try:
+        os.chmod(finished, stat.S_IMODE(os.stat(target).st_mode))
+    except FileNotFoundError:
+        pass
+    os.replace(finished, target)
+
+
+def _sync_folder(target: Path, path: StrPath) -> None:
+    try:
+        _fsync_folder(target.parent)
+    except OSError as exc:  # the file is there, but its rename may not survive a crash
+        raise WriteError(path, msg("write.folder_sync", reason=describe(exc))) from None
+
+
 class AtomicFile:
     """A temporary file that becomes ``path`` on ``commit()`` and vanishes on ``abort()``."""
 
@@ -120,23 +136,14 @@ class AtomicFile:
 
     def commit(self) -> None:
         try:
-            try:
-                mode = stat.S_IMODE(os.stat(self.target).st_mode)
-                os.chmod(self.tmp, mode)  # a saved file keeps its permissions
-            except FileNotFoundError:
-                pass
             os.fsync(self.fd)
             os.close(self.fd)
             self.closed = True
-            os.replace(self.tmp, self.target)
+            _put_in_place(self.tmp, self.target)
         except OSError as exc:
             self.abort()
             raise WriteError(self.path, describe(exc)) from None
-        try:
-            _fsync_folder(self.target.parent)
-        except OSError as exc:  # the file is there, but its rename may not survive a crash
-            raise WriteError(self.path, msg("write.folder_sync", reason=describe(exc))
-                             ) from None
+        _sync_folder(self.target, self.path)
 
     def abort(self) -> None:
         if not self.closed:
@@ -196,11 +203,7 @@ def replace_with(path: StrPath, finished: StrPath) -> None:
             os.fsync(fd)
         finally:
             os.close(fd)
-        try:
-            os.chmod(finished, stat.S_IMODE(os.stat(target).st_mode))  # keep its permissions
-        except FileNotFoundError:
-            pass
-        os.replace(finished, target)
+        _put_in_place(finished, target)
     except (OSError, WriteError) as exc:
         try:
             os.unlink(finished)
@@ -209,7 +212,4 @@ def replace_with(path: StrPath, finished: StrPath) -> None:
         if isinstance(exc, WriteError):
             raise
         raise WriteError(path, describe(exc)) from None
-    try:
-        _fsync_folder(target.parent)
-    except OSError as exc:
-        raise WriteError(path, msg("write.folder_sync", reason=describe(exc))) from None
+    _sync_folder(target, path)
