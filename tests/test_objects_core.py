@@ -100,8 +100,11 @@ def test_general_pair_at_1_to_3_km_against_an_independent_implementation():
         h = fit.x[2] + sum((1 - k) * di ** 2 / (2 * EARTH_RADIUS) for di in d) / 2
         row = res.loc[name]
         assert row["status"] == "ok"
-        assert abs(row["E"] - fit.x[0]) < 1e-6 and abs(row["N"] - fit.x[1]) < 1e-6
-        assert abs(row["H"] - h) < 1e-6
+        # Both sides stop their iterations near 1e-10 rad (least_squares on the orientation
+        # here, Gauss–Newton there): 1e-9 of the distance, a millionth of any σ of a point.
+        tol = 1e-9 * max(d)
+        assert abs(row["E"] - fit.x[0]) < tol and abs(row["N"] - fit.x[1]) < tol
+        assert abs(row["H"] - h) < tol
         a = fit.jac
         q = np.linalg.inv(a.T @ a)
         eps = 1e-7
