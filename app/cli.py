@@ -20,7 +20,7 @@ from app.gui import STAGES
 from core import __version__
 from core.angles import parse_angle
 from core.errors import AngleError, PhotoTheoError, printable
-from core.vocab import FRAMES, MODELS, UNITS, VERTICALS, plain
+from core.vocab import FRAMES, MODELS, UNITS, VERTICALS, Adjustment, Frame, plain
 from resources.messages import LANGUAGES
 
 EXIT_OK, EXIT_NOT_CONVERGED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
@@ -142,7 +142,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _apply_options(fb, args) -> None:
-    if args.frame == "base" and args.base_azimuth is None and "base_azimuth" not in fb.stated:
+    if args.frame == Frame.BASE and args.base_azimuth is None and "base_azimuth" not in fb.stated:
         raise UsageError("--frame base needs --base-azimuth ANGLE (the file does not give it)")
     st = fb.settings
     for opt, attr in (("model", "model"), ("frame", "frame"), ("angles", "angle_unit"),
@@ -215,7 +215,7 @@ def _solve_loaded(fb, path: Path, args, many: bool):
         if r.status < 0 or r.status in (BEHIND, SINGULAR):
             raise FieldBookError(f"image {r.station}: {r.message}", source=str(path))
     _object_points(fb, sol, obs, path, args, many)
-    if fb.settings.adjustment == "combined":
+    if fb.settings.adjustment == Adjustment.COMBINED:
         sol = _combined(fb, sol, obs, path, args, many)
     code = EXIT_OK if all(r.status == CONVERGED for r in sol.images.values()) \
         else EXIT_NOT_CONVERGED
@@ -230,7 +230,7 @@ def _solve_loaded(fb, path: Path, args, many: bool):
 def _observations(fb, path: Path):
     """The book's observations, or exit 2 with its first problem. In the combined adjustment a
     point on one image only without directions is no error: it is listed as not adjusted."""
-    if fb.settings.adjustment != "combined":
+    if fb.settings.adjustment != Adjustment.COMBINED:
         return fb.checked_observations(str(path))
     from core.errors import FieldBookError
     from core.messages import msg
@@ -264,7 +264,7 @@ def _object_points(fb, sol, obs, path: Path, args, many: bool) -> None:
     from core.objects import object_points
 
     sol.objects = object_points(fb, sol, obs)
-    if fb.settings.adjustment != "combined":
+    if fb.settings.adjustment != Adjustment.COMBINED:
         _write_points(sol, path, args, many)
 
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from core.errors import PhotoTheoError, printable
 from core.messages import msg
-from core.vocab import PROJECT_SUFFIX, STATIONS, plain
+from core.vocab import PROJECT_SUFFIX, STATIONS, other, plain
 
 EXIT_OK, EXIT_SOME, EXIT_BAD_INPUT = 0, 1, 2
 OUT_SUFFIXES = (".csv", PROJECT_SUFFIX, ".json")
@@ -101,7 +101,7 @@ def run(args) -> int:
         with notes_on_failure(fb):
             obs = fb.checked_observations(str(book))
             todo = {s for s in STATIONS if (args.to is None or args.to != s) and pending(obs, s)}
-            need = todo | {("R" if s == "L" else "L") for s in todo}
+            need = todo | {other(s) for s in todo}
             matches = match_book(fb, _images(fb, book, need), args.to, str(book)) if todo else []
             if out is not None:
                 filled, _ = fill(fb, matches)

@@ -17,6 +17,7 @@ from core.errors import AngleError
 from core.fieldbook import TEXT_COLUMNS, FieldBook, Settings, empty_table, parse_cell
 from core.gsi import StationDirection
 from core.table import Table
+from core.vocab import AngleUnit, Vertical
 
 from .model import InsertRows, SetCells
 
@@ -27,11 +28,11 @@ _PARTS = re.compile(r"\d+(?:[.,](\d*))?")
 def cell_text(value: float, column: str, settings: Settings) -> str:
     """An imported angle as the surveyor would type it in this project: DMS with 0.01″, or a
     bare number in degrees or gon; β as a zenith distance where the book keeps those."""
-    if column == "beta" and settings.vertical == "zenith":
+    if column == "beta" and settings.vertical == Vertical.ZENITH:
         value = 90.0 - value
-    if settings.angle_unit == "gon":
+    if settings.angle_unit == AngleUnit.GON:
         return f"{value / GON:.7f}"
-    if settings.angle_unit == "deg":
+    if settings.angle_unit == AngleUnit.DEG:
         return f"{value:.7f}"
     return format_dms(value, 2, ascii=True)
 
@@ -51,7 +52,7 @@ def typed_step_arcsec(text: str, settings: Settings) -> float:
         return 0.0
     decimals = len(parts[-1])
     unit = {1: 3600.0, 2: 60.0}.get(len(parts), 1.0)  # degrees, minutes, seconds
-    gon = len(parts) == 1 and (settings.angle_unit == "gon" or
+    gon = len(parts) == 1 and (settings.angle_unit == AngleUnit.GON or
                                str(text).strip().lower().endswith(("g", "gon", "ᵍ", "град")))
     return 10.0**-decimals * unit * (GON if gon else 1.0)
 

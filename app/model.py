@@ -18,7 +18,7 @@ from core.angles import GON
 from core.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
 from core.numbers import is_plain, typed
 from core.table import Table, concat
-from core.vocab import PROJECT_SUFFIX  # the window imports it from here too
+from core.vocab import PROJECT_SUFFIX, AngleUnit  # the window imports it from here too
 
 if TYPE_CHECKING:
     from app.recovery import Recovery
@@ -320,7 +320,7 @@ def angle_unit_changes(fb: FieldBook, old: str, new: str) -> list[SetCells]:
     text and numbers with a ``g`` suffix say their unit and stay as typed; so do invalid cells."""
     from core.angles import parse_angle
 
-    if (old == "gon") == (new == "gon"):
+    if (old == AngleUnit.GON) == (new == AngleUnit.GON):
         return []  # deg and dms read a bare number alike
     commands = []
     for st, table in fb.stations.items():
@@ -335,7 +335,7 @@ def angle_unit_changes(fb: FieldBook, old: str, new: str) -> list[SetCells]:
                     degrees = parse_angle(value, old)
                 except ValueError:
                     continue
-                shown = degrees / GON if new == "gon" else degrees
+                shown = degrees / GON if new == AngleUnit.GON else degrees
                 changes.append((row, col, value, _number_text(shown)))
         if changes:
             commands.append(SetCells(st, changes))

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+from core.vocab import POINT_OK
+
 
 def _m(v, width=11, digits=3) -> str:
     return f"{v:{width}.{digits}f}" if v is not None and math.isfinite(v) else f"{'—':>{width}}"
@@ -20,7 +22,7 @@ def objects_summary(result) -> list[str]:
     lines.append(f"  {'point':>8} {'kind':>7} {'E':>11} {'N':>11} {'H':>11} {'σE':>7} {'σN':>7} "
                  f"{'σH':>7} {'γ°':>6} {'theod. d':>9}")
     for r in result.table.to_dict("records"):
-        if r["status"] != "ok":
+        if r["status"] != POINT_OK:
             lines.append(f"  {str(r['point']):>8} {r['kind']:>7}  {r['message']}")
             continue
         lines.append(f"  {str(r['point']):>8} {r['kind']:>7} {_m(r['E'])} {_m(r['N'])} "

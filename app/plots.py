@@ -25,7 +25,7 @@ from app.plots_sample import PLOT_LIMIT, plot_sample  # noqa: F401
 from core.angles import format_angle, format_dms  # noqa: F401 - format_dms for callers
 from core.errors import elide
 from core.messages import render, text
-from core.vocab import DEFAULT_PLATE, PLATE_MM, STATIONS, plate_mm
+from core.vocab import DEFAULT_PLATE, PLATE_MM, STATIONS, AngleUnit, Frame, plate_mm
 
 PLATE_X, PLATE_Z = PLATE_MM[0] / 2, PLATE_MM[1] / 2  # half sizes of the default plate, mm
 CC_ARCSEC = 0.324  # one centesimal second in arc-seconds (gon: σ in cc)
@@ -364,10 +364,10 @@ def draw_angles(fig: Figure, solution, lang="en", unit: str = "dms"):
     fig.suptitle(_fit(fig, text("plot.angles", lang), 9), fontsize=9)  # one title over both images
     # One axis label under both: the axes are narrow beside the DMS values, and a label each
     # ran into the other's.
-    deviation = text("plot.deviation_cc" if unit == "gon" else "plot.deviation", lang)
+    deviation = text("plot.deviation_cc" if unit == AngleUnit.GON else "plot.deviation", lang)
     fig.supxlabel(_fit(fig, deviation, 8), fontsize=8)
-    scale = 1 / CC_ARCSEC if unit == "gon" else 1.0  # σ in the unit's sub-unit: ″ or cc
-    mark = "cc" if unit == "gon" else "″"
+    scale = 1 / CC_ARCSEC if unit == AngleUnit.GON else 1.0  # σ in the unit's sub-unit: ″ or cc
+    mark = "cc" if unit == AngleUnit.GON else "″"
     widest = max((3 * s * scale for r in solution.images.values() if r.success
                   for s in r.sigma_arcsec.values() if s is not None and math.isfinite(s)),
                  default=1.0)
@@ -379,7 +379,7 @@ def draw_angles(fig: Figure, solution, lang="en", unit: str = "dms"):
         if not r.success:
             _failed(ax, r, lang)
             continue
-        alpha = text("plot.alpha_base", lang) if getattr(r, "frame", "") == "base" else "α"
+        alpha = text("plot.alpha_base", lang) if getattr(r, "frame", "") == Frame.BASE else "α"
         rows = [(alpha, r.alpha_deg, r.sigma_arcsec.get("alpha")),
                 ("ω", r.omega_deg, r.sigma_arcsec.get("omega")),
                 ("κ", r.kappa_deg, r.sigma_arcsec.get("kappa"))]

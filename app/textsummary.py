@@ -9,6 +9,7 @@ import numpy as np
 from core import __version__
 from core.angles import format_angle, format_dms
 from core.errors import printable
+from core.vocab import AngleUnit, Frame, Interior, Model
 
 _NAMES = {"L": "left", "R": "right"}
 _SYMBOLS = (("alpha", "α"), ("omega", "ω"), ("kappa", "κ"))
@@ -67,7 +68,7 @@ def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str
         return lines
     for key, sym in _SYMBOLS:
         val = getattr(r, f"{key}_deg")
-        shown = format_dms(val) if unit == "dms" else format_angle(val, unit)
+        shown = format_dms(val) if unit == AngleUnit.DMS else format_angle(val, unit)
         lines.append(f"  {sym} = {shown:>16}  {_sigma(r.sigma_arcsec.get(key))}")
     default = "" if apriori_stated else ", the default: the file states none"
     lines.append(f"  σ0 = {r.sigma0_mm * 1000:.1f} µm (a priori {r.sigma_apriori_mm * 1000:.1f} µm"
@@ -149,7 +150,7 @@ def interior_summary(ior) -> list[str]:
     s0 = "—" if not math.isfinite(ior.sigma0_um) else f"{ior.sigma0_um:.1f} µm"
     lines = [f"  interior orientation: {ior.model}, {ior.n_marks} marks, σ0 = {s0}, "
              f"dof {ior.dof}"]
-    if ior.model == "affine":
+    if ior.model == Interior.AFFINE:
         ref = "the pixel pitch" if ior.scale_reference == "pixel_mm" else "their mean"
         lines.append(f"    scale change x {ior.scale_x_ppm:+.0f} ppm, z {ior.scale_z_ppm:+.0f} "
                      f"ppm (against {ref}), non-orthogonality "
@@ -185,14 +186,14 @@ def plate_summary(r) -> list[str]:
 def summary(fb, sol, source: str = "") -> str:
     unit = fb.settings.angle_unit
     frame = sol.frame + (f" (base azimuth {format_dms(sol.base_azimuth)})"
-                         if sol.frame == "base" else "")
+                         if sol.frame == Frame.BASE else "")
     lines = [f"PhotoTheo {__version__} — {printable(source or fb.meta.get('name', ''))}",
              f"model: {sol.model}, frame: {frame}, adjustment: "
              f"{'combined' if getattr(sol, 'combined', None) is not None else 'separate'}"]
     lines += combined_summary(sol)
     if fb.meta.get("name") and source:
         lines.append(f"project: {printable(fb.meta['name'])}")
-    if sol.model == "uniform" and len(sol.images) == 1:
+    if sol.model == Model.UNIFORM and len(sol.images) == 1:
         lines.append("one image only: the uniformly deviated case is the convergent one")
     for p in sol.skipped:
         lines.append(f"skipped: {p}")

@@ -66,14 +66,14 @@ class Fit:
 
 def full_angles(theta: np.ndarray, model: str) -> tuple[float, float, float]:
     """(α, ω, κ) in radians from the model's own unknowns ``theta`` (3,) or (1,)."""
-    return (theta[0], theta[1], theta[2]) if model == "general" else (theta[0], 0.0, 0.0)
+    return (theta[0], theta[1], theta[2]) if model == Model.GENERAL else (theta[0], 0.0, 0.0)
 
 
 def evaluate(b: Block, angles: Sequence[float], model: str
              ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """x°, z°, Y* (n,) and the (2n, u) design of the n used points, in the model's own
     formulas (u = 3 or 1 unknowns)."""
-    if model == "general":
+    if model == Model.GENERAL:
         x0, z0, ystar, a = g.project_design(angles, b.d, b.f)
     else:  # ω = κ = 0: the convergent formulas (4), (5)
         x0, z0, ystar = g.convergent_project(angles[0], b.lam_u, b.beta_u, b.f)
@@ -95,7 +95,7 @@ def scales(b: Block, angles: Sequence[float], x0: np.ndarray, z0: np.ndarray, ys
 
 def start(blocks: list[Block], model: str) -> np.ndarray:
     """Closed-form start without approximate values (§7): the unknowns, (3,) or (1,)."""
-    if model == "general":
+    if model == Model.GENERAL:
         b = blocks[0]
         obj = b.d.copy()
         cam = np.column_stack([b.x_u, np.full(len(b.x_u), b.f), b.z_u])

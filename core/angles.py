@@ -15,7 +15,7 @@ import numpy as np
 from .errors import AngleError, quote
 from .messages import msg
 from .numbers import UNSIGNED
-from .vocab import UNITS, plain
+from .vocab import UNITS, AngleUnit, plain
 
 _Angle = TypeVar("_Angle", float, np.ndarray)  # a scalar or an array (n,) of degrees
 
@@ -75,7 +75,7 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
         value = float(text)
         if not math.isfinite(value):
             raise AngleError(msg("angle.not_finite", text=quote(text)))
-        return value * GON if unit == "gon" else value
+        return value * GON if unit == AngleUnit.GON else value
     if not isinstance(text, str):
         raise AngleError(msg("angle.not_angle", text=quote(text)))
     t = _normalise(text)
@@ -87,7 +87,7 @@ def parse_angle(text: str | float | int, unit: str = "deg") -> float:
         if not math.isfinite(value):
             raise AngleError(msg("angle.not_finite", text=quote(text)))
         value = -value if sign == "-" else value
-        return value * GON if unit == "gon" else value
+        return value * GON if unit == AngleUnit.GON else value
     if m := _GON.match(t):
         sign, num = m.groups()
         return (-1 if sign == "-" else 1) * float(num) * GON
@@ -139,12 +139,12 @@ def format_angle(deg: float, unit: str = "dms", decimals: int | None = None) -> 
     """An angle for display in the chosen unit."""
     if not math.isfinite(deg):
         return "—"
-    if unit == "dms":
+    if unit == AngleUnit.DMS:
         return format_dms(deg, 1 if decimals is None else decimals)
-    if unit == "gon":
+    if unit == AngleUnit.GON:
         d = 5 if decimals is None else decimals
         return f"{_no_full_circle(deg / GON, 400.0, d):.{d}f} gon"
-    if unit == "deg":
+    if unit == AngleUnit.DEG:
         d = 6 if decimals is None else decimals
         return f"{_no_full_circle(deg, 360.0, d):.{d}f}°"
     raise ValueError(msg("angle.unit", units=plain(UNITS), unit=unit))

@@ -23,7 +23,7 @@ from .interior import InteriorError
 from .messages import Msg, msg
 from .objects import Prepared, _angles, _new_point_xz, prepare
 from .stations import EARTH_RADIUS, Stations
-from .vocab import RHO, STATIONS
+from .vocab import RHO, STATIONS, Model
 
 if TYPE_CHECKING:
     from .fieldbook import FieldBook, Observations
@@ -51,9 +51,9 @@ class _Seen:
 
 def _free(model: str) -> np.ndarray:
     """(6, u): the model's unknowns onto α, ω, κ of L and R."""
-    if model == "general":
+    if model == Model.GENERAL:
         return np.eye(6)
-    if model == "convergent":
+    if model == Model.CONVERGENT:
         return np.eye(6)[:, [0, 3]]
     return (np.eye(6)[:, 0] + np.eye(6)[:, 3])[:, None]  # uniform: one α for both
 

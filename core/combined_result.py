@@ -25,7 +25,7 @@ from .combined_book import Book, network
 from .errors import FieldBookError
 from .messages import Msg, msg
 from .table import Table
-from .vocab import RHO, STATIONS, SolveStatus
+from .vocab import RHO, STATIONS, Frame, SolveStatus
 
 if TYPE_CHECKING:
     from .fieldbook import FieldBook, Observations
@@ -98,9 +98,9 @@ def _image(sep: ImageResult, i: int, info: CombinedInfo, obs: Observations,
            for k, n in enumerate(_NAMES)}
     sub = cov[np.ix_(free, free)]
     corr = stats.correlation(sub) if len(free) else np.full((0, 0), np.nan)
-    offset = (solution.base_azimuth - 90.0) if solution.frame == "base" else 0.0
+    offset = (solution.base_azimuth - 90.0) if solution.frame == Frame.BASE else 0.0
     alpha = math.degrees(theta[0]) - offset
-    alpha = float(wrap360(alpha) if solution.frame == "azimuth" else wrap180(alpha))
+    alpha = float(wrap360(alpha) if solution.frame == Frame.AZIMUTH else wrap180(alpha))
     cols = {k: np.array(v, copy=True) for k, v in sep.columns.items()}
     n = len(obs)
     nan = np.full(n, np.nan)
@@ -138,7 +138,7 @@ def _image(sep: ImageResult, i: int, info: CombinedInfo, obs: Observations,
         cond=fit.cond, chi2=stats.chi_square_test(vtpv, fit.dof), columns=cols, cov=cov.copy())
     for key in ("table", "points"):
         res.__dict__.pop(key, None)  # cached views of the separate columns
-    lam_f = obs.lam if solution.frame == "azimuth" else g.to_base_frame(obs.lam,
+    lam_f = obs.lam if solution.frame == Frame.AZIMUTH else g.to_base_frame(obs.lam,
                                                                        solution.base_azimuth)
     predict.annotate(res, np.radians(lam_f), np.radians(obs.beta), obs)
     return res

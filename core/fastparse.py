@@ -18,6 +18,7 @@ from .csv_cells import name_from_csv
 from .errors import has_unprintable
 from .limits import MAX_NAME
 from .numbers import PLAIN_NUMBER
+from .vocab import AngleUnit, Vertical
 
 if TYPE_CHECKING:
     from .fieldbook import Settings
@@ -75,11 +76,11 @@ def parse_column(column: str, texts: list, settings: Settings
     quick = _angle if angles else \
         {"x": _number, "z": _number, "point": _name, "use": _use}.get(column)
     values: list[Any] = [quick(t) for t in texts] if quick is not None else [None] * len(texts)
-    if angles and settings.angle_unit == "gon":  # a bare number is gon; DMS is not
+    if angles and settings.angle_unit == AngleUnit.GON:  # a bare number is gon; DMS is not
         values = [None if v is None or not _PLAIN.fullmatch(t) else v * GON
                   for v, t in zip(values, texts, strict=True)]
     if column == "beta":  # quick is _angle here: every value is a float or None
-        if settings.vertical == "zenith":
+        if settings.vertical == Vertical.ZENITH:
             values = [90.0 - v if v is not None and 0.0 < v < 180.0 else None for v in values]
         else:
             values = [v if v is not None and -90.0 < v < 90.0 else None for v in values]

@@ -38,6 +38,7 @@ from .vocab import (
     STATIONS,
     UNITS,
     VERTICALS,
+    Adjustment,
     AngleUnit,
     Frame,
     Model,
@@ -114,7 +115,7 @@ class Settings:
         return errors
 
 
-ADJUSTMENTS = ("separate", "combined")
+ADJUSTMENTS: tuple[Adjustment, ...] = tuple(Adjustment)
 SIGMA_ENH_M: tuple[float, float] = (0.0, 10_000.0)
 _ENUM_FIELDS: dict[str, type] = {"model": Model, "frame": Frame, "angle_unit": AngleUnit,
                                   "vertical": Vertical}
@@ -219,7 +220,7 @@ def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | boo
         return parse_angle(text, settings.angle_unit)
     if column == "beta":
         value = parse_angle(text, settings.angle_unit)
-        if settings.vertical == "zenith":
+        if settings.vertical == Vertical.ZENITH:
             if not 0.0 < value < 180.0:
                 raise CellError(msg("cell.zenith", text=quote(text)))
             return zenith_to_elevation(value)

@@ -16,6 +16,7 @@ from .fieldbook import Settings, parse_cell
 from .gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
 from .messages import msg
 from .table import Table
+from .vocab import AngleUnit, Station
 
 _DIGIT = {name: digit for digit, (name, _, _) in ANGLE_UNITS.items()}
 
@@ -23,7 +24,7 @@ _DIGIT = {name: digit for digit, (name, _, _) in ANGLE_UNITS.items()}
 def angle_data(deg: float, unit: str, width: int = 8) -> str:
     """The digits of a circle reading in ``unit`` (gon, deg, dms, mil), zero-padded."""
     deg = wrap360(deg)
-    if unit == "dms":
+    if unit == AngleUnit.DMS:
         tenths = round(deg * 36000.0) % (360 * 36000)
         d, rest = divmod(tenths, 36000)
         m, s = divmod(rest, 600)
@@ -113,7 +114,7 @@ def sample_text(table: Table, station: str, base_azimuth: float, unit: str, gsi1
     names = [str(p) for p in table["point"]]
     lam = [parse_cell("lam", t, settings) for t in table["lam"]]
     beta = [parse_cell("beta", t, settings) for t in table["beta"]]
-    ref_azimuth = base_azimuth if station == "L" else base_azimuth + 180.0
+    ref_azimuth = base_azimuth if station == Station.L else base_azimuth + 180.0
     sights = synthetic_readings(names, lam, beta, station, ref_azimuth, orientation,
                                 one_face=(names[2],), twice=(names[4],))
     w = 16 if gsi16 else 8

@@ -27,8 +27,9 @@ from numpy.typing import ArrayLike
 from .adjust import CONVERGED, NOT_CONVERGED, SINGULAR
 from .errors import PhotoTheoError
 from .messages import msg, term
+from .vocab import Interior
 
-MODELS = ("pitch", "similarity", "affine", "projective")
+MODELS: tuple[Interior, ...] = tuple(Interior)
 PARAMETERS = {"pitch": 0, "similarity": 4, "affine": 6, "projective": 8}
 MIN_MARKS = {"pitch": 0, "similarity": 2, "affine": 3, "projective": 4}
 MAX_ITER = 50
@@ -195,7 +196,7 @@ def fit_interior(model: str, fiducials: Iterable[Fiducial] = (), pixel_mm: float
                                      and pixel_mm > 0):
         raise InteriorError(msg("interior.pitch_value", pitch=pixel_mm))
     names, m = _marks(fiducials)
-    if model == "pitch":
+    if model == Interior.PITCH:
         if pixel_mm is None or principal_px is None:
             raise InteriorError(msg("interior.pitch_needs"))
         u0, v0 = (float(c) for c in principal_px)
@@ -208,9 +209,9 @@ def fit_interior(model: str, fiducials: Iterable[Fiducial] = (), pixel_mm: float
     if len(names) < need:
         raise TooFewMarksError(msg("interior.too_few", model=term("interior", model), need=need,
                                    count=len(names)))
-    if model != "similarity" and _on_a_line(m[:, 2], m[:, 3]):
+    if model != Interior.SIMILARITY and _on_a_line(m[:, 2], m[:, 3]):
         return InteriorResult(model, SINGULAR, msg("interior.on_a_line"), names=names)
-    if model in ("similarity", "affine"):
+    if model in (Interior.SIMILARITY, Interior.AFFINE):
         return _fit_linear(model, names, m, pixel_mm)
     x, z, u, v = m.T
     return _fit_projective(names, x, z, u, v, pixel_mm)
@@ -228,7 +229,7 @@ def _fit_linear(model: str, names: list[str], m: np.ndarray,
     one, zero = np.ones(n), np.zeros(n)
     # Rows x, then rows z. Similarity: x = a u + b v + tx, z = b u − a v + tz, a rotation and
     # one scale of (u, −v).
-    if model == "similarity":
+    if model == Interior.SIMILARITY:
         a = np.concatenate([np.column_stack([du, dv, one, zero]),
                             np.column_stack([-dv, du, zero, one])])
     else:
@@ -238,13 +239,13 @@ def _fit_linear(model: str, names: list[str], m: np.ndarray,
     if _singular(a):
         return InteriorResult(model, SINGULAR, msg("interior.undetermined"), names=names)
     p, *_ = np.linalg.lstsq(a, obs, rcond=None)
-    if model == "similarity":
+    if model == Interior.SIMILARITY:
         ha = np.array([[p[0], p[1], p[2]], [p[1], -p[0], p[3]], [0, 0, 1.0]])
     else:
         ha = np.array([[p[0], p[1], p[2]], [p[3], p[4], p[5]], [0, 0, 1.0]])
     t = np.array([[1 / s, 0, -cu / s], [0, 1 / s, -cv / s], [0, 0, 1.0]])
     h = ha @ t
-    params = (np.array([h[0, 0], h[0, 1], h[0, 2], h[1, 2]]) if model == "similarity"
+    params = (np.array([h[0, 0], h[0, 1], h[0, 2], h[1, 2]]) if model == Interior.SIMILARITY
               else h[:2].ravel().copy())
     return _finish(model, h, params, names, m, PARAMETERS[model], pixel_mm)
 
@@ -321,7 +322,7 @@ def _finish(model: str, h: np.ndarray, params: np.ndarray, names: list[str], m: 
     ex, ez = h[:2, 0], -h[:2, 1]
     sx, sz = math.hypot(*ex), math.hypot(*ez)
     res.rotation_deg = math.degrees(math.atan2(ex[1], ex[0]))
-    if model == "affine":
+    if model == Interior.AFFINE:
         ref = float(pixel_mm) if pixel_mm else math.sqrt(sx * sz)
         res.scale_reference = "pixel_mm" if pixel_mm else "mean"
         res.scale_x_ppm = (sx / ref - 1.0) * 1e6

@@ -26,7 +26,7 @@ from .matching import noise_sigma
 from .messages import Msg, msg
 from .plate import fit_or_problem
 from .predict import angles_rad, predict_image
-from .vocab import STATIONS
+from .vocab import POINT_OK, STATIONS, other
 from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
@@ -86,7 +86,7 @@ def _measured(obs: Observations | None) -> dict[str, int]:
 
 def pending(obs: dict[str, Observations], src: str) -> list[str]:
     """Points measured on plate ``src`` and not on the other, in the book's order."""
-    dst = "R" if src == "L" else "L"
+    dst = other(src)
     there = _measured(obs.get(dst))
     return [p for p in _measured(obs.get(src)) if p not in there]
 
@@ -184,7 +184,7 @@ def match_book(fb: FieldBook, images: dict[str, np.ndarray], to: str | None = No
     from .solver import solve
 
     obs = fb.checked_observations(source)
-    pairs = [(s, "R" if s == "L" else "L") for s in STATIONS if to is None or to != s]
+    pairs = [(s, other(s)) for s in STATIONS if to is None or to != s]
     work = [(s, t, [p for p in pending(obs, s) if only is None or p in only]) for s, t in pairs]
     work = [(s, t, pts) for s, t, pts in work if pts]
     if not work:
@@ -243,7 +243,7 @@ def _depths(prep: Prepared, objects: ObjectResult | None, src: View
         return None
     known = [np.asarray(p, float) for p in prep.coords.values()]
     if objects is not None:
-        ok = [r for r in objects.table.to_dict("records") if r["status"] == "ok"]
+        ok = [r for r in objects.table.to_dict("records") if r["status"] == POINT_OK]
         known += [np.array([r["E"], r["N"], r["H"]], float) for r in ok]
     dist = [math.hypot(*(p - src.station)[:2]) for p in known]
     return depth_range(np.array(dist), prep.stations.base)
@@ -279,11 +279,11 @@ class Epipolar:
     def line(self, station: str, u: float, v: float) -> np.ndarray | None:
         """The line (n, 2) px on the other plate of pixel (u, v) of plate ``station``; None
         without both orientations, both interior orientations or the stations."""
-        other = "R" if station == "L" else "L"
+        dst = other(station)
         depths = self.depths.get(station)
-        if self.stations is None or depths is None or other not in self.views:
+        if self.stations is None or depths is None or dst not in self.views:
             return None
-        line = epipolar(self.views[station], self.views[other], self.stations, u, v, depths)
+        line = epipolar(self.views[station], self.views[dst], self.stations, u, v, depths)
         return None if line is None else line.vertices
 
 

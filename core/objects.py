@@ -24,7 +24,7 @@ from .interior import InteriorError
 from .messages import msg
 from .stations import Stations, directions_from, parse_coordinates, parse_stations
 from .table import Table
-from .vocab import RHO, STATIONS, all_filled
+from .vocab import POINT_OK, RHO, STATIONS, Frame, Model, Vertical, all_filled, other
 from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
@@ -37,7 +37,7 @@ if TYPE_CHECKING:
 #: point → (x, z, λ, β) on one image (mm, degrees; λ, β NaN for a new point)
 Seen = dict[str, tuple[float, float, float, float]]
 
-STATUS_TEXT = {ix.OK: "ok", ix.NOT_CONVERGED: "not converged", ix.BEHIND: "behind",
+STATUS_TEXT = {ix.OK: POINT_OK, ix.NOT_CONVERGED: "not converged", ix.BEHIND: "behind",
                ix.PARALLEL: "parallel", ix.NOT_FINITE: "not finite"}
 POINT_COLUMNS = ("point", "kind", "status", "message", "E", "N", "H", "sigma_E", "sigma_N",
                  "sigma_H", "sigma_image_E", "sigma_image_N", "sigma_image_H", "ellipse_a",
@@ -84,7 +84,7 @@ def prepare(fb: FieldBook) -> Prepared:
             names_of[st] = set(str(p).strip() for p in t["point"]) \
                 if t is not None and "point" in t else set()
         return names_of[st]
-    zenith = fb.settings.vertical == "zenith"
+    zenith = fb.settings.vertical == Vertical.ZENITH
     key_trouble = bool(problems)  # a bad station key is said already; no echo on every row
     for st, table in fb.stations.items():
         computed[st], new_rows[st], one_image[st] = {}, set(), set()
@@ -105,8 +105,7 @@ def prepare(fb: FieldBook) -> Prepared:
             elif name and any(not _blank(table[c].iat[i]) for c in ("x", "z", "u", "v")
                               if c in table):
                 new_rows[st].add(i)
-                other = "R" if st == "L" else "L"
-                if name not in names(other):
+                if name not in names(other(st)):
                     one_image[st].add(i)
                 elif stations is None and not key_trouble:
                     problems.append(Problem(st, i, name, "lam", "",
@@ -206,7 +205,7 @@ class ObjectResult:
 
 def _angles(result: ImageResult, frame: str, base_azimuth: float) -> np.ndarray:
     """α, ω, κ (radians) of an image in the object frame (base-frame α turned back): (3,)."""
-    alpha = result.alpha_deg + ((base_azimuth - 90.0) if frame == "base" else 0.0)
+    alpha = result.alpha_deg + ((base_azimuth - 90.0) if frame == Frame.BASE else 0.0)
     return np.radians([alpha, result.omega_deg, result.kappa_deg])
 
 
@@ -306,7 +305,7 @@ def object_points(fb: FieldBook, solution: Solution,
     if cov_theta is None:
         cov_theta = np.zeros((6, 6))
         cov_theta[:3, :3], cov_theta[3:, 3:] = _theta_cov(img["L"]), _theta_cov(img["R"])
-        if solution.model == "uniform":  # one α for both images: fully correlated
+        if solution.model == Model.UNIFORM:  # one α for both images: fully correlated
             cov_theta[0, 3] = cov_theta[3, 0] = cov_theta[0, 0]
     p = res.p[ok]
     b = np.zeros((int(ok.sum()), 4, 6))
@@ -385,7 +384,7 @@ def to_dict(result: ObjectResult) -> dict:
         s: {"E": float(st[s][0]), "N": float(st[s][1]), "H": float(st[s][2])} for s in STATIONS}}
     pts = []
     for r in result.table.to_dict("records"):
-        ok = r["status"] == "ok"
+        ok = r["status"] == POINT_OK
         theo = None
         if _num(r["theo_E"]) is not None:
             theo = {"E": _num(r["theo_E"]), "N": _num(r["theo_N"]), "H": _num(r["theo_H"]),

@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike
 
 from . import geometry as g
 from .messages import msg
+from .vocab import Frame
 
 if TYPE_CHECKING:  # the solver imports this module: its result types only for the checker
     from .fieldbook import Observations
@@ -107,7 +108,7 @@ def _in_pixels(p: Prediction, interior: InteriorResult) -> None:
 
 def angles_rad(result: ImageResult, base_azimuth: float = 90.0) -> tuple[float, float, float]:
     """(α, ω, κ) of an ``ImageResult`` in radians, in the azimuth frame."""
-    alpha = result.alpha_deg + (base_azimuth - 90.0 if result.frame == "base" else 0.0)
+    alpha = result.alpha_deg + (base_azimuth - 90.0 if result.frame == Frame.BASE else 0.0)
     return (math.radians(alpha), math.radians(result.omega_deg), math.radians(result.kappa_deg))
 
 

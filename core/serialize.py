@@ -7,6 +7,8 @@ from typing import TYPE_CHECKING, Any, SupportsFloat, Union
 
 import numpy as np
 
+from .vocab import Frame, Interior
+
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -22,17 +24,17 @@ def _num(v: SupportsFloat | None) -> float | None:
     return v if math.isfinite(v) else None
 
 
-Frame = Union["pd.DataFrame", "Table"]  # an image's points: its DataFrame or its Table
+Points = Union["pd.DataFrame", "Table"]  # an image's points: its DataFrame or its Table
 
 
-def _floats(table: Frame, name: str, required: bool = True) -> np.ndarray:
+def _floats(table: Points, name: str, required: bool = True) -> np.ndarray:
     """A column as a float array (None becomes NaN here, JSON's ``null`` in ``_column``)."""
     if not required and name not in table:
         return np.full(len(table), np.nan)
     return np.asarray(table[name], dtype=float)
 
 
-def _bools(table: Frame, name: str, default: bool | None = None) -> np.ndarray:
+def _bools(table: Points, name: str, default: bool | None = None) -> np.ndarray:
     if default is not None and name not in table:
         return np.full(len(table), default)
     return np.asarray(table[name], dtype=bool)
@@ -60,20 +62,20 @@ def _rows(keys: tuple[str, ...], cols: list, present: dict[str, np.ndarray] | No
     return rows
 
 
-def _names(table: Frame) -> list[str]:
+def _names(table: Points) -> list[str]:
     return [str(v) for v in table["point"].tolist()]
 
 
 _POINT_KEYS = ("point", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
 
 
-def _table(r: ImageResult) -> Frame:
+def _table(r: ImageResult) -> Points:
     """The image's per point columns: its DataFrame if one was built (and maybe changed since),
     else its ``Table`` over the solver's arrays (building the DataFrame cost more than the rest)."""
     return r.points if "points" in vars(r) else r.table
 
 
-def _points(p: Frame, oriented: bool) -> list[dict]:
+def _points(p: Points, oriented: bool) -> list[dict]:
     """The §9 points of one image, each key in the order ``plate_point`` gives it; u, v only in
     the rows that have both."""
     keys: tuple[str, ...] = (*_POINT_KEYS, "outlier", "used", "measured")
@@ -127,7 +129,7 @@ def interior_to_dict(ior: InteriorResult) -> dict:
            "message": ior.message, "pixel_mm": _num(ior.pixel_mm),
            "rotation_deg": _num(ior.rotation_deg),
            "matrix": [[_num(c) for c in row] for row in ior.H]}
-    if ior.model == "affine":
+    if ior.model == Interior.AFFINE:
         out.update({"scale_x_ppm": _num(ior.scale_x_ppm), "scale_z_ppm": _num(ior.scale_z_ppm),
                     "scale_reference": ior.scale_reference,
                     "non_orthogonality_deg": _num(ior.non_orthogonality_deg)})
@@ -161,7 +163,7 @@ def solution_to_dict(sol: Solution, source: str = "") -> dict:
     out: dict[str, Any] = {"model": sol.model, "frame": sol.frame}
     if source:
         out["file"] = source
-    if sol.frame == "base":
+    if sol.frame == Frame.BASE:
         out["base_azimuth_deg"] = _num(sol.base_azimuth)
     out["images"] = {st: image_to_dict(r) for st, r in sol.images.items()}
     out["parallax"] = _parallax(sol)

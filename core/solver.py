@@ -37,7 +37,7 @@ from .fieldbook import FieldBook, Observations, Settings
 from .interior import InteriorResult
 from .messages import msg
 from .table import Table
-from .vocab import MODELS, RHO, STATIONS, Frame, Model, coerce
+from .vocab import MODELS, RHO, STATIONS, Adjustment, Frame, Model, coerce
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -169,7 +169,7 @@ def _pairs(left: np.ndarray, right: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 
 
 def _block(obs: Observations, frame: str, base_azimuth: float) -> k.Block:
-    lam = obs.lam if frame == "azimuth" else g.to_base_frame(obs.lam, base_azimuth)
+    lam = obs.lam if frame == Frame.AZIMUTH else g.to_base_frame(obs.lam, base_azimuth)
     # A point not yet measured on the image is predicted, never used (§9).
     return k.Block(obs.station, obs.point, np.radians(lam), np.radians(obs.beta), obs.x, obs.z,
                    obs.use & obs.measured, obs.f)
@@ -198,7 +198,7 @@ def _columns(b: k.Block, model: str, angles: Sequence[float] | None = None,
     cols["v_x"], cols["v_z"] = cols["x0"] - b.x, cols["z0"] - b.z
     worst = np.fmax(np.abs(cols["w_x"]), np.abs(cols["w_z"]))
     cols["outlier"] = np.nan_to_num(worst, nan=0.0) > stats.OUTLIER_W
-    if model != "general":
+    if model != Model.GENERAL:
         a = angles[0] if angles is not None else math.nan
         dx, dz = g.quick_dalpha(a, b.lam, b.f, b.x, b.z, cols["x0"], cols["z0"])
         cols["dalpha_x_arcsec"], cols["dalpha_z_arcsec"] = dx * RHO, dz * RHO
@@ -229,7 +229,7 @@ def _results(blocks: list[k.Block], model: str, frame: str, fit: k.Fit,
     cov[np.ix_(free, free)] = (sigma0 ** 2 * q) if dof > 0 else np.nan
     angles = k.full_angles(fit.theta, model)
     alpha = math.degrees(angles[0])
-    alpha = float(wrap360(alpha) if frame == "azimuth" else wrap180(alpha))
+    alpha = float(wrap360(alpha) if frame == Frame.AZIMUTH else wrap180(alpha))
     out, offset = {}, 0
     for b, (x0u, z0u) in zip(blocks, fit.computed, strict=True):
         m2 = 2 * len(b.x_u)
@@ -260,7 +260,7 @@ def solve(observations: dict[str, Observations], settings: Settings | None = Non
                  and settings.sigma_dir_arcsec > 0 else None)
     blocks = [_block(observations[s], settings.frame, settings.base_azimuth)
               for s in STATIONS if s in observations]
-    groups = [blocks] if settings.model == "uniform" else [[b] for b in blocks]
+    groups = [blocks] if settings.model == Model.UNIFORM else [[b] for b in blocks]
     results: dict[str, ImageResult] = {}
     for group in groups:
         fit = k.adjust(group, settings.model, sigma_xz, sigma_dir, max_iter)
@@ -278,7 +278,7 @@ def solve_fieldbook(fb: FieldBook) -> Solution:
     obs, problems = fb.observations()
     sol = solve(obs, fb.settings, problems)
     sol.objects = object_points(fb, sol, obs)  # §10, with the orientation in one go
-    if fb.settings.adjustment == "combined" and sol.success:
+    if fb.settings.adjustment == Adjustment.COMBINED and sol.success:
         from .combined_result import solve_combined
         from .errors import FieldBookError
 
@@ -296,7 +296,7 @@ def solve_image(lam: ArrayLike, beta: ArrayLike, x: ArrayLike, z: ArrayLike, f: 
                 base_azimuth: float = 90.0, max_iter: int = MAX_ITER) -> ImageResult:
     """Orient one image from arrays of n points each (shape (n,)): λ, β in degrees, x, z and f
     in mm; ``use`` (n,) bool, ``points`` (n,) names. ``sigma_dir_arcsec`` None or 0: no weights."""
-    if model not in ("general", "convergent"):
+    if model not in (Model.GENERAL, Model.CONVERGENT):
         raise ValueError(msg("solve.image_model", model=model))
     arrays = {}
     for name, arr in (("lam", lam), ("beta", beta), ("x", x), ("z", z)):

@@ -25,7 +25,7 @@ from .hints import Cell
 from .messages import message_of, msg
 from .numbers import is_plain, typed
 from .table import Table
-from .vocab import STATIONS
+from .vocab import STATIONS, Station
 
 EARTH_RADIUS = 6_371_000.0  # m
 DEFAULT_K = 0.13  # coefficient of refraction
@@ -139,7 +139,7 @@ class Stations:
         return math.degrees(math.atan2(d[0], d[1])) % 360.0
 
     def __getitem__(self, st: str) -> np.ndarray:
-        return self.L if st == "L" else self.R
+        return self.L if st == Station.L else self.R
 
 
 def _key_problem(key: str, text: object, message: str) -> Problem:

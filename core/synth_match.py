@@ -26,7 +26,7 @@ from .hints import StrPath
 from .plate import PlateSetup
 from .stations import ObjectBook, Stations
 from .table import Table
-from .vocab import DEFAULT_FOCAL
+from .vocab import DEFAULT_FOCAL, other
 
 N_FOOT, H_FOOT, N_CREST = 1000.0, -50.0, 3000.0
 SLOPE = 3.0  # metres of N per metre of H: a hillside rising 620 m over 2 km
@@ -135,7 +135,7 @@ class Scene:
                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Target pixels of source pixels (u, v) (n,) and whether the target plate sees the same
         point: on the hill, in front, within ``margin`` px of the plate's edge and not hidden."""
-        dst = "R" if src == "L" else "L"
+        dst = other(src)
         p, kind = self.hit(src, self.ray(src, u, v))
         ut, vt, ahead = self.project(dst, p)
         inside = ((ut >= margin) & (vt >= margin) & (ut <= self.width - 1 - margin)

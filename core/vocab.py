@@ -52,6 +52,31 @@ class Station(StrEnum):
     R = "R"
 
 
+class Interior(StrEnum):
+    """The interior orientation of a scanned plate: how pixels become plate millimetres (§9)."""
+
+    PITCH = "pitch"
+    SIMILARITY = "similarity"
+    AFFINE = "affine"
+    PROJECTIVE = "projective"
+
+
+class Adjustment(StrEnum):
+    """Each image on its own (§7) or both images and all observations in one (§14)."""
+
+    SEPARATE = "separate"
+    COMBINED = "combined"
+
+
+#: An object point's status (``ObjectResult.table``) when it was intersected.
+POINT_OK = "ok"
+
+
+def other(station: str) -> Station:
+    """The station at the other end of the base."""
+    return Station.R if station == Station.L else Station.L
+
+
 class SolveStatus(IntEnum):
     """How a station's solution ended (the solver's ``status``, like scipy's)."""
 

@@ -11,6 +11,7 @@ from app.model import SetCells
 from core.errors import AngleError
 from core.fieldbook import COLUMNS, PIXEL_COLUMNS, TEXT_COLUMNS, parse_cell, parse_use
 from core.messages import message_of, render
+from core.vocab import Vertical
 from core.vocab import is_blank as _blank
 
 from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tests read them
@@ -159,7 +160,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
 
         settings = self.document.fieldbook.settings
         value = self.computed[row][0 if col == "lam" else 1]
-        if col == "beta" and settings.vertical == "zenith":
+        if col == "beta" and settings.vertical == Vertical.ZENITH:
             value = 90.0 - value
         if role == Qt.ItemDataRole.DisplayRole:
             return format_angle(value, settings.angle_unit)

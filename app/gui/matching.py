@@ -22,7 +22,7 @@ from PySide6.QtWidgets import QGraphicsPathItem, QMessageBox, QProgressDialog
 from app.model import InsertRows, SetCells
 from core.fieldbook import empty_table
 from core.messages import render
-from core.vocab import is_blank
+from core.vocab import is_blank, other
 
 from .plate_items import COLOURS
 from .plates import px, scan_path
@@ -34,7 +34,7 @@ translate = QCoreApplication.translate
 
 
 def _other(st: str) -> str:
-    return "R" if st == "L" else "L"
+    return other(st)
 
 
 class MatchWorker(QThread):

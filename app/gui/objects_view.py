@@ -17,6 +17,7 @@ from app import plots_plan
 from core.messages import render
 from core.stations import KEYS
 from core.table import Table
+from core.vocab import POINT_OK
 
 from .results_view import FrameTableModel, _sorted_view
 
@@ -110,7 +111,7 @@ class ObjectsView(QTabWidget):
             frame = result.table.copy()
             frame["kind_text"] = [self._kind(k) for k in frame["kind"]]
             frame["message"] = [render(m, self.lang) for m in frame["message"]]
-            frame["used"] = frame["status"].to_numpy() == "ok"  # failed rows greyed
+            frame["used"] = frame["status"].to_numpy() == POINT_OK  # failed rows greyed
             self.model.set_frame(frame)
             n_ok = int(np.count_nonzero(frame["used"]))
             st = result.stations

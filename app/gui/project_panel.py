@@ -33,6 +33,7 @@ from core.vocab import (
     STATIONS,
     UNITS,
     VERTICALS,
+    Frame,
     plain,
 )
 
@@ -228,7 +229,7 @@ class ProjectPanel(QWidget):
                         widget.addItem(str(value), str(value))
                         i = widget.count() - 1
                     widget.setCurrentIndex(i)
-            self.widgets["settings.base_azimuth"].setEnabled(fb.settings.frame == "base")
+            self.widgets["settings.base_azimuth"].setEnabled(fb.settings.frame == Frame.BASE)
         finally:
             self._loading = False
 

@@ -32,7 +32,7 @@ from core.angles import format_angle
 from core.messages import msg, render
 from core.stats import OUTLIER_W
 from core.table import Table, concat
-from core.vocab import STATIONS, Station
+from core.vocab import STATIONS, AngleUnit, Frame, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
 from .headers import keep_headers_fitted
@@ -45,7 +45,7 @@ def sigma_text(arcsec: float, unit: str) -> str:
     """A σ of an angle in the unit's own sub-unit: cc with gon, arc-seconds otherwise."""
     if arcsec is None or not math.isfinite(arcsec):
         return "—"
-    if unit == "gon":
+    if unit == AngleUnit.GON:
         return f"± {arcsec / CC_ARCSEC:.1f} cc"
     return f"± {arcsec:.1f}″"
 ROOT = QModelIndex()
@@ -327,7 +327,7 @@ class ResultsView(QWidget):
         outliers = ", ".join(r.outliers) or "—"
         head = render(msg("solve.converged", n=r.iterations), current_language())
         dof, test, out = self.tr("dof"), self.tr("global χ² test"), self.tr("Outliers")
-        alpha = "α" if r.frame != "base" else self.tr("α from the base normal")
+        alpha = "α" if r.frame != Frame.BASE else self.tr("α from the base normal")
         return (f"<b>{name}</b> ({head})"
                 f"<table cellspacing=2>{angle(alpha, r.alpha_deg, 'alpha')}"
                 f"{angle('ω', r.omega_deg, 'omega')}{angle('κ', r.kappa_deg, 'kappa')}</table>"

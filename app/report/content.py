@@ -22,7 +22,7 @@ import core
 from app import plots
 from core.angles import format_angle, format_dms
 from core.messages import render, text
-from core.vocab import STATIONS
+from core.vocab import STATIONS, AngleUnit, Frame
 from resources.messages import CATALOGUES
 
 from .strings import named
@@ -161,7 +161,7 @@ def _header(fb, solution, lang) -> KeyValues:
     from .combined import adjustment_row  # §14: which adjustment was made
 
     rows.append(adjustment_row(solution, lang))
-    if solution.frame == "base":
+    if solution.frame == Frame.BASE:
         rows.append((text("report.base_azimuth", lang), format_dms(solution.base_azimuth),
                      solution.base_azimuth))
     um = text("report.um", lang)
@@ -180,14 +180,15 @@ def _orientation(r, unit, lang, st) -> list:
     """α, ω, κ with σ, then σ0, χ², iterations, convergence and the correlations."""
     columns_ = [Column(text("report.angle", lang), "text"),
                 Column(text("report.value_dms", lang), "angle", format_dms)]
-    if unit != "dms":
+    if unit != AngleUnit.DMS:
         shown_in = text("report.value_unit", lang, unit=text(f"report.unit.{unit}", lang))
         columns_.append(Column(shown_in, "angle", _angle_fmt(unit)))
     columns_.append(Column(text("report.sigma", lang), "num", num(2)))
     rows = []
     for key, value in (("alpha", r.alpha_deg), ("omega", r.omega_deg), ("kappa", r.kappa_deg)):
         sigma = r.sigma_arcsec.get(key)
-        row = [text(f"report.angle.{key}", lang), value] + ([value] if unit != "dms" else [])
+        row = [text(f"report.angle.{key}", lang), value]
+        row += [value] if unit != AngleUnit.DMS else []
         rows.append(row + [sigma if sigma is not None else text("report.fixed", lang)])
     columns_[-1].fmt = lambda v: v if isinstance(v, str) else num(2)(v)
     blocks: list = [Table(f"{text('report.orientation', lang)}, {st}", columns_, rows,

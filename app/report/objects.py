@@ -12,7 +12,7 @@ from matplotlib.figure import Figure as MplFigure
 from app import plots_plan
 from core.angles import format_dms
 from core.messages import render, text
-from core.vocab import STATIONS
+from core.vocab import POINT_OK, STATIONS
 
 from .content import SVG_FONTTYPE, Figure, Heading, KeyValues, Para, Table, columns, num
 from .content import _drop_empty_glyphs as drop_empty_glyphs
@@ -75,7 +75,7 @@ def blocks(solution, lang: str = "en", figures: bool = True) -> list:
         prec.append([name] + [float(r[c]) for c in ("sigma_image_E", "sigma_image_N",
                                                     "sigma_image_H", "ellipse_a", "ellipse_b",
                                                     "ellipse_azimuth_deg")])
-        marks.append("" if r["status"] == "ok" else "excluded")
+        marks.append("" if r["status"] == POINT_OK else "excluded")
         if _finite(float(r["theo_E"])):
             theo.append([name, float(r["theo_E"]), float(r["theo_N"]),
                          float(r["theo_H"]), float(r["theo_d_m"])])

@@ -7,6 +7,7 @@ import math
 from typing import Any
 
 from core.messages import text
+from core.vocab import Interior
 
 from .content import KeyValues, Table, columns, num
 from .strings import named
@@ -25,7 +26,7 @@ def plate_blocks(r, st_name: str, lang: str) -> list:
                 (text("report.io_sigma0", lang), "—" if not math.isfinite(s0) else
                  f"{s0:.1f} {um} ({ior.dof})", s0 if math.isfinite(s0) else None),
                 (text("report.io_marks", lang), str(ior.n_marks), ior.n_marks)]
-        if ior.model == "affine":
+        if ior.model == Interior.AFFINE:
             rows += [(text("report.io_scale", lang),
                       f"{ior.scale_x_ppm:+.0f}, {ior.scale_z_ppm:+.0f}", ior.scale_x_ppm),
                      (text("report.io_nonorth", lang),
