@@ -59,7 +59,7 @@ def _dms_value(text: str, sign: str, d: str, m: str | None, s: str | None) -> fl
     return -value if sign == "-" else value
 
 
-def parse_angle(text: str | float | int, unit: str = "deg") -> float:
+def parse_angle(text: object, unit: str = "deg") -> float:
     """Return the angle in decimal degrees.
 
     ``unit`` says how a bare number is read: ``"deg"`` and ``"dms"`` as decimal degrees, ``"gon"``

@@ -19,7 +19,7 @@ from .angles import parse_angle, zenith_to_elevation
 from .csv_cells import name_from_csv, point_name
 from .errors import CellError, FieldBookError, Problem, quote
 from .fastparse import parse_column
-from .hints import Cell, Column
+from .hints import Column
 from .interior import InteriorResult
 from .limits import FOCAL_MAX
 from .messages import Msg, message_of, msg, term
@@ -180,7 +180,7 @@ def empty_table(n: int = 0) -> Table:
     return Table(data)
 
 
-def parse_number(text: Cell) -> float:
+def parse_number(text: object) -> float:
     """A length as typed: decimal point or comma; raises ValueError quoting the text."""
     if isinstance(text, bool):
         raise CellError(msg("cell.not_number", text=quote(text)))
@@ -198,7 +198,7 @@ def parse_number(text: Cell) -> float:
     return value
 
 
-def parse_use(text: Cell) -> bool:
+def parse_use(text: object) -> bool:
     if isinstance(text, (bool, np.bool_)):
         return bool(text)
     if isinstance(text, (int, float)) and not (isinstance(text, float) and math.isnan(text)):
@@ -212,7 +212,7 @@ def parse_use(text: Cell) -> bool:
     raise CellError(msg("cell.not_yes_no", text=quote(text)))
 
 
-def parse_cell(column: str, text: Cell, settings: Settings) -> float | str | bool:
+def parse_cell(column: str, text: object, settings: Settings) -> float | str | bool:
     """The value of one typed cell; raises ValueError/AngleError with a message for the person."""
     if column == "point":
         return point_name(text)
@@ -336,18 +336,18 @@ def plate_limit(settings: Settings, f: float) -> tuple[float, str]:
     return PLATE_LIMIT * f, msg("book.plate_any")
 
 
-def _station_observations(st: str, table: Table, f: Cell, settings: Settings,
+def _station_observations(st: str, table: Table, f: object, settings: Settings,
                           lines: list[int] | None = None
                           ) -> tuple[Observations | None, list[Problem]]:
     """The rows of one station's table without problems, and the problems; ``f`` is the focal
     length as the book gives it (None, or anything a file held: it is checked here)."""
     problems = []
-    focal_ok = (isinstance(f, (int, float)) and not isinstance(f, bool)
-                and math.isfinite(f) and f > 0)
+    fv = float(f) if isinstance(f, (int, float)) and not isinstance(f, bool) else math.nan
+    focal_ok = math.isfinite(fv) and fv > 0
     if not focal_ok:
         problems.append(Problem(st, -1, "", f"focal_{st}", str(f),
                                 msg("book.focal_positive")))
-    elif f > FOCAL_MAX:
+    elif fv > FOCAL_MAX:
         focal_ok = False
         problems.append(Problem(st, -1, "", f"focal_{st}", str(f),
                                 msg("book.focal_max", f=f, most=FOCAL_MAX)))
@@ -355,7 +355,7 @@ def _station_observations(st: str, table: Table, f: Cell, settings: Settings,
     cols = {c: table[c].tolist() if c in table else [""] * n for c in COLUMNS}
     if "use" not in table:
         cols["use"] = [True] * n
-    limit, what = plate_limit(settings, f) if focal_ok else (math.inf, "")
+    limit, what = plate_limit(settings, fv) if focal_ok else (math.inf, "")
 
     def line(i: int) -> int:
         return lines[i] if lines and i < len(lines) else 0
@@ -413,7 +413,7 @@ def _station_observations(st: str, table: Table, f: Cell, settings: Settings,
     keep = {c: [parsed[c][0][i] for i in rows.tolist()] for c in COLUMNS}
     # lists: Observations.__post_init__ makes them arrays
     obs = Observations(st, keep["point"], keep["lam"], keep["beta"], keep["x"], keep["z"],  # type: ignore[arg-type]
-                       keep["use"], float(f), rows.astype(int))  # type: ignore[arg-type]
+                       keep["use"], fv, rows.astype(int))  # type: ignore[arg-type]
     return obs, problems
 
 

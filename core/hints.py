@@ -17,6 +17,6 @@ Theta: TypeAlias = "Sequence[float] | np.ndarray"
 #: A column of values, e.g. a table's points or angles: a list or a (n,) array.
 Column: TypeAlias = "Sequence[Any] | np.ndarray"
 
-#: A table cell as typed: text, a number, a bool, None or NaN (pandas hands them out untyped);
-#: the parser that takes it says what it makes of each.
-Cell: TypeAlias = Any
+#: A table cell as typed: text, a number, a bool, None or NaN (a float). The parsers of cells
+#: take ``object`` instead: whatever a file held, each says what it makes of it.
+Cell: TypeAlias = "str | float | int | bool | None"

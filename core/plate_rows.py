@@ -17,7 +17,6 @@ import numpy as np
 
 from .angles import AngleError
 from .errors import Problem
-from .hints import Cell
 from .messages import message_of, msg, term
 from .plate import PlateSetup, fit_or_problem
 from .vocab import all_empty, all_filled
@@ -28,11 +27,11 @@ if TYPE_CHECKING:
     from .table import Table
 
 #: fieldbook._station_observations: (st, table, f, settings, lines) → (observations, problems)
-Parser = Callable[[str, "Table", Cell, "Settings", "list[int] | None"],
+Parser = Callable[[str, "Table", object, "Settings", "list[int] | None"],
                   "tuple[Observations | None, list[Problem]]"]
 
 
-def plate_observations(st: str, table: Table, f: Cell, settings: Settings,
+def plate_observations(st: str, table: Table, f: object, settings: Settings,
                        lines: list[int] | None, plate: PlateSetup | None,
                        base: Parser) -> tuple[Observations | None, list[Problem]]:
     """``base(st, table, f, settings, lines)`` with the plate's pixel and unmeasured rows:
