@@ -11,38 +11,28 @@ import argparse
 import math
 import re
 import sys
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 
 from app import desktop, paths
 from app.gui import STAGES
 from core import __version__
-from core.angles import parse_angle
-from core.errors import AngleError, PhotoTheoError, printable
+from core.errors import PhotoTheoError
 from core.vocab import FRAMES, MODELS, UNITS, VERTICALS, Adjustment, Frame, plain
 from resources.messages import LANGUAGES
 
-EXIT_OK, EXIT_NOT_CONVERGED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
-
-
-def print_json(doc: object) -> None:
-    """The document as §8's JSON on stdout (bytes straight to the stream)."""
-    from core import jsonout
-
-    sys.stdout.flush()
-    jsonout.write(doc, sys.stdout.buffer)
-    sys.stdout.buffer.flush()
-
-
-class UsageError(Exception):
-    pass
-
-
-def _say(message: str) -> None:
-    """One line on stderr: control characters, line breaks and terminal escapes in a file name
-    or a cell are shown escaped, never sent to the terminal."""
-    print(f"phototheo: {printable(message)}", file=sys.stderr)
+from .cli_common import (
+    EXIT_BAD_INPUT,
+    EXIT_INTERNAL,
+    EXIT_NOT_CONVERGED,
+    EXIT_OK,
+    UsageError,
+    direction_angle,
+    notes_on_failure,
+    one_line,
+    print_json,
+    say_notices,
+)
+from .cli_common import say as _say
 
 
 class _Parser(argparse.ArgumentParser):
@@ -76,17 +66,6 @@ def _window_size(text: str) -> tuple[int, int]:
     if not m or not (320 <= int(m.group(1)) <= 10000 and 240 <= int(m.group(2)) <= 10000):
         raise argparse.ArgumentTypeError(f"{text!r} is not a window size WxH such as 1024x700")
     return int(m.group(1)), int(m.group(2))
-
-
-def direction_angle(text: str) -> float:
-    """A direction angle argument (degrees or DMS), brought into [0°, 360°)."""
-    try:
-        value = parse_angle(text, "deg")
-    except AngleError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
-    if not -360.0 <= value <= 720.0:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a direction angle of 0 … 360°")
-    return value % 360.0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -175,33 +154,6 @@ def _solve_one(path: Path, args, many: bool):
         result = _solve_loaded(fb, path, args, many)
     say_notices(fb, path)
     return result
-
-
-@contextmanager
-def notes_on_failure(fb) -> Iterator[None]:
-    """A book that fails names, on its one line, the first thing reading it ignored (a typo in
-    a key or a column is the likely cause); a book that is used says them after (say_notices)."""
-    try:
-        yield
-    except PhotoTheoError as exc:
-        if fb.ignored and not exc.notes:
-            exc.notes = list(fb.ignored)
-        raise
-
-
-def say_notices(fb, path: Path) -> None:
-    for notice in fb.ignored:  # said, not fatal: the rest of the book is read as typed
-        _say(f"{path}: {notice}")
-
-
-def one_line(exc: BaseException, path: Path) -> str:
-    """The one stderr line of a failed book, with the first of its reading's notices."""
-    text = exc.one_line() if hasattr(exc, "one_line") else f"{path}: {exc}"
-    notes = getattr(exc, "notes", None)
-    if notes:
-        more = f" (+{len(notes) - 1})" if len(notes) > 1 else ""
-        text += f"; note: {notes[0]}{more}"
-    return text
 
 
 def _solve_loaded(fb, path: Path, args, many: bool):

@@ -9,10 +9,11 @@ input (one line on stderr, never a traceback). ``-o`` writes only when a mark wa
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from app.cli_common import notes_on_failure, one_line, print_json, say_notices
+from app.cli_common import say as _say
 from core import atomic
 from core.errors import PhotoTheoError, printable
 from core.limits import read_limited
@@ -35,10 +36,6 @@ def add_parser(sub) -> None:
     f.add_argument("--json", action="store_true", help="print one JSON object (array for several)")
     f.add_argument("-o", "--output", metavar="OUT",
                    help="write the book with U V of the found marks (several books: OUT_<book>)")
-
-
-def _say(text: str) -> None:
-    print(f"phototheo: {printable(text)}", file=sys.stderr)
 
 
 def _decode(data: bytes) -> tuple[str, str]:
@@ -127,7 +124,6 @@ def _mark_doc(m) -> dict:
 
 
 def _one(path: Path, args, many: bool) -> tuple[dict, int, list[str]]:
-    from app.cli import notes_on_failure, say_notices
     from core import io
     from core.marks.find import MarksError
 
@@ -214,7 +210,6 @@ def _table(doc: dict) -> list[str]:
 
 
 def run(args) -> int:
-    from app.cli import one_line, print_json
     from app.scan.reader import ScanError
 
     many = len(args.books) > 1

@@ -9,7 +9,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from app.cli import direction_angle
+from app.cli_common import direction_angle
 from core import atomic
 from core.errors import FieldBookError, printable
 from core.gsi import (

@@ -7,12 +7,13 @@ still written), 2 bad input (one line on stderr), never a traceback.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import cast
 
 import numpy as np
 
+from app.cli_common import notes_on_failure, one_line, print_json, say_notices
+from app.cli_common import say as _say
 from core.errors import PhotoTheoError, printable
 from core.messages import msg
 from core.vocab import PROJECT_SUFFIX, STATIONS, other, plain
@@ -29,10 +30,6 @@ def add_parser(sub) -> None:
     m.add_argument("--json", action="store_true", help="print one JSON object")
     m.add_argument("-o", "--output", metavar="OUT",
                    help="write the book with the matched u, v filled (.csv or project)")
-
-
-def _say(text: str) -> None:
-    print(f"phototheo: {printable(text)}", file=sys.stderr)
 
 
 def scan_file(book: Path, scan: str) -> Path:
@@ -87,7 +84,6 @@ def _images(fb, book: Path, need: set[str]) -> dict[str, np.ndarray]:
 
 
 def run(args) -> int:
-    from app.cli import notes_on_failure, one_line, print_json, say_notices
     from core import io
     from core.match_book import MATCHED, fill, match_book, pending, to_dict
 
