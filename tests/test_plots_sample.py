@@ -8,7 +8,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from app import plots
-from app.report import content
+from app.report import blocks
 from core.solver import solve_fieldbook
 from core.synth import synthetic_pair
 
@@ -69,8 +69,8 @@ def test_the_legend_never_covers_the_data_in_window_or_report():
     fig = Figure(figsize=(6, 4), layout="constrained")
     plots.draw_residuals_per_point(fig, sol)
     assert not _overlaps_data(fig)
-    report = Figure(figsize=content.FIG_SIZE)
+    report = Figure(figsize=blocks.FIG_SIZE)
     plots.draw_residuals_per_point(report, sol)
-    report.subplots_adjust(**content.MARGINS["draw_residuals_per_point"])
+    report.subplots_adjust(**blocks.MARGINS["draw_residuals_per_point"])
     assert not _overlaps_data(report)
     assert all(ax.get_legend().get_window_extent().x1 <= report.bbox.x1 + 1 for ax in report.axes)

@@ -25,12 +25,12 @@ FIGURE_WIDTH = 900  # px of a preview figure
 def build_preview(fieldbook, solution, lang: str) -> tuple[str, list[QImage]]:
     """On a worker: the report's HTML with each figure as ``<img src="figure:i">``, and the
     figures drawn (QImage and QSvgRenderer are safe off the GUI thread)."""
-    from app.report import content, html
+    from app.report import blocks, content, html
 
     rep = content.build(fieldbook, solution, lang, figures=True)
     images: list[QImage] = []
     for block in rep.blocks:
-        if isinstance(block, content.Figure):
+        if isinstance(block, blocks.Figure):
             renderer = QSvgRenderer(block.svg)
             size = renderer.defaultSize()
             height = max(1, round(FIGURE_WIDTH * size.height() / max(1, size.width())))

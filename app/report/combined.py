@@ -8,7 +8,7 @@ import math
 
 from core.messages import render, text
 
-from .content import Heading, KeyValues, Para, Table, columns, num
+from .blocks import Heading, KeyValues, Para, Table, columns, num
 
 
 def adjustment_row(solution, lang: str) -> tuple[str, str, str]:

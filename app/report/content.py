@@ -1,144 +1,39 @@
-"""What the report says, as a language-resolved but format-neutral list of blocks.
+"""What the report says, as a language-resolved but format-neutral list of blocks
+(``app.report.blocks``).
 
-PDF, HTML and XLSX all render the same ``Report``, so the three never disagree. Table cells keep
-their raw values (numbers stay numbers for XLSX); each column knows how to show a value as text.
-Nothing here escapes: user text (point names, project fields) is escaped by each renderer.
+PDF, HTML and XLSX all render the same ``Report``, so the three never disagree. Nothing here
+escapes: user text (point names, project fields) is escaped by each renderer.
 """
 
 from __future__ import annotations
 
 import datetime as _dt
-import io
 import math
-import re
-from collections.abc import Callable
-from dataclasses import dataclass, field
 from typing import Any
-
-import matplotlib
-from matplotlib.figure import Figure as MplFigure
 
 import core
 from app import plots
-from core.angles import format_angle, format_dms
+from core.angles import format_dms
 from core.messages import render, text
 from core.vocab import STATIONS, AngleUnit, Frame
 from resources.messages import CATALOGUES
 
+from .blocks import (
+    Column,
+    Figure,
+    Heading,
+    KeyValues,
+    Para,
+    Report,
+    Table,
+    angle_fmt,
+    columns,
+    figure_svg,
+    num,
+    yes_no,
+)
+from .plate import plate_blocks
 from .strings import named
-
-FIG_SIZE = (7.2, 3.9)  # inches: the text width of an A4 page with 15 mm margins
-# Real text, not glyph paths: a sixth of the PDF's size, and the plots' labels stay searchable.
-SVG_FONTTYPE = "none"
-# Fixed margins per plot: constrained layout would cost a third of the report's time.
-MARGINS = {
-    "draw_residual_vectors": dict(left=0.07, right=0.99, top=0.86, bottom=0.12, wspace=0.18),
-    # the legend stands right of the axes, never over the residuals
-    "draw_residuals_per_point": dict(left=0.08, right=0.84, top=0.93, bottom=0.1, hspace=0.55),
-    "draw_angles": dict(left=0.16, right=0.99, top=0.86, bottom=0.12, wspace=0.45),
-    "draw_parallax": dict(left=0.08, right=0.99, top=0.92, bottom=0.12),
-}
-
-
-@dataclass
-class Column:
-    header: str
-    kind: str = "num"  # num | angle (degrees, shown in the chosen unit) | text | bool
-    fmt: Callable[[Any], str] = str
-
-
-@dataclass
-class Table:
-    title: str
-    columns: list[Column]
-    rows: list[list[Any]]
-    sheet: str = ""  # XLSX sheet name; "" keeps the table out of the workbook
-    marks: list[str] = field(default_factory=list)  # per row: "", "outlier" or "excluded"
-    role: str = ""  # "orientation" or "corr": the workbook gathers these on their own sheets
-    station: str = ""
-
-
-@dataclass
-class Heading:
-    text: str
-    level: int = 2
-
-
-@dataclass
-class Para:
-    text: str
-    kind: str = "text"  # text | formula | warning
-
-
-@dataclass
-class KeyValues:
-    rows: list[tuple[str, str, Any]]  # label, text, raw value (for XLSX)
-    sheet_prefix: str = ""  # e.g. the station, when the summary sheet collects several
-
-
-@dataclass
-class Figure:
-    title: str
-    svg: bytes
-
-
-@dataclass
-class Report:
-    title: str
-    lang: str
-    blocks: list = field(default_factory=list)
-
-
-@dataclass(frozen=True)
-class Fixed:
-    """A number shown with ``decimals`` decimals, "—" for none or not finite; the workbook's
-    number format follows ``decimals`` too, whatever the language of the header."""
-
-    decimals: int
-
-    def __call__(self, v: Any) -> str:
-        if v is None or (isinstance(v, float) and not math.isfinite(v)):
-            return "—"
-        return f"{v:.{self.decimals}f}"
-
-
-def num(decimals: int) -> Fixed:
-    return Fixed(decimals)
-
-
-def _angle_fmt(unit: str) -> Callable[[Any], str]:
-    return lambda v: "—" if v is None else format_angle(float(v), unit)
-
-
-def _yes_no(lang):
-    yes, no = text("report.yes", lang), text("report.no", lang)
-    return lambda v: yes if v else no
-
-
-def columns(lang: str, *specs: tuple) -> list[Column]:
-    """``Column``s from (code of the header, kind, format) specs: the header in ``lang``."""
-    return [Column(text(code, lang), *rest) for code, *rest in specs]
-
-
-def figure_svg(draw, solution, lang, **kw) -> bytes:
-    """A plot as SVG with its text as text (DejaVu Sans first, as matplotlib drew it)."""
-    fig = MplFigure(figsize=FIG_SIZE)
-    draw(fig, solution, lang=lang, **kw)
-    fig.subplots_adjust(**MARGINS.get(draw.__name__, {}))
-    buf = io.BytesIO()
-    with matplotlib.rc_context({"svg.fonttype": SVG_FONTTYPE, "svg.hashsalt": "phototheo"}):
-        fig.savefig(buf, format="svg", metadata={"Date": None})
-    return _drop_empty_glyphs(buf.getvalue())
-
-
-_EMPTY_GLYPH = re.compile(rb'<path id="([^"]+)" transform="[^"]*"/>\n?')
-
-
-def _drop_empty_glyphs(svg: bytes) -> bytes:
-    """Remove the space glyph, which has no path: QtSvg complains on stderr at every use of it."""
-    for gid in set(_EMPTY_GLYPH.findall(svg)):
-        svg = re.sub(rb'<use xlink:href="#' + re.escape(gid) + rb'"[^>]*/>\n?', b"", svg)
-    return _EMPTY_GLYPH.sub(b"", svg)
 
 
 def _header(fb, solution, lang) -> KeyValues:
@@ -182,7 +77,7 @@ def _orientation(r, unit, lang, st) -> list:
                 Column(text("report.value_dms", lang), "angle", format_dms)]
     if unit != AngleUnit.DMS:
         shown_in = text("report.value_unit", lang, unit=text(f"report.unit.{unit}", lang))
-        columns_.append(Column(shown_in, "angle", _angle_fmt(unit)))
+        columns_.append(Column(shown_in, "angle", angle_fmt(unit)))
     columns_.append(Column(text("report.sigma", lang), "num", num(2)))
     rows = []
     for key, value in (("alpha", r.alpha_deg), ("omega", r.omega_deg), ("kappa", r.kappa_deg)):
@@ -223,14 +118,14 @@ def _points(obs, r, st_name, lang, unit) -> Table:
     o = obs.get(r.station)
     lam = dict(zip(o.point, o.lam, strict=True)) if o is not None else {}
     beta = dict(zip(o.point, o.beta, strict=True)) if o is not None else {}
-    ang = _angle_fmt(unit)
+    ang = angle_fmt(unit)
     cols = columns(lang, ("report.c_point", "text"), ("report.c_lam", "angle", ang),
                    ("report.c_beta", "angle", ang), ("report.c_x", "num", num(4)),
                    ("report.c_z", "num", num(4)), ("report.c_x0", "num", num(4)),
                    ("report.c_z0", "num", num(4)), ("report.c_vx", "num", num(1)),
                    ("report.c_vz", "num", num(1)), ("report.c_wx", "num", num(2)),
-                   ("report.c_wz", "num", num(2)), ("report.c_outlier", "bool", _yes_no(lang)),
-                   ("report.c_used", "bool", _yes_no(lang)))
+                   ("report.c_wz", "num", num(2)), ("report.c_outlier", "bool", yes_no(lang)),
+                   ("report.c_used", "bool", yes_no(lang)))
     rows, marks = [], []
     p = r.points
     for rec in p.itertuples(index=False):
@@ -246,7 +141,7 @@ def _points(obs, r, st_name, lang, unit) -> Table:
 def _parallax(solution, lang) -> Table:
     cols = columns(lang, ("report.c_point", "text"), ("report.c_p", "num", num(4)),
                    ("report.c_p0", "num", num(4)), ("report.c_vp", "num", num(1)),
-                   ("report.c_used", "bool", _yes_no(lang)))
+                   ("report.c_used", "bool", yes_no(lang)))
     rows, marks = [], []
     for rec in solution.parallax.itertuples(index=False):
         rows.append([str(rec.point), rec.p, rec.p0, rec.v_p * 1000, bool(rec.used)])
@@ -319,4 +214,3 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
     return rep
 
 
-from .plate import plate_blocks  # noqa: E402 — it builds on the classes above

@@ -7,7 +7,7 @@ from html import escape
 
 from core import atomic
 
-from .content import Figure, Heading, KeyValues, Para, Report, Table
+from .blocks import Figure, Heading, KeyValues, Para, Report, Table
 
 CSS = """
 body { font-family: "DejaVu Sans", "Segoe UI", Arial, sans-serif; font-size: 10pt;

@@ -14,8 +14,17 @@ from core.angles import format_dms
 from core.messages import render, text
 from core.vocab import POINT_OK, STATIONS
 
-from .content import SVG_FONTTYPE, Figure, Heading, KeyValues, Para, Table, columns, num
-from .content import _drop_empty_glyphs as drop_empty_glyphs
+from .blocks import (
+    SVG_FONTTYPE,
+    Figure,
+    Heading,
+    KeyValues,
+    Para,
+    Table,
+    columns,
+    drop_empty_glyphs,
+    num,
+)
 from .strings import named
 
 PLAN_SIZE = (7.2, 6.2)  # inches: the text width, nearly square for a plan

@@ -32,7 +32,7 @@ from core import atomic
 from core.errors import PhotoTheoError
 from core.messages import message_of, msg, text
 
-from .content import Figure, Heading, KeyValues, Para, Report, Table
+from .blocks import Figure, Heading, KeyValues, Para, Report, Table
 from .html import cell_text
 
 DPI = 300

@@ -9,7 +9,7 @@ from typing import Any
 from core.messages import text
 from core.vocab import Interior
 
-from .content import KeyValues, Table, columns, num
+from .blocks import KeyValues, Table, columns, num
 from .strings import named
 
 

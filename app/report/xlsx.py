@@ -21,7 +21,7 @@ from core import atomic
 from core.errors import printable
 from core.messages import text
 
-from .content import Fixed, KeyValues, Report, Table
+from .blocks import Fixed, KeyValues, Report, Table
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 _BAD_SHEET = re.compile(r"[\[\]:*?/\\]")
