@@ -13,8 +13,9 @@ import re
 from dataclasses import dataclass, field
 
 from core.angles import GON, format_dms, wrap180
+from core.cells import parse_cell
 from core.errors import AngleError
-from core.fieldbook import TEXT_COLUMNS, FieldBook, Settings, empty_table, parse_cell
+from core.fieldbook import TEXT_COLUMNS, FieldBook, Settings, empty_table
 from core.gsi import StationDirection
 from core.table import Table
 from core.vocab import AngleUnit, Vertical

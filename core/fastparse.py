@@ -70,7 +70,7 @@ def parse_column(column: str, texts: list, settings: Settings
                  ) -> tuple[list, dict[int, Exception]]:
     """(values, errors): ``values[i]`` is what ``parse_cell(column, texts[i], settings)``
     returns (None where it raises), ``errors[i]`` the exception it raises."""
-    from .fieldbook import parse_cell
+    from .cells import parse_cell
 
     angles = column in ("lam", "beta")
     quick = _angle if angles else \

@@ -15,15 +15,13 @@ from typing import Any
 
 import numpy as np
 
-from .angles import parse_angle, zenith_to_elevation
-from .csv_cells import name_from_csv, point_name
-from .errors import CellError, FieldBookError, Problem, quote
+from .csv_cells import name_from_csv
+from .errors import FieldBookError, Problem
 from .fastparse import parse_column
 from .hints import Column
 from .interior import InteriorResult
 from .limits import FOCAL_MAX
 from .messages import Msg, message_of, msg, term
-from .numbers import is_plain, typed
 from .plate import PlateSetup
 from .plate_rows import plate_observations
 from .stations import ObjectBook
@@ -57,8 +55,6 @@ TEXT_COLUMNS = ("point", "lam", "beta", "x", "z")
 #: ``COLUMNS`` in a table stay as they were; a row gives x, z or u, v.
 PIXEL_COLUMNS = ("u", "v")
 
-_TRUE = {"", "1", "true", "yes", "y", "+", "x", "да", "д", "used", "use"}
-_FALSE = {"0", "false", "no", "n", "-", "нет", "н", "off", "unused"}
 
 
 @dataclass
@@ -178,60 +174,6 @@ def empty_table(n: int = 0) -> Table:
     for c in PIXEL_COLUMNS:
         data[c] = [""] * n
     return Table(data)
-
-
-def parse_number(text: object) -> float:
-    """A length as typed: decimal point or comma; raises ValueError quoting the text."""
-    if isinstance(text, bool):
-        raise CellError(msg("cell.not_number", text=quote(text)))
-    if isinstance(text, (int, float)):
-        value = float(text)
-    else:
-        t = typed(text).replace(" ", "")  # a thousands space: 12 345.6
-        if not t:
-            raise CellError(msg("cell.blank_number"))
-        if not is_plain(t):
-            raise CellError(msg("cell.not_number", text=quote(text)))
-        value = float(t)
-    if not math.isfinite(value):
-        raise CellError(msg("cell.not_finite", text=quote(text)))
-    return value
-
-
-def parse_use(text: object) -> bool:
-    if isinstance(text, (bool, np.bool_)):
-        return bool(text)
-    if isinstance(text, (int, float)) and not (isinstance(text, float) and math.isnan(text)):
-        return bool(text)
-    t = "" if text is None or (isinstance(text, float) and math.isnan(text)) else str(text)
-    t = t.strip().lower()
-    if t in _TRUE:
-        return True
-    if t in _FALSE:
-        return False
-    raise CellError(msg("cell.not_yes_no", text=quote(text)))
-
-
-def parse_cell(column: str, text: object, settings: Settings) -> float | str | bool:
-    """The value of one typed cell; raises ValueError/AngleError with a message for the person."""
-    if column == "point":
-        return point_name(text)
-    if column == "lam":
-        return parse_angle(text, settings.angle_unit)
-    if column == "beta":
-        value = parse_angle(text, settings.angle_unit)
-        if settings.vertical == Vertical.ZENITH:
-            if not 0.0 < value < 180.0:
-                raise CellError(msg("cell.zenith", text=quote(text)))
-            return zenith_to_elevation(value)
-        if not -90.0 < value < 90.0:
-            raise CellError(msg("cell.vertical", text=quote(text)))
-        return value
-    if column in ("x", "z", "u", "v"):
-        return parse_number(text)
-    if column == "use":
-        return parse_use(text)
-    raise KeyError(column)
 
 
 class StationTables(dict):

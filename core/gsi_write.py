@@ -12,7 +12,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 from .angles import wrap360
-from .fieldbook import Settings, parse_cell
+from .cells import parse_cell
+from .fieldbook import Settings
 from .gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
 from .messages import msg
 from .table import Table

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 
 from . import atomic
 from . import stations as objects_keys
+from .cells import parse_use
 from .csv_cells import csv_name
 from .errors import FieldBookError, printable, quote
 from .fieldbook import (
@@ -29,7 +30,6 @@ from .fieldbook import (
     FieldBook,
     Settings,
     empty_table,
-    parse_use,
 )
 from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value

@@ -7,7 +7,8 @@ import math
 from dataclasses import fields
 from typing import Any
 
-from .fieldbook import Settings, parse_use
+from .cells import parse_use
+from .fieldbook import Settings
 from .hints import Cell
 from .limits import FOCAL_MAX
 from .messages import msg

@@ -17,8 +17,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import intersect as ix
+from .cells import parse_number
 from .errors import Problem
-from .fieldbook import parse_number
 from .geometry import rotation
 from .interior import InteriorError
 from .messages import msg

@@ -36,7 +36,7 @@ def plate_observations(st: str, table: Table, f: object, settings: Settings,
                        base: Parser) -> tuple[Observations | None, list[Problem]]:
     """``base(st, table, f, settings, lines)`` with the plate's pixel and unmeasured rows:
     returns (Observations or None, problems) like it."""
-    from .fieldbook import parse_cell
+    from .cells import parse_cell
 
     interior, why = fit_or_problem(plate)
     head = [Problem(st, -1, "", "interior", plate.interior or "", why)] if why else []  # type: ignore[union-attr]  # why: a plate

@@ -8,6 +8,7 @@ from dataclasses import asdict
 
 from . import atomic
 from . import stations as objects_keys
+from .cells import parse_use
 from .errors import FieldBookError
 from .fieldbook import (
     PIXEL_COLUMNS,
@@ -16,7 +17,6 @@ from .fieldbook import (
     FieldBook,
     Settings,
     empty_table,
-    parse_use,
 )
 from .hints import StrPath
 from .io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value

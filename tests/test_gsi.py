@@ -18,7 +18,8 @@ from hypothesis import strategies as hst
 from app.cli import main
 from core import io
 from core.angles import wrap180
-from core.fieldbook import Settings, parse_cell
+from core.cells import parse_cell
+from core.fieldbook import Settings
 from core.gsi import (
     GsiError,
     Reading,

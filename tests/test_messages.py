@@ -14,8 +14,9 @@ import pytest
 
 from core import geometry as g
 from core.angles import parse_angle
+from core.cells import parse_cell
 from core.errors import AngleError, CellError, FieldBookError
-from core.fieldbook import FieldBook, Settings, empty_table, parse_cell
+from core.fieldbook import FieldBook, Settings, empty_table
 from core.interior import Fiducial, InteriorError, fit_interior
 from core.messages import Msg, message_of, render
 from core.plate import PlateSetup, apply_plate_lines

@@ -5,8 +5,8 @@ import pytest
 from app.model import _bare_number
 from core import fastparse, stations
 from core.angles import parse_angle
+from core.cells import parse_number
 from core.errors import AngleError, CellError
-from core.fieldbook import parse_number
 from core.numbers import is_plain, typed
 
 PLAIN = ["0", "-56.83", "+1", ".5", "5.", "1e3", "-2.5E-3", "007", "1.e2"]

@@ -14,8 +14,9 @@ from typing import TYPE_CHECKING
 from PySide6.QtCore import QAbstractTableModel, QCoreApplication, Qt
 from PySide6.QtGui import QColor
 
+from core.cells import parse_cell
 from core.errors import AngleError
-from core.fieldbook import COLUMNS, PIXEL_COLUMNS, FieldBook, parse_cell
+from core.fieldbook import COLUMNS, PIXEL_COLUMNS, FieldBook
 from core.vocab import is_blank as _blank
 
 if TYPE_CHECKING:

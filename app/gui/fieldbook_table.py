@@ -8,8 +8,9 @@ from PySide6.QtWidgets import QAbstractItemView, QApplication, QHeaderView, QMen
 
 from app.i18n import current_language
 from app.model import SetCells
+from core.cells import parse_cell, parse_use
 from core.errors import AngleError
-from core.fieldbook import COLUMNS, PIXEL_COLUMNS, TEXT_COLUMNS, parse_cell, parse_use
+from core.fieldbook import COLUMNS, PIXEL_COLUMNS, TEXT_COLUMNS
 from core.messages import message_of, render
 from core.vocab import Vertical
 from core.vocab import is_blank as _blank

@@ -5,7 +5,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from core.fieldbook import COLUMNS, parse_use
+from core.cells import parse_use
+from core.fieldbook import COLUMNS
 from core.table import Table
 
 from .fieldbook_columns import BOOK_COLUMNS

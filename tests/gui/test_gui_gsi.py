@@ -10,7 +10,8 @@ from app.gsi_merge import cell_text, plan_merge
 from app.gui import gsi_import
 from app.gui.gsi_import import GsiImportDialog, merge_into
 from app.model import example_fieldbook
-from core.fieldbook import Settings, parse_cell
+from core.cells import parse_cell
+from core.fieldbook import Settings
 from core.gsi_write import synthetic_readings, write_gsi
 
 AZIMUTH_R = 73.5  # the example's base azimuth: the direction angle of R from L
