@@ -1,7 +1,7 @@
 """PhotoTheo core: the pure solver and field-book package.
 
-Nothing here imports Qt, matplotlib or ``app`` (``tests/test_core_pure.py`` proves it), so the
-solver can run in scripts, in a worker thread and in the command line alike.
+Nothing here imports Qt, matplotlib or ``app`` (``tests/project/test_core_pure.py`` proves it),
+so the solver can run in scripts, in a worker thread and in the command line alike.
 
 Modules
 -------

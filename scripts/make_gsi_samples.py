@@ -3,7 +3,7 @@
 Run: ``python scripts/make_gsi_samples.py`` (after ``make_samples.py``). The left station is a
 GSI-8 file in gon, the right one GSI-16 in DMS; both faces with a collimation error of 12″ and an
 index error of −8″, point 3 in face I only, point 5 pointed twice in face I, the circle's zero
-turned to an arbitrary direction. ``tests/test_gsi.py`` checks that the files are what this
+turned to an arbitrary direction. ``tests/book/test_gsi.py`` checks that the files are what this
 script writes and that ``phototheo gsi`` gives back the book's λ, β.
 """
 

@@ -20,7 +20,7 @@ from core.errors import PhotoTheoError
 from core.solver import solve_fieldbook
 from core.synth import synthetic_pair
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = "<script>alert(1)</script>"
 FORMULA = '=HYPERLINK("http://evil.example","click")'
 

@@ -14,7 +14,7 @@ import pytest
 from app import desktop
 from app.cli import main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _files(folder: Path) -> list[Path]:

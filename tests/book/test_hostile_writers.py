@@ -93,7 +93,7 @@ def _name_of_250_bytes(letter: str, suffix: str) -> str:
 def test_every_writer_takes_a_250_byte_file_name(tmp_path, capsys, letter):
     from pathlib import Path
 
-    root = Path(__file__).resolve().parent.parent
+    root = Path(__file__).resolve().parents[2]
     book = tmp_path / "book.csv"
     io.write_csv(objects_pair(1)[0], book)
     outs = {s: tmp_path / _name_of_250_bytes(letter, s)

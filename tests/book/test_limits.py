@@ -16,7 +16,7 @@ from openpyxl import Workbook
 from core import io, limits
 from core.errors import FieldBookError
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"
 
 

@@ -96,7 +96,7 @@ def _child(code: str, *args, timeout=120):
     import textwrap
     from pathlib import Path
 
-    root = Path(__file__).resolve().parent.parent
+    root = Path(__file__).resolve().parents[2]
     return subprocess.run([sys.executable, "-c", textwrap.dedent(code), *map(str, args)],
                           cwd=root, capture_output=True, text=True, timeout=timeout)
 

@@ -14,7 +14,7 @@ from app.cli import main
 from core import io
 from core.errors import FieldBookError
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"
 PROJECT = ROOT / "resources" / "samples" / "example.phototheo"
 TEXT = SAMPLE.read_text(encoding="utf-8")

@@ -1,7 +1,7 @@
 """The plots' and the report's words come from the message catalogues, and only from there.
 
-tests/test_catalogue.py checks the codes written in ``msg(…)``/``text(…)`` calls; the plots and
-the report also write codes in column specs and build some from a value (``f"report.unit.{u}"``,
+tests/cells/test_catalogue.py checks the codes written in ``msg(…)``/``text(…)`` calls; the plots
+and the report also write codes in column specs and build some from a value (``f"report.unit.{u}"``,
 ``named("report.model", model, lang)``). Here: every such literal code exists, every value a
 built code can be made from has its code (so no family lacks a member), no code of these
 sections is left unused, and a report in English and in Russian says the words of the paper.
@@ -25,7 +25,7 @@ from core.synth import synthetic_pair
 from core.vocab import FRAMES, MODELS, STATIONS, UNITS
 from resources.messages import CATALOGUES, ENGLISH
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SECTIONS = ("plot", "plan", "report")
 _LITERAL = re.compile(r"""(?<![\w{])["']((?:plot|plan|report)\.[\w.]+)["']""")
 _BUILT = re.compile(r"""f["']((?:plot|plan|report)\.[\w.]*)\{""")

@@ -16,7 +16,7 @@ from core.errors import AngleError
 from core.messages import Msg, fields, message_of, msg, render, term
 from resources.messages import CATALOGUES, ENGLISH
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 _USE = re.compile(r"""\b(?:msg|text|Msg)\(\s*["']([a-z_]+\.[\w.]+)["']""")
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 
 from app.model import Document, example_fieldbook
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 CRASHED = """
 import os, sys

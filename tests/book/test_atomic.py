@@ -15,7 +15,7 @@ from core import atomic, io
 from core.atomic import WriteError
 from core.synth import synthetic_pair
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"
 OLD = b"the previous file, whole\n"
 

@@ -30,7 +30,7 @@ from core.gsi import (
 )
 from core.gsi_write import angle_data, sample_text, synthetic_readings, write_gsi
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = ROOT / "resources" / "samples"
 TOL = 1e-6  # degrees
 

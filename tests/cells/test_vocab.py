@@ -16,7 +16,7 @@ from core.synth import ImpossibleScene, synthetic_pair
 from core.synth_objects import scene
 from core.vocab import AngleUnit, Frame, Model, SolveStatus, Station, Vertical
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"
 
 

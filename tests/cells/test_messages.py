@@ -25,7 +25,7 @@ from core.solver import solve, solve_image
 from core.synth import synthetic_image
 from resources.messages import ENGLISH
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _raised(*calls, kinds=(ValueError,)):

@@ -12,7 +12,7 @@ from app.cli import main
 from core import io
 from core.synth import synthetic_pair
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = ROOT / "resources" / "samples"
 SAMPLE_NAMES = ["general_pair", "convergent_pair", "uniform_pair"]
 

@@ -19,7 +19,7 @@ from core import io
 from core.intersect import project
 from core.solver import solve_fieldbook
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = ROOT / "resources" / "samples"
 TRUTH = {"L": (12.0, 0.8, 0.4), "R": (-9.0, 0.3, -0.2)}  # α, ω, κ in degrees
 
