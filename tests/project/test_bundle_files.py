@@ -21,5 +21,8 @@ def test_ci_runs_the_suite_then_the_bundle_and_the_extra_installs_pyinstaller():
     assert steps == ["make test", "make bundle-test"]
     pyproject = (ROOT / "pyproject.toml").read_text()  # no tomllib before Python 3.11
     assert re.search(r'^bundle = \[[^\]]*"pyinstaller', pyproject, re.M | re.I)
-    makefile = (ROOT / "Makefile").read_text()
-    assert '.[bundle]' in makefile and "packaging/phototheo.spec" in makefile
+    # what `make bundle` would run on a fresh machine (-n: said, not done; -B: as if new)
+    plan = subprocess.run(["make", "-n", "-B", "bundle"], cwd=ROOT, capture_output=True,
+                          text=True, check=True).stdout
+    assert '-e ".[bundle]"' in plan and "-c requirements/lock.txt" in plan
+    assert re.search(r"-m PyInstaller .*\n?.*packaging/phototheo\.spec", plan)
