@@ -80,9 +80,27 @@ class Intersection:
 
 def intersect(sl: ArrayLike, ml: np.ndarray, fl: float, sr: ArrayLike, mr: np.ndarray, fr: float,
               obs: ArrayLike) -> Intersection:
-    """Intersect points whose measured (x_L, z_L, x_R, z_R) are the rows of ``obs`` (n, 4).
+    """Intersect the rays of n points measured on both images (§10), by least squares.
 
-    sl, sr: (3,) projection centres (m); ml, mr: (3, 3) rotations; fl, fr: focal lengths (mm)."""
+    Parameters
+    ----------
+    sl, sr : array_like, shape (3,)
+        Projection centres of the left and right images (E, N, H), m.
+    ml, mr : ndarray, shape (3, 3)
+        Rotations of the images (image to object frame), from α, ω, κ.
+    fl, fr : float
+        Focal lengths, mm.
+    obs : array_like, shape (n, 4)
+        Measured x_L, z_L, x_R, z_R of each point, mm.
+
+    Returns
+    -------
+    Intersection
+        ``status`` (n,): OK, PARALLEL (rays closer than 0.5°), BEHIND (they meet behind a
+        camera) or NOT_FINITE; ``p`` (n, 3) the points, m (NaN unless OK); ``a`` (n, 4, 3) the
+        design matrices; ``resid`` (n, 4) computed − measured, mm; ``gamma_deg`` (n,) the
+        intersection angles, degrees.
+    """
     obs = np.asarray(obs, dtype=float).reshape(-1, 4)
     n = len(obs)
     sl, sr = np.asarray(sl, float), np.asarray(sr, float)

@@ -464,8 +464,25 @@ def write_csv(fb: FieldBook, path: str | Path) -> None:
 
 
 def load(path: StrPath) -> FieldBook:
-    """Any field book or project by its suffix; only a regular file (never a FIFO or a device),
-    and at most ``MAX_INPUT_BYTES``."""
+    """Read a field book or a project by its suffix.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A ``.csv`` or ``.xlsx`` field book, or a ``.phototheo`` project: a regular file (never
+        a FIFO or a device) of at most ``MAX_INPUT_BYTES``.
+
+    Returns
+    -------
+    FieldBook
+        The cells as typed (text, never converted), the header's settings, plates and
+        stations; ``ignored`` lists what reading did not know (an unknown key or column).
+
+    Raises
+    ------
+    FieldBookError
+        Naming the file, and the line, point and column where one is at fault.
+    """
     p = Path(path)
     if not p.exists():
         raise FieldBookError(msg("read.no_file"), source=str(p))

@@ -247,7 +247,31 @@ def _results(blocks: list[k.Block], model: str, frame: str, fit: k.Fit,
 
 def solve(observations: dict[str, Observations], settings: Settings | None = None,
           skipped: Iterable[Problem] = (), max_iter: int = MAX_ITER) -> Solution:
-    """Orient every image in ``observations`` (``FieldBook.observations()``) by ``settings``."""
+    """Orient every image of a pair (or one) by ``settings`` (§7).
+
+    Parameters
+    ----------
+    observations : dict of str to Observations
+        Per station (``"L"``, ``"R"``), the numbers of its valid rows, as
+        ``FieldBook.observations()`` gives them.
+    settings : Settings, optional
+        Model, frame, angle unit, a-priori σ and weighting; the defaults when None.
+    skipped : iterable of Problem, optional
+        Rows left out of ``observations``, kept in ``Solution.skipped`` to be reported.
+    max_iter : int, optional
+        Gauss–Newton iterations at most, per image.
+
+    Returns
+    -------
+    Solution
+        ``images``: an ``ImageResult`` per station (see ``solve_image``); ``parallax``: the
+        parallaxes of the points on both images; ``success`` when every image converged.
+
+    Raises
+    ------
+    ValueError
+        For settings out of their sets, or observations of a station that is not L or R.
+    """
     settings = settings or Settings()
     errors = settings.validate()
     if errors:
@@ -272,7 +296,25 @@ def solve(observations: dict[str, Observations], settings: Settings | None = Non
 
 
 def solve_fieldbook(fb: FieldBook) -> Solution:
-    """Solve the valid rows of a ``FieldBook``; the rows left out are in ``Solution.skipped``."""
+    """Everything a field book gives: the orientation (§7), the object points when both
+    stations are known (§10), and the combined adjustment when the book asks for it (§14).
+
+    Parameters
+    ----------
+    fb : FieldBook
+        The book as read (``core.io.load``) or built; rows with problems are left out.
+
+    Returns
+    -------
+    Solution
+        As ``solve``, with ``objects`` (an ``ObjectResult`` or None) and ``combined``;
+        ``skipped`` lists every row left out with its problem.
+
+    Raises
+    ------
+    FieldBookError
+        When the combined adjustment cannot be set up from the book.
+    """
     from .objects import object_points
 
     obs, problems = fb.observations()
@@ -294,8 +336,46 @@ def solve_image(lam: ArrayLike, beta: ArrayLike, x: ArrayLike, z: ArrayLike, f: 
                 points: ArrayLike | None = None, sigma_xz_um: float = 10.0,
                 sigma_dir_arcsec: float | None = None, frame: str = Frame.AZIMUTH,
                 base_azimuth: float = 90.0, max_iter: int = MAX_ITER) -> ImageResult:
-    """Orient one image from arrays of n points each (shape (n,)): λ, β in degrees, x, z and f
-    in mm; ``use`` (n,) bool, ``points`` (n,) names. ``sigma_dir_arcsec`` None or 0: no weights."""
+    """Orient one image by least squares from its control directions (§4, §7).
+
+    Parameters
+    ----------
+    lam, beta : array_like, shape (n,)
+        Horizontal direction λ and vertical angle β of each control point, degrees, as the
+        theodolite measured them (λ in ``frame``).
+    x, z : array_like, shape (n,)
+        Image coordinates of the same points, mm, from the principal point.
+    f : float
+        Focal length (principal distance), mm.
+    model : {"general", "convergent"}, optional
+        ``"general"`` solves α, ω, κ; ``"convergent"`` solves α with ω = κ = 0 (§5).
+    use : array_like of bool, shape (n,), optional
+        False leaves a point out of the adjustment (its residual is still computed).
+    points : array_like of str, shape (n,), optional
+        The points' names, for the messages and ``ImageResult.table``.
+    sigma_xz_um : float, optional
+        A-priori σ of x and z, µm (10); the unit weight of the χ² test.
+    sigma_dir_arcsec : float or None, optional
+        A-priori σ of λ and β, arc-seconds; None or 0 weighs the directions as exact.
+    frame : {"azimuth", "base"}, optional
+        What λ is measured from: north (azimuths) or the base, whose direction angle is
+        ``base_azimuth`` (degrees).
+    max_iter : int, optional
+        Gauss–Newton iterations at most.
+
+    Returns
+    -------
+    ImageResult
+        α, ω, κ in degrees, their σ in arc-seconds and correlations, σ0 in mm, the
+        redundancy and χ² test, and per point (``table``) the residuals v, redundancy numbers
+        r and standardized residuals w. ``status`` is a ``SolveStatus`` (1 converged, 0 the
+        iteration limit, negative: no solution) and ``message`` says it in words.
+
+    Raises
+    ------
+    ValueError
+        For a model other than the two, arrays of different lengths, or a σ out of range.
+    """
     if model not in (Model.GENERAL, Model.CONVERGENT):
         raise ValueError(msg("solve.image_model", model=model))
     arrays = {}
