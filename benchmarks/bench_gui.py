@@ -113,7 +113,7 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
 
     from app.gui.main_window import MainWindow
     from app.model import Document
-    from core.solver import solve_fieldbook
+    from core.pipeline import solve_fieldbook
     from core.synth import synthetic_pair
 
     app = QApplication.instance() or QApplication([])

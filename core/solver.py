@@ -33,11 +33,11 @@ from .adjust import (  # noqa: F401 — the status codes are part of this module
 )
 from .angles import wrap180, wrap360
 from .errors import Problem
-from .fieldbook import FieldBook, Observations, Settings
+from .fieldbook import Observations, Settings
 from .interior import InteriorResult
 from .messages import msg
 from .table import Table
-from .vocab import MODELS, RHO, STATIONS, Adjustment, Frame, Model, coerce
+from .vocab import MODELS, RHO, STATIONS, Frame, Model, coerce
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -293,42 +293,6 @@ def solve(observations: dict[str, Observations], settings: Settings | None = Non
         predict.annotate(results[b.station], b.lam, b.beta, observations[b.station])
         results[b.station].columns["one_image"] = observations[b.station].lone.copy()
     return Solution(settings.model, settings.frame, settings.base_azimuth, results, list(skipped))
-
-
-def solve_fieldbook(fb: FieldBook) -> Solution:
-    """Everything a field book gives: the orientation (§7), the object points when both
-    stations are known (§10), and the combined adjustment when the book asks for it (§14).
-
-    Parameters
-    ----------
-    fb : FieldBook
-        The book as read (``core.io.load``) or built; rows with problems are left out.
-
-    Returns
-    -------
-    Solution
-        As ``solve``, with ``objects`` (an ``ObjectResult`` or None) and ``combined``;
-        ``skipped`` lists every row left out with its problem.
-
-    Raises
-    ------
-    FieldBookError
-        When the combined adjustment cannot be set up from the book.
-    """
-    from .objects import object_points
-
-    obs, problems = fb.observations()
-    sol = solve(obs, fb.settings, problems)
-    sol.objects = object_points(fb, sol, obs)  # §10, with the orientation in one go
-    if fb.settings.adjustment == Adjustment.COMBINED and sol.success:
-        from .combined_result import solve_combined
-        from .errors import FieldBookError
-
-        try:
-            sol = solve_combined(fb, obs, sol)  # §14, started from the separate solution
-        except FieldBookError as exc:  # the separate solution stands, with the reason why
-            sol.skipped.append(Problem("", -1, "", "adjustment", "combined", exc.args[0]))
-    return sol
 
 
 def solve_image(lam: ArrayLike, beta: ArrayLike, x: ArrayLike, z: ArrayLike, f: float, *,

@@ -11,7 +11,7 @@ from PySide6.QtCore import QObject, QRunnable, QThreadPool, QTimer, Signal
 
 def solve_fieldbook(fb):
     # One name for the worker to call, which tests replace to watch the worker's thread.
-    from core.solver import solve_fieldbook as solve
+    from core.pipeline import solve_fieldbook as solve
 
     return solve(fb)
 

@@ -17,7 +17,7 @@ from scipy.optimize import least_squares
 from core import geometry as g
 from core import io
 from core.intersect import project
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = ROOT / "resources" / "samples"

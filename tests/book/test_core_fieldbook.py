@@ -6,7 +6,7 @@ import pytest
 from core.cells import parse_cell, parse_number, parse_use
 from core.errors import FieldBookError
 from core.fieldbook import FieldBook, Settings, empty_table
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth import synthetic_pair
 from core.table import Table
 

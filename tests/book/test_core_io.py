@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from core import io
 from core.errors import FieldBookError
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth import synthetic_pair
 from resources import samples
 

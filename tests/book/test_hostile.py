@@ -184,7 +184,7 @@ def test_a_100000_character_name_is_refused_and_a_long_one_elided_on_plots(tmp_p
     from matplotlib.figure import Figure
 
     from app import plots
-    from core.solver import solve_fieldbook
+    from core.pipeline import solve_fieldbook
 
     lines[row] = "M" * 100 + lines[row][100_000:]
     fb = io.read_csv(_book(tmp_path, "ok.csv", "\n".join(lines)))

@@ -8,8 +8,8 @@ import pytest
 from core import io
 from core.errors import FieldBookError
 from core.interior import Fiducial
+from core.pipeline import solve_fieldbook
 from core.plate import PlateSetup
-from core.solver import solve_fieldbook
 
 HEAD = """# focal_L: 190
 # interior_L: affine

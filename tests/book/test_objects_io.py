@@ -11,7 +11,7 @@ import pytest
 from app.cli import main
 from core import io
 from core.objects_io import write_points
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth_objects import objects_pair
 
 HEAD = "point,lambda_L,beta_L,x_L,z_L,lambda_R,beta_R,x_R,z_R,E,N,H\n"

@@ -19,7 +19,7 @@ from app.report.content import Heading, KeyValues, Para, Table, build
 from app.report.strings import named
 from core.interior import MODELS as INTERIOR_MODELS
 from core.messages import text
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.stats import ChiSquareTest
 from core.synth import synthetic_pair
 from core.vocab import FRAMES, MODELS, STATIONS, UNITS

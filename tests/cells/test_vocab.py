@@ -11,7 +11,7 @@ import pytest
 
 from core import io, vocab
 from core.fieldbook import Settings
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth import ImpossibleScene, synthetic_pair
 from core.synth_objects import scene
 from core.vocab import AngleUnit, Frame, Model, SolveStatus, Station, Vertical

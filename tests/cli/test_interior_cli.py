@@ -8,8 +8,8 @@ import pytest
 
 from app.cli import main
 from core import io
+from core.pipeline import solve_fieldbook
 from core.serialize import solution_to_dict
-from core.solver import solve_fieldbook
 from core.synth_plate import true_interior
 from resources import samples
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from app.gui.blit import data_artists
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth import synthetic_pair
 
 

@@ -6,7 +6,7 @@ import openpyxl
 import pytest
 
 from app.report import export
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth_objects import objects_pair
 
 

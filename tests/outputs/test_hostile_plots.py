@@ -10,7 +10,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from app import plots
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth import synthetic_pair
 
 

@@ -11,8 +11,9 @@ from hypothesis import strategies as st
 
 from app import cli
 from core import io, jsonout
+from core.pipeline import solve_fieldbook
 from core.serialize import _num, solution_to_dict
-from core.solver import solve, solve_fieldbook
+from core.solver import solve
 from core.synth import synthetic_pair
 from core.synth_objects import objects_pair
 from core.synth_plate import scanned_pair

@@ -13,7 +13,7 @@ from matplotlib.figure import Figure
 
 from app import plots
 from core.messages import text
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth import synthetic_pair
 
 OUTLIER = ("L", "3")

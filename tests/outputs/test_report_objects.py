@@ -9,7 +9,7 @@ import pypdf
 import pytest
 
 from app.report import export
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth_objects import objects_pair
 
 

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from core import io
+from core.pipeline import solve_fieldbook
 from core.serialize import solution_to_dict
-from core.solver import solve_fieldbook
 from core.synth import synthetic_pair
 from resources import samples
 

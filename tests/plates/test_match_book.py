@@ -175,7 +175,7 @@ def test_only_some_points_with_progress(scene):
 
 def test_the_epipolar_line_for_the_window_passes_through_the_truth(scene):
     from core.match_book import epipolar_of
-    from core.solver import solve_fieldbook
+    from core.pipeline import solve_fieldbook
 
     fb, truth = _book(scene)
     t = fb.stations["L"]

@@ -14,7 +14,7 @@ from scipy.optimize import least_squares
 from core import combined as c
 from core.combined_book import network
 from core.combined_result import solve_combined
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth_objects import objects_pair
 
 RHO = 180 / math.pi * 3600

@@ -11,6 +11,7 @@ from scipy.optimize import least_squares
 
 from core import geometry as g
 from core.fieldbook import Observations, Settings
+from core.pipeline import solve_fieldbook
 from core.solver import (
     BEHIND,
     CONVERGED,
@@ -19,7 +20,6 @@ from core.solver import (
     SINGULAR,
     TOO_FEW,
     solve,
-    solve_fieldbook,
     solve_image,
 )
 from core.synth import synthetic_image, synthetic_pair

@@ -10,7 +10,8 @@ from core import adjust
 from core import intersect as ix
 from core.geometry import rotation
 from core.objects import object_points
-from core.solver import solve_fieldbook, solve_image
+from core.pipeline import solve_fieldbook
+from core.solver import solve_image
 from core.stations import EARTH_RADIUS
 from core.synth_objects import objects_pair, scene
 

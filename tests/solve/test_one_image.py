@@ -7,7 +7,7 @@ import numpy as np
 
 from app.cli import main
 from core import io
-from core.solver import solve_fieldbook
+from core.pipeline import solve_fieldbook
 from core.synth_objects import objects_pair
 
 
