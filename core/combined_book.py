@@ -17,11 +17,12 @@ import numpy as np
 
 from . import combined as c
 from . import intersect as ix
+from .book_points import Prepared, new_point_xz, prepare
 from .errors import FieldBookError
 from .geometry import rotation
 from .interior import InteriorError
 from .messages import Msg, msg
-from .objects import Prepared, _angles, _new_point_xz, prepare
+from .objects import _angles
 from .stations import EARTH_RADIUS, Stations
 from .vocab import RHO, STATIONS, Model
 
@@ -76,7 +77,7 @@ def _collect(fb: FieldBook, obs: dict[str, Observations], prep: Prepared) -> dic
         interior = o.interior if o is not None else None
         for i in sorted(prep.new_rows.get(st, ())):
             try:
-                x, z = _new_point_xz(table, i, interior)  # type: ignore[arg-type]
+                x, z = new_point_xz(table, i, interior)  # type: ignore[arg-type]
             except (ValueError, InteriorError):
                 continue  # its problem is in the solution's skipped list already
             s = seen.setdefault(str(table["point"].iat[i]).strip(), _Seen())  # type: ignore[index]

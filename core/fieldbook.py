@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from .book_points import keep_problem, prepare, with_one_image  # §10: λ, β, new points
 from .csv_cells import name_from_csv
 from .errors import FieldBookError, Problem
 from .fastparse import parse_column
@@ -236,8 +237,6 @@ class FieldBook:
 
     def observations(self) -> tuple[dict[str, Observations], list[Problem]]:
         """Numbers for the solver, and every problem found (rows with problems are left out)."""
-        from .objects import keep_problem, prepare, with_one_image  # §10: λ, β, new points
-
         problems = [Problem("", -1, "", "settings", "", m) for m in self.settings.validate()]
         prep = prepare(self)
         problems.extend(prep.problems)

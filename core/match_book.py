@@ -30,7 +30,8 @@ from .vocab import POINT_OK, STATIONS, other
 from .vocab import is_blank as _blank
 
 if TYPE_CHECKING:
-    from .objects import ObjectResult, Prepared
+    from .book_points import Prepared
+    from .objects import ObjectResult
     from .solver import Solution
     from .stations import Stations
 
@@ -180,7 +181,8 @@ def match_book(fb: FieldBook, images: dict[str, np.ndarray], to: str | None = No
         One per point, in the book's order (L's points first); raises ``MatchError`` for a
         plate without a scan, an interior orientation or an orientation.
     """
-    from .objects import object_points, prepare
+    from .book_points import prepare
+    from .objects import object_points
     from .solver import solve
 
     obs = fb.checked_observations(source)
@@ -262,7 +264,7 @@ class Epipolar:
     """
 
     def __init__(self, fb: FieldBook, sol: Solution) -> None:
-        from .objects import prepare
+        from .book_points import prepare
 
         obs, _ = fb.observations()
         prep = prepare(fb)

@@ -1,9 +1,8 @@
 """Object points of a field book: control directions from coordinates, and the intersection of
 every point on both oriented images with its precision (§10).
 
-``prepare(fb)`` is what ``FieldBook.observations()`` asks before it reads the station tables: the
-stations, the control points by coordinates, the λ, β to compute for them and which rows are new
-points (image coordinates only). ``object_points(fb, solution, observations)`` intersects.
+What a book gives before anything is solved (stations, λ, β from coordinates, new points) is
+``core.book_points``; ``object_points(fb, solution, observations)`` intersects.
 """
 
 from __future__ import annotations
@@ -17,21 +16,18 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import intersect as ix
-from .cells import parse_number
-from .errors import Problem
+from .book_points import Prepared, new_point_xz, prepare
 from .geometry import rotation
 from .interior import InteriorError
 from .messages import msg
-from .stations import Stations, directions_from, parse_coordinates, parse_stations
+from .stations import Stations
 from .table import Table
-from .vocab import POINT_OK, RHO, STATIONS, Frame, Model, Vertical, all_filled, other
-from .vocab import is_blank as _blank
+from .vocab import POINT_OK, RHO, STATIONS, Frame, Model
 
 if TYPE_CHECKING:
     import pandas as pd
 
     from .fieldbook import FieldBook, Observations
-    from .interior import InteriorResult
     from .solver import ImageResult, Solution
 
 #: point → (x, z, λ, β) on one image (mm, degrees; λ, β NaN for a new point)
@@ -44,144 +40,6 @@ POINT_COLUMNS = ("point", "kind", "status", "message", "E", "N", "H", "sigma_E",
                  "ellipse_b", "ellipse_azimuth_deg", "v_xL_um", "v_zL_um", "v_xR_um", "v_zR_um",
                  "gamma_deg", "theo_E", "theo_N", "theo_H", "theo_d_m", "known_d_m",
                  "lam_L", "lam_R")
-
-
-@dataclass
-class Prepared:
-    stations: Stations | None
-    coords: dict  # point → (E, N, H)
-    tables: dict  # station → table to read (computed λ, β filled where they were blank)
-    computed: dict  # station → {row: (λ, β)} (degrees, β elevation) computed from coordinates
-    new_rows: dict  # station → rows that are new points (image coordinates only)
-    problems: list = field(default_factory=list)
-    #: station → rows of new points on that image only: listed, never intersected (§13
-    #: finds them on the other plate)
-    one_image: dict = field(default_factory=dict)
-
-
-def prepare(fb: FieldBook) -> Prepared:
-    """What the stations and coordinates add to reading the station tables (never raises)."""
-    objects = getattr(fb, "objects", None)
-    keys = dict(objects.keys) if objects is not None else {}
-    stated = "base_azimuth" in fb.stated
-    stations, problems = parse_stations(keys, fb.settings.base_azimuth if stated else None)
-    coords, cprobs = ({}, []) if objects is None else parse_coordinates(objects.table,
-                                                                        objects.lines)
-    problems += cprobs
-    if coords and stations is None and not problems:
-        first = next(iter(coords))
-        problems.append(Problem("", -1, first, "E", "",
-                                msg("objects.no_stations", n=len(coords), first=first)))
-    tables: dict[str, Table] = {}
-    computed: dict[str, dict[int, tuple[float, float]]] = {}
-    new_rows: dict[str, set[int]] = {}
-    one_image: dict[str, set[int]] = {}
-    names_of: dict[str, set[str]] = {}  # a station's point names, made only when asked
-
-    def names(st: str) -> set[str]:
-        if st not in names_of:
-            t = fb.stations.get(st)
-            names_of[st] = set(str(p).strip() for p in t["point"]) \
-                if t is not None and "point" in t else set()
-        return names_of[st]
-    zenith = fb.settings.vertical == Vertical.ZENITH
-    key_trouble = bool(problems)  # a bad station key is said already; no echo on every row
-    for st, table in fb.stations.items():
-        computed[st], new_rows[st], one_image[st] = {}, set(), set()
-        lam = table["lam"].tolist() if "lam" in table else [""] * len(table)
-        beta = table["beta"].tolist() if "beta" in table else [""] * len(table)
-        fill = {}
-        # a row acts here only when both its λ and β are blank: none does in a book whose
-        # every λ (or β) is typed, told at C speed (100 000 rows)
-        points = [] if all_filled(lam) or all_filled(beta) else \
-            [str(p).strip() for p in table["point"]] if "point" in table else []
-        for i, name in enumerate(points):
-            if not (_blank(lam[i]) and _blank(beta[i])):
-                continue
-            if name in coords and stations is not None:
-                fill[i] = name
-            elif name in coords:
-                continue  # the missing stations are the problem, already said
-            elif name and any(not _blank(table[c].iat[i]) for c in ("x", "z", "u", "v")
-                              if c in table):
-                new_rows[st].add(i)
-                if name not in names(other(st)):
-                    one_image[st].add(i)
-                elif stations is None and not key_trouble:
-                    problems.append(Problem(st, i, name, "lam", "",
-                                            msg("objects.new_needs_stations", point=name)))
-        if fill and stations is not None:  # (fill is only made with stations)
-            table = table.copy()
-            rows = list(fill)
-            pts = np.array([coords[fill[i]] for i in rows])
-            lam_c, beta_c = directions_from(stations[st], pts, stations)
-            for i, lv, bv in zip(rows, lam_c, beta_c, strict=True):
-                # Text that parses to the same number in every angle unit (° marks degrees).
-                table.at[i, "lam"] = f"{lv:.12f}°"
-                table.at[i, "beta"] = f"{(90.0 - bv) if zenith else bv:.12f}°"
-            computed[st] = {i: (float(lv), float(bv))
-                            for i, lv, bv in zip(rows, lam_c, beta_c, strict=True)}
-        tables[st] = table
-    return Prepared(stations, coords, tables, computed, new_rows, problems, one_image)
-
-
-def with_one_image(prep: Prepared, station: str, obs: Observations | None,
-                   interior: InteriorResult | None) -> Observations | None:
-    """``obs`` with the new points measured on this image only appended, in row order: measured,
-    never used, λ, β NaN, ``lone`` True (the solution lists them; nothing intersects them).
-
-    Parameters
-    ----------
-    prep : Prepared
-        ``prepare(fb)`` of the book.
-    station : str
-        ``"L"`` or ``"R"``.
-    obs : Observations or None
-        The station's observations without them (None: nothing valid to append to).
-    interior : InteriorResult or None
-        The plate's interior orientation, for a point given by u, v.
-
-    Returns
-    -------
-    Observations or None
-        The observations with the points appended (``obs`` itself when there are none).
-    """
-    rows = sorted(prep.one_image.get(station, ()))
-    if obs is None or not rows:
-        return obs
-    table = prep.tables[station]
-    add: list[tuple[int, str, float, float, float, float]] = []
-    for i in rows:
-        try:
-            x, z = _new_point_xz(table, i, interior)
-        except (ValueError, InteriorError):
-            continue  # the parser named the bad x, z or u, v already
-        u = v = math.nan
-        if _blank(table["x"].iat[i] if "x" in table else "") and "u" in table:
-            u, v = parse_number(table["u"].iat[i]), parse_number(table["v"].iat[i])
-        add.append((i, str(table["point"].iat[i]).strip(), x, z, u, v))
-    if not add:
-        return obs
-    k = len(add)
-    cat = np.concatenate
-    order = np.argsort(cat([obs.rows, [a[0] for a in add]]), kind="stable")
-    nan = np.full(k, np.nan)
-    cls = type(obs)
-    out = cls(station, cat([obs.point, np.array([a[1] for a in add], dtype=object)])[order],
-              cat([obs.lam, nan])[order], cat([obs.beta, nan])[order],
-              cat([obs.x, [a[2] for a in add]])[order], cat([obs.z, [a[3] for a in add]])[order],
-              cat([obs.use, np.zeros(k, bool)])[order], obs.f,
-              cat([obs.rows, [a[0] for a in add]]).astype(int)[order],
-              cat([obs.u, [a[4] for a in add]])[order], cat([obs.v, [a[5] for a in add]])[order],
-              cat([obs.measured, np.ones(k, bool)])[order], obs.interior)
-    out.lone = cat([obs.lone, np.ones(k, bool)])[order]
-    return out
-
-
-def keep_problem(prep: Prepared, station: str, p: Problem) -> bool:
-    """A new point's empty λ, β are not a mistake: it is intersected, not used to orient."""
-    return not (p.row in prep.new_rows.get(station, ()) and p.column in ("lam", "beta")
-                and p.text == "")
 
 
 @dataclass
@@ -238,24 +96,11 @@ def _image_points(table: Table, obs: Observations | None,
     interior = getattr(obs, "interior", None)
     for i in sorted(new_rows):
         try:
-            x, z = _new_point_xz(table, i, interior)
+            x, z = new_point_xz(table, i, interior)
         except (ValueError, InteriorError):
             continue  # the row's problem is already in the solution's skipped list
         out.setdefault(str(table["point"].iat[i]).strip(), (x, z, math.nan, math.nan))
     return out
-
-
-def _new_point_xz(table: Table, i: int,
-                  interior: InteriorResult | None) -> tuple[float, float]:
-    """A new point's x, z in mm: as typed, or from its u, v through the plate's interior
-    orientation (§9) — a point measured on the scans only."""
-    def cell(c: str) -> object:
-        return table[c].iat[i] if c in table else ""
-
-    if _blank(cell("x")) and _blank(cell("z")) and interior is not None:
-        x, z = interior.to_mm(parse_number(cell("u")), parse_number(cell("v")))
-        return float(x), float(z)
-    return parse_number(cell("x")), parse_number(cell("z"))
 
 
 def object_points(fb: FieldBook, solution: Solution,

@@ -8,7 +8,7 @@ import zipfile
 import pandas as pd
 import pytest
 
-from core import atomic, intersect, io, limits, objects, stations
+from core import atomic, book_points, intersect, io, limits, objects, stations
 from core.errors import FieldBookError, Problem
 from core.fieldbook import FieldBook, Settings
 from core.gsi import GsiError, average_faces, parse_gsi, station_directions
@@ -220,13 +220,13 @@ def _book(keys: dict, rows: list[list[str]], coords: list[list[str]] | None = No
 def test_object_point_problems_are_coded():
     fb = _book({}, [["1", "10", "1", "1", "2", "350", "1", "-1", "2"]],
                [["100", "200", "30"]])
-    prep = objects.prepare(fb)
+    prep = book_points.prepare(fb)
     assert [p.message.code for p in prep.problems] == ["objects.no_stations"]
     coded(prep.problems[0].message)
     fb = _book({}, [["1", "10", "1", "1", "2", "350", "1", "-1", "2"],
                     ["N1", "", "", "1", "2", "", "", "", ""],
                     ["N2", "", "", "1", "2", "", "", "-1", "2"]])
-    codes = [p.message.code for p in objects.prepare(fb).problems]
+    codes = [p.message.code for p in book_points.prepare(fb).problems]
     # N1 on L only is listed, not a problem; N2 (on L and on R) needs the stations
     assert codes == ["objects.new_needs_stations", "objects.new_needs_stations"]
 
