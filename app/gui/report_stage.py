@@ -2,7 +2,9 @@
 
 The preview is the report's own content (``app.report.content.build``, the one the PDF, HTML
 and workbook are made of), built off the GUI thread whenever the stage is shown after a new
-solution; its figures are the report's SVG drawn into images of the preview's width.
+solution; its figures are the report's SVG drawn into images of the preview's width. The text
+is laid out and painted into images there too: QTextDocument lays out a table whole, and even
+a 50-row table took a quarter of a second of the GUI thread to lay out and paint.
 """
 
 from __future__ import annotations
@@ -10,24 +12,31 @@ from __future__ import annotations
 import re
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication, QRectF, Qt, QUrl
-from PySide6.QtGui import QImage, QPainter, QTextDocument
+from PySide6.QtCore import QCoreApplication, QRect, QRectF, QSize, Qt, QUrl
+from PySide6.QtGui import QImage, QPainter, QPaintEvent, QResizeEvent, QTextDocument
 from PySide6.QtSvg import QSvgRenderer
-from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QTextBrowser, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QScrollArea, QVBoxLayout, QWidget
 
 from .background import _Task, pool
 
 translate = QCoreApplication.translate
 _SVG = re.compile(r"<svg[\s>].*?</svg>", re.S)
 FIGURE_WIDTH = 900  # px of a preview figure
+#: rows of a table the preview shows (the exported report has them all): a 100 000-point
+#: book's 200 000 rows took minutes and gigabytes to lay out
+PREVIEW_ROWS = 100
+TILE = 1024  # px: the preview is painted in images of this height, each drawn when in view
 
 
-def build_preview(fieldbook, solution, lang: str) -> tuple[str, list[QImage]]:
-    """On a worker: the report's HTML with each figure as ``<img src="figure:i">``, and the
-    figures drawn (QImage and QSvgRenderer are safe off the GUI thread)."""
+def build_preview(fieldbook, solution, lang: str, width: int = FIGURE_WIDTH + 40
+                  ) -> tuple[QTextDocument, list[QImage]]:
+    """On a worker: the report laid out ``width`` px wide as a QTextDocument (its figures as
+    image resources; QImage, QSvgRenderer and QTextDocument are safe off the GUI thread) and
+    painted into tiles of ``TILE`` px. The document is handed to the GUI thread with them."""
     from app.report import content, html
 
     rep = content.build(fieldbook, solution, lang, figures=True)
+    rep.blocks = bounded(rep.blocks, lang)
     images: list[QImage] = []
     for block in rep.blocks:
         if isinstance(block, content.Figure):
@@ -43,7 +52,70 @@ def build_preview(fieldbook, solution, lang: str) -> tuple[str, list[QImage]]:
     count = iter(range(len(images)))
     text = _SVG.sub(lambda _m: f'<img src="figure:{next(count)}" width="{FIGURE_WIDTH}">',
                     html.render(rep))
-    return text, images
+    document = QTextDocument()
+    for i, image in enumerate(images):
+        document.addResource(QTextDocument.ResourceType.ImageResource, QUrl(f"figure:{i}"), image)
+    document.setHtml(text)
+    document.setTextWidth(width)
+    return document, paint_tiles(document, width)
+
+
+def paint_tiles(document: QTextDocument, width: int) -> list[QImage]:
+    """The laid-out document painted into white images ``TILE`` px high, top to bottom."""
+    height = max(1, int(document.size().height() + 0.5))
+    tiles = []
+    for top in range(0, height, TILE):
+        tile = QImage(width, min(TILE, height - top), QImage.Format.Format_RGB32)
+        tile.fill(Qt.GlobalColor.white)
+        painter = QPainter(tile)
+        painter.translate(0, -top)
+        document.drawContents(painter, QRectF(0, top, width, tile.height()))
+        painter.end()
+        tiles.append(tile)
+    return tiles
+
+
+def bounded(blocks: list, lang: str) -> list:
+    """The report's blocks with each table cut to its first ``PREVIEW_ROWS`` rows and a line
+    saying how many more the exported report has."""
+    from dataclasses import replace
+
+    from app.report import content
+    from core.messages import text
+
+    out = []
+    for block in blocks:
+        if isinstance(block, content.Table) and len(block.rows) > PREVIEW_ROWS:
+            more = len(block.rows) - PREVIEW_ROWS
+            out += [replace(block, rows=block.rows[:PREVIEW_ROWS],
+                            marks=block.marks[:PREVIEW_ROWS]),
+                    content.Para(text("report.preview_more", lang, n=more))]
+        else:
+            out.append(block)
+    return out
+
+
+class Tiles(QWidget):
+    """The painted preview: only the tiles in view are drawn on a repaint."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.tiles: list[QImage] = []
+
+    def set_tiles(self, tiles: list[QImage]) -> None:
+        self.tiles = tiles
+        width = max((t.width() for t in tiles), default=0)
+        self.setFixedSize(QSize(width, sum(t.height() for t in tiles)))
+        self.update()
+
+    def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802 - Qt's name
+        painter = QPainter(self)
+        exposed, top = event.rect(), 0
+        for tile in self.tiles:
+            if QRect(0, top, tile.width(), tile.height()).intersects(exposed):
+                painter.drawImage(0, top, tile)
+            top += tile.height()
+        painter.end()
 
 
 class ReportPage(QWidget):
@@ -55,8 +127,12 @@ class ReportPage(QWidget):
         self.export_button = QPushButton()
         self.export_button.clicked.connect(lambda: window.reports.export_report())
         self.note = QLabel()
-        self.browser = QTextBrowser()
-        self.browser.setOpenLinks(False)
+        self.tiles = Tiles()
+        self.scroll = QScrollArea()
+        self.scroll.setWidget(self.tiles)
+        self.scroll.setBackgroundRole(self.tiles.backgroundRole())
+        #: the preview's text and figures (what the tiles show), once one is made
+        self.document: QTextDocument | None = None
         self.stale = True
         self.generation = 0
         self._tasks: dict[Any, tuple[int, Any]] = {}  # a task's signals → (generation, task)
@@ -66,7 +142,7 @@ class ReportPage(QWidget):
         lay = QVBoxLayout(self)
         lay.setContentsMargins(4, 4, 4, 4)
         lay.addLayout(row)
-        lay.addWidget(self.browser, 1)
+        lay.addWidget(self.scroll, 1)
         self.retranslate()
 
     def retranslate(self) -> None:
@@ -91,14 +167,25 @@ class ReportPage(QWidget):
         self.stale = False
         self.generation += 1
         self.note.setText(translate("Stages", "Making the preview…"))
-        task = _Task(build_preview, (window.document.fieldbook.copy(), window.solution,
-                                     window.language))
+        width = self._width()
+        task = _Task(_on_worker, (window.document.fieldbook.copy(), window.solution,
+                                  window.language, width))
         # bound methods of this widget: Qt drops the connection when the page is gone (a
         # window closed while its preview is being made)
         task.signals.done.connect(self._done)
         task.signals.failed.connect(self._failed)
         self._tasks[task.signals] = (self.generation, task)
         pool().start(task)
+
+    def _width(self) -> int:
+        """The preview's width: the scroll area's, less its vertical scroll bar."""
+        bar = self.scroll.verticalScrollBar().sizeHint().width()
+        return max(FIGURE_WIDTH // 2, self.scroll.width() - 2 * self.scroll.frameWidth() - bar)
+
+    def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt's name
+        super().resizeEvent(event)
+        if self.tiles.tiles and abs(self._width() - self.tiles.width()) > 40:
+            self.invalidate()  # painted for another width: made again for this one
 
     def wait_ready(self, seconds: float = 60.0) -> bool:
         """For a picture or a test: until the preview under way is shown."""
@@ -120,12 +207,8 @@ class ReportPage(QWidget):
     def _done(self, result) -> None:
         if not self._finished():
             return  # a newer solution's preview is on its way
-        text, images = result
-        document = self.browser.document()
-        for i, image in enumerate(images):
-            document.addResource(QTextDocument.ResourceType.ImageResource,
-                                 QUrl(f"figure:{i}"), image)
-        self.browser.setHtml(text)
+        self.document, tiles = result
+        self.tiles.set_tiles(tiles)
         self.note.setText(translate("Stages", "The report of the book as it is now"))
 
     def _failed(self, exc: BaseException) -> None:
@@ -133,3 +216,14 @@ class ReportPage(QWidget):
             from core.messages import message_of, render
 
             self.note.setText(render(message_of(exc), self.window_.language))
+
+
+def _on_worker(fieldbook, solution, lang: str, width: int):
+    """``build_preview`` with its document given to the GUI thread, which keeps it."""
+    from PySide6.QtCore import QCoreApplication as App
+
+    document, tiles = build_preview(fieldbook, solution, lang, width)
+    app = App.instance()
+    if app is not None:
+        document.moveToThread(app.thread())
+    return document, tiles

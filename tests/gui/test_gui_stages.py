@@ -201,10 +201,14 @@ def test_the_report_stage_previews_the_report_with_its_figures(make_window, qtbo
     page = window.report_page
     assert window.stages.show_stage("report")
     assert page.wait_ready()
-    text = page.browser.toPlainText()
+    text = page.document.toPlainText()  # what the painted preview shows
     assert "Orientation report" in text or "report" in text.lower()
     assert "C4" in text
-    document = page.browser.document()
+    tiles = page.tiles.tiles
+    assert tiles and page.tiles.height() == sum(t.height() for t in tiles)
+    assert len({tiles[0].pixel(x, y) for x in range(0, tiles[0].width(), 5)
+                for y in range(0, tiles[0].height(), 5)}) > 2  # words drawn, not a blank page
+    document = page.document
     figure = document.resource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"))
     assert isinstance(figure, QImage) and not figure.isNull()
     assert len({figure.pixel(x, figure.height() // 2) for x in range(0, figure.width(), 7)}) > 2
@@ -212,7 +216,7 @@ def test_the_report_stage_previews_the_report_with_its_figures(make_window, qtbo
     model.setData(model.index(0, 0), "C1x")
     window.solve_now()
     assert page.wait_ready()
-    assert "C1x" in page.browser.toPlainText()
+    assert "C1x" in page.document.toPlainText()
 
 
 def test_the_layout_of_each_stage_is_kept_for_the_next_start(make_window, qtbot):
@@ -230,3 +234,19 @@ def test_the_layout_of_each_stage_is_kept_for_the_next_start(make_window, qtbot)
     qtbot.waitExposed(second)
     assert second.orientation_split.sizes() == sizes
     assert not second.book.panel_shown()
+
+
+def test_the_report_preview_shows_the_first_rows_of_a_long_table_and_says_how_many_more(
+        make_window, qtbot, monkeypatch):
+    from app.gui import report_stage
+
+    monkeypatch.setattr(report_stage, "PREVIEW_ROWS", 3)  # a big book's tables, in small
+    window = _survey(make_window)
+    window.resize(1024, 700)
+    window.show()
+    assert window.stages.show_stage("report")
+    assert window.report_page.wait_ready()
+    text = window.report_page.document.toPlainText()
+    n = len(window.solution.parallax_table)
+    assert f"… and {n - 3} more rows, in the exported report" in text
+    assert window.report_page.tiles.height() > 0

@@ -32,4 +32,6 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "scan.bomb": "{path}: {mpx} Mpx would unpack from {packed}, {ratio} times its size (a "
                  "scan compresses a few times): a damaged file or a decompression bomb, not "
                  "opened",
+    "report.preview_more": ("… and {n} more row, in the exported report",
+                            "… and {n} more rows, in the exported report"),
 }
