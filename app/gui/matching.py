@@ -253,8 +253,6 @@ class Matching:
 
     def draw_line(self, st: str, row: int) -> None:
         """The epipolar line of the selected row's point on the other plate (or none)."""
-        from core.match_book import Epipolar
-
         other = _other(st)
         panel = self.window.plates.panels[other]
         old = self.lines.pop(other, None)
@@ -269,6 +267,10 @@ class Matching:
             return
         if panel.view.pyramid is None:  # no scan shown there: nothing to draw the line on
             return
+        # here, not above: its import (scipy) took 1.3-8 s of the GUI thread at the first
+        # row selected in a book with no scans
+        from core.match_book import Epipolar
+
         if self._epipolar is None or self._epipolar[0] is not sol:  # once per solution
             self._epipolar = (sol, Epipolar(self.window.document.fieldbook, sol))
         verts = self._epipolar[1].line(st, u, v)
