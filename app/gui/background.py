@@ -8,7 +8,9 @@ Cancel raises ``Cancelled`` at once; the worker's late result is given to ``disc
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import threading
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from typing import Any
 
 from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QRunnable, Qt, QThreadPool, Signal
@@ -36,7 +38,8 @@ class _Task(QRunnable):
 
     def run(self) -> None:
         try:
-            result = self.fn(*self.args)
+            with collector_paused():
+                result = self.fn(*self.args)
         except BaseException as exc:  # noqa: BLE001 - handed to the GUI thread, raised there
             self.signals.failed.emit(exc)
             return
@@ -111,3 +114,55 @@ def read_long(parent: QWidget | None, load: Callable[[str], Any], path: str) -> 
 
     label = QCoreApplication.translate("MainWindow", "Reading %1…").replace("%1", Path(path).name)
     return run_long(parent, load, path, label=label)
+
+
+#: seconds a worker's Python may run before the GUI thread gets the interpreter's lock back.
+#: Every call of Qt into Python (a cell's data, a paint, a timer) waits for it, and a table's
+#: repaint is hundreds of calls: at Python's own 5 ms a solve or an autosave on a worker made
+#: each repaint of the window 0.1-0.3 s late.
+SWITCH_INTERVAL = 0.0005
+#: rows from which a book's cells are kept out of the garbage collector's full runs
+BIG_BOOK_ROWS = 20_000
+
+
+def share_the_interpreter() -> None:
+    """The GUI thread gets the interpreter back soon from a worker (``SWITCH_INTERVAL``)."""
+    import sys
+
+    sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL))
+
+
+_PAUSES = [0, True]  # workers running with the collector paused; was it on before them
+_PAUSE_LOCK = threading.Lock()
+
+
+@contextmanager
+def collector_paused() -> Iterator[None]:
+    """No garbage collection while a worker builds its many objects (a book read, a report's
+    rows): a collection runs on whichever thread triggers it but stops every thread, and
+    walking a growing 1 000 000-row book took 0.1-0.5 s each time, over and over. Memory held
+    by reference cycles meanwhile waits for the end; everything else is freed as usual."""
+    import gc
+
+    with _PAUSE_LOCK:
+        _PAUSES[0] += 1
+        if _PAUSES[0] == 1:
+            _PAUSES[1] = gc.isenabled()
+            gc.disable()
+    try:
+        yield
+    finally:
+        with _PAUSE_LOCK:
+            _PAUSES[0] -= 1
+            if _PAUSES[0] == 0 and _PAUSES[1]:
+                gc.enable()
+
+
+def settle_big_book(rows: int) -> None:
+    """A big book's millions of cells are long-lived and hold no reference cycles: frozen, so
+    the collector's full runs no longer walk them (those took 0.3-5 s of every thread at
+    1 000 000 rows). Small books are left alone: freezing keeps cyclic garbage forever."""
+    if rows >= BIG_BOOK_ROWS:
+        import gc
+
+        gc.freeze()

@@ -41,6 +41,7 @@ from core.objects import ObjectResult
 from core.solver import Solution
 
 from .actions import build_actions, retranslate_actions, update_undo_texts
+from .background import settle_big_book, share_the_interpreter
 from .commands import DocumentCommand, GroupCommand, describe, retext_stack
 from .coordinates_table import CoordinatesModel, CoordinatesView
 from .drop import DropOpen
@@ -74,6 +75,7 @@ class MainWindow(DropOpen):
 
     def __init__(self, document: Document | None = None, settings: QSettings | None = None):
         super().__init__()
+        share_the_interpreter()
         self.document = document or Document()
         self.settings = settings or QSettings("PhotoTheo", "PhotoTheo")
         # First start: the system's language (if we have it); afterwards the one chosen.
@@ -302,6 +304,7 @@ class MainWindow(DropOpen):
         self.project_panel.load(self.document.fieldbook)
         self.stations_panel.load(self.document.fieldbook)
         self.coordinates_model.refresh()
+        settle_big_book(sum(len(t) for t in self.document.fieldbook.stations.values()))
         self.show_notices()
         self.update_title()
         self.runner.schedule()

@@ -45,9 +45,12 @@ class _Job(QRunnable):
         self.signals = signals
 
     def run(self):
+        from .background import collector_paused
+
         t0 = time.perf_counter()
         try:
-            solution = solve_fieldbook(self.fieldbook)
+            with collector_paused():
+                solution = solve_fieldbook(self.fieldbook)
         except Exception:  # noqa: BLE001 - reported to the window, which keeps working
             self.signals.failed.emit(self.generation, traceback.format_exc())
             return
