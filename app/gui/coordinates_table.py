@@ -41,8 +41,11 @@ class CoordinatesModel(QAbstractTableModel):
     def _check(self) -> None:
         _, problems = parse_coordinates(self.table)
         self.problems = {(p.row, p.column): render(p.message, self.language) for p in problems}
-        observed = _observed_names(self.document.fieldbook)
-        for row, name in enumerate(self.table["point"] if "point" in self.table else ()):
+        names = self.table["point"] if "point" in self.table and len(self.table) else ()
+        # every station's names, only when there are coordinates to look up: a set of a
+        # 1 000 000-row book's names took 2.4 s at every edit of a book with none
+        observed = _observed_names(self.document.fieldbook) if names else set()
+        for row, name in enumerate(names):
             name = str(name).strip()
             if name and name not in observed and (row, "point") not in self.problems:
                 self.problems[(row, "point")] = self.tr(

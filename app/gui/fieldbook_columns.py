@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
+import numpy as np
 from PySide6.QtCore import QAbstractTableModel, QCoreApplication, Qt
 from PySide6.QtGui import QColor
 
@@ -111,8 +112,13 @@ class ExtraColumns(_Model):
             self._interior = fit_or_problem(plates.get(self.station))[0]
             self.pixel_rows, self.derived = set(), {}
             if "u" in table and "v" in table and len(table):
-                rows = [i for i, (u, v) in enumerate(zip(table["u"], table["v"], strict=True))
-                        if str(u).strip() or str(v).strip()]
+                from .plates import typed_cells
+
+                us, vs = table["u"].tolist(), table["v"].tolist()
+                # candidates found in numpy (a Python loop over 1 000 000 rows took 0.8 s at
+                # every refresh), then the few looked at in full
+                candidates = np.flatnonzero(typed_cells(us) | typed_cells(vs)).tolist()
+                rows = [i for i in candidates if str(us[i]).strip() or str(vs[i]).strip()]
             else:
                 rows = []
             names = self.control_names

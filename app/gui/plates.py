@@ -85,15 +85,21 @@ def table_marks(table) -> list[Mark]:
         return []
     marks = []
     us, vs = table["u"].tolist(), table["v"].tolist()
-    # only rows with both cells typed are parsed: a big book measured on no scan had its
-    # 2 × 1 000 000 empty cells parsed on the GUI thread at every refresh
-    typed = [i for i, (u, v) in enumerate(zip(us, vs, strict=True))
-             if u not in (None, "") and v not in (None, "")]
-    for i in typed:
+    # only rows with both cells typed are parsed, and they are found in numpy: a big book
+    # measured on no scan had its 2 × 1 000 000 empty cells looked at in Python at every edit
+    typed = np.flatnonzero(typed_cells(us) & typed_cells(vs))
+    for i in typed.tolist():
         u, v, point = _number(us[i]), _number(vs[i]), str(table["point"][i]).strip()
         if point and math.isfinite(u) and math.isfinite(v):
             marks.append(Mark(point, u, v))
     return marks
+
+
+def typed_cells(cells: list) -> np.ndarray:
+    """Which cells of a text column hold anything but "" or None (compared in numpy)."""
+    a = np.empty(len(cells), dtype=object)
+    a[:] = cells
+    return (a != "") & np.not_equal(a, None)
 
 
 def fiducial_marks(setup) -> list[Mark]:
