@@ -259,14 +259,16 @@ class Table:
     def take(self, rows: slice | Sequence[int]) -> Table:
         """A new table of those rows (a slice or row numbers), renumbered from 0."""
         out = Table()
-        if isinstance(rows, slice):
-            picked = {c: v[rows] for c, v in self._cols.items()}
+        if isinstance(rows, slice):  # a list's slice is a new list: copied once, not twice
+            out._cols = {c: v[rows] if isinstance(v, list) else v[rows].copy()
+                         if isinstance(v, np.ndarray) else list(v[rows])
+                         for c, v in self._cols.items()}
             out._n = len(range(self._n)[rows])
-        else:
-            idx = [int(i) for i in rows]
-            picked = {c: v[idx] if isinstance(v, np.ndarray) else [v[i] for i in idx]
-                      for c, v in self._cols.items()}
-            out._n = len(idx)
+            return out
+        idx = [int(i) for i in rows]
+        picked = {c: v[idx] if isinstance(v, np.ndarray) else [v[i] for i in idx]
+                  for c, v in self._cols.items()}
+        out._n = len(idx)
         out._cols = {c: v.copy() if isinstance(v, np.ndarray) else list(v)
                      for c, v in picked.items()}
         return out
