@@ -19,19 +19,10 @@ def plot_sample(solution, limit: int = PLOT_LIMIT, keep=None):
     and ``outliers_hidden`` (its outliers not drawn), so the plots say what they leave out."""
     if all(len(r.columns.get("point", ())) <= limit for r in solution.images.values()):
         return solution
-    names: set[str] = set()
-    share = max(1, limit // max(1, len(solution.images)))
-    for r in solution.images.values():
-        point = np.asarray(r.columns["point"]).astype(str)
-        even = np.unique(np.linspace(0, len(point) - 1, min(share, len(point))).round().astype(int))
-        names |= set(point[even])
-        names |= set(point[_worst_outliers(r.columns, max(1, limit // 3))])
-    if keep:
-        names.add(str(keep[1]))
     images = {}
-    for st, r in solution.images.items():
-        point = np.asarray(r.columns["point"]).astype(str)
-        take = np.isin(point, list(names))
+    for st, (point, even) in _sampled(solution, limit).items():
+        r = solution.images[st]
+        take = even | (point == str(keep[1])) if keep else even
         columns = {k: np.asarray(v)[take] for k, v in r.columns.items()}
         images[st] = replace(r, columns=columns)
         if take.sum() < len(point):
@@ -39,6 +30,28 @@ def plot_sample(solution, limit: int = PLOT_LIMIT, keep=None):
             outlier = np.asarray(r.columns["outlier"], dtype=bool)
             images[st].outliers_hidden = int(np.count_nonzero(outlier & ~take))
     return replace(solution, images=images)
+
+
+_LAST: list = [None, 0, {}]  # the solution last sampled, its limit, its names and rows
+
+
+def _sampled(solution, limit: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Per image its names as text and the rows of the sample without a selected point; kept
+    for the last solution: each redraw and each selection asked for them again, 0.1-1 s for a
+    large book."""
+    if _LAST[0] is solution and _LAST[1] == limit:
+        return _LAST[2]
+    names: set[str] = set()
+    share = max(1, limit // max(1, len(solution.images)))
+    points = {}
+    for st, r in solution.images.items():
+        point = points[st] = np.asarray(r.columns["point"]).astype(str)
+        even = np.unique(np.linspace(0, len(point) - 1, min(share, len(point))).round().astype(int))
+        names |= set(point[even])
+        names |= set(point[_worst_outliers(r.columns, max(1, limit // 3))])
+    out = {st: (point, np.isin(point, list(names))) for st, point in points.items()}
+    _LAST[:] = [solution, limit, out]
+    return out
 
 
 def _worst_outliers(columns, n: int) -> np.ndarray:
