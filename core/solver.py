@@ -98,7 +98,10 @@ class ImageResult:
     @property
     def outliers(self) -> list[str]:
         c = self.columns
-        return [str(p) for p, o in zip(c["point"], c["outlier"], strict=True) if o]
+        if not len(c.get("point", ())):
+            return []
+        points = np.asarray(c["point"], dtype=object)[np.asarray(c["outlier"], dtype=bool)]
+        return [str(p) for p in points]
 
 
 @dataclass

@@ -206,6 +206,22 @@ def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
     return view, proxy
 
 
+def fit_columns(view: QTableView, sample: int = 30) -> None:
+    """Each column as wide as its header and its widest text among ``sample`` rows spread over
+    the table: Qt's resizeColumnsToContents asked 24 000 cells of a 100 000-point book (2 s)."""
+    model = view.model()
+    n = model.rowCount()
+    rows = sorted({round(i * (n - 1) / max(1, sample - 1)) for i in range(min(n, sample))})
+    metrics = view.fontMetrics()
+    header = view.horizontalHeader()
+    pad = 2 * view.style().pixelMetric(view.style().PixelMetric.PM_FocusFrameHMargin, None,
+                                         view) + 8
+    for c in range(model.columnCount()):
+        texts = (str(model.data(model.index(r, c)) or "") for r in rows)
+        widest = max((metrics.horizontalAdvance(t) for t in texts), default=0)
+        view.setColumnWidth(c, max(header.sectionSizeHint(c), widest + pad))
+
+
 class ResultsView(QWidget):
     """Summary of both images above, the point table and the parallax table below."""
 
@@ -281,7 +297,7 @@ class ResultsView(QWidget):
         self.parallax_model.set_frame(par)
         if not self._sized:  # once: measuring every cell on each edit cost ~100 ms
             for view in (self.points_view, self.parallax_view):
-                view.resizeColumnsToContents()
+                fit_columns(view)
             self._sized = len(self.points_model.frame) > 0
 
     def _texts(self) -> None:
@@ -334,14 +350,17 @@ class ResultsView(QWidget):
 
     def select_point(self, station, point) -> None:
         """Highlight the row of (station, point) without echoing a selection signal back."""
-        frame = self.points_model.frame
-        if frame.empty:
+        values = self.points_model.values
+        if not len(values["point"]):
             return
-        hit = [i for i, (st, p) in enumerate(zip(frame["station"], frame["point"], strict=True))
-               if str(p) == point and (not station or st == station)]
-        if not hit:
+        # compared in numpy: a Python loop over 1 000 000 rows at every row selected
+        hit = values["point"] == point
+        if station:
+            hit &= values["station"] == station
+        first = np.flatnonzero(hit)
+        if not len(first):
             return
-        src = self.points_model.index(hit[0], 0)
+        src = self.points_model.index(int(first[0]), 0)
         idx = self.points_proxy.mapFromSource(src)
         if self.points_view.selectionModel().isRowSelected(idx.row(), ROOT):
             return  # already among the selected rows: keep a multi-row selection as it is
