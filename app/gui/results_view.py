@@ -31,13 +31,14 @@ from app.i18n import current_language
 from core.angles import format_angle
 from core.messages import msg, render
 from core.stats import OUTLIER_W
-from core.table import Table, concat
+from core.table import Table
 from core.vocab import STATIONS, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
 from .headers import keep_headers_fitted
 
 SORT_ROLE = Qt.ItemDataRole.UserRole
+OUTLIERS_LISTED = 20  # names of outliers in an image's summary; the table lists them all
 CC_ARCSEC = 0.324  # one centesimal second (1 gon = 10 000 cc) in arc-seconds
 
 
@@ -206,6 +207,32 @@ def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
     return view, proxy
 
 
+FAILED_KEYS = ("x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
+
+
+def points_frame(solution) -> Table:
+    """Both images' points in one table for the results, its columns joined in numpy (the
+    Table copies and joins of a 100 000-point book took 0.3-0.6 s of the GUI thread)."""
+    parts = []
+    for st in STATIONS:
+        r = solution.images.get(st)
+        if r is None or not len(r.columns.get("point", ())):
+            continue
+        n = len(r.columns["point"])
+        part = {"station": np.full(n, st, dtype=object)}
+        part.update((k, np.asarray(v)) for k, v in r.columns.items())
+        if not r.success:  # a failed state's numbers are no residuals of anything
+            part.update((k, np.full(n, np.nan)) for k in FAILED_KEYS)
+            part["outlier"] = np.zeros(n, bool)
+        part["v_x_um"] = np.asarray(part["v_x"], dtype=float) * 1000
+        part["v_z_um"] = np.asarray(part["v_z"], dtype=float) * 1000
+        parts.append(part)
+    if not parts:
+        return Table(columns=[c[0] for c in POINT_COLUMNS])
+    keys = [k for k in parts[0] if all(k in p for p in parts)]
+    return Table({k: np.concatenate([p[k] for p in parts]) for k in keys})
+
+
 def fit_columns(view: QTableView, sample: int = 30) -> None:
     """Each column as wide as its header and its widest text among ``sample`` rows spread over
     the table: Qt's resizeColumnsToContents asked 24 000 cells of a 100 000-point book (2 s)."""
@@ -275,21 +302,7 @@ class ResultsView(QWidget):
         self._texts()
         if same:
             return  # a change of language: the tables' numbers are what they were
-        frames = []
-        for st in STATIONS:
-            r = solution.images.get(st)
-            if r is not None and len(r.table):
-                p = r.table.copy()
-                if not r.success:  # a failed state's numbers are no residuals of anything
-                    for key in ("x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z"):
-                        p[key] = np.nan
-                    p["outlier"] = False
-                p.insert(0, "station", st)
-                p["v_x_um"] = p["v_x"].to_numpy(float) * 1000
-                p["v_z_um"] = p["v_z"].to_numpy(float) * 1000
-                frames.append(p)
-        self.points_model.set_frame(concat(frames) if frames
-                                    else Table(columns=[c[0] for c in POINT_COLUMNS]))
+        self.points_model.set_frame(points_frame(solution))
         par = solution.parallax_table.copy()
         if not solution.success:
             par["p0"], par["v_p"] = np.full(len(par), np.nan), np.full(len(par), np.nan)
@@ -338,7 +351,10 @@ class ResultsView(QWidget):
                     "sigma0 too large": self.tr("σ0 too large")}.get(chi.verdict, chi.verdict)
             color = "#006000" if chi.passed else "#b00000"
             verdict = f"<span style='color:{color}'>{text}</span>"
-        outliers = ", ".join(r.outliers) or "—"
+        names = r.outliers  # a big book's thousands of names: a label too long to lay out
+        outliers = ", ".join(names[:OUTLIERS_LISTED]) + (
+            f" … (+{len(names) - OUTLIERS_LISTED})" if len(names) > OUTLIERS_LISTED else "") \
+            if names else "—"
         head = render(msg("solve.converged", n=r.iterations), current_language())
         dof, test, out = self.tr("dof"), self.tr("global χ² test"), self.tr("Outliers")
         alpha = "α" if r.frame != "base" else self.tr("α from the base normal")

@@ -51,6 +51,7 @@ class _Job(QRunnable):
         try:
             with collector_paused():
                 solution = solve_fieldbook(self.fieldbook)
+                solution.parallax_table  # noqa: B018 - made here, not on the GUI thread
         except Exception:  # noqa: BLE001 - reported to the window, which keeps working
             self.signals.failed.emit(self.generation, traceback.format_exc())
             return
