@@ -10,6 +10,7 @@ a 50-row table took a quarter of a second of the GUI thread to lay out and paint
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass, field
 from typing import Any
 
 from PySide6.QtCore import QCoreApplication, QRect, QRectF, QSize, Qt, QUrl
@@ -24,40 +25,59 @@ _SVG = re.compile(r"<svg[\s>].*?</svg>", re.S)
 FIGURE_WIDTH = 900  # px of a preview figure
 #: rows of a table the preview shows (the exported report has them all): a 100 000-point
 #: book's 200 000 rows took minutes and gigabytes to lay out
-PREVIEW_ROWS = 100
+PREVIEW_ROWS = 30
 TILE = 1024  # px: the preview is painted in images of this height, each drawn when in view
 
 
-def build_preview(fieldbook, solution, lang: str, width: int = FIGURE_WIDTH + 40
-                  ) -> tuple[QTextDocument, list[QImage]]:
-    """On a worker: the report laid out ``width`` px wide as a QTextDocument (its figures as
-    image resources; QImage, QSvgRenderer and QTextDocument are safe off the GUI thread) and
-    painted into tiles of ``TILE`` px. The document is handed to the GUI thread with them."""
+@dataclass
+class Preview:
+    """What the worker makes: the tiles to draw, and per block its plain text and the figures
+    (for the stage's tests and a person's copy of the words)."""
+
+    tiles: list[QImage] = field(default_factory=list)
+    texts: list[str] = field(default_factory=list)
+    figures: list[QImage] = field(default_factory=list)
+
+
+def build_preview(fieldbook, solution, lang: str, width: int = FIGURE_WIDTH + 40) -> Preview:
+    """On a worker: the report, block by block, laid out ``width`` px wide and painted into
+    images (QImage, QSvgRenderer and QTextDocument are safe off the GUI thread). A block at a
+    time: Qt keeps Python's lock while it lays out, and a whole report's tables held the GUI
+    thread 0.1-0.4 s at a time."""
+    from dataclasses import replace
+
     from app.report import content, html
 
     rep = content.build(fieldbook, solution, lang, figures=True)
-    rep.blocks = bounded(rep.blocks, lang)
-    images: list[QImage] = []
-    for block in rep.blocks:
+    out = Preview()
+    for block in bounded(rep.blocks, lang):
+        document = QTextDocument()
+        text = html.render(replace(rep, blocks=[block])).replace(_PAGE_MARGIN, "margin: 0 auto;")
         if isinstance(block, content.Figure):
-            renderer = QSvgRenderer(block.svg)
-            size = renderer.defaultSize()
-            height = max(1, round(FIGURE_WIDTH * size.height() / max(1, size.width())))
-            image = QImage(FIGURE_WIDTH, height, QImage.Format.Format_ARGB32)
-            image.fill(Qt.GlobalColor.white)
-            painter = QPainter(image)
-            renderer.render(painter, QRectF(0, 0, FIGURE_WIDTH, height))
-            painter.end()
-            images.append(image)
-    count = iter(range(len(images)))
-    text = _SVG.sub(lambda _m: f'<img src="figure:{next(count)}" width="{FIGURE_WIDTH}">',
-                    html.render(rep))
-    document = QTextDocument()
-    for i, image in enumerate(images):
-        document.addResource(QTextDocument.ResourceType.ImageResource, QUrl(f"figure:{i}"), image)
-    document.setHtml(text)
-    document.setTextWidth(width)
-    return document, paint_tiles(document, width)
+            out.figures.append(_figure(block.svg))
+            document.addResource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"),
+                                 out.figures[-1])
+            text = _SVG.sub(f'<img src="figure:0" width="{FIGURE_WIDTH}">', text)
+        document.setHtml(text)
+        document.setTextWidth(width)
+        out.texts.append(document.toPlainText())
+        out.tiles += paint_tiles(document, width)
+    return out
+
+
+_PAGE_MARGIN = "margin: 2em auto;"  # the HTML page's; between blocks it would be gaps
+
+
+def _figure(svg: bytes) -> QImage:
+    renderer = QSvgRenderer(svg)
+    size = renderer.defaultSize()
+    height = max(1, round(FIGURE_WIDTH * size.height() / max(1, size.width())))
+    image = QImage(FIGURE_WIDTH, height, QImage.Format.Format_ARGB32)
+    image.fill(Qt.GlobalColor.white)
+    painter = QPainter(image)
+    renderer.render(painter, QRectF(0, 0, FIGURE_WIDTH, height))
+    painter.end()
+    return image
 
 
 def paint_tiles(document: QTextDocument, width: int) -> list[QImage]:
@@ -131,8 +151,7 @@ class ReportPage(QWidget):
         self.scroll = QScrollArea()
         self.scroll.setWidget(self.tiles)
         self.scroll.setBackgroundRole(self.tiles.backgroundRole())
-        #: the preview's text and figures (what the tiles show), once one is made
-        self.document: QTextDocument | None = None
+        self.preview = Preview()  # what the tiles show, once made
         self.stale = True
         self.generation = 0
         self._tasks: dict[Any, tuple[int, Any]] = {}  # a task's signals → (generation, task)
@@ -168,7 +187,7 @@ class ReportPage(QWidget):
         self.generation += 1
         self.note.setText(translate("Stages", "Making the preview…"))
         width = self._width()
-        task = _Task(_on_worker, (window.document.fieldbook.copy(), window.solution,
+        task = _Task(build_preview, (window.document.fieldbook.copy(), window.solution,
                                   window.language, width))
         # bound methods of this widget: Qt drops the connection when the page is gone (a
         # window closed while its preview is being made)
@@ -207,8 +226,8 @@ class ReportPage(QWidget):
     def _done(self, result) -> None:
         if not self._finished():
             return  # a newer solution's preview is on its way
-        self.document, tiles = result
-        self.tiles.set_tiles(tiles)
+        self.preview = result
+        self.tiles.set_tiles(result.tiles)
         self.note.setText(translate("Stages", "The report of the book as it is now"))
 
     def _failed(self, exc: BaseException) -> None:
@@ -216,14 +235,3 @@ class ReportPage(QWidget):
             from core.messages import message_of, render
 
             self.note.setText(render(message_of(exc), self.window_.language))
-
-
-def _on_worker(fieldbook, solution, lang: str, width: int):
-    """``build_preview`` with its document given to the GUI thread, which keeps it."""
-    from PySide6.QtCore import QCoreApplication as App
-
-    document, tiles = build_preview(fieldbook, solution, lang, width)
-    app = App.instance()
-    if app is not None:
-        document.moveToThread(app.thread())
-    return document, tiles

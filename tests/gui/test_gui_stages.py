@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from PySide6.QtCore import Qt, QUrl
-from PySide6.QtGui import QImage, QTextDocument
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QImage
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import (
     QAbstractButton,
@@ -201,22 +201,21 @@ def test_the_report_stage_previews_the_report_with_its_figures(make_window, qtbo
     page = window.report_page
     assert window.stages.show_stage("report")
     assert page.wait_ready()
-    text = page.document.toPlainText()  # what the painted preview shows
+    text = "\n".join(page.preview.texts)  # what the painted preview shows
     assert "Orientation report" in text or "report" in text.lower()
     assert "C4" in text
     tiles = page.tiles.tiles
     assert tiles and page.tiles.height() == sum(t.height() for t in tiles)
     assert len({tiles[0].pixel(x, y) for x in range(0, tiles[0].width(), 5)
                 for y in range(0, tiles[0].height(), 5)}) > 2  # words drawn, not a blank page
-    document = page.document
-    figure = document.resource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"))
+    figure = page.preview.figures[0]
     assert isinstance(figure, QImage) and not figure.isNull()
     assert len({figure.pixel(x, figure.height() // 2) for x in range(0, figure.width(), 7)}) > 2
     model = window.table_models["L"]  # a new solution: the preview follows it
     model.setData(model.index(0, 0), "C1x")
     window.solve_now()
     assert page.wait_ready()
-    assert "C1x" in page.document.toPlainText()
+    assert "C1x" in "\n".join(page.preview.texts)
 
 
 def test_the_layout_of_each_stage_is_kept_for_the_next_start(make_window, qtbot):
@@ -246,7 +245,7 @@ def test_the_report_preview_shows_the_first_rows_of_a_long_table_and_says_how_ma
     window.show()
     assert window.stages.show_stage("report")
     assert window.report_page.wait_ready()
-    text = window.report_page.document.toPlainText()
+    text = "\n".join(window.report_page.preview.texts)
     n = len(window.solution.parallax_table)
     assert f"… and {n - 3} more rows, in the exported report" in text
     assert window.report_page.tiles.height() > 0
