@@ -276,6 +276,7 @@ def _decode(data: bytes) -> str:
 
 
 _LINE_BREAK = re.compile(r"\r\n|\r|\n")
+ROWS_AT_ONCE = 20_000  # rows of a CSV read by one call (about 10 ms)
 
 
 def read_csv_text(text: str, source: str = "") -> FieldBook:
@@ -307,13 +308,18 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
             meta[h.group(1)] = h.group(2)
         pos = m.end() if m else len(text)
     body = text[pos:]
-    if not body.strip():
+    if not body or body.isspace():  # stops at the first word; strip() copied 64 MB
         raise FieldBookError(msg("read.no_table"), source=source)
     first = _LINE_BREAK.split(body, maxsplit=1)[0]
     sep = max((";", "\t", ","), key=first.count)
     try:
         reader = csv.reader(_io.StringIO(body, newline=""), delimiter=sep)
-        rows = list(itertools.islice(reader, MAX_ROWS + 2))
+        # in slices: one list() of a million rows keeps Python's lock for seconds, and a
+        # window reading the book on a worker could not repaint meanwhile
+        rows = []
+        while len(rows) <= MAX_ROWS + 1 and (part := list(itertools.islice(
+                reader, min(ROWS_AT_ONCE, MAX_ROWS + 2 - len(rows))))):
+            rows += part
         if len(rows) > MAX_ROWS + 1:
             raise FieldBookError(msg("limit.rows", limit=MAX_ROWS), source=source)
         if reader.line_num == len(rows):  # a row a line: the usual case
