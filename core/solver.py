@@ -100,8 +100,7 @@ class ImageResult:
         c = self.columns
         if not len(c.get("point", ())):
             return []
-        points = np.asarray(c["point"], dtype=object)[np.asarray(c["outlier"], dtype=bool)]
-        return [str(p) for p in points]
+        return [str(p) for p in np.asarray(c["point"])[np.asarray(c["outlier"], dtype=bool)]]
 
 
 @dataclass

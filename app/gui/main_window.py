@@ -170,7 +170,9 @@ class MainWindow(DropOpen):
 
     def _build_solver(self) -> None:
         debounce = int(str(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])))
-        self.runner = SolveRunner(lambda: self.document.fieldbook, debounce, self)
+        from .results_view import prepare
+
+        self.runner = SolveRunner(lambda: self.document.fieldbook, debounce, self, prepare)
 
     def _build_collaborators(self) -> None:
         """Files and the report: given what they need, they answer by signals."""

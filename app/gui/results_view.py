@@ -210,9 +210,28 @@ def _sorted_view(model) -> tuple[QTableView, QSortFilterProxyModel]:
 FAILED_KEYS = ("x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
 
 
+_LAST: list = [None, None]  # the solution whose points_frame was made last, and that frame
+
+
 def points_frame(solution) -> Table:
     """Both images' points in one table for the results, its columns joined in numpy (the
-    Table copies and joins of a 100 000-point book took 0.3-0.6 s of the GUI thread)."""
+    Table copies and joins of a 100 000-point book took 0.3-0.6 s of the GUI thread); the
+    last one is kept, so that the solve's worker makes it (``prepare``)."""
+    if _LAST[0] is not solution:
+        _LAST[:] = [solution, _points_frame(solution)]
+    return _LAST[1]
+
+
+def prepare(solution) -> None:
+    """On the solve's worker: what showing the solution needs that takes long for a big book
+    (the results' table, the plots' sample), made and kept for the GUI thread."""
+    from app.plots_sample import plot_sample
+
+    points_frame(solution)
+    plot_sample(solution)
+
+
+def _points_frame(solution) -> Table:
     parts = []
     for st in STATIONS:
         r = solution.images.get(st)

@@ -38,11 +38,12 @@ class _Signals(QObject):
 
 
 class _Job(QRunnable):
-    def __init__(self, generation, fieldbook, signals):
+    def __init__(self, generation, fieldbook, signals, prepare=None):
         super().__init__()
         self.generation = generation
         self.fieldbook = fieldbook
         self.signals = signals
+        self.prepare = prepare
 
     def run(self):
         from .background import collector_paused
@@ -52,6 +53,8 @@ class _Job(QRunnable):
             with collector_paused():
                 solution = solve_fieldbook(self.fieldbook)
                 solution.parallax_table  # noqa: B018 - made here, not on the GUI thread
+                if self.prepare is not None:
+                    self.prepare(solution)
         except Exception:  # noqa: BLE001 - reported to the window, which keeps working
             self.signals.failed.emit(self.generation, traceback.format_exc())
             return
@@ -69,9 +72,11 @@ class SolveRunner(QObject):
     failed = Signal(str)
     busy = Signal(bool)
 
-    def __init__(self, get_fieldbook, delay_ms: int = 150, parent=None):
+    def __init__(self, get_fieldbook, delay_ms: int = 150, parent=None, prepare=None):
         super().__init__(parent)
         self.get_fieldbook = get_fieldbook
+        #: called with each solution on the worker, before it is published
+        self.prepare = prepare
         self.generation = 0
         self.running = 0
         self.queued = False
@@ -105,7 +110,8 @@ class SolveRunner(QObject):
         self.queued = False
         self.running += 1
         self.launched += 1
-        self.pool.start(_Job(self.generation, self.get_fieldbook().copy(), self.signals))
+        self.pool.start(_Job(self.generation, self.get_fieldbook().copy(), self.signals,
+                             self.prepare))
 
     def solve_now(self):
         """Solve on this thread (screenshots, tests, small books) and publish the result."""
