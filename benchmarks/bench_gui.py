@@ -383,6 +383,7 @@ def bench_stalls(rows: int, folder: Path) -> StallWatch:
     w.files.ask_save = lambda: "discard"
     w.resize(1440, 900)
     w.show()
+    w.stages.show_stage("book")  # as a first start, whatever the last run left
     app.processEvents()
     with StallWatch(verbose=True) as watch:
         drive_big_book(w, str(path), watch)
