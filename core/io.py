@@ -326,7 +326,7 @@ def read_csv_text(text: str, source: str = "") -> FieldBook:
         reader = csv.reader(_io.StringIO(body, newline=""), delimiter=sep)
         # in slices: one list() of a million rows keeps Python's lock for seconds, and a
         # window reading the book on a worker could not repaint meanwhile
-        rows = []
+        rows: list[list[str]] = []
         while len(rows) <= MAX_ROWS + 1 and (part := list(itertools.islice(
                 reader, min(ROWS_AT_ONCE, MAX_ROWS + 2 - len(rows))))):
             rows += part

@@ -95,11 +95,14 @@ def table_marks(table) -> list[Mark]:
     return marks
 
 
+_NONE = np.array(None, dtype=object)  # compared with each cell, as numpy does with a 0-d array
+
+
 def typed_cells(cells: list) -> np.ndarray:
     """Which cells of a text column hold anything but "" or None (compared in numpy)."""
     a = np.empty(len(cells), dtype=object)
     a[:] = cells
-    return (a != "") & np.not_equal(a, None)
+    return (a != "") & (a != _NONE)
 
 
 def fiducial_marks(setup) -> list[Mark]:

@@ -148,9 +148,9 @@ class ReportPage(QWidget):
         self.export_button.clicked.connect(lambda: window.reports.export_report())
         self.note = QLabel()
         self.tiles = Tiles()
-        self.scroll = QScrollArea()
-        self.scroll.setWidget(self.tiles)
-        self.scroll.setBackgroundRole(self.tiles.backgroundRole())
+        self.scroll_area = QScrollArea()
+        self.scroll_area.setWidget(self.tiles)
+        self.scroll_area.setBackgroundRole(self.tiles.backgroundRole())
         self.preview = Preview()  # what the tiles show, once made
         self.stale = True
         self.generation = 0
@@ -161,7 +161,7 @@ class ReportPage(QWidget):
         lay = QVBoxLayout(self)
         lay.setContentsMargins(4, 4, 4, 4)
         lay.addLayout(row)
-        lay.addWidget(self.scroll, 1)
+        lay.addWidget(self.scroll_area, 1)
         self.retranslate()
 
     def retranslate(self) -> None:
@@ -198,8 +198,9 @@ class ReportPage(QWidget):
 
     def _width(self) -> int:
         """The preview's width: the scroll area's, less its vertical scroll bar."""
-        bar = self.scroll.verticalScrollBar().sizeHint().width()
-        return max(FIGURE_WIDTH // 2, self.scroll.width() - 2 * self.scroll.frameWidth() - bar)
+        area = self.scroll_area
+        bar = area.verticalScrollBar().sizeHint().width()
+        return max(FIGURE_WIDTH // 2, area.width() - 2 * area.frameWidth() - bar)
 
     def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt's name
         super().resizeEvent(event)
