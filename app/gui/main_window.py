@@ -170,7 +170,7 @@ class MainWindow(DropOpen):
 
     def _build_solver(self) -> None:
         debounce = int(str(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])))
-        from .results_view import prepare
+        from .results_frames import prepare
 
         self.runner = SolveRunner(lambda: self.document.fieldbook, debounce, self, prepare)
 
