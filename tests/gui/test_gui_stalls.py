@@ -1,9 +1,9 @@
 """A big book never holds the GUI thread: opened, solved, every stage shown, a cell typed and
 undone, no step of the window's own thread takes longer than the bound.
 
-The steps are benchmarks/bench_gui.py's own (``drive_big_book`` under a ``StallWatch``: a 10 ms
-timer beats on the GUI thread and every late beat is a stall), so the test and the benchmark
-measure the same thing; the benchmark's README section has the figures at 1 000 000 rows.
+The steps are benchmarks/bench_gui.py's own (benchmarks/stall_watch.py: ``drive_big_book`` under
+a ``StallWatch``, a 10 ms timer beating on the GUI thread, every late beat a stall), so the test
+and the benchmark measure the same thing; benchmarks/README.md has the figures at 1 000 000 rows.
 
 The bound is 100 ms on a quiet machine. The machine that runs the tests is shared, so the bound
 is scaled by a calibration loop measured in the same run against the same loop on a quiet
@@ -32,7 +32,8 @@ KNOWN = {"stage orientation": 2.5, "plot ": 2.5, "open": 0.5, "stage report": 0.
 
 
 def _bench():
-    spec = importlib.util.spec_from_file_location("bench_gui", ROOT / "benchmarks" / "bench_gui.py")
+    spec = importlib.util.spec_from_file_location("stall_watch",
+                                                  ROOT / "benchmarks" / "stall_watch.py")
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
     return bench
