@@ -2,10 +2,15 @@
 to a solved window against a bare PySide6 + matplotlib window, measured in the same run.
 
     QT_QPA_PLATFORM=offscreen .venv/bin/python benchmarks/bench_gui.py [--cold] [--before DIR]
+    QT_QPA_PLATFORM=offscreen .venv/bin/python benchmarks/bench_gui.py --stalls [ROWS ...]
 
 ``--cold`` measures the cold start only. CPU time is printed beside wall time: on a shared
 machine it moves less with the load of others. ``--before DIR`` (another checkout, e.g. a git
 worktree of an older commit) starts that checkout's window too, interleaved with the others.
+``--stalls`` opens a book of ROWS rows (200 000 unless given; the limits accept 1 000 000),
+solves it, shows every stage and plot, types a cell and undoes it, and lists every GUI-thread
+step over 100 ms with where it was (``StallWatch``; the window's tests use it too). The books
+are written to $PHOTOTHEO_BENCH_BOOKS when set (kept for the next run), else a temporary folder.
 """
 
 from __future__ import annotations
@@ -19,6 +24,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from stall_watch import StallWatch, calibration_loop, drive_big_book  # noqa: E402
+
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 
 BARE = """
@@ -180,7 +188,52 @@ def edit_cycle() -> None:
           f"the whole edit cycle takes {edit['total'] / floor:.2f}x that")
 
 
+def bench_stalls(rows: int, folder: Path) -> StallWatch:
+    """A window opening a book of ``rows`` rows (both stations together), driven through
+    ``drive_big_book`` under a ``StallWatch``."""
+    sys.path.insert(0, str(ROOT))
+    from PySide6.QtCore import QSettings
+    from PySide6.QtWidgets import QApplication
+
+    from app.gui.main_window import MainWindow
+    from app.model import Document
+    from core import io
+    from core.synth import synthetic_pair
+
+    app = QApplication.instance() or QApplication([])
+    path = folder / f"book{rows}.csv"
+    if not path.exists():
+        io.write_csv(synthetic_pair(5, rows // 2)[0], path)
+    w = MainWindow(Document(recovery_dir=folder / "rec"),
+                   QSettings(str(folder / "s.ini"), QSettings.Format.IniFormat))
+    w.files.ask_save = lambda: "discard"
+    w.resize(1440, 900)
+    w.show()
+    w.stages.show_stage("book")  # as a first start, whatever the last run left
+    app.processEvents()
+    with StallWatch(verbose=True) as watch:
+        drive_big_book(w, str(path), watch)
+    w.document.modified = False
+    w.close()
+    return watch
+
+
+def stalls(rows_list: list[int]) -> None:
+    folder = Path(os.environ.get("PHOTOTHEO_BENCH_BOOKS") or tempfile.mkdtemp(prefix="phototheo-"))
+    for rows in rows_list:
+        calibration = calibration_loop()
+        watch = bench_stalls(rows, folder)
+        found = watch.stalls()
+        print(f"{rows} rows: {len(found)} GUI-thread steps over 100 ms, longest "
+              f"{watch.longest() * 1000:.0f} ms (calibration loop {calibration * 1000:.1f} ms)")
+        for step, ms, where in found:
+            print(f"  {step:<22} {ms:7.0f} ms  {where}")
+
+
 def main() -> int:
+    if "--stalls" in sys.argv:
+        stalls([int(a) for a in sys.argv[sys.argv.index("--stalls") + 1:]] or [200_000])
+        return 0
     if "--cold" not in sys.argv:
         edit_cycle()
     before = Path(sys.argv[sys.argv.index("--before") + 1]).resolve() \

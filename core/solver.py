@@ -98,7 +98,9 @@ class ImageResult:
     @property
     def outliers(self) -> list[str]:
         c = self.columns
-        return [str(p) for p, o in zip(c["point"], c["outlier"], strict=True) if o]
+        if not len(c.get("point", ())):
+            return []
+        return [str(p) for p in np.asarray(c["point"])[np.asarray(c["outlier"], dtype=bool)]]
 
 
 @dataclass

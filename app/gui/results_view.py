@@ -36,8 +36,10 @@ from core.vocab import STATIONS, AngleUnit, Frame, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
 from .headers import keep_headers_fitted
+from .results_frames import POINT_COLUMNS, fit_columns, points_frame
 
 SORT_ROLE = Qt.ItemDataRole.UserRole
+OUTLIERS_LISTED = 20  # names of outliers in an image's summary; the table lists them all
 CC_ARCSEC = 0.324  # one centesimal second (1 gon = 10 000 cc) in arc-seconds
 
 
@@ -129,9 +131,6 @@ class FrameTableModel(QAbstractTableModel):
         return None
 
 
-POINT_COLUMNS = [("station", "Image", None), ("point", "Point", None), ("used", "Used", None),
-                 ("x0", "x°", 4), ("z0", "z°", 4), ("v_x_um", "v_x µm", 1), ("v_z_um", "v_z µm", 1),
-                 ("w_x", "w_x", 2), ("w_z", "w_z", 2), ("outlier", "Outlier", None)]
 PARALLAX_COLUMNS = [("point", "Point", None), ("p", "p", 4), ("p0", "p°", 4),
                     ("v_p_um", "v_p µm", 1), ("used", "Used", None)]
 
@@ -259,21 +258,7 @@ class ResultsView(QWidget):
         self._texts()
         if same:
             return  # a change of language: the tables' numbers are what they were
-        frames = []
-        for st in STATIONS:
-            r = solution.images.get(st)
-            if r is not None and len(r.table):
-                p = r.table.copy()
-                if not r.success:  # a failed state's numbers are no residuals of anything
-                    for key in ("x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z"):
-                        p[key] = np.nan
-                    p["outlier"] = False
-                p.insert(0, "station", st)
-                p["v_x_um"] = p["v_x"].to_numpy(float) * 1000
-                p["v_z_um"] = p["v_z"].to_numpy(float) * 1000
-                frames.append(p)
-        self.points_model.set_frame(concat(frames) if frames
-                                    else Table(columns=[c[0] for c in POINT_COLUMNS]))
+        self.points_model.set_frame(points_frame(solution))
         par = solution.parallax_table.copy()
         if not solution.success:
             par["p0"], par["v_p"] = np.full(len(par), np.nan), np.full(len(par), np.nan)
@@ -281,7 +266,7 @@ class ResultsView(QWidget):
         self.parallax_model.set_frame(par)
         if not self._sized:  # once: measuring every cell on each edit cost ~100 ms
             for view in (self.points_view, self.parallax_view):
-                view.resizeColumnsToContents()
+                fit_columns(view)
             self._sized = len(self.points_model.frame) > 0
 
     def _texts(self) -> None:
@@ -324,7 +309,10 @@ class ResultsView(QWidget):
                     "sigma0 too large": self.tr("σ0 too large")}.get(chi.verdict, chi.verdict)
             color = "#006000" if chi.passed else "#b00000"
             verdict = f"<span style='color:{color}'>{text}</span>"
-        outliers = ", ".join(r.outliers) or "—"
+        names = r.outliers  # a big book's thousands of names: a label too long to lay out
+        outliers = ", ".join(names[:OUTLIERS_LISTED]) + (
+            f" … (+{len(names) - OUTLIERS_LISTED})" if len(names) > OUTLIERS_LISTED else "") \
+            if names else "—"
         head = render(msg("solve.converged", n=r.iterations), current_language())
         dof, test, out = self.tr("dof"), self.tr("global χ² test"), self.tr("Outliers")
         alpha = "α" if r.frame != Frame.BASE else self.tr("α from the base normal")
@@ -336,14 +324,17 @@ class ResultsView(QWidget):
 
     def select_point(self, station, point) -> None:
         """Highlight the row of (station, point) without echoing a selection signal back."""
-        frame = self.points_model.frame
-        if frame.empty:
+        values = self.points_model.values
+        if not len(values["point"]):
             return
-        hit = [i for i, (st, p) in enumerate(zip(frame["station"], frame["point"], strict=True))
-               if str(p) == point and (not station or st == station)]
-        if not hit:
+        # compared in numpy: a Python loop over 1 000 000 rows at every row selected
+        hit = values["point"] == point
+        if station:
+            hit &= values["station"] == station
+        first = np.flatnonzero(hit)
+        if not len(first):
             return
-        src = self.points_model.index(hit[0], 0)
+        src = self.points_model.index(int(first[0]), 0)
         idx = self.points_proxy.mapFromSource(src)
         if self.points_view.selectionModel().isRowSelected(idx.row(), ROOT):
             return  # already among the selected rows: keep a multi-row selection as it is
