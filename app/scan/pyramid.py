@@ -40,7 +40,10 @@ from .reader import (
 
 TILE = 256
 VERSION = 1
-BAND = 512  # rows of the finer level per downsampling step: bounded memory, progress, cancel
+#: Rows of level 0 that bound the memory of opening a scan: at most 1.5 × this many rows' bytes
+#: are allocated at once, whatever the size of the image (``band_bytes``).
+BAND = 512
+STEP = 64  # rows of the finer level per downsampling job: two in flight are a quarter of a band
 #: Bytes of cached levels kept on disk; beyond it the scans opened longest ago are dropped whole
 #: (a 200-Mpx 8-bit scan takes 67 MB when mapped in place, 267 MB when its level 0 is cached).
 CACHE_BUDGET = 8 * 2**30
@@ -98,28 +101,13 @@ class Pyramid:
         return np.clip((x - lo) * (255.0 / (hi - lo)) + 0.5, 0, 255).astype(np.uint8)
 
 
-def _half_band(band: np.ndarray) -> np.ndarray:
+def _half_numpy(band: np.ndarray) -> np.ndarray:
     """2×2 rounded means of one band of rows (an odd last row or column pairs with itself)."""
     top, bottom = band[0::2], band[1::2]
     h2, w = top.shape[:2]
     w2 = w // 2
     # twice as wide as a pixel: a sum of four never overflows
     wide: type[np.unsignedinteger] = np.uint32 if band.dtype == np.uint16 else np.uint16
-    if band.ndim == 2 and w % 2 == 0 and bottom.shape[0] == h2 \
-            and band.strides[1] == band.itemsize:
-        # grey, even width, adjacent pixels (not the grey samples of a grey+alpha file): read
-        # each horizontal pair as one wider integer; its two halves are the two pixels (a
-        # quarter fewer passes over memory than strided column sums)
-        bits = 8 * band.dtype.itemsize
-        t, b = top.view(wide), bottom.view(wide)
-        mask = wide((1 << bits) - 1)
-        s = t & mask
-        s += t >> bits
-        s += b & mask
-        s += b >> bits
-        s += 2
-        s >>= 2
-        return s.astype(band.dtype)
     rows = top.astype(wide)
     rows[:bottom.shape[0]] += bottom
     if bottom.shape[0] < h2:
@@ -131,21 +119,44 @@ def _half_band(band: np.ndarray) -> np.ndarray:
     return out
 
 
+def _half_band(band: np.ndarray) -> np.ndarray:
+    """``_half_numpy``'s result; OpenCV's area resize computes the even part the same way,
+    (a + b + c + d + 2) >> 2, ten times faster and with no temporaries (a 512 × 16 000 RGB band:
+    2.6 ms against 28 ms); the odd edges, a row or a column, stay with numpy."""
+    try:
+        import cv2
+    except ImportError:  # an install without OpenCV
+        return _half_numpy(band)
+    h, w = band.shape[:2]
+    he, we = h - h % 2, w - w % 2
+    if he == 0 or we == 0:
+        return _half_numpy(band)
+    out = np.empty(((h + 1) // 2, (w + 1) // 2) + band.shape[2:], band.dtype)
+    out[:he // 2, :we // 2] = cv2.resize(band[:he, :we], (we // 2, he // 2),
+                                         interpolation=cv2.INTER_AREA)
+    if w % 2:  # the last column pairs with itself (and the corner with itself twice)
+        out[:, -1:] = _half_numpy(band[:, -1:])
+    if h % 2:
+        out[-1:, :we // 2] = _half_numpy(band[-1:, :we])
+    return out
+
+
 def downsample(fine: np.ndarray | GuardedSource, out: np.ndarray, cancelled=None,
                progress=None) -> None:
-    """``out`` = 2×2 means of ``fine`` (rounded), in bands of BAND rows, on two threads (numpy
-    lets go of the GIL in its loops)."""
+    """``out`` = 2×2 means of ``fine`` (rounded), STEP rows at a time on two threads (OpenCV and
+    numpy let go of the GIL). Short steps bound the memory: at most two steps of rows are read
+    (from a scan read in place) and halved at once, a quarter of a band."""
     h = fine.shape[0]
 
     def job(y: int) -> None:
         if cancelled is not None and cancelled():
             raise Cancelled
-        out[y // 2:y // 2 + (min(BAND, h - y) + 1) // 2] = _half_band(fine[y:y + BAND])
+        out[y // 2:y // 2 + (min(STEP, h - y) + 1) // 2] = _half_band(fine[y:y + STEP])
 
-    starts = range(0, h, BAND)
+    starts = range(0, h, STEP)
     with ThreadPoolExecutor(max_workers=min(2, os.cpu_count() or 1)) as pool:
         for k, _ in enumerate(pool.map(job, starts), 1):
-            if progress is not None:
+            if progress is not None and (k % 16 == 0 or k == len(starts)):
                 progress(k / len(starts))
 
 
@@ -157,9 +168,19 @@ def _level_shapes(info: ScanInfo) -> list[tuple[int, ...]]:
     return shapes
 
 
+def band_bytes(info: ScanInfo) -> int:
+    """The bytes of BAND rows of level 0, the unit of the memory bound."""
+    return BAND * info.width * info.channels * np.dtype(info.dtype).itemsize
+
+
 def _histogram(level: np.ndarray | GuardedSource, dtype) -> np.ndarray:
+    """Counts of the values, STEP rows at a time (bincount widens each sample to 8 bytes: the
+    whole 4-Mpx RGB level at once would take 96 MB)."""
     bins = 65536 if dtype == np.uint16 else 256
-    return np.bincount(np.asarray(level).ravel(), minlength=bins)[:bins].astype(np.int64)
+    hist = np.zeros(bins, np.int64)
+    for y in range(0, level.shape[0], STEP):
+        hist += np.bincount(np.asarray(level[y:y + STEP]).ravel(), minlength=bins)[:bins]
+    return hist
 
 
 def _hist_level(levels: list[np.ndarray | GuardedSource]) -> np.ndarray | GuardedSource:

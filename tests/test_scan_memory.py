@@ -1,0 +1,113 @@
+"""Opening a scan allocates at most 1.5 × a band (``pyramid.BAND`` rows of level 0), not the
+image. Measured in a child process: the peak of RssAnon (what the process allocated; the
+cache's levels are files, whose pages the kernel may drop) sampled every 0.5 ms, and the exact
+peak of numpy's allocations (tracemalloc), both above the level before the build. A build of a
+small image of the same kind first warms the imports and the allocator."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+import tifffile
+from PIL import Image
+
+ROOT = Path(__file__).resolve().parent.parent
+
+CHILD = textwrap.dedent("""
+    import os, sys, threading, time, tracemalloc
+    from app.scan import pyramid as pyr
+    from app.scan.reader import open_scan
+
+    def anon():
+        with open("/proc/self/status") as fh:
+            for line in fh:
+                if line.startswith("RssAnon:"):
+                    return int(line.split()[1]) * 1024
+
+    small, path, cache = sys.argv[1:4]
+    pyr.build(small, cache, preview=lambda _a: None)
+    peak, stop = [0], threading.Event()
+
+    def sample():
+        while not stop.is_set():
+            peak[0] = max(peak[0], anon())
+            time.sleep(0.0005)
+
+    sampler = threading.Thread(target=sample, daemon=True)
+    base = anon()
+    sampler.start()
+    tracemalloc.start()
+    source = open_scan(path)
+    p = pyr.build(source, cache, preview=lambda _a: None)
+    traced = tracemalloc.get_traced_memory()[1]
+    stop.set()
+    sampler.join()
+    print(pyr.band_bytes(source.info), peak[0] - base, traced, source.info.nbytes)
+""")
+
+
+def _plate(h: int, w: int, seed: int = 0) -> np.ndarray:
+    """Grey density with grain: it compresses a few times, like a scan (noise would not)."""
+    rng = np.random.default_rng(seed)
+    ramp = np.linspace(60, 180, w).astype(np.uint8)
+    return (rng.integers(0, 40, (h, w), dtype=np.uint8) + ramp[None, :]).astype(np.uint8)
+
+
+def _rgb(g: np.ndarray) -> np.ndarray:
+    return np.stack([g, g[::-1], 255 - g], -1)
+
+
+def _write(kind: str, path: Path, h: int, w: int) -> None:
+    g = _plate(h, w)
+    if kind == "jpeg":
+        Image.fromarray(_rgb(g)).save(path, quality=90)
+    elif kind == "tiff-raw":
+        tifffile.imwrite(path, _rgb(g), photometric="rgb")
+    elif kind == "tiff-lzw":
+        tifffile.imwrite(path, g, compression="lzw")
+    elif kind == "tiff-deflate":
+        tifffile.imwrite(path, _rgb(g), photometric="rgb", compression="zlib",
+                         predictor=True)
+    elif kind == "tiff-lzw-one-strip":
+        tifffile.imwrite(path, g, compression="lzw", rowsperstrip=h)
+    elif kind == "png-grey":
+        Image.fromarray(g).save(path, compress_level=1)
+    elif kind == "png-rgb16":
+        import imagecodecs  # Pillow writes no 16-bit colour PNG
+
+        path.write_bytes(imagecodecs.png_encode(_rgb(g).astype(np.uint16) * 257, level=1))
+    elif kind == "png-palette":
+        Image.fromarray(_rgb(g)).quantize(64).save(path, compress_level=1)
+    elif kind == "png-grey-alpha":
+        Image.fromarray(np.stack([g, g // 2], -1), "LA").save(path, compress_level=1)
+    elif kind == "png-rgba":
+        Image.fromarray(np.concatenate([_rgb(g), g[..., None]], -1)).save(path,
+                                                                          compress_level=1)
+    else:
+        raise ValueError(kind)
+
+
+def _measure(tmp_path: Path, kind: str, h: int, w: int) -> tuple[int, int, int, int]:
+    suffix = ".jpg" if kind == "jpeg" else ".png" if kind.startswith("png") else ".tif"
+    small, path = tmp_path / f"small{suffix}", tmp_path / f"scan{suffix}"
+    _write(kind, small, 300, 500)
+    _write(kind, path, h, w)
+    run = subprocess.run([sys.executable, "-c", CHILD, str(small), str(path),
+                          str(tmp_path / "cache")], cwd=ROOT, capture_output=True, text=True,
+                         timeout=300)
+    assert run.returncode == 0, run.stderr[-2000:]
+    band, anon, traced, image = map(int, run.stdout.split())
+    return band, anon, traced, image
+
+
+@pytest.mark.parametrize("kind", ["jpeg", "tiff-raw"])
+def test_opening_a_scan_allocates_at_most_one_and_a_half_bands(tmp_path, kind):
+    band, anon, traced, image = _measure(tmp_path, kind, 3000, 8000)
+    assert image >= 5 * band  # the bound is then not the image's
+    assert traced <= 1.5 * band, (kind, traced / band)
+    assert anon <= 1.5 * band, (kind, anon / band)
