@@ -40,9 +40,6 @@ from .reader import (
 
 TILE = 256
 VERSION = 1
-#: Rows of level 0 that bound the memory of opening a scan: at most 1.5 × this many rows' bytes
-#: are allocated at once, whatever the size of the image (``band_bytes``).
-BAND = 512
 STEP = 64  # rows of the finer level per downsampling job: two in flight are a quarter of a band
 #: Bytes of cached levels kept on disk; beyond it the scans opened longest ago are dropped whole
 #: (a 200-Mpx 8-bit scan takes 67 MB when mapped in place, 267 MB when its level 0 is cached).
@@ -166,11 +163,6 @@ def _level_shapes(info: ScanInfo) -> list[tuple[int, ...]]:
         h, w = shapes[-1][:2]
         shapes.append(((h + 1) // 2, (w + 1) // 2) + shapes[-1][2:])
     return shapes
-
-
-def band_bytes(info: ScanInfo) -> int:
-    """The bytes of BAND rows of level 0, the unit of the memory bound."""
-    return BAND * info.width * info.channels * np.dtype(info.dtype).itemsize
 
 
 def _histogram(level: np.ndarray | GuardedSource, dtype) -> np.ndarray:
