@@ -47,7 +47,9 @@ CHILD = textwrap.dedent("""
     traced = tracemalloc.get_traced_memory()[1]
     stop.set()
     sampler.join()
-    print(pyr.band_bytes(source.info), peak[0] - base, traced, source.info.nbytes)
+    info = source.info
+    print(512 * info.width * info.channels * info.dtype.itemsize, peak[0] - base, traced,
+          info.nbytes)
 """)
 
 
@@ -73,6 +75,9 @@ def _write(kind: str, path: Path, h: int, w: int) -> None:
     elif kind == "tiff-deflate":
         tifffile.imwrite(path, _rgb(g), photometric="rgb", compression="zlib",
                          predictor=True)
+    elif kind == "tiff-planar":
+        tifffile.imwrite(path, np.moveaxis(_rgb(g), -1, 0), photometric="rgb",
+                         planarconfig="separate", compression="zlib")
     elif kind == "tiff-lzw-one-strip":
         tifffile.imwrite(path, g, compression="lzw", rowsperstrip=h)
     elif kind == "png-grey":
@@ -105,9 +110,10 @@ def _measure(tmp_path: Path, kind: str, h: int, w: int) -> tuple[int, int, int, 
     return band, anon, traced, image
 
 
-@pytest.mark.parametrize("kind", ["jpeg", "tiff-raw"])
+@pytest.mark.parametrize("kind", ["jpeg", "tiff-raw", "tiff-lzw", "tiff-deflate", "tiff-planar"])
 def test_opening_a_scan_allocates_at_most_one_and_a_half_bands(tmp_path, kind):
     band, anon, traced, image = _measure(tmp_path, kind, 3000, 8000)
     assert image >= 5 * band  # the bound is then not the image's
     assert traced <= 1.5 * band, (kind, traced / band)
     assert anon <= 1.5 * band, (kind, anon / band)
+    print(kind, f"{traced / band:.2f} {anon / band:.2f} bands")

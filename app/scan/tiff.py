@@ -54,7 +54,7 @@ class TiffSource(ScanSource):
         self.contig = page.planarconfig == 1 or samples == 1
         self._memmappable = bool(page.is_memmappable) and self.contig and not self.invert
         self.segments = len(page.dataoffsets)
-        self.tiled = page.is_tiled
+        self.tiled = bool(page.is_tiled)
         self.seg_h = page.tilelength if page.is_tiled else page.rowsperstrip
         self.seg_w = page.tilewidth if page.is_tiled else w
         self.info = ScanInfo(str(path), w, h, channels, np.dtype(np.uint16 if bits == 16
@@ -85,46 +85,91 @@ class TiffSource(ScanSource):
             return np.ascontiguousarray(self.memmap()[::step, ::step])
         if not self.contig:
             return None
-        # decode only the segments that hold a row of the strided picture; with short strips
-        # or tiles every row of segments would be wanted, so take a coarser step then, one
-        # that decodes at most a quarter of them
-        per_row = math.ceil(w / self.seg_w)
+        import tifffile
+
+        with tifffile.TiffFile(self.path) as tif:
+            page = tif.pages.first
+            prefix = not self.tiled and _prefix_codec(page)
+            if not prefix:
+                coarse = self._coarse_step(step)
+                if coarse is None:
+                    return None
+                step = coarse
+            out = np.zeros((math.ceil(h / step), math.ceil(w / step))
+                           + ((3,) if self.info.channels == 3 else ()), self.info.dtype)
+            per_row = math.ceil(w / self.seg_w)
+            wanted = [r * per_row + c for r in range(math.ceil(h / self.seg_h))
+                      if (-(r * self.seg_h)) % step < min(self.seg_h, h - r * self.seg_h)
+                      for c in range(per_row)]
+
+            def one(item) -> None:
+                i, data = item
+                y0 = (i // per_row) * self.seg_h
+                if prefix:  # decode a strip only as far as its last row in the picture
+                    last = (min(self.seg_h, h - y0) - 1 - (-y0) % step) // step * step \
+                        + (-y0) % step
+                    self._place_strided(out, _strip_rows(page, data, last + 1), y0, 0, step)
+                else:
+                    seg, idx = _decoded(page, data, i)
+                    self._place_strided(out, seg[0], idx[2], idx[3], step)
+
+            self._each(page, wanted, one)
+        return out
+
+    def _coarse_step(self, step: int) -> int | None:
+        """With short strips or tiles every row of segments would be wanted, so a coarser step,
+        one that decodes at most a quarter of them; None when no step is cheaper than the full
+        decode."""
+        h = self.info.height
         seg_rows = math.ceil(h / self.seg_h)
         if self.seg_h * 4 > step and seg_rows >= 8:
             step = self.seg_h * max(4, math.ceil(step / self.seg_h))
         wanted = [r for r in range(seg_rows)
                   if (-(r * self.seg_h)) % step < min(self.seg_h, h - r * self.seg_h)]
-        if len(wanted) * 4 > seg_rows + 4:  # no cheaper than the full decode: wait for it
-            return None
-        import tifffile
+        return None if len(wanted) * 4 > seg_rows + 4 else step
 
-        out = np.zeros((math.ceil(h / step), math.ceil(w / step))
-                       + ((3,) if self.info.channels == 3 else ()), self.info.dtype)
+    def _each(self, page, indices, func, progress=None, cancelled=None) -> None:
+        """``func((index, packed bytes))`` for each segment on two threads; the packed bytes
+        are read in file order, a quarter of a band at most at a time, so what is held is
+        that and the two segments being decoded, not the file."""
+        budget = max(1 << 20, self.info.band_nbytes // 4)
+        fh = page.parent.filehandle
+        offsets, counts = page.dataoffsets, page.databytecounts
+        done, total = 0, max(len(indices), 1)
         try:
-            with tifffile.TiffFile(self.path) as tif:
-                page, fh = tif.pages.first, tif.filehandle
-                chunks = []  # read in file order, then decode on two threads
-                for i in (r * per_row + c for r in wanted for c in range(per_row)):
-                    fh.seek(page.dataoffsets[i])
-                    chunks.append((fh.read(page.databytecounts[i]), i))
-
-                def one(chunk) -> None:
-                    seg, idx, _shape = page.decode(chunk[0], chunk[1],
-                                                   jpegtables=page.jpegtables)
-                    self._place_strided(out, seg, idx[2], idx[3], step)
-
-                with ThreadPoolExecutor(max_workers=2) as pool:
-                    list(pool.map(one, chunks))
+            with ThreadPoolExecutor(max_workers=2) as pool:
+                k = 0
+                while k < len(indices):
+                    if cancelled is not None and cancelled():
+                        raise Cancelled
+                    group: list[tuple[int, bytes]] = []
+                    size = 0
+                    while k < len(indices) and (not group or size + counts[indices[k]]
+                                                <= budget):
+                        i = indices[k]
+                        fh.seek(offsets[i])
+                        data = fh.read(counts[i])
+                        if len(data) < counts[i] or counts[i] == 0:
+                            raise ScanError("truncated", self.path)
+                        group.append((i, data))
+                        size += counts[i]
+                        k += 1
+                    list(pool.map(func, group))
+                    del group
+                    done += k - done
+                    if progress is not None:
+                        progress(done / total)
+        except (Cancelled, ScanError):
+            raise
         except MemoryError:
             raise ScanError("memory", self.path) from None
         except Exception as exc:
             _LOG.debug("%s: %r", self.path, exc)
             raise ScanError("truncated", self.path) from exc
-        return out
 
     def _place_strided(self, out, seg, y0, x0, step) -> None:
         h, w = self.info.height, self.info.width
-        seg = self._fix(seg[0])  # (rows, cols, samples)
+        seg = self._fix(seg)  # (rows, cols, samples)
         rows = seg[(-y0) % step::step]
         cols = rows[:, (-x0) % step::step]
         oy, ox = -(-y0 // step), -(-x0 // step)
@@ -137,34 +182,63 @@ class TiffSource(ScanSource):
         import tifffile
 
         h, w = self.info.height, self.info.width
-        try:
-            with tifffile.TiffFile(self.path) as tif:
-                page = tif.pages.first
-                if not self.contig:  # planar RGB: rare; one plain decode
-                    out[...] = self._fix(np.moveaxis(page.asarray(), 0, -1))
-                    return
-                n = self.segments
+        planar = not self.contig
 
-                def place(result) -> None:  # in the decoding threads
-                    seg, idx, _shape = result
-                    if seg is None:
-                        raise ScanError("truncated", self.path)
-                    y0, x0 = idx[2], idx[3]
-                    seg = self._fix(seg[0])
-                    ny, nx = min(seg.shape[0], h - y0), min(seg.shape[1], w - x0)
-                    out[y0:y0 + ny, x0:x0 + nx] = seg[:ny, :nx]
+        def place(item) -> None:  # in the decoding threads
+            seg, idx = _decoded(page, item[1], item[0])
+            y0, x0 = idx[2], idx[3]
+            ny, nx = min(seg.shape[1], h - y0), min(seg.shape[2], w - x0)
+            if not planar:
+                out[y0:y0 + ny, x0:x0 + nx] = self._fix(seg[0])[:ny, :nx]
+            elif idx[0] < (3 if out.ndim == 3 else 1):  # one sample's plane; alpha dropped
+                plane = seg[0, :ny, :nx, 0]  # (depth, rows, cols, samples)
+                target = out[y0:y0 + ny, x0:x0 + nx]
+                if out.ndim == 3:
+                    target[..., idx[0]] = ~plane if self.invert else plane
+                else:
+                    target[...] = ~plane if self.invert else plane
 
-                # buffersize: the compressed bytes are read 16 MB at a time, not all at once
-                for k, _ in enumerate(page.segments(maxworkers=2, func=place,
-                                                    buffersize=16 << 20)):
-                    if cancelled is not None and k % 16 == 0 and cancelled():
-                        raise Cancelled
-                    if progress is not None and k % 64 == 0:
-                        progress(k / n)
-        except (Cancelled, ScanError):
-            raise
-        except MemoryError:
-            raise ScanError("memory", self.path) from None
-        except Exception as exc:
-            _LOG.debug("%s: %r", self.path, exc)
-            raise ScanError("truncated", self.path) from exc
+        with tifffile.TiffFile(self.path) as tif:
+            page = tif.pages.first
+            self._each(page, list(range(self.segments)), place, progress, cancelled)
+
+
+def _decoded(page, data: bytes, index: int) -> tuple[np.ndarray, tuple]:
+    seg, idx, _shape = page.decode(data, index, jpegtables=page.jpegtables)
+    if seg is None:  # tifffile's word for a segment with no bytes
+        raise ScanError("truncated", page.parent.filehandle.path)
+    return seg, idx
+
+
+#: compressions whose strip can be decoded only as far as the rows wanted: none, LZW, deflate
+_PREFIX = (1, 5, 8, 32946)
+
+
+def _prefix_codec(page) -> bool:
+    return (int(page.compression) in _PREFIX and int(page.predictor) in (1, 2)
+            and page.fillorder == 1)
+
+
+def _strip_rows(page, data: bytes, rows: int) -> np.ndarray:
+    """The first ``rows`` rows of a strip, (rows, width, samples), decoding no further: the
+    quick picture wants one row in 16 of a 200-Mpx LZW scan (0.14 ms against 0.96 ms a strip)."""
+    import zlib
+
+    import tifffile
+
+    width, samples = page.imagewidth, page.samplesperpixel
+    itemsize = page.dtype.itemsize
+    n = rows * width * samples * itemsize
+    compression = int(page.compression)
+    if compression == 1:
+        raw = data[:n]
+    elif compression == 5:
+        raw = tifffile.TIFF.DECOMPRESSORS[5](data, out=n)
+    else:
+        raw = zlib.decompressobj().decompress(data, n)
+    rows = len(raw) // (width * samples * itemsize)
+    a = np.frombuffer(raw, page.parent.byteorder + page.dtype.char, rows * width * samples)
+    a = a.astype(page.dtype.newbyteorder("=")).reshape(rows, width, samples)
+    if int(page.predictor) == 2:  # horizontal differencing, row by row
+        tifffile.TIFF.UNPREDICTORS[2](a, axis=-2, out=a)
+    return a
