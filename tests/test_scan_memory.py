@@ -110,7 +110,9 @@ def _measure(tmp_path: Path, kind: str, h: int, w: int) -> tuple[int, int, int, 
     return band, anon, traced, image
 
 
-@pytest.mark.parametrize("kind", ["jpeg", "tiff-raw", "tiff-lzw", "tiff-deflate", "tiff-planar"])
+@pytest.mark.parametrize("kind", ["jpeg", "tiff-raw", "tiff-lzw", "tiff-deflate", "tiff-planar",
+                                  "png-grey", "png-rgb16", "png-palette", "png-grey-alpha",
+                                  "png-rgba"])
 def test_opening_a_scan_allocates_at_most_one_and_a_half_bands(tmp_path, kind):
     band, anon, traced, image = _measure(tmp_path, kind, 3000, 8000)
     assert image >= 5 * band  # the bound is then not the image's

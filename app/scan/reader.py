@@ -20,9 +20,11 @@ import numpy as np
 
 from .direct import decode_direct
 from .errors import Cancelled, ScanError
+from .pngrows import Header, decode_rows
 from .source import (
     _LOG,
     BAND,
+    BOMB_FLOOR,
     MAX_PIXELS,
     GuardedSource,
     Progress,
@@ -98,6 +100,9 @@ class PillowSource(ScanSource):
                              np.dtype(np.uint16 if sixteen else np.uint8), "PNG" if fmt == "PNG"
                              else "JPEG")
         _check_bomb(self.info, os.path.getsize(path))
+        if fmt == "PNG" and Header(path).interlaced and self.info.nbytes > BOMB_FLOOR:
+            # its rows come in seven passes over the whole image: only a whole decode reads it
+            raise ScanError("interlaced", path, mpx=f"{w * h / 1e6:.0f}")
 
     def _open(self):
         return _pillow().open(self.path)
@@ -129,12 +134,16 @@ class PillowSource(ScanSource):
             progress(0.0)
         w, h = self.info.width, self.info.height
         try:
+            if self.info.format == "PNG" and decode_rows(self.path, out, progress, cancelled):
+                return
             if decode_direct(self.path, self.info.format, self.mode, out):
                 return
             with self._open() as img:
                 img.load()
                 for y in range(0, h, 512):  # a band at a time: no second copy of the image
                     out[y:y + 512] = self._array(img.crop((0, y, w, min(y + 512, h))))
+        except (Cancelled, ScanError):
+            raise
         except MemoryError:
             raise ScanError("memory", self.path) from None
         except Exception as exc:  # truncated JPEG/PNG: OSError from the decoder

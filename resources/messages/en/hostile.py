@@ -32,4 +32,6 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "scan.bomb": "{path}: {mpx} Mpx would unpack from {packed}, {ratio} times its size (a "
                  "scan compresses a few times): a damaged file or a decompression bomb, not "
                  "opened",
+    "scan.interlaced": "{path}: an interlaced PNG of {mpx} Mpx cannot be read a few rows at a "
+                       "time; save it without interlacing",
 }
