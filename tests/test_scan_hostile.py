@@ -135,16 +135,16 @@ def test_a_scan_cut_short_while_a_band_is_read_raises(tmp_path):
     run = _child("""
         import os, sys
         import numpy as np, tifffile
-        from app.scan import pyramid as pyr
+        from app.scan import halve, pyramid as pyr
         from app.scan.reader import ScanError
         path, cache = sys.argv[1], sys.argv[2]
         a = np.arange(1500 * 1200, dtype=np.uint32).astype(np.uint8).reshape(1500, 1200)
         tifffile.imwrite(path, a)  # uncompressed: level 0 is read in place
-        real = pyr._half_band
+        real = halve._half_band
         def cutting(band):  # the band was checked and handed over; then the file is cut
             os.truncate(path, 4096)
             return real(band)
-        pyr._half_band = cutting
+        halve._half_band = cutting
         try:
             pyr.build(path, cache)
         except ScanError as exc:
