@@ -22,6 +22,7 @@ import shutil
 import stat
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -209,6 +210,18 @@ def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
     return out
 
 
+def _alongside(source: ScanSource, level0: np.ndarray, preview, progress, cancelled):
+    """The full decode on a worker thread while this one makes the quick picture and shows it:
+    a JPEG's two decodes (libjpeg into level 0, Pillow's draft at 1/8) take a core each."""
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        job = pool.submit(source.decode_into, level0, progress, cancelled)
+        small = source.preview()  # an error here waits for the decode, then is raised
+        if small is not None and preview is not None:
+            preview(small)
+        job.result()
+    return small
+
+
 def build(source: ScanSource | str | os.PathLike, cache_root, *,
           progress: Callable[[float], None] | None = None,
           cancelled: Callable[[], bool] | None = None,
@@ -219,7 +232,8 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
     if not isinstance(source, ScanSource):
         source = open_scan(source)
     info = source.info
-    if preview is not None:
+    small = None
+    if preview is not None and not source.preview_alongside:
         small = source.preview()
         if small is not None:
             preview(small)
@@ -241,8 +255,16 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
             levels = [source.memmap()]  # guarded: a truncation while building is caught
         else:
             level0 = _reserved(part / "level0.npy", info.dtype, shapes[0])
-            source.decode_into(level0, lambda f: report(decode_share * f), cancelled)
+            if source.preview_alongside:
+                small = _alongside(source, level0, preview, lambda f: report(decode_share * f),
+                                   cancelled)
+            else:
+                source.decode_into(level0, lambda f: report(decode_share * f), cancelled)
             levels = [level0]
+        # the decoder's own reduction of the quick picture is that level, made already
+        k = source.reduced_level
+        reduced = k if small is not None and 0 < k < len(shapes) and small.shape == shapes[k] \
+            else 0
         if cancelled is not None and cancelled():
             raise Cancelled
         fine_pixels = sum(s[0] * s[1] for s in shapes[:-1]) or 1
@@ -250,8 +272,11 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         for k, shape in enumerate(shapes[1:], 1):
             out = _reserved(part / f"level{k}.npy", info.dtype, shape)
             n = shapes[k - 1][0] * shapes[k - 1][1]
-            downsample(levels[-1], out, cancelled, lambda f, d=done, n=n: report(
-                decode_share + (1 - decode_share) * (d + f * n) / fine_pixels))
+            if k == reduced:
+                out[...] = small
+            else:
+                downsample(levels[-1], out, cancelled, lambda f, d=done, n=n: report(
+                    decode_share + (1 - decode_share) * (d + f * n) / fine_pixels))
             done += n
             levels.append(out)
         np.save(part / "hist.npy", _histogram(_hist_level(levels), info.dtype))
@@ -259,7 +284,7 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
                 "height": info.height, "channels": info.channels, "dtype": info.dtype.name,
                 "format": info.format, "levels": len(shapes),
                 "level0": "source" if source.memmappable else "cache"}
-        del levels, out, level0  # unmap before the rename (Windows needs it); no flush:
+        del levels, out, level0, small  # unmap before the rename (Windows needs it); no flush:
         # the pages reach the disk anyway and meta.json, written next, is what marks it whole
         (part / "meta.json").write_text(json.dumps(meta), encoding="utf-8")
         shutil.rmtree(final, ignore_errors=True)

@@ -100,6 +100,10 @@ class PillowSource(ScanSource):
                              np.dtype(np.uint16 if sixteen else np.uint8), "PNG" if fmt == "PNG"
                              else "JPEG")
         _check_bomb(self.info, os.path.getsize(path))
+        if fmt != "PNG":
+            # libjpeg's draft at 1/8 (its DCT scaled down) is level 3, and is made while the
+            # full decode runs; PNG has no reduced decode
+            self.reduced_level, self.preview_alongside = 3, True
         if fmt == "PNG" and Header(path).interlaced and self.info.nbytes > BOMB_FLOOR:
             # its rows come in seven passes over the whole image: only a whole decode reads it
             raise ScanError("interlaced", path, mpx=f"{w * h / 1e6:.0f}")

@@ -73,6 +73,11 @@ def _check_bomb(info: ScanInfo, packed: int) -> None:
 
 class ScanSource:
     info: ScanInfo
+    #: the level of the pyramid that ``preview`` gives exactly, from the decoder's own reduced
+    #: decode (a JPEG's draft at 1/8 is level 3); 0 when it gives none
+    reduced_level = 0
+    #: whether the quick picture is made alongside the full decode, on the other core
+    preview_alongside = False
 
     def preview(self, max_side: int = 1024) -> np.ndarray | None:
         """A quick small picture (strided or draft decode), or None when there is no quick way."""

@@ -1,0 +1,42 @@
+"""The first look at a big JPEG: its levels from 1/8 on are libjpeg's own reduced decode (the
+quick picture, made while the full decode runs)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from app.scan import pyramid as pyr
+from app.scan.halve import _half_numpy
+from app.scan.reader import open_scan
+
+
+def _plate(h, w, channels):
+    rng = np.random.default_rng(7)
+    y, x = np.mgrid[0:h, 0:w]
+    g = (120 + 60 * np.sin(x / 97.0) * np.cos(y / 131.0) + rng.normal(0, 8, (h, w)))
+    g = np.clip(g, 0, 255).astype(np.uint8)
+    return g if channels == 1 else np.stack([g, g[::-1], 255 - g], -1)
+
+
+@pytest.mark.parametrize("channels", [1, 3])
+def test_a_jpegs_levels_from_an_eighth_on_are_libjpegs_reduced_decode(tmp_path, channels):
+    path = tmp_path / "plate.jpg"
+    Image.fromarray(_plate(2100, 2600, channels)).save(path, quality=92)
+    shown = []
+    p = pyr.build(open_scan(path), tmp_path / "cache", preview=shown.append)
+    with Image.open(path) as img:
+        img.draft("L" if channels == 1 else "RGB", (img.width // 8, img.height // 8))
+        draft = np.asarray(img.convert("L" if channels == 1 else "RGB"))
+    assert len(shown) == 1 and np.array_equal(shown[0], draft)
+    assert np.array_equal(np.asarray(p.levels[3]), draft)  # not computed again from level 0
+    assert p.levels[3].shape[:2] == (263, 325)  # ceil(h / 8) × ceil(w / 8): the level's shape
+    # libjpeg's DCT scaling against the 2×2 means of level 2: the same picture
+    finer = np.asarray(p.levels[2]).astype(np.int64)
+    h, w = finer.shape[:2]
+    means = (finer[0:h - 1:2, 0:w - 1:2] + finer[1::2, 0:w - 1:2] + finer[0:h - 1:2, 1::2]
+             + finer[1::2, 1::2] + 2) // 4
+    diff = np.abs(means - np.asarray(p.levels[3])[:means.shape[0], :means.shape[1]])
+    assert diff.mean() < 2.0
+    assert np.array_equal(np.asarray(p.levels[4]), _half_numpy(draft))  # and on from it
