@@ -1,7 +1,10 @@
 """The first look at a big JPEG: its levels from 1/8 on are libjpeg's own reduced decode (the
-quick picture, made while the full decode runs)."""
+quick picture, made while the full decode runs), and the cache's pages are there before a
+decoder writes into them."""
 
 from __future__ import annotations
+
+import resource
 
 import numpy as np
 import pytest
@@ -40,3 +43,12 @@ def test_a_jpegs_levels_from_an_eighth_on_are_libjpegs_reduced_decode(tmp_path, 
     diff = np.abs(means - np.asarray(p.levels[3])[:means.shape[0], :means.shape[1]])
     assert diff.mean() < 2.0
     assert np.array_equal(np.asarray(p.levels[4]), _half_numpy(draft))  # and on from it
+
+
+def test_a_level_of_the_cache_has_its_pages_before_a_decoder_writes(tmp_path):
+    """One page fault a page was 140 000 faults for a 192-Mpx RGB level 0: 2–3 s here."""
+    out = pyr._reserved(tmp_path / "level.npy", np.uint8, (4000, 8000))
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    out[...] = 7
+    faults = resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before
+    assert faults < out.nbytes // 4096 // 100, faults  # 7812 pages

@@ -44,6 +44,7 @@ VERSION = 1
 #: Bytes of cached levels kept on disk; beyond it the scans opened longest ago are dropped whole
 #: (a 200-Mpx 8-bit scan takes 67 MB when mapped in place, 267 MB when its level 0 is cached).
 CACHE_BUDGET = 8 * 2**30
+MADV_POPULATE_WRITE = 23  # Linux ≥ 5.14; Python's mmap does not name it
 STALE_PART = 24 * 3600  # seconds: an unfinished build this old was a crash, not a build
 
 
@@ -207,7 +208,19 @@ def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
             fh.seek(out.offset)
             for start in range(out.offset, size, 1 << 24):
                 fh.write(bytes(min(1 << 24, size - start)))
+    _populate(out)
     return out
+
+
+def _populate(out: np.memmap) -> None:
+    """Give the map its pages in one call (Linux's MADV_POPULATE_WRITE): a decoder writing into
+    pages it meets one by one took one fault each, 140 000 for a 192-Mpx RGB level 0, and on
+    this machine's virtual CPU that was 2–3 s, more than the decode (2.4 s). Where the system
+    has no such call the pages come as they are written."""
+    try:
+        out._mmap.madvise(MADV_POPULATE_WRITE)  # type: ignore[attr-defined]
+    except (AttributeError, OSError, ValueError):
+        pass
 
 
 def _alongside(source: ScanSource, level0: np.ndarray, preview, progress, cancelled):
