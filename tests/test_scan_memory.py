@@ -78,8 +78,9 @@ def _write(kind: str, path: Path, h: int, w: int) -> None:
     elif kind == "tiff-planar":
         tifffile.imwrite(path, np.moveaxis(_rgb(g), -1, 0), photometric="rgb",
                          planarconfig="separate", compression="zlib")
-    elif kind == "tiff-lzw-one-strip":
-        tifffile.imwrite(path, g, compression="lzw", rowsperstrip=h)
+    elif kind == "tiff-deflate-one-strip":
+        tifffile.imwrite(path, _rgb(g), photometric="rgb", compression="zlib", predictor=True,
+                         rowsperstrip=h)
     elif kind == "png-grey":
         Image.fromarray(g).save(path, compress_level=1)
     elif kind == "png-rgb16":
@@ -111,6 +112,7 @@ def _measure(tmp_path: Path, kind: str, h: int, w: int) -> tuple[int, int, int, 
 
 
 @pytest.mark.parametrize("kind", ["jpeg", "tiff-raw", "tiff-lzw", "tiff-deflate", "tiff-planar",
+                                  "tiff-deflate-one-strip",
                                   "png-grey", "png-rgb16", "png-palette", "png-grey-alpha",
                                   "png-rgba"])
 def test_opening_a_scan_allocates_at_most_one_and_a_half_bands(tmp_path, kind):
@@ -119,3 +121,30 @@ def test_opening_a_scan_allocates_at_most_one_and_a_half_bands(tmp_path, kind):
     assert traced <= 1.5 * band, (kind, traced / band)
     assert anon <= 1.5 * band, (kind, anon / band)
     print(kind, f"{traced / band:.2f} {anon / band:.2f} bands")
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16])
+@pytest.mark.parametrize("kw", [{"predictor": True, "photometric": "rgb"},
+                                {"photometric": "miniswhite"}])
+def test_a_deflate_strip_larger_than_a_band_reads_as_written(tmp_path, monkeypatch, dtype, kw):
+    from app.scan import tiff
+    from app.scan.reader import open_scan
+
+    monkeypatch.setattr(tiff, "MIN_PACKED", 1024)  # a quarter of this small image's band
+    shape = (301, 413, 3) if kw.get("photometric") == "rgb" else (301, 413)
+    a = np.random.default_rng(3).integers(0, 256, shape).astype(dtype) * (
+        257 if dtype == np.uint16 else 1)
+    path = tmp_path / "one-strip.tif"
+    tifffile.imwrite(path, a, compression="zlib", rowsperstrip=301, **kw)
+    source = open_scan(path)
+    streamed = []
+    real = source._stream_strip
+    monkeypatch.setattr(source, "_stream_strip", lambda *x: streamed.append(x[1]) or real(*x))
+    out = np.zeros(source.info.shape, source.info.dtype)
+    source.decode_into(out)
+    assert streamed == [0]
+    assert np.array_equal(out, ~a if kw.get("photometric") == "miniswhite" else a)
+    path.write_bytes(path.read_bytes()[:-20000])  # cut inside the strip
+    with pytest.raises(Exception) as caught:
+        open_scan(path)
+    assert getattr(caught.value, "kind", None) == "truncated"

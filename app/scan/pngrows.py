@@ -78,7 +78,7 @@ def _chunks(path: Path, header: Header, palette: list) -> Iterator[bytes]:
                 fh.seek(size + 4, 1)
 
 
-class _Inflater:
+class Inflater:
     def __init__(self, pieces: Iterator[bytes]):
         self._z = zlib.decompressobj()
         self._pieces = pieces
@@ -173,7 +173,7 @@ def decode_rows(path: Path, out: np.ndarray, progress: Callable[[float], None] |
     if header.interlaced or header.pixel_bytes not in _LAYOUT:
         return False
     plte: list[bytes] = []
-    inflate = _Inflater(_chunks(path, header, plte))
+    inflate = Inflater(_chunks(path, header, plte))
     channels = 1 if out.ndim == 2 else out.shape[2]
     line = header.row_bytes + 1
     step = max(1, min(ROWS, BAND * out[:1].nbytes // 16 // line))

@@ -10,7 +10,10 @@ from pathlib import Path
 import numpy as np
 
 from .errors import Cancelled, ScanError
+from .pngrows import PIECE, Inflater
 from .source import _LOG, GuardedSource, ScanInfo, ScanSource, _check_bomb, _check_size, _normalize
+
+MIN_PACKED = 1 << 20  # packed bytes read at a time, at least (else a quarter of a band)
 
 
 class TiffSource(ScanSource):
@@ -89,6 +92,9 @@ class TiffSource(ScanSource):
 
         with tifffile.TiffFile(self.path) as tif:
             page = tif.pages.first
+            if not self.tiled and self.seg_h * w * page.samplesperpixel \
+                    * self.info.dtype.itemsize > self._budget():
+                return None  # strips larger than a band: no picture before the decode
             prefix = not self.tiled and _prefix_codec(page)
             if not prefix:
                 coarse = self._coarse_step(step)
@@ -128,11 +134,14 @@ class TiffSource(ScanSource):
                   if (-(r * self.seg_h)) % step < min(self.seg_h, h - r * self.seg_h)]
         return None if len(wanted) * 4 > seg_rows + 4 else step
 
+    def _budget(self) -> int:
+        return max(MIN_PACKED, self.info.band_nbytes // 4)
+
     def _each(self, page, indices, func, progress=None, cancelled=None) -> None:
         """``func((index, packed bytes))`` for each segment on two threads; the packed bytes
         are read in file order, a quarter of a band at most at a time, so what is held is
         that and the two segments being decoded, not the file."""
-        budget = max(1 << 20, self.info.band_nbytes // 4)
+        budget = self._budget()
         fh = page.parent.filehandle
         offsets, counts = page.dataoffsets, page.databytecounts
         done, total = 0, max(len(indices), 1)
@@ -200,7 +209,62 @@ class TiffSource(ScanSource):
 
         with tifffile.TiffFile(self.path) as tif:
             page = tif.pages.first
-            self._each(page, list(range(self.segments)), place, progress, cancelled)
+            row = w * page.samplesperpixel * self.info.dtype.itemsize
+            big = self.contig and not self.tiled and int(page.compression) in (8, 32946) \
+                and int(page.predictor) in (1, 2) and page.fillorder == 1 \
+                and self.seg_h * row > self._budget()
+            if big:  # a deflate strip larger than a band: inflated a few rows at a time
+                for i in range(self.segments):
+                    if cancelled is not None and cancelled():
+                        raise Cancelled
+                    self._stream_strip(page, i, out)
+                    if progress is not None:
+                        progress((i + 1) / self.segments)
+            else:
+                self._each(page, list(range(self.segments)), place, progress, cancelled)
+
+    def _stream_strip(self, page, i: int, out) -> None:
+        """Strip ``i`` of a deflate TIFF inflated into ``out`` a quarter of a band at a time,
+        its packed bytes read PIECE at a time (one strip can be the whole image)."""
+        import tifffile
+
+        w, samples = self.info.width, page.samplesperpixel
+        row = w * samples * page.dtype.itemsize
+        y0 = i * self.seg_h
+        rows = min(self.seg_h, self.info.height - y0)
+        if rows <= 0:
+            return
+        step = max(1, self._budget() // row)
+        inflate = Inflater(_pieces(page.parent.filehandle, page.dataoffsets[i],
+                                   page.databytecounts[i]))
+        try:
+            for y in range(0, rows, step):
+                n = min(step, rows - y)
+                raw = inflate.take(n * row)
+                if len(raw) < n * row:
+                    raise ScanError("truncated", self.path)
+                a = np.frombuffer(raw, page.parent.byteorder + page.dtype.char)
+                a = a.astype(page.dtype.newbyteorder("=")).reshape(n, w, samples)
+                if int(page.predictor) == 2:  # horizontal differencing, row by row
+                    tifffile.TIFF.UNPREDICTORS[2](a, axis=-2, out=a)
+                out[y0 + y:y0 + y + n] = self._fix(a)
+        except (ScanError, MemoryError):
+            raise
+        except Exception as exc:  # zlib's words for a damaged stream
+            _LOG.debug("%s: %r", self.path, exc)
+            raise ScanError("truncated", self.path) from exc
+
+
+def _pieces(fh, offset: int, count: int):
+    """The bytes of one segment, PIECE at a time."""
+    fh.seek(offset)
+    left = count
+    while left > 0:
+        data = fh.read(min(left, PIECE))
+        if not data:
+            return
+        left -= len(data)
+        yield data
 
 
 def _decoded(page, data: bytes, index: int) -> tuple[np.ndarray, tuple]:
