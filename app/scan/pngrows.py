@@ -147,20 +147,33 @@ def _samples(header: Header, raw: np.ndarray, palette: np.ndarray | None,
         s = s[:, :, None]
     if header.colour == 3:
         assert palette is not None
-        return palette[s[..., 0]]
+        words = np.take(palette, s[..., 0])
+        return _drop_fourth(words.view(np.uint8).reshape(words.shape + (4,)))
     if channels == 1:
         return s[..., 0]
     if header.colour in (0, 4):  # Pillow opens 16-bit grey+alpha as RGBA
         return np.repeat(s[..., :1], 3, axis=-1)
-    return s[..., :3]
+    return _drop_fourth(s) if s.shape[2] == 4 else s[..., :3]
+
+
+def _drop_fourth(a: np.ndarray) -> np.ndarray:
+    """RGB of (rows, w, 4) samples, contiguous: OpenCV's conversion is several times faster
+    than numpy's copy of a strided view (the copy into the cache is then a plain one)."""
+    try:
+        import cv2
+    except ImportError:
+        return a[..., :3]
+    return cv2.cvtColor(np.ascontiguousarray(a), cv2.COLOR_RGBA2RGB)
 
 
 def palette_lut(plte: bytes) -> np.ndarray:
-    """256 RGB entries: the file's, then black (what Pillow gives for an index past them)."""
-    lut = np.zeros((256, 3), np.uint8)
+    """256 RGB entries (the file's, then black: what Pillow gives for an index past them), each
+    packed with a pad byte into one 4-byte word: one look-up a pixel instead of three (a
+    64 × 16 336 band: 5.6 ms against 58 ms)."""
+    lut = np.zeros((256, 4), np.uint8)
     entries = np.frombuffer(plte[:len(plte) // 3 * 3], np.uint8).reshape(-1, 3)
-    lut[:len(entries)] = entries
-    return lut
+    lut[:len(entries), :3] = entries
+    return lut.view(np.uint32).ravel()
 
 
 def decode_rows(path: Path, out: np.ndarray, progress: Callable[[float], None] | None = None,
