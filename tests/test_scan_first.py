@@ -1,6 +1,7 @@
-"""The first look at a big JPEG: its levels from 1/8 on are libjpeg's own reduced decode (the
-quick picture, made while the full decode runs), and the cache's pages are there before a
-decoder writes into them."""
+"""The first look at a big scan: a JPEG's levels from 1/8 on are libjpeg's own reduced decode
+(the quick picture, made while the full decode runs); a strip-compressed TIFF's quick picture
+decodes each strip only as far as it needs; the cache's pages are there before a decoder
+writes into them."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import resource
 
 import numpy as np
 import pytest
+import tifffile
 from PIL import Image
 
 from app.scan import pyramid as pyr
@@ -52,3 +54,20 @@ def test_a_level_of_the_cache_has_its_pages_before_a_decoder_writes(tmp_path):
     out[...] = 7
     faults = resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before
     assert faults < out.nbytes // 4096 // 100, faults  # 7812 pages
+
+
+@pytest.mark.parametrize("compression", ["lzw", "zlib"])
+def test_a_strip_compressed_tiffs_quick_picture_decodes_one_row_a_strip(tmp_path, monkeypatch,
+                                                                      compression):
+    from app.scan import tiff
+
+    a = _plate(3000, 4000, 1)
+    path = tmp_path / "plate.tif"
+    tifffile.imwrite(path, a, compression=compression, rowsperstrip=16, predictor=True)
+    decoded = []
+    real = tiff._strip_rows
+    monkeypatch.setattr(tiff, "_strip_rows", lambda page, data, rows: decoded.append(rows)
+                        or real(page, data, rows))
+    small = open_scan(path).preview(max_side=250)  # one row in 16, as of a 200-Mpx scan
+    assert np.array_equal(small, a[::16, ::16])  # was a[::64, ::64]: a quarter of the strips,
+    assert set(decoded) == {1} and len(decoded) == 3000 // 16 + 1  # each decoded whole
