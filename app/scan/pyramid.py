@@ -195,7 +195,7 @@ def _load_levels(info: ScanInfo, in_place: bool, path, folder: Path) -> Pyramid 
     return Pyramid(info, levels, hist, folder)
 
 
-def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
+def _reserved(path: Path, dtype, shape: tuple[int, ...], populate: bool = True) -> np.memmap:
     """A new ``.npy`` mapped for writing, its blocks allocated first: a write into a page of a
     sparse mapped file on a full disk is SIGBUS, not an error; the allocation is an OSError
     (ENOSPC) before a pixel is written."""
@@ -208,7 +208,8 @@ def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
             fh.seek(out.offset)
             for start in range(out.offset, size, 1 << 24):
                 fh.write(bytes(min(1 << 24, size - start)))
-    _populate(out)
+    if populate:
+        _populate(out)
     return out
 
 
@@ -223,11 +224,15 @@ def _populate(out: np.memmap) -> None:
         pass
 
 
-def _alongside(source: ScanSource, level0: np.ndarray, preview, progress, cancelled):
+def _alongside(source: ScanSource, level0: np.memmap, preview, progress, cancelled):
     """The full decode on a worker thread while this one makes the quick picture and shows it:
     a JPEG's two decodes (libjpeg into level 0, Pillow's draft at 1/8) take a core each."""
+    def decode() -> None:
+        _populate(level0)  # there, not before: the quick picture need not wait for it
+        source.decode_into(level0, progress, cancelled)
+
     with ThreadPoolExecutor(max_workers=1) as pool:
-        job = pool.submit(source.decode_into, level0, progress, cancelled)
+        job = pool.submit(decode)
         small = source.preview()  # an error here waits for the decode, then is raised
         if small is not None and preview is not None:
             preview(small)
@@ -267,7 +272,8 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         if source.memmappable:
             levels = [source.memmap()]  # guarded: a truncation while building is caught
         else:
-            level0 = _reserved(part / "level0.npy", info.dtype, shapes[0])
+            level0 = _reserved(part / "level0.npy", info.dtype, shapes[0],
+                               populate=not source.preview_alongside)
             if source.preview_alongside:
                 small = _alongside(source, level0, preview, lambda f: report(decode_share * f),
                                    cancelled)
