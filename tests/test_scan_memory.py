@@ -16,7 +16,7 @@ import pytest
 import tifffile
 from PIL import Image
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = next(p for p in Path(__file__).resolve().parents if (p / "pyproject.toml").is_file())
 
 CHILD = textwrap.dedent("""
     import os, sys, threading, time, tracemalloc
