@@ -1,6 +1,8 @@
 """Scanned plates: reading big scans and their tiled multi-resolution pyramid (Qt-free).
 
-``reader`` opens TIFF (tifffile + imagecodecs) and JPEG/PNG (Pillow) behind one size check and
-one set of messages; ``pyramid`` builds the 2×2-averaged levels once and keeps them in a disk
-cache as memory-mapped ``.npy`` files; ``centring`` refines a mark to sub-pixel precision.
+``reader`` opens TIFF (``tiff``: tifffile + imagecodecs), JPEG and PNG (Pillow, libjpeg, and
+``pngrows`` for a PNG's rows) behind the checks of ``source`` and one set of messages, in memory
+bounded by a band of rows; ``pyramid`` builds the 2×2-averaged levels (``halve``) once and keeps
+them in a disk cache of ``.npy`` files read with pread (``filearray``); ``centring`` refines a
+mark to sub-pixel precision.
 """

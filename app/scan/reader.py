@@ -3,9 +3,11 @@
 Why these readers: tifffile reads 8/16-bit grey and RGB, strips or tiles, BigTIFF and every
 compression imagecodecs knows, segment by segment (so the decode reports progress and can stop)
 and memory-maps uncompressed files (a 200-Mpx scan is then never copied at all). Pillow reads
-JPEG (with a draft decode at 1/8 size in a few ms: the quick preview) and PNG; its own
-decompression-bomb limit (179 Mpx) is replaced by our single size check, made from the header
-before a pixel is decoded. Qt's image reader is not used: it refuses images over 256 MB.
+the JPEG and PNG headers and a JPEG's draft at 1/8 (the quick picture and level 3); libjpeg
+(imagecodecs) decodes a JPEG straight into the cache, and a PNG's rows come a few at a time
+(``pngrows``). Pillow's decompression-bomb limit (179 Mpx) is replaced by our own checks, made
+from the header before a pixel is decoded. Qt's image reader is not used: it refuses images
+over 256 MB.
 
 Every refusal is a ``ScanError`` with a kind and the values its message names: the message code
 ``scan.<kind>`` of the catalogues, so the window says it in its own language.
