@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from .filearray import open_npy
+from .halve import STEP, downsample
 from .reader import (
     MAX_PIXELS,
     Cancelled,
@@ -40,10 +41,10 @@ from .reader import (
 
 TILE = 256
 VERSION = 1
-BAND = 512  # rows of the finer level per downsampling step: bounded memory, progress, cancel
 #: Bytes of cached levels kept on disk; beyond it the scans opened longest ago are dropped whole
 #: (a 200-Mpx 8-bit scan takes 67 MB when mapped in place, 267 MB when its level 0 is cached).
 CACHE_BUDGET = 8 * 2**30
+MADV_POPULATE_WRITE = 23  # Linux ≥ 5.14; Python's mmap does not name it
 STALE_PART = 24 * 3600  # seconds: an unfinished build this old was a crash, not a build
 
 
@@ -98,57 +99,6 @@ class Pyramid:
         return np.clip((x - lo) * (255.0 / (hi - lo)) + 0.5, 0, 255).astype(np.uint8)
 
 
-def _half_band(band: np.ndarray) -> np.ndarray:
-    """2×2 rounded means of one band of rows (an odd last row or column pairs with itself)."""
-    top, bottom = band[0::2], band[1::2]
-    h2, w = top.shape[:2]
-    w2 = w // 2
-    # twice as wide as a pixel: a sum of four never overflows
-    wide: type[np.unsignedinteger] = np.uint32 if band.dtype == np.uint16 else np.uint16
-    if band.ndim == 2 and w % 2 == 0 and bottom.shape[0] == h2 \
-            and band.strides[1] == band.itemsize:
-        # grey, even width, adjacent pixels (not the grey samples of a grey+alpha file): read
-        # each horizontal pair as one wider integer; its two halves are the two pixels (a
-        # quarter fewer passes over memory than strided column sums)
-        bits = 8 * band.dtype.itemsize
-        t, b = top.view(wide), bottom.view(wide)
-        mask = wide((1 << bits) - 1)
-        s = t & mask
-        s += t >> bits
-        s += b & mask
-        s += b >> bits
-        s += 2
-        s >>= 2
-        return s.astype(band.dtype)
-    rows = top.astype(wide)
-    rows[:bottom.shape[0]] += bottom
-    if bottom.shape[0] < h2:
-        rows[-1] += top[-1]
-    out = np.empty((h2, w2 + w % 2) + band.shape[2:], band.dtype)
-    out[:, :w2] = (rows[:, 0:2 * w2:2] + rows[:, 1:2 * w2:2] + 2) >> 2
-    if w % 2:
-        out[:, w2] = (rows[:, -1] * 2 + 2) >> 2
-    return out
-
-
-def downsample(fine: np.ndarray | GuardedSource, out: np.ndarray, cancelled=None,
-               progress=None) -> None:
-    """``out`` = 2×2 means of ``fine`` (rounded), in bands of BAND rows, on two threads (numpy
-    lets go of the GIL in its loops)."""
-    h = fine.shape[0]
-
-    def job(y: int) -> None:
-        if cancelled is not None and cancelled():
-            raise Cancelled
-        out[y // 2:y // 2 + (min(BAND, h - y) + 1) // 2] = _half_band(fine[y:y + BAND])
-
-    starts = range(0, h, BAND)
-    with ThreadPoolExecutor(max_workers=min(2, os.cpu_count() or 1)) as pool:
-        for k, _ in enumerate(pool.map(job, starts), 1):
-            if progress is not None:
-                progress(k / len(starts))
-
-
 def _level_shapes(info: ScanInfo) -> list[tuple[int, ...]]:
     shapes = [info.shape]
     while max(shapes[-1][:2]) > TILE:
@@ -158,8 +108,13 @@ def _level_shapes(info: ScanInfo) -> list[tuple[int, ...]]:
 
 
 def _histogram(level: np.ndarray | GuardedSource, dtype) -> np.ndarray:
+    """Counts of the values, STEP rows at a time (bincount widens each sample to 8 bytes: the
+    whole 4-Mpx RGB level at once would take 96 MB)."""
     bins = 65536 if dtype == np.uint16 else 256
-    return np.bincount(np.asarray(level).ravel(), minlength=bins)[:bins].astype(np.int64)
+    hist = np.zeros(bins, np.int64)
+    for y in range(0, level.shape[0], STEP):
+        hist += np.bincount(np.asarray(level[y:y + STEP]).ravel(), minlength=bins)[:bins]
+    return hist
 
 
 def _hist_level(levels: list[np.ndarray | GuardedSource]) -> np.ndarray | GuardedSource:
@@ -240,7 +195,7 @@ def _load_levels(info: ScanInfo, in_place: bool, path, folder: Path) -> Pyramid 
     return Pyramid(info, levels, hist, folder)
 
 
-def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
+def _reserved(path: Path, dtype, shape: tuple[int, ...], populate: bool = True) -> np.memmap:
     """A new ``.npy`` mapped for writing, its blocks allocated first: a write into a page of a
     sparse mapped file on a full disk is SIGBUS, not an error; the allocation is an OSError
     (ENOSPC) before a pixel is written."""
@@ -253,7 +208,36 @@ def _reserved(path: Path, dtype, shape: tuple[int, ...]) -> np.memmap:
             fh.seek(out.offset)
             for start in range(out.offset, size, 1 << 24):
                 fh.write(bytes(min(1 << 24, size - start)))
+    if populate:
+        _populate(out)
     return out
+
+
+def _populate(out: np.memmap) -> None:
+    """Give the map its pages in one call (Linux's MADV_POPULATE_WRITE): a decoder writing into
+    pages it meets one by one took one fault each, 140 000 for a 192-Mpx RGB level 0, and on
+    this machine's virtual CPU that was 2–3 s, more than the decode (2.4 s). Where the system
+    has no such call the pages come as they are written."""
+    try:
+        out._mmap.madvise(MADV_POPULATE_WRITE)  # type: ignore[attr-defined]
+    except (AttributeError, OSError, ValueError):
+        pass
+
+
+def _alongside(source: ScanSource, level0: np.memmap, preview, progress, cancelled):
+    """The full decode on a worker thread while this one makes the quick picture and shows it:
+    a JPEG's two decodes (libjpeg into level 0, Pillow's draft at 1/8) take a core each."""
+    def decode() -> None:
+        _populate(level0)  # there, not before: the quick picture need not wait for it
+        source.decode_into(level0, progress, cancelled)
+
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        job = pool.submit(decode)
+        small = source.preview()  # an error here waits for the decode, then is raised
+        if small is not None and preview is not None:
+            preview(small)
+        job.result()
+    return small
 
 
 def build(source: ScanSource | str | os.PathLike, cache_root, *,
@@ -266,7 +250,8 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
     if not isinstance(source, ScanSource):
         source = open_scan(source)
     info = source.info
-    if preview is not None:
+    small = None
+    if preview is not None and not source.preview_alongside:
         small = source.preview()
         if small is not None:
             preview(small)
@@ -287,9 +272,18 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         if source.memmappable:
             levels = [source.memmap()]  # guarded: a truncation while building is caught
         else:
-            level0 = _reserved(part / "level0.npy", info.dtype, shapes[0])
-            source.decode_into(level0, lambda f: report(decode_share * f), cancelled)
+            level0 = _reserved(part / "level0.npy", info.dtype, shapes[0],
+                               populate=not source.preview_alongside)
+            if source.preview_alongside:
+                small = _alongside(source, level0, preview, lambda f: report(decode_share * f),
+                                   cancelled)
+            else:
+                source.decode_into(level0, lambda f: report(decode_share * f), cancelled)
             levels = [level0]
+        # the decoder's own reduction of the quick picture is that level, made already
+        k = source.reduced_level
+        reduced = k if small is not None and 0 < k < len(shapes) and small.shape == shapes[k] \
+            else 0
         if cancelled is not None and cancelled():
             raise Cancelled
         fine_pixels = sum(s[0] * s[1] for s in shapes[:-1]) or 1
@@ -297,8 +291,11 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
         for k, shape in enumerate(shapes[1:], 1):
             out = _reserved(part / f"level{k}.npy", info.dtype, shape)
             n = shapes[k - 1][0] * shapes[k - 1][1]
-            downsample(levels[-1], out, cancelled, lambda f, d=done, n=n: report(
-                decode_share + (1 - decode_share) * (d + f * n) / fine_pixels))
+            if k == reduced:
+                out[...] = small
+            else:
+                downsample(levels[-1], out, cancelled, lambda f, d=done, n=n: report(
+                    decode_share + (1 - decode_share) * (d + f * n) / fine_pixels))
             done += n
             levels.append(out)
         np.save(part / "hist.npy", _histogram(_hist_level(levels), info.dtype))
@@ -306,7 +303,7 @@ def build(source: ScanSource | str | os.PathLike, cache_root, *,
                 "height": info.height, "channels": info.channels, "dtype": info.dtype.name,
                 "format": info.format, "levels": len(shapes),
                 "level0": "source" if source.memmappable else "cache"}
-        del levels, out, level0  # unmap before the rename (Windows needs it); no flush:
+        del levels, out, level0, small  # unmap before the rename (Windows needs it); no flush:
         # the pages reach the disk anyway and meta.json, written next, is what marks it whole
         (part / "meta.json").write_text(json.dumps(meta), encoding="utf-8")
         shutil.rmtree(final, ignore_errors=True)

@@ -34,4 +34,6 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                  "opened",
     "report.preview_more": ("… and {n} more row, in the exported report",
                             "… and {n} more rows, in the exported report"),
+    "scan.interlaced": "{path}: an interlaced PNG of {mpx} Mpx cannot be read a few rows at a "
+                       "time; save it without interlacing",
 }
