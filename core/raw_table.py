@@ -55,6 +55,20 @@ _USE = {"1": True, "0": False}  # how the program writes it; anything else via p
 _FIELD_NAMES = {c: COLUMN_NAMES.get(c, c) for c in ("lam", "beta", "x", "z", "u", "v", "use")}
 
 
+ROWS_AT_ONCE = 20_000  # rows of a CSV read or turned by one call (about 10 ms)
+
+
+def _transposed(rows: list, width: int) -> list[list]:
+    """The columns of equally long rows, ``ROWS_AT_ONCE`` rows at a time: one zip of a million
+    rows keeps Python's lock for seconds (a window reading on a worker cannot repaint)."""
+    cols: list[list] = [[] for _ in range(width)]
+    for start in range(0, len(rows), ROWS_AT_ONCE):
+        for col, part in zip(cols, zip(*rows[start:start + ROWS_AT_ONCE], strict=True),
+                             strict=True):
+            col += part
+    return cols
+
+
 class RawTable:
     """A file's table as read, cells by column position: its names may repeat (a second column
     for one field is an error that names both) and a spreadsheet row may be short."""
@@ -62,8 +76,7 @@ class RawTable:
     def __init__(self, head: list[str], rows: list) -> None:
         self.columns, self._rows = list(head), rows
         width = len(self.columns)
-        self._cols = (list(zip(*rows, strict=True)) if rows else [() for _ in head]) \
-            if all(len(r) == width for r in rows) else None
+        self._cols = _transposed(rows, width) if all(len(r) == width for r in rows) else None
 
     def __len__(self) -> int:
         return len(self._rows)

@@ -100,16 +100,16 @@ def bounded(blocks: list, lang: str) -> list:
     saying how many more the exported report has."""
     from dataclasses import replace
 
-    from app.report import blocks
+    from app.report.blocks import Para, Table
     from core.messages import text
 
     out = []
     for block in blocks:
-        if isinstance(block, blocks.Table) and len(block.rows) > PREVIEW_ROWS:
+        if isinstance(block, Table) and len(block.rows) > PREVIEW_ROWS:
             more = len(block.rows) - PREVIEW_ROWS
             out += [replace(block, rows=block.rows[:PREVIEW_ROWS],
                             marks=block.marks[:PREVIEW_ROWS]),
-                    blocks.Para(text("report.preview_more", lang, n=more))]
+                    Para(text("report.preview_more", lang, n=more))]
         else:
             out.append(block)
     return out

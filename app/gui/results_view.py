@@ -31,7 +31,7 @@ from app.i18n import current_language
 from core.angles import format_angle
 from core.messages import msg, render
 from core.stats import OUTLIER_W
-from core.table import Table, concat
+from core.table import Table
 from core.vocab import STATIONS, AngleUnit, Frame, Station
 
 from .fieldbook_table import OUTLIER, SKIPPED
