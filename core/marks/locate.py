@@ -23,7 +23,7 @@ from typing import Any, Protocol
 import numpy as np
 from scipy import fft, ndimage, optimize
 
-from .shapes import LONG, blurred
+from .shapes import LONG, corner_with_derivatives
 
 SMOOTH = 1.0  # px, σ of the smoothing before interpolation
 MIN_SIGNAL = 6.0  # the mark's contrast in units of the pixel noise, below which it is not there
@@ -184,13 +184,25 @@ def corner_fit(image: Pixels, u: float, v: float, half: float, width: float, qua
     b0 = float(np.median(outer))
     c0 = (lo - b0) if abs(lo - b0) > abs(hi - b0) else (hi - b0)
 
+    last: list = [None, None, None]  # the parameters last evaluated, the mark and its Jacobian
+
+    def terms(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if last[0] is None or not np.array_equal(last[0], p):
+            du, dv, th, hl, wd, bl = p[:6]
+            last[:] = [p.copy(), *corner_with_derivatives(x - du, y - dv, hl, wd, bl, th,
+                                                          quadrant)]
+        return last[1], last[2]
+
     def model(p: np.ndarray) -> np.ndarray:
-        du, dv, th, hl, wd, bl, bg, ink, gx, gy = p
-        return bg + gx * x + gy * y + ink * blurred("corner", x - du, y - dv, hl, wd, bl, th,
-                                                    quadrant)
+        return p[6] + p[8] * x + p[9] * y + p[7] * terms(p)[0]
 
     def resid(p: np.ndarray) -> np.ndarray:
         return (model(p) - win).ravel()
+
+    def jac(p: np.ndarray) -> np.ndarray:
+        mark, d = terms(p)
+        return np.column_stack([*(p[7] * d).reshape(6, -1), np.ones(win.size), mark.ravel(),
+                                x.ravel(), y.ravel()])
 
     p0 = np.array([u - iu, v - iv, theta, half, width, 1.0, b0, c0, 0.0, 0.0])
     lb = np.array([-r / 2, -r / 2, theta - 0.2, 0.3 * half, 0.8, 0.3] + [-np.inf] * 4)
@@ -202,7 +214,7 @@ def corner_fit(image: Pixels, u: float, v: float, half: float, width: float, qua
         try:
             sol = optimize.least_squares(
                 resid, p0 if method == "lm" else np.clip(p0, lb + 1e-6, ub - 1e-6),
-                method=method, x_scale="jac", ftol=1e-12, xtol=1e-10, gtol=1e-15,
+                jac=jac, method=method, x_scale="jac", ftol=1e-12, xtol=1e-10, gtol=1e-15,
                 **({} if method == "lm" else {"bounds": (lb, ub)}))
         except (ValueError, np.linalg.LinAlgError):
             return None

@@ -101,3 +101,46 @@ def ink(kind: str, x0: float, y0: float, shape: tuple[int, int], half: float, wi
     # plain in-or-out samples would move an edge by up to 1/(2·ss) px
     inside = np.clip(0.5 - d * ss, 0.0, 1.0)
     return inside.reshape(h, ss, w, ss).mean(axis=(1, 3))
+
+
+def corner_with_derivatives(x: np.ndarray, y: np.ndarray, half: float, width: float,
+                            blur: float, theta: float, quadrant: int
+                            ) -> tuple[np.ndarray, np.ndarray]:
+    """A blurred corner mark (``blurred("corner", …)``) at the points (x, y), and its
+    derivatives by its point (u, v), turn θ, arm length, width and blur, shape (6, *x.shape):
+    the least-squares fit's Jacobian in one evaluation instead of eleven by differences."""
+    s = max(blur, 0.3)
+    a = theta + quadrant * math.pi / 2
+    c, sn = math.cos(a), math.sin(a)
+    xr, yr = c * x + sn * y, -sn * x + c * y
+    hw = width / 2
+
+    def edges(t: np.ndarray) -> tuple[np.ndarray, ...]:
+        # Φ and φ/s of the three edges a bar of this axis has: −w/2, +w/2 and the arm's end L
+        z = (t[None] - np.array([-hw, hw, half]).reshape(3, *([1] * t.ndim))) / s
+        return ndtr(z), np.exp(-0.5 * z * z) / (s * math.sqrt(2 * math.pi)), z
+
+    (px, fx, zx), (py, fy, zy) = edges(xr), edges(yr)
+    ax, sx = px[0] - px[2], px[0] - px[1]  # the arm along x, its square at the vertex
+    ay, sy = py[0] - py[2], py[0] - py[1]
+    ink = ax * sy + sx * ay - sx * sy
+    # ∂ink/∂(ax, sx, ay, sy)
+    k_ax, k_sx, k_ay, k_sy = sy, ay - sy, sx, ax - sx
+    # by the rotated coordinate: ∂Φ_e/∂t = φ_e / s
+    gx = k_ax * (fx[0] - fx[2]) + k_sx * (fx[0] - fx[1])
+    gy = k_ay * (fy[0] - fy[2]) + k_sy * (fy[0] - fy[1])
+    d = np.empty((6, *np.shape(x)))
+    d[0] = -(gx * c - gy * sn)  # x − u: u moves the mark the other way
+    d[1] = -(gx * sn + gy * c)
+    d[2] = gx * yr - gy * xr  # ∂xr/∂θ = yr, ∂yr/∂θ = −xr
+    d[3] = k_ax * fx[2] + k_ay * fy[2]  # ∂Φ_e/∂e = −φ_e / s, and L enters with −
+    # w/2 moves the edge −w/2 down and +w/2 up: ∂/∂w = ½ ∂/∂(w/2)
+    d[4] = 0.5 * ((k_ax + k_sx) * fx[0] + k_sx * fx[1] + (k_ay + k_sy) * fy[0] + k_sy * fy[1])
+    if blur > 0.3:  # ∂Φ_e/∂s = −φ_e·z_e / s … times s/s: φ/s·z
+        bx = -(fx * zx)
+        by = -(fy * zy)
+        d[5] = (k_ax * (bx[0] - bx[2]) + k_sx * (bx[0] - bx[1])
+                + k_ay * (by[0] - by[2]) + k_sy * (by[0] - by[1]))
+    else:
+        d[5] = 0.0
+    return ink, d
