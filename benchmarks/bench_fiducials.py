@@ -136,7 +136,7 @@ def main():
                     e, c = per_kind.setdefault(kind, ([], []))
                     e += rows["ours"]
                     c.append(tf[1])
-                    times.append((td, tf, n))
+                    times.append((td, tf, n, kind, seed))
                     problems += [f"{kind} seed {seed}: {b}" for b in bad]
             label = "noisy (JPEG)" if noisy else "clean (16-bit TIFF)"
             print(f"{label}, {shape[1]}x{shape[0]} px, pitch {pitch * 1000:.1f} µm")
@@ -151,6 +151,12 @@ def main():
             print(f"  CPU: decode {np.median(td):.2f} s, find {np.median(cpu):.2f} s (max "
                   f"{cpu.max():.2f}; wall {np.median(wall):.2f} s at this load), budget "
                   f"2×decode + 0.4 s/mark = {np.median(budget):.2f} s")
+            # every plate against its own budget: the worst plate decides, not the median
+            ratio = cpu / budget
+            w = int(np.argmax(ratio))
+            print(f"  worst plate: {times[w][3]} seed {times[w][4]}, find {cpu[w]:.2f} s of its "
+                  f"budget {budget[w]:.2f} s ({ratio[w]:.0%}); plates over budget: "
+                  f"{int((ratio > 1).sum())} of {len(ratio)}")
             for kind, (e, n) in per_kind.items():
                 print(f"    {kind:<7} RMS {math.sqrt(np.mean(np.square(e))):.3f} px, "
                       f"max {max(e):.3f} px, CPU {np.median(n):.2f} s")

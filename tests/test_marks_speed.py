@@ -1,12 +1,18 @@
 """How much work finding the marks takes (§12): a 15-Mpx plate in ≤ 2 × its decode + 0.4 s a
-mark. The corner model's fit is counted in evaluations (not timed: the machine is shared)."""
+mark. The corner model's fit is counted in evaluations (not timed: the machine is shared); the
+whole search is timed in CPU seconds, best of two, against half its budget."""
 
 import math
+import time
 
 import numpy as np
+import pytest
 
 import core.marks.shapes as shapes
+from core.interior import Fiducial
+from core.marks.find import find_marks
 from core.marks.locate import corner_fit
+from core.marks.synth import SCAN_MM, render
 from tests.test_marks_locate import _mark
 
 
@@ -26,3 +32,25 @@ def test_a_corner_fit_evaluates_the_error_function_a_few_dozen_times_a_pixel(mon
     assert got is not None and math.hypot(got.u - 60.3, got.v - 59.6) < 0.05
     window = (2 * (math.ceil(1.3 * 20.0) + 3) + 1) ** 2
     assert sum(calls) / window < 100, sum(calls) / window
+
+
+@pytest.fixture(scope="module")
+def corner_plate():
+    pitch = math.sqrt(SCAN_MM[0] * SCAN_MM[1] / 15e6)
+    plate = render(3, kind="corner", pitch=pitch, blur=0.8, structure=False, turn_deg=2.5,
+                   shift=(100.0, -60.0))
+    return plate, [Fiducial(n, x, z) for n, (x, z) in plate.layout.items()]
+
+
+def test_a_15_mpx_plate_of_corner_marks_takes_under_half_its_budget(corner_plate):
+    """The slowest plates of the bench (corners: four turns of every template). The budget for
+    an array already decoded is 0.4 s a mark; half of it leaves room for a loaded machine."""
+    plate, layout = corner_plate
+    cpu = []
+    for _ in range(2):
+        c = time.process_time()
+        res = find_marks(plate.image, layout, plate.pitch)
+        cpu.append(time.process_time() - c)
+    assert res.all_found
+    budget = 0.4 * len(layout)
+    assert min(cpu) < 0.5 * budget, (cpu, budget)

@@ -82,32 +82,39 @@ class Correlator:
         self.size = (fft.next_fast_len(h + m_max, real=True),
                      fft.next_fast_len(w + m_max, real=True))
         # less its mean: the rounding error of the product scales with the picture, not with
-        # the contrast of the window (single precision gave |r| > 1 on smooth backgrounds)
-        self.spec = fft.rfft2(picture - picture.mean(), self.size)
-        self._c1 = np.pad(picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
-        self._c2 = np.pad(picture * picture, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
-        self._boxes: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        # the contrast of the window. In single precision the transforms take a third of the
+        # time; their error in a product is below eps·‖p‖·‖t‖ (0.35 of it measured on the
+        # bench's windows), so r is left out (0) where the window's own σ·√n is not a hundred
+        # times that: there r could be off by more than 0.004
+        centred = picture - picture.mean()
+        self.spec = fft.rfft2(centred.astype(np.float32), self.size)
+        self._resolved = 100.0 * float(np.finfo(np.float32).eps) * math.sqrt(
+            float((centred * centred).sum()))
+        self._c1 = np.pad(centred, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
+        self._c2 = np.pad(centred * centred, ((1, 0), (1, 0))).cumsum(0).cumsum(1)
+        self._boxes: dict[int, np.ndarray] = {}
 
-    def _box(self, m: int) -> tuple[np.ndarray, np.ndarray]:
-        """σ·√n of the picture under an m × m template at each place, and where it is flat."""
+    def _box(self, m: int) -> np.ndarray:
+        """1 / (σ·√n) of the picture under an m × m template at each place; 0 where it is flat
+        or too smooth for the product to be resolved."""
         if m not in self._boxes:
             def box(c: np.ndarray) -> np.ndarray:
                 return c[m:, m:] - c[:-m, m:] - c[m:, :-m] + c[:-m, :-m]
 
             var = box(self._c2) - box(self._c1) ** 2 / (m * m)
-            flat = var <= 1e-6 * max(float(var.max()), 1e-300) + 1e-12
-            self._boxes[m] = (np.sqrt(np.maximum(var, 0.0)), flat)
+            floor = max(1e-6 * max(float(var.max()), 1e-300) + 1e-12, self._resolved ** 2)
+            den = np.sqrt(np.maximum(var, floor))
+            self._boxes[m] = np.where(var > floor, 1.0 / den, 0.0).astype(np.float32)
         return self._boxes[m]
 
     def ncc(self, t: np.ndarray) -> np.ndarray:
         """The map of correlation coefficients with the (zero-mean, m × m) template ``t``; entry
         (i, j) puts its centre at (j + (m − 1)/2, i + (m − 1)/2) of the picture."""
-        den, flat = self._box(t.shape[0])
-        full = fft.irfft2(self.spec * _spectrum(t, self.size), self.size)
-        num = full[:den.shape[0], :den.shape[1]]
-        out = num / (np.where(flat, 1.0, den) * math.sqrt(float((t * t).sum())))
-        out[flat] = 0.0
-        return np.clip(out, -1.0, 1.0)
+        inv = self._box(t.shape[0])
+        full = fft.irfft2(self.spec * _spectrum(t, self.size), self.size, overwrite_x=True)
+        out = full[:inv.shape[0], :inv.shape[1]] * inv
+        out *= np.float32(1.0 / math.sqrt(float((t * t).sum())))
+        return np.clip(out, -1.0, 1.0, out=out)
 
 
 @functools.lru_cache(maxsize=64)
@@ -129,7 +136,7 @@ def _spectrum(t: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     if got is None or got[0] is not t:
         if len(_SPECTRA) > 256:
             _SPECTRA.clear()
-        got = _SPECTRA[key] = (t, np.conj(fft.rfft2(t, size)))
+        got = _SPECTRA[key] = (t, np.conj(fft.rfft2(t.astype(np.float32), size)))
     return got[1]
 
 
@@ -181,9 +188,11 @@ def mark_peaks(image: Pixels, u: float, v: float, radius: float, kind: str, half
     temps = _templates(kind, hl, wl)
     m = temps[0][1].shape[0]
     maps = [cor.ncc(t) for _, t in temps]
-    top = maps[0].copy() if len(maps) == 1 else np.max(maps, axis=0)
-    low = maps[0] if len(maps) == 1 else np.min(maps, axis=0)
-    for pol, score in ((1, top), (-1, -low)):
+    top, low = maps[0].copy(), maps[0].copy()
+    for a in maps[1:]:  # pairwise in place: a stack of the turns would be copied whole
+        np.maximum(top, a, out=top)
+        np.minimum(low, a, out=low)
+    for pol, score in ((1, top), (-1, np.negative(low, out=low))):
         for ix, iy, s in _peaks(score, n, max(2, int(hl))):
             pu = u0 + (ix + (m - 1) / 2) * k + (k - 1) / 2
             pv = v0 + (iy + (m - 1) / 2) * k + (k - 1) / 2
@@ -237,30 +246,37 @@ def robust_similarity(layout: np.ndarray, peaks: list[list[Peak]], nominal: comp
     pitch); per mark the peak it chose (an index) or None. None when no pair agrees."""
     p = layout[:, 0] - 1j * layout[:, 1]
     n = len(p)
-    best: tuple[float, complex, complex] | None = None
-    for i in range(n):
-        for j in range(i + 1, n):
-            if abs(p[i] - p[j]) < 1e-9:
-                continue
-            for pi in peaks[i]:
-                for pj in peaks[j]:
-                    wi, wj = complex(pi.u, pi.v), complex(pj.u, pj.v)
-                    a = (wi - wj) / (p[i] - p[j])
-                    ratio = a / nominal
-                    turn = math.atan2(ratio.imag, ratio.real)
-                    if abs(abs(ratio) - 1) > 0.05 or abs(turn) > 0.105:
-                        continue
-                    b = wi - a * p[i]
-                    s = 0.0
-                    for k in range(n):
-                        pred = a * p[k] + b
-                        s += max((q.score for q in peaks[k]
-                                  if abs(complex(q.u, q.v) - pred) < tol), default=0.0)
-                    if best is None or s > best[0]:
-                        best = (s, a, b)
-    if best is None:
+    most = max((len(q) for q in peaks), default=0)
+    if most == 0:
         return None
-    _, a, b = best
+    # every mark's peaks as a padded table: place and score, and which entries are peaks
+    where = np.zeros((n, most), complex)
+    score = np.zeros((n, most))
+    real = np.zeros((n, most), bool)
+    for k, q in enumerate(peaks):
+        where[k, :len(q)] = [complex(e.u, e.v) for e in q]
+        score[k, :len(q)] = [e.score for e in q]
+        real[k, :len(q)] = True
+    # every pair of marks and a peak of each, in the order of nested loops over them
+    combos = [(i, j, a, b) for i in range(n) for j in range(i + 1, n)
+              if abs(p[i] - p[j]) >= 1e-9
+              for a in range(len(peaks[i])) for b in range(len(peaks[j]))]
+    if not combos:
+        return None
+    i, j, qi, qj = np.array(combos).T
+    wi, wj = where[i, qi], where[j, qj]
+    a_all = (wi - wj) / (p[i] - p[j])
+    ratio = a_all / nominal
+    ok = (np.abs(np.abs(ratio) - 1) <= 0.05) & (np.abs(np.angle(ratio)) <= 0.105)
+    if not ok.any():
+        return None
+    a_ok, b_ok = a_all[ok], (wi - a_all * p[i])[ok]
+    pred = a_ok[:, None] * p[None, :] + b_ok[:, None]  # (candidates, marks)
+    # each candidate's score: the sum over the marks of their best peak within tol of it
+    near = real[None] & (np.abs(where[None] - pred[:, :, None]) < tol)
+    total = np.where(near, score[None], 0.0).max(axis=2).sum(axis=1)
+    c = int(np.argmax(total))  # the first of the best
+    a, b = complex(a_ok[c]), complex(b_ok[c])
     for _ in range(2):  # least squares on the agreeing peaks, then choose again
         chosen = _choose(p, peaks, a, b, tol)
         idx = [k for k in range(n) if chosen[k] is not None]
