@@ -1,4 +1,4 @@
-"""``phototheo fiducials BOOK... [--station L|R] [--json] [-o OUT]`` (§12).
+"""``phototheo fiducials BOOK... [--station L|R] [--json] [-o OUT] [--search-px N]`` (§12).
 
 Finds every calibrated fiducial mark on the scan of each station, fits the interior orientation
 to the found ones and says, per plate, one line: all found with σ0, or which marks to look at.
@@ -8,6 +8,7 @@ input (one line on stderr, never a traceback). ``-o`` writes only when a mark wa
 
 from __future__ import annotations
 
+import argparse
 import math
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -36,6 +37,19 @@ def add_parser(sub) -> None:
     f.add_argument("--json", action="store_true", help="print one JSON object (array for several)")
     f.add_argument("-o", "--output", metavar="OUT",
                    help="write the book with U V of the found marks (several books: OUT_<book>)")
+    f.add_argument("--search-px", type=_search_px, metavar="N",
+                   help="how far (px) the plate may lie off the scan's centre, besides a 3° "
+                        "turn (default 300)")
+
+
+def _search_px(text: str) -> float:
+    try:
+        value = float(text.replace(",", "."))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of px") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number of px")
+    return value
 
 
 def _decode(data: bytes) -> tuple[str, str]:
@@ -155,7 +169,8 @@ def _one_loaded(fb, path: Path, suffix: str, args, many: bool) -> tuple[dict, in
         pitch = _pitch(plate, scan_path, st)
         hint = given.get(st, {})
         marks = find_marks(read_scan(scan_path), plate.fiducials, pitch,
-                           kind=hint.get("kind"), size_mm=hint.get("size_mm"))  # type: ignore[arg-type]
+                           kind=hint.get("kind"), size_mm=hint.get("size_mm"),  # type: ignore[arg-type]
+                           search_px=args.search_px)
         model, ior = _interior(plate, marks, pitch)
         doc["stations"][st] = {
             "scan": plate.scan, "pixel_mm": pitch,

@@ -93,8 +93,9 @@ def find_marks(image: Pixels, layout: Sequence[Fiducial], pitch: float, *,
     """The marks of ``layout`` on ``image`` (array-like (h, w) or (h, w, 3), read by windows).
 
     ``kind`` (cross, dot, ring, corner) and ``size_mm`` (the mark's full size) are hints; without
-    them every shape and size is tried. ``search_px``: how far from the nominal place a mark may
-    be (default: a 3° turn of the layout's farthest mark and SHIFT_PX of shift)."""
+    them every shape and size is tried. ``search_px``: how far (px) the plate may lie off the
+    scan's centre (default SHIFT_PX); a turn of 3° of the layout's farthest mark is searched
+    besides. ``MarksError`` for one that is not positive or is wider than the scan."""
     if not layout:
         raise MarksError(msg("marks.no_layout"))
     if kind is not None and kind not in TYPES:
@@ -107,7 +108,10 @@ def find_marks(image: Pixels, layout: Sequence[Fiducial], pitch: float, *,
     p = xz[:, 0] - 1j * xz[:, 1]
     pred = nominal * p + centre
     reach = float(np.abs(p).max()) / pitch
-    radius = search_px or (math.radians(3.0) * reach + SHIFT_PX)
+    shift = SHIFT_PX if search_px is None else float(search_px)
+    if not (0 < shift <= max(w, h) and math.isfinite(shift)):
+        raise MarksError(msg("marks.search_px", value=shift, width=w, height=h))
+    radius = math.radians(3.0) * reach + shift
     kinds = [kind] if kind else list(TYPES)
     halves = [size_mm / 2 / pitch] if size_mm else [hm / pitch for hm in HALVES_MM]
     predicted = np.column_stack([pred.real, pred.imag])

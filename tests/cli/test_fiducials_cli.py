@@ -187,3 +187,37 @@ def test_json_of_several_books_is_an_array(tmp_path, capsys):
     code, out, err = _run(capsys, a, b, "--station", "L", "--json")
     docs = json.loads(out)
     assert code == 0 and [d["book"] for d in docs] == [str(a), str(b)]
+
+
+def _shifted_book(tmp_path, shift):
+    """Station L only, on a 2250 × 2000 px scan whose plate lies ``shift`` px off its centre."""
+    pl = render(4, pitch=PITCH, half_mm=0.6, size_mm=(90.0, 80.0), layout=LAYOUT, shift=shift,
+                turn_deg=1.5, noise=2.0)
+    tifffile.imwrite(tmp_path / "far.tif", as_uint16(pl.image))
+    lines = ["# scan_L: far.tif", "# interior_L: affine", f"# pixel_mm_L: {PITCH}",
+             "# fiducial_mark_L: cross", "# fiducial_size_L: 1.2"]
+    lines += [f"# fiducial_L: {n} {x:g} {z:g}" for n, (x, z) in LAYOUT.items()]
+    lines += ["point,lambda_L,beta_L,x_L,z_L", "1,10,1,2,3"]
+    path = tmp_path / "far.csv"
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path, pl.truth
+
+
+def test_search_px_finds_a_plate_600_px_off_the_scan_s_centre(tmp_path, capsys):
+    path, truth = _shifted_book(tmp_path, (430.0, 420.0))  # 601 px off
+    code, out, _ = _run(capsys, path, "--json")
+    assert code == 1 and not any(m["status"] == "found"
+                                 for m in json.loads(out)["stations"]["L"]["marks"])
+    code, out, err = _run(capsys, path, "--json", "--search-px", "650")
+    assert code == 0, err
+    for m in json.loads(out)["stations"]["L"]["marks"]:
+        tu, tv = truth[m["name"]]
+        assert math.hypot(m["u"] - tu, m["v"] - tv) < 0.1
+
+
+@pytest.mark.parametrize("value", ["0", "-40", "abc", "nan", "inf", "1e9"])
+def test_a_bad_search_px_is_exit_2_with_one_line(tmp_path, capsys, value):
+    path, _ = _shifted_book(tmp_path, (0.0, 0.0))
+    code, out, err = _run(capsys, path, f"--search-px={value}")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1, err
+    assert "search" in err

@@ -40,7 +40,7 @@ def _errors(plate, res):
 @pytest.mark.parametrize("dark", [True, False])
 def test_every_shape_either_polarity_is_found_untold(kind, dark):
     plate = _plate(kind=kind, dark=dark, blur=1.2, noise=3.0, grain=0.03, scratch=True)
-    res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160)
     assert res.config.kind == kind and res.config.polarity == (1 if dark else -1)
     assert res.all_found, [(m.name, m.message) for m in res.marks]
     err = _errors(plate, res)
@@ -51,14 +51,14 @@ def test_every_shape_either_polarity_is_found_untold(kind, dark):
 def test_a_clean_plate_is_found_to_five_hundredths_rms(kind):
     plate = _plate(seed=2, kind=kind, blur=0.8, structure=False)
     res = find_marks(plate.image, _layout(plate), PITCH, kind=kind, size_mm=1.2,
-                     search_px=200)
+                     search_px=160)
     err = _errors(plate, res)
     assert len(err) == len(LAYOUT) and math.sqrt((err ** 2).mean()) <= 0.05
 
 
 def test_a_covered_mark_is_not_found_and_gets_no_position():
     plate = _plate(covered=("C", "F"), noise=2.0)
-    res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160)
     by = {m.name: m for m in res.marks}
     for name in ("C", "F"):
         assert by[name].status == NOT_FOUND and by[name].u is None and by[name].message
@@ -68,7 +68,7 @@ def test_a_covered_mark_is_not_found_and_gets_no_position():
 
 def test_a_mark_off_its_calibrated_place_is_rejected():
     plate = _plate(noise=2.0)
-    res = find_marks(plate.image, _layout(plate, moved="B"), PITCH, search_px=200)
+    res = find_marks(plate.image, _layout(plate, moved="B"), PITCH, search_px=160)
     by = {m.name: m for m in res.marks}
     assert by["B"].status == REJECTED and "σ" in by["B"].message
     assert all(m.found for m in res.marks if m.name != "B")
@@ -76,7 +76,7 @@ def test_a_mark_off_its_calibrated_place_is_rejected():
 
 def test_marks_of_two_shapes_are_named():
     plate = _plate(kinds={"A": "dot", "E": "dot"}, noise=2.0)
-    res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160)
     by = {m.name: m for m in res.marks}
     assert res.config.kind == "cross"
     for name in ("A", "E"):
@@ -88,7 +88,7 @@ def test_a_plate_without_marks_finds_none(how):
     plate = _plate(covered=tuple(LAYOUT), noise=2.0)
     if how == "no marks":
         plate.image[:] = 150 + np.random.default_rng(0).normal(0, 3, plate.image.shape)
-    res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160)
     assert not any(m.found for m in res.marks)
     assert all(m.u is None for m in res.marks)
 
@@ -102,7 +102,7 @@ def test_a_pitch_off_by_two_is_a_named_error(pitch):
 
 def test_a_mark_cut_off_by_the_scan_s_edge_is_not_found():
     plate = _plate(shift=(110.0, -25.0), turn_deg=0.5)  # B lies 15 px from the right edge
-    res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160)
     by = {m.name: m for m in res.marks}
     assert by["B"].status == NOT_FOUND and "edge" in by["B"].message
 
@@ -117,7 +117,7 @@ def test_a_partly_covered_mark_is_left_out_or_still_within_a_pixel(kind):
         u, v = plate.truth[name]
         plate.image[int(v - 2 * half):int(v + 2 * half), int(u + frac * half):int(u + 2.5 * half)] \
             = 180
-    res = find_marks(plate.image, _layout(plate), PITCH, search_px=200)
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160)
     err = _errors(plate, res)
     assert err.max() < 1.0
     assert sum(m.found for m in res.marks if m.name in "CEF") >= 2

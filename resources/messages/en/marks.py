@@ -5,6 +5,8 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "marks.scale": "the marks' layout at {pitch:g} mm/px spans {span_u:.0f} × {span_v:.0f} px "
                    "but the scan is {width} × {height} px ({ratio:.2f} of it): the pitch or the "
                    "scan is not what the field book says",
+    "marks.search_px": "a search {value:g} px off the scan's centre: it must be more than 0 "
+                       "and no wider than the scan ({width} × {height} px)",
     "marks.no_layout": "no calibrated fiducial marks (fiducial_S: NAME X_MM Z_MM lines)",
     "marks.kind": "mark shape {kind!r} is not one of {choices}",
     "marks.none_on_scan": "no marks on the scan (the best agreement of the marks is {score:.2f})",

@@ -4,6 +4,8 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "marks.scale": "расположение меток при шаге {pitch:g} мм/пкс занимает {span_u:.0f} × "
                    "{span_v:.0f} пкс, а скан — {width} × {height} пкс ({ratio:.2f} от него): "
                    "шаг или скан не те, что указаны в журнале",
+    "marks.search_px": "поиск на {value:g} пкс от центра скана: должно быть больше 0 и не "
+                       "шире скана ({width} × {height} пкс)",
     "marks.no_layout": "нет калиброванных координатных меток (строки fiducial_S: ИМЯ X_ММ Z_ММ)",
     "marks.kind": "форма метки {kind!r} — не одна из {choices}",
     "marks.none_on_scan": "на скане нет меток (лучшее согласие меток {score:.2f})",
