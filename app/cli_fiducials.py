@@ -76,13 +76,15 @@ def read_scan(path: Path):
     return out
 
 
-def _pitch(plate, scan_path: Path, station: str) -> float:
+def plate_pitch(plate, scan_path: Path | str | None, station: str) -> float:
+    """The plate's nominal pitch (mm/px): ``pixel_mm_S``, else the scan's resolution tag; the
+    window's Find marks takes it from here too. ``MarksError`` when neither is there."""
     from app.scan.resolution import tagged_pixel_mm
     from core.marks.find import MarksError
 
     if plate.pixel_mm:
         return float(plate.pixel_mm)
-    p = tagged_pixel_mm(scan_path)
+    p = None if scan_path is None else tagged_pixel_mm(scan_path)
     if p is None:
         raise MarksError(msg("marks.no_pitch", station=station))
     return p
@@ -152,25 +154,20 @@ def _one(path: Path, args, many: bool) -> tuple[dict, int, list[str]]:
 
 
 def _one_loaded(fb, path: Path, suffix: str, args, many: bool) -> tuple[dict, int, list[str]]:
-    from core.marks.book import hints
-    from core.marks.find import find_marks
+    from core.marks.book import find_plate_marks
     from core.serialize import interior_to_dict
 
     text, enc = ("", "utf-8")
     if suffix in (".csv", ".txt", ".tsv"):
         text, enc = _decode(read_limited(path))
-    given = hints(text) if text else {}
     doc: dict = {"book": str(path), "stations": {}}
     code, filled = EXIT_OK, {}
     lines: list[str] = []
     for st in _stations(fb, args.station):
         plate = fb.plates[st]
         scan_path = (path.parent / str(plate.scan)).resolve()
-        pitch = _pitch(plate, scan_path, st)
-        hint = given.get(st, {})
-        marks = find_marks(read_scan(scan_path), plate.fiducials, pitch,
-                           kind=hint.get("kind"), size_mm=hint.get("size_mm"),  # type: ignore[arg-type]
-                           search_px=args.search_px)
+        pitch = plate_pitch(plate, scan_path, st)
+        marks = find_plate_marks(read_scan(scan_path), plate, st, pitch, args.search_px)
         model, ior = _interior(plate, marks, pitch)
         doc["stations"][st] = {
             "scan": plate.scan, "pixel_mm": pitch,

@@ -24,9 +24,11 @@ __all__ = ["PlateSetup", "Fiducial", "plate_key", "apply_plate_lines", "plate_li
 
 #: the plate's header keys, each followed by _L or _R
 PLATE_KEYS = ("scan", "interior", "pixel_mm", "principal_px", "fiducial")
-#: optional hints for finding the marks (§12), read by core.marks.book from the text
+#: optional hints for finding the marks (§12): kept as typed, judged by core.marks.book (a bad
+#: one stops the search for marks, never the solution)
 PLATE_HINTS = ("fiducial_mark", "fiducial_size")
-_KEY = re.compile(rf"^({'|'.join(PLATE_KEYS)})_?([LR])$", re.IGNORECASE)
+# the hints first: "fiducial" alone would not match them, but the longer names must win
+_KEY = re.compile(rf"^({'|'.join((*PLATE_HINTS, *PLATE_KEYS))})_?([LR])$", re.IGNORECASE)
 
 
 @dataclass
@@ -39,16 +41,18 @@ class PlateSetup:
     pixel_mm: float | None = None
     principal_px: tuple[float, float] | None = None
     fiducials: list[Fiducial] = field(default_factory=list)
+    hints: dict[str, str] = field(default_factory=dict)  # PLATE_HINTS → the value as typed
 
     def copy(self) -> PlateSetup:
         pp = self.principal_px
         return PlateSetup(self.scan, self.interior, self.pixel_mm,
-                          None if pp is None else (pp[0], pp[1]), list(self.fiducials))
+                          None if pp is None else (pp[0], pp[1]), list(self.fiducials),
+                          dict(self.hints))
 
     @property
     def empty(self) -> bool:
         return (self.scan is None and self.interior is None and self.pixel_mm is None
-                and self.principal_px is None and not self.fiducials)
+                and self.principal_px is None and not self.fiducials and not self.hints)
 
     def fit(self) -> InteriorResult | None:
         """The interior orientation, or None when no model is chosen; raises ``InteriorError``
@@ -82,7 +86,9 @@ def apply_plate_line(plates: dict, key: str, value: str) -> None:
     kind, st = plate_key(key)  # type: ignore[misc]  # callers pass plate keys only
     setup = plates.setdefault(st, PlateSetup())
     value = value.strip()
-    if kind == "scan":
+    if kind in PLATE_HINTS:
+        setup.hints[kind] = value
+    elif kind == "scan":
         if has_unprintable(value):  # a NUL is no path; ESC would reach a terminal or a label
             raise ValueError(msg("plate.scan_control", path=printable(value)))
         setup.scan = value or None
@@ -149,6 +155,7 @@ def plate_lines(plates: dict[str, PlateSetup]) -> list[tuple[str, str]]:
             if f.measured and f.u_px is not None and f.v_px is not None:
                 vals += [f.u_px, f.v_px]
             out.append((f"fiducial_{st}", " ".join([f.name] + [_g(c) for c in vals])))
+        out += [(f"{h}_{st}", p.hints[h]) for h in PLATE_HINTS if h in p.hints]
     return out
 
 
@@ -158,7 +165,8 @@ def plate_to_dict(p: PlateSetup) -> dict:
             "principal_px": None if p.principal_px is None else list(p.principal_px),
             "fiducials": [{"name": f.name, "x_mm": f.x_mm, "z_mm": f.z_mm,
                            "u_px": f.u_px if f.measured else None,
-                           "v_px": f.v_px if f.measured else None} for f in p.fiducials]}
+                           "v_px": f.v_px if f.measured else None} for f in p.fiducials],
+            **({"hints": dict(p.hints)} if p.hints else {})}
 
 
 def _opt_float(v: object) -> float | None:
@@ -195,7 +203,12 @@ def plate_from_dict(d: dict) -> PlateSetup:
                              _opt_float(f.get("u_px")), _opt_float(f.get("v_px"))))
         if fids[-1].x_mm is None or fids[-1].z_mm is None:
             raise ValueError(f)
-    return PlateSetup(scan, interior, _opt_float(d.get("pixel_mm")), pp, fids)  # type: ignore[arg-type]
+    hints = d.get("hints") or {}
+    if not isinstance(hints, dict) or not all(
+            k in PLATE_HINTS and isinstance(v, str) for k, v in hints.items()):
+        raise ValueError(hints)
+    return PlateSetup(scan, interior, _opt_float(d.get("pixel_mm")), pp, fids,  # type: ignore[arg-type]
+                      dict(hints))
 
 
 def fit_or_problem(setup: PlateSetup | None) -> tuple[InteriorResult | None, str]:

@@ -194,8 +194,6 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str) -> None:
                 fb.meta[k] = str(value).strip()
             elif (name := objects_keys.canonical_key(k)) is not None:  # §10, checked later
                 fb.objects.keys[name] = str(value).strip()
-            elif k in _HINT_KEYS:
-                pass  # the fiducial finder's hints (§12): it reads them from the text
             elif re.fullmatch(r"[a-z_]\w*", k):  # a key, not a comment with a colon in it
                 fb.ignored.append(_unknown_key(key))
         except _Invalid as exc:
@@ -204,9 +202,6 @@ def _apply_meta(fb: FieldBook, meta: dict, source: str) -> None:
         except ValueError:
             raise FieldBookError(msg("read.header_value", key=printable(key), value=quote(value)),
                                  source=source) from None
-
-
-_HINT_KEYS = {f"{h}_{s}".lower() for h in PLATE_HINTS for s in STATIONS}
 
 
 def _unknown_key(key: str) -> Msg:

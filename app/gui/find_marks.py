@@ -1,28 +1,20 @@
-"""'Find marks' on the plate view (§12): every fiducial mark of the plate found on its scan by
-the core's finder, on a worker thread with a cancellable progress dialog; the found marks placed
-as one undo step, the others listed in the panel and left for a click (the mark to click is
-chosen in the panel's list)."""
+"""'Find marks' on the plate view (§12): every fiducial mark of the plate found on its scan with
+the book's pitch and hints by the code ``phototheo fiducials`` runs, on a worker thread with a
+cancellable progress dialog; the found marks placed as one undo step, the others listed in the
+panel and left for a click (the mark to click is chosen in the panel's list)."""
 
 from __future__ import annotations
 
 from dataclasses import replace
 
+from app.cli_fiducials import plate_pitch
 from app.i18n import current_language
-from core.marks.find import MarksError, PlateMarks, find_marks
+from core.marks.book import find_plate_marks
+from core.marks.find import MarksError, PlateMarks
 from core.messages import message_of, msg, render, text
 
 from .background import Cancelled, run_long
 from .plates import SetFiducial, plate_of
-
-
-def _pitch(setup, path: str | None) -> float | None:
-    if getattr(setup, "pixel_mm", None):
-        return float(setup.pixel_mm)
-    if path is None:
-        return None
-    from app.scan.resolution import tagged_pixel_mm
-
-    return tagged_pixel_mm(path)
 
 
 def find_on_plate(tabs, st: str) -> PlateMarks | None:
@@ -39,12 +31,9 @@ def find_on_plate(tabs, st: str) -> PlateMarks | None:
     if pyramid is None:
         panel.note(render(msg("marks.no_scan", station=st), lang))
         return None
-    pitch = _pitch(setup, panel.path)
-    if pitch is None:
-        panel.note(render(msg("marks.no_pitch", station=st), lang))
-        return None
-    try:
-        result = run_long(window, find_marks, pyramid.levels[0], marks, pitch,
+    try:  # the pitch and the book's hints as the command line takes them
+        pitch = plate_pitch(setup, panel.path, st)
+        result = run_long(window, find_plate_marks, pyramid.levels[0], setup.copy(), st, pitch,
                           label=text("marks.finding", lang, station=st))
     except Cancelled:
         return None

@@ -1,8 +1,10 @@
 """The field book's side of finding marks: the hints it gives and the U V written back (§12).
 
 ``fiducial_mark_S: cross|dot|ring|corner`` and ``fiducial_size_S: MM`` (the mark's full size)
-are optional header lines of a CSV book. Writing back touches nothing but the ``fiducial_S``
-lines of the marks found, which get (or replace) their U V; every other byte stays as typed.
+are optional header lines of a book, kept as typed in its plate setup and judged here, where the
+command line and the window both find the marks. Writing back touches nothing but the
+``fiducial_S`` lines of the marks found, which get (or replace) their U V; every other byte
+stays as typed.
 """
 
 from __future__ import annotations
@@ -13,42 +15,46 @@ from collections.abc import Sequence
 
 from ..interior import Fiducial
 from ..messages import msg
-from .find import MarksError
+from ..plate import PlateSetup
+from .find import MarksError, PlateMarks, find_marks
+from .locate import Pixels
 from .shapes import TYPES
 
-_HINT = re.compile(r"^\s*#\s*fiducial_(mark|size)_?([LR])\s*[:=]\s*(.*?)\s*$", re.IGNORECASE)
 _MARK = re.compile(r"^(\s*#\s*fiducial_?([LR])\s*[:=]\s*)(\S+)(\s+)(\S+)(\s+)(\S+)(.*?)(\r?\n?)$",
                    re.IGNORECASE)
 _BREAKS = re.compile(r"(?<=\n)")
 
 
-def hints(text: str) -> dict[str, dict[str, object]]:
-    """Per station the hints of a CSV book's header: {"L": {"kind": "cross", "size_mm": 1.2}};
+def plate_hints(plate: PlateSetup, station: str) -> dict[str, str | float]:
+    """The plate's hints as the finder takes them: {"kind": "cross", "size_mm": 1.2};
     ``MarksError`` for a hint that is not one."""
-    out: dict[str, dict[str, object]] = {}
-    for line in text.splitlines():
-        s = line.strip()
-        if s and not s.startswith("#"):
-            break
-        m = _HINT.match(line)
-        if not m:
-            continue
-        what, st, value = m.group(1).lower(), m.group(2).upper(), m.group(3)
-        if what == "mark":
-            if value.lower() not in TYPES:
-                raise MarksError(msg("marks.bad_hint", what=what, station=st, value=value,
-                                     want=" | ".join(TYPES)))
-            out.setdefault(st, {})["kind"] = value.lower()
-        else:
-            try:
-                size = float(value.replace(",", "."))
-            except ValueError:
-                size = math.nan
-            if not (math.isfinite(size) and size > 0):
-                raise MarksError(msg("marks.bad_hint", what=what, station=st, value=value,
-                                     want="a size in mm"))
-            out.setdefault(st, {})["size_mm"] = size
+    out: dict[str, str | float] = {}
+    kind = plate.hints.get("fiducial_mark")
+    if kind is not None:
+        if kind.lower() not in TYPES:
+            raise MarksError(msg("marks.bad_hint", what="mark", station=station, value=kind,
+                                 want=" | ".join(TYPES)))
+        out["kind"] = kind.lower()
+    size_text = plate.hints.get("fiducial_size")
+    if size_text is not None:
+        try:
+            size = float(size_text.replace(",", "."))
+        except ValueError:
+            size = math.nan
+        if not (math.isfinite(size) and size > 0):
+            raise MarksError(msg("marks.bad_hint", what="size", station=station,
+                                 value=size_text, want="a size in mm"))
+        out["size_mm"] = size
     return out
+
+
+def find_plate_marks(image: Pixels, plate: PlateSetup, station: str, pitch: float,
+                     search_px: float | None = None) -> PlateMarks:
+    """The marks of ``plate`` on ``image`` with the book's hints: what the command line and the
+    window both run, so that one book gives one answer."""
+    given = plate_hints(plate, station)
+    return find_marks(image, plate.fiducials, pitch, kind=given.get("kind"),  # type: ignore[arg-type]
+                      size_mm=given.get("size_mm"), search_px=search_px)  # type: ignore[arg-type]
 
 
 def _g(value: float) -> str:

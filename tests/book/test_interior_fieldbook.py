@@ -119,6 +119,21 @@ def test_plates_survive_csv_and_project_files(tmp_path):
     assert json.loads((tmp_path / "p.phototheo").read_text())["version"] == io.PROJECT_VERSION
 
 
+def test_the_finder_s_hints_survive_a_save_and_do_not_stop_a_solution(tmp_path):
+    """A book saved by the window (or `solve`) keeps fiducial_mark_S / fiducial_size_S as typed,
+    in CSV and project files; a hint the finder would refuse is no error of the book."""
+    fb = _book(tmp_path, ROWS)
+    fb.plates["L"].hints = {"fiducial_mark": "Cross", "fiducial_size": "1,2"}
+    io.write_csv(fb, tmp_path / "out.csv")
+    text = (tmp_path / "out.csv").read_text()
+    assert "# fiducial_mark_L: Cross" in text and "# fiducial_size_L: 1,2" in text
+    assert io.load(tmp_path / "out.csv").plates["L"].hints == fb.plates["L"].hints
+    io.save_project(fb, tmp_path / "p.phototheo")
+    assert io.load(tmp_path / "p.phototheo").plates == fb.plates
+    (tmp_path / "odd.csv").write_text(text.replace("Cross", "star"))
+    assert io.load(tmp_path / "odd.csv").plates["L"].hints["fiducial_mark"] == "star"
+
+
 def test_version_1_project_files_still_open(tmp_path):
     doc = {"format": "phototheo-project", "version": 1, "meta": {}, "settings": {},
            "focal": {"L": 190.0},
