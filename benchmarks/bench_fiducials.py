@@ -94,7 +94,7 @@ def run(seed, kind, dark, noisy, pitch, folder):
     res = find_marks(image, lay, pitch)
     t_find, c_find = time.perf_counter() - t, time.process_time() - c
     half = 0.8 / pitch
-    rows = {"ours": [], "centroid": [], "peak": [], "peak+parabola": []}
+    rows = {"ours": [], "centroid": [], "peak": [], "peak+parabola": [], "ratio": []}
     bad = []
     for m in res.marks:
         tu, tv = plate.truth[m.name]
@@ -106,6 +106,7 @@ def run(seed, kind, dark, noisy, pitch, folder):
             bad.append(f"{m.name} {m.status}: {m.message}")
             continue
         rows["ours"].append(math.hypot(m.u - tu, m.v - tv))
+        rows["ratio"] += [(m.u - tu) / m.sigma_u, (m.v - tv) / m.sigma_v]
         if kind == "corner":
             continue  # neither a centroid nor a symmetric peak is a corner's vertex
         su, sv = round(m.u) + 2, round(m.v) - 1  # the same coarse start for the others
@@ -125,7 +126,7 @@ def main():
     pitch = math.sqrt(SCAN_MM[0] * SCAN_MM[1] / (args.mpx * 1e6))
     with tempfile.TemporaryDirectory() as tmp:
         for noisy in (False, True):
-            agg = {"ours": [], "centroid": [], "peak": [], "peak+parabola": []}
+            agg = {"ours": [], "centroid": [], "peak": [], "peak+parabola": [], "ratio": []}
             times, problems, per_kind = [], [], {}
             for kind in ("cross", "dot", "ring", "corner"):
                 for seed in range(args.seeds):
@@ -140,10 +141,12 @@ def main():
                     problems += [f"{kind} seed {seed}: {b}" for b in bad]
             label = "noisy (JPEG)" if noisy else "clean (16-bit TIFF)"
             print(f"{label}, {shape[1]}x{shape[0]} px, pitch {pitch * 1000:.1f} µm")
+            ratio_rms = math.sqrt(float(np.mean(np.square(agg.pop("ratio")))))
             for k, v in agg.items():
                 e = np.array(v)
                 print(f"  {k:<14} RMS {math.sqrt((e ** 2).mean()):.3f} px, max {e.max():.3f} px,"
                       f" n {len(e)}" + ("" if k == "ours" else " (no corners)"))
+            print(f"  reported σ: RMS of error / σ {ratio_rms:.2f} (1 when σ is the error's size)")
             td = np.array([t[0] for t in times])
             wall = np.array([t[1][0] for t in times])
             cpu = np.array([t[1][1] for t in times])

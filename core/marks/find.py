@@ -146,6 +146,7 @@ def find_marks(image: Pixels, layout: Sequence[Fiducial], pitch: float, *,
     marks = [r for r in results if r is not None]
     _agree(marks, xz, max(3.0, 2e-3 * reach))
     _reject(marks, xz)
+    _widen(marks, xz)
     return PlateMarks(marks, config, consensus, list(layout))
 
 
@@ -281,3 +282,27 @@ def _reject(marks: list[MarkResult], xz: np.ndarray) -> None:
         d = float(np.hypot(*loo[worst][0]))  # type: ignore[index]
         marks[idx[worst]] = MarkResult(m.name, REJECTED, msg(
             "marks.rejected", d=d, chi=math.sqrt(chi[worst])), score=m.score)
+
+
+def _widen(marks: list[MarkResult], xz: np.ndarray) -> None:
+    """Add to every found mark's σ the error its noise does not explain: the marks' scatter
+    about the affine map (x, z) → (u, v) fitted to them, less what their own σ accounts for.
+    A mark's fit sees its noise; it cannot see a mark drawn or etched a little off its point,
+    a line a little thicker on one side, or the pixels' aliasing: on a noise-free scan that is
+    all the error there is, and σ from the noise alone was 10–35× too small. Below five
+    found marks the affine leaves too few degrees of freedom (≤ 2) to say: σ is left as is."""
+    idx = [k for k, m in enumerate(marks) if m.found]
+    if len(idx) < 5:
+        return
+    a = np.column_stack([xz[idx], np.ones(len(idx))])
+    uv = np.array([[marks[k].u, marks[k].v] for k in idx], float)
+    coef, *_ = np.linalg.lstsq(a, uv, rcond=None)
+    res = uv - a @ coef
+    lev = np.einsum("ij,jk,ik->i", a, np.linalg.pinv(a.T @ a), a)  # the fit's leverage
+    own = np.array([[marks[k].sigma_u or 0.0, marks[k].sigma_v or 0.0] for k in idx]) ** 2
+    dof = 2 * len(idx) - 6
+    # E Σ v² = Σ (1 − h)·(σ² + σ_model²) per coordinate: σ_model² is what is left over
+    extra = max(0.0, float((res ** 2).sum() - ((1 - lev)[:, None] * own).sum()) / dof)
+    for k, (su, sv) in zip(idx, own, strict=True):
+        m = marks[k]
+        m.sigma_u, m.sigma_v = math.sqrt(su + extra), math.sqrt(sv + extra)
