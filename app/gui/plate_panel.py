@@ -134,10 +134,11 @@ class PlatePanel(QWidget):
         self.view.cursor_moved.connect(
             lambda u, v: self.where.setText(f"u {u:.1f}  v {v:.1f} px"))
         # a tool bar, not a row of buttons: when the panel is narrow (1024-px screens) it folds
-        # its last tools behind an arrow instead of widening the window's right half
+        # its last tools behind an arrow instead of widening the window's right half; Find
+        # marks comes second, so that a plate's first step is never behind the arrow
         tools = QToolBar()
-        for w in (self.open_button, self.fit_button, self.loupe_box, self.refine_box,
-                  self.target, self.next_button, self.find_button):
+        for w in (self.open_button, self.find_button, self.fit_button, self.loupe_box,
+                  self.refine_box, self.target, self.next_button):
             tools.addWidget(w)
         self.progress = QProgressBar()
         self.progress.setRange(0, 1000)

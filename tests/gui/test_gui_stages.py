@@ -184,6 +184,26 @@ def test_every_text_of_every_stage_fits_at_1024_by_700(make_window, qtbot, lang,
         assert cut == []
 
 
+@pytest.mark.parametrize("lang", ["en", "ru"])
+def test_find_marks_is_on_the_plates_tool_bar_at_1024_by_700(make_window, qtbot, lang):
+    """Not folded behind the tool bar's arrow, where a person would not look for it."""
+    from app.model import normalised
+    from core import io
+
+    window = make_window(normalised(io.load(SAMPLES / "survey_pair.csv")))
+    assert window.files.open_file(str(SAMPLES / "scanned_pair.csv"))
+    for st in "LR":
+        assert window.plates.show_plate(st)
+    window.set_language(lang)
+    window.resize(1024, 700)
+    window.show()
+    qtbot.waitExposed(window)
+    assert window.stages.show_stage("plates")
+    QApplication.processEvents()
+    for panel in window.plates.panels.values():
+        assert panel.find_button.isVisible() and _clipped(panel.find_button) is None
+
+
 @pytest.mark.parametrize("view", STAGES)
 def test_a_screenshot_of_each_stage_at_the_size_asked(tmp_path, view):
     from app.gui import run
