@@ -4,7 +4,7 @@ in pixel coordinates (their size is the data's)."""
 from __future__ import annotations
 
 from PySide6.QtCore import QPointF, QRectF, Qt
-from PySide6.QtGui import QBrush, QColor, QFont, QPainterPath, QPen
+from PySide6.QtGui import QBrush, QColor, QFont, QFontMetricsF, QPainterPath, QPen
 from PySide6.QtWidgets import (
     QGraphicsEllipseItem,
     QGraphicsItem,
@@ -26,6 +26,28 @@ def _pen(colour: QColor, width: float = 1.5) -> QPen:
     return pen
 
 
+def _label_font() -> QFont:
+    font = QFont()
+    font.setPointSize(9)
+    return font
+
+
+def label_rect(item: QGraphicsItem, name: str) -> QRectF:
+    """Where an item's name is drawn (its own coordinates, screen px): right of the marker, or
+    left of it on the scan's right half, so that a mark near the right edge of a fitted scan
+    keeps its name in view (the scene is the scan padded alike on every side)."""
+    fm = QFontMetricsF(_label_font())
+    width, scene = fm.horizontalAdvance(name), item.scene()
+    left = scene is not None and item.scenePos().x() > scene.sceneRect().center().x()
+    x = -SIZE - 4 - width if left else SIZE + 4
+    return QRectF(x, -SIZE + 8 - fm.ascent(), width, fm.height())
+
+
+def _reach(name: str) -> float:
+    """How far a name may reach either side of its marker: the bounding rect holds both."""
+    return SIZE + 6 + QFontMetricsF(_label_font()).horizontalAdvance(name)
+
+
 class MarkerItem(QGraphicsObject):
     """A cross in a circle (a point; dashed for one found by matching and not yet accepted) or a
     square (a fiducial), its name beside it. Movable ones report where they were dropped through
@@ -42,8 +64,8 @@ class MarkerItem(QGraphicsObject):
         self._pressed_at: QPointF | None = None
 
     def boundingRect(self) -> QRectF:
-        return QRectF(-SIZE - 2, -SIZE - 2, 2 * SIZE + 4 + 8 * max(1, len(self.name)) + 6,
-                      2 * SIZE + 4)
+        r = _reach(self.name)
+        return QRectF(-r, -SIZE - 2, 2 * r, 2 * SIZE + 4)
 
     def shape(self) -> QPainterPath:
         path = QPainterPath()
@@ -66,9 +88,9 @@ class MarkerItem(QGraphicsObject):
             for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
                 painter.drawLine(QPointF(dx * gap, dy * gap),
                                  QPointF(dx * (SIZE + 2), dy * (SIZE + 2)))
-        painter.setFont(QFont(painter.font().family(), 9))
+        painter.setFont(_label_font())
         painter.setPen(colour)
-        painter.drawText(QPointF(SIZE + 4, -SIZE + 8), self.name)
+        painter.drawText(QPointF(label_rect(self, self.name).left(), -SIZE + 8), self.name)
 
     def mousePressEvent(self, event):
         self._pressed_at = self.pos()
@@ -104,8 +126,8 @@ class _Diamond(QGraphicsItem):
         self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemIgnoresParentOpacity)
 
     def boundingRect(self) -> QRectF:
-        return QRectF(-SIZE - 2, -SIZE - 2, 2 * SIZE + 10 + 8 * max(1, len(self.name)),
-                      2 * SIZE + 4)
+        r = _reach(self.name)
+        return QRectF(-r, -SIZE - 2, 2 * r, 2 * SIZE + 4)
 
     def paint(self, painter, _option, _widget=None) -> None:
         colour = COLOURS["prediction"]
@@ -119,8 +141,8 @@ class _Diamond(QGraphicsItem):
             painter.setPen(QPen(c, width, Qt.PenStyle.DashLine))
             painter.drawPath(path)
         painter.setPen(colour)
-        painter.setFont(QFont(painter.font().family(), 9))
-        painter.drawText(QPointF(SIZE + 4, -SIZE + 8), self.name)
+        painter.setFont(_label_font())
+        painter.drawText(QPointF(label_rect(self, self.name).left(), -SIZE + 8), self.name)
 
 
 class ResidualItem(QGraphicsLineItem):

@@ -338,3 +338,22 @@ def test_the_cursor_read_out_is_the_point_a_click_there_measures(panel, qtbot):
         QTest.mouseClick(view.viewport(), Qt.MouseButton.LeftButton,
                          Qt.KeyboardModifier.NoModifier, at)
     assert moved.args == pytest.approx(clicked.args, abs=1e-9)
+
+
+def test_names_of_marks_at_the_scan_s_edges_stay_in_view(panel):
+    """A fitted scan fills the view's width: a name drawn right of a mark near the right edge
+    ran out of the view; there it is drawn on the mark's left."""
+    from app.gui.plate_items import MarkerItem, label_rect
+
+    view = panel.view
+    view.fit()
+    view.set_marks([Mark("F3", W - 8.0, 450.0, "fiducial"), Mark("F1", 8.0, 450.0, "fiducial"),
+                    Mark("point 1107", W - 20.0, 100.0)])
+    QApplication.processEvents()
+    items = [i for i in view.scene().items() if isinstance(i, MarkerItem)]
+    assert len(items) == 3
+    shown = view.viewport().rect()
+    for item in items:
+        where = item.deviceTransform(view.viewportTransform()).mapRect(
+            label_rect(item, item.name))
+        assert shown.left() <= where.left() and where.right() <= shown.right(), item.name
