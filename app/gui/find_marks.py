@@ -14,7 +14,7 @@ from core.marks.find import MarksError, PlateMarks
 from core.messages import message_of, msg, render, text
 
 from .background import Cancelled, run_long
-from .plates import SetFiducial, plate_of
+from .plate_commands import SetFiducial, plate_of
 
 
 def find_on_plate(tabs, st: str) -> PlateMarks | None:

@@ -13,7 +13,7 @@ tabs still show a scan opened by hand.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -22,49 +22,25 @@ from PySide6.QtWidgets import QGroupBox, QVBoxLayout
 
 from app.model import SetCells
 from app.scan.overlay import Mark, Prediction, Residual
+from core.cells import parse_number
 from core.fieldbook import STATIONS
 
+from .plate_commands import SetFiducial, plate_of
 from .plate_panel import PlatePanel
 
 translate = QCoreApplication.translate
 
 
-@dataclass
-class SetFiducial:
-    """A fiducial mark of a plate measured or moved. The station is ``plate``, not ``station``:
-    the window runs commands with a station through that table's model."""
-
-    plate: str
-    index: int
-    old: object
-    new: object
-
-    def describe(self) -> str:
-        return translate("Plates", "fiducial %1 of plate %2").replace(
-            "%1", getattr(self.new, "name", "")).replace("%2", self.plate)
-
-    def do(self, fb) -> None:
-        fb.plates[self.plate].fiducials[self.index] = self.new
-
-    def undo(self, fb) -> None:
-        fb.plates[self.plate].fiducials[self.index] = self.old
-
-
 def _number(text) -> float:
     try:
-        value = float(str(text).strip().replace(",", ".").replace("\u2212", "-"))
+        return parse_number(text)
     except ValueError:
         return math.nan
-    return value
 
 
 def px(value: float) -> str:
     """A pixel coordinate as the table keeps it: 0.01 px is well below any measurement."""
     return f"{value:.2f}"
-
-
-def plate_of(fb, station: str):
-    return (getattr(fb, "plates", None) or {}).get(station)
 
 
 def scan_path(document, station: str) -> str | None:

@@ -9,7 +9,8 @@ from PySide6.QtTest import QTest
 
 from app.cli import main
 from app.gui import run
-from app.gui.plates import SetFiducial, exaggeration_for, solution_overlays
+from app.gui.plate_commands import SetFiducial
+from app.gui.plates import exaggeration_for, solution_overlays
 from app.scan.overlay import Residual
 
 
