@@ -138,7 +138,9 @@ def find_marks(image: Pixels, layout: Sequence[Fiducial], pitch: float, *,
         # the symmetric centre alone would locate a dot on a plate of crosses just as well
         doubt = peak is None or peak.score < consensus - 0.15
         if doubt or not results[i].found:  # type: ignore[union-attr]
-            other = _other_shape(image, config, pu, pv, tol, kinds)
+            # every shape, hinted or not: a hint says what the plate's marks are, not that a
+            # mark of another shape cannot be there
+            other = _other_shape(image, config, pu, pv, tol, TYPES)
             if other:
                 results[i] = MarkResult(f.name, NOT_FOUND, msg(
                     "marks.other_shape", shape=term("mark", other),

@@ -82,7 +82,7 @@ def test_a_hinted_book_gives_the_window_the_marks_of_the_command_line(make_windo
                                                                       capsys):
     """The book's fiducial_mark_L / fiducial_size_L and pixel_mm_L reach the window's Find marks
     as they reach `phototheo fiducials`: the same statuses and positions, to 1e-9 px, on a plate
-    where the hints change the answer (a dot among crosses; the size told, not guessed)."""
+    where the hints change the answer (the size told, not guessed)."""
     from app.cli import main
     from core import io
     from core.interior import Fiducial

@@ -74,9 +74,11 @@ def test_a_mark_off_its_calibrated_place_is_rejected():
     assert all(m.found for m in res.marks if m.name != "B")
 
 
-def test_marks_of_two_shapes_are_named():
+@pytest.mark.parametrize("hint", [None, "cross"])
+def test_marks_of_two_shapes_are_named(hint):
+    """Told or not that the plate's marks are crosses, a dot among them is named, not found."""
     plate = _plate(kinds={"A": "dot", "E": "dot"}, noise=2.0)
-    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160)
+    res = find_marks(plate.image, _layout(plate), PITCH, search_px=160, kind=hint)
     by = {m.name: m for m in res.marks}
     assert res.config.kind == "cross"
     for name in ("A", "E"):
