@@ -37,12 +37,13 @@ def pixel_mm(view: View, shape: tuple[int, int]) -> float:
 
 
 def level_for(view: View, shape: tuple[int, int], footprint_m: float, far_m: float,
-              max_px: int) -> int:
+              max_px: int, min_side: int = 512) -> int:
     """The coarsest pyramid level whose pixel at ``far_m`` still covers at most
-    ``footprint_m``, and no finer than one of at most ``max_px`` pixels."""
+    ``footprint_m`` and whose shorter side keeps ``min_side`` px (a coarser one has too little
+    to match), and no finer than one of at most ``max_px`` pixels."""
     size = pixel_mm(view, shape) / view.f * far_m  # metres a pixel covers at far_m
     level = 0
-    while size * 2 ** (level + 1) <= footprint_m:
+    while size * 2 ** (level + 1) <= footprint_m and min(shape) >> (level + 1) >= min_side:
         level += 1
     h, w = shape
     while (h >> level) * (w >> level) > max_px:
