@@ -116,6 +116,8 @@ def build_parser() -> argparse.ArgumentParser:
     cli_match.add_parser(sub)
     from app import cli_fiducials  # `phototheo fiducials`, §12
     cli_fiducials.add_parser(sub)
+    from app import cli_surface  # `phototheo surface`, §15
+    cli_surface.add_parser(sub)
     desktop.add_parser(sub)
     return p
 
@@ -317,6 +319,12 @@ def main(argv: list[str] | None = None) -> int:
 
             quiet_command_line()
             return cli_fiducials.run(args)
+        if args.command == "surface":
+            from app import cli_surface
+            from app.quiet import quiet_command_line
+
+            quiet_command_line()
+            return cli_surface.run(args)
         return _cmd_gui(args)
     except UsageError as exc:
         _say(str(exc))
