@@ -222,10 +222,11 @@ def _overlap(rect: Rectified, d_lo: float, d_hi: float) -> float:
 
 def _grid(cloud: Cloud, cell: float, noise: Noise, stride: int, rect: Rectified,
           stations: Stations, control: dict) -> SurfaceResult:
-    grid = grid_over(cloud.enh, cell)
-    width, height = grid.cols * cell, grid.rows * cell
-    if grid.rows < 2 or grid.cols < 2:
+    lo, hi = np.percentile(cloud.enh[:, :2], [0.1, 99.9], axis=0)
+    width, height = float(hi[0] - lo[0]), float(hi[1] - lo[1])
+    if cell > min(width, height) / 2.0:  # a DEM of one or two cells across is no surface
         raise SurfaceError(msg("surface.cell_too_large", cell=cell, width=width, height=height))
+    grid = grid_over(cloud.enh, cell)
     if grid.rows * grid.cols > MAX_CELLS:
         raise SurfaceError(msg("surface.cell_too_small", cell=cell,
                                cells=grid.rows * grid.cols, most=MAX_CELLS))
