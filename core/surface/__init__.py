@@ -17,7 +17,7 @@ from ..epipolar import DEPTH_MARGIN, View
 from ..errors import PhotoTheoError
 from ..messages import msg
 from ..stations import Stations
-from .dense import Noise, Params, rectified_pair, strips
+from .dense import Noise, Params, coarse, rectified_pair, strips
 from .grid import Dem, Grid, fit, grid_over
 from .points import Cloud, intersect_matches, orientation_var
 from .rectify import Rectified, _Cancelled, level_for, read_level, rectify_geometry, stretch_of
@@ -142,10 +142,13 @@ def surface(fb: object, images: dict[str, np.ndarray], cell: float, *, source: s
         pair = rectified_pair(rect, levels[0], levels[1], p.block, cancelled)
         del levels
         common = float(pair.mask_l.sum()) * share
-        stride = max(1, int(math.ceil(math.sqrt(common / POINT_BUDGET))))
+        first = coarse(pair, d_lo, d_hi, p)
+        # the matches to expect: the coarse pass's, each 4^times pixels of the level
+        expected = float(np.isfinite(first[0]).sum()) * 4.0 ** first[1]
+        stride = max(1, int(math.ceil(math.sqrt(expected / POINT_BUDGET))))
         noise = Noise()
         parts = []
-        for r0, d in strips(pair, d_lo, d_hi, p, noise, cancelled, progress):
+        for r0, d in strips(pair, first, d_lo, d_hi, p, noise, cancelled, progress):
             sub = d[::stride, ::stride]
             rr, cc = np.nonzero(np.isfinite(sub))
             if len(rr):

@@ -226,13 +226,13 @@ def coarse(pair: Pair, lo: float, hi: float, p: Params) -> tuple[np.ndarray, int
     return d, times
 
 
-def strips(pair: Pair, lo: float, hi: float, p: Params, noise: Noise,
-           cancelled: Callable[[], bool] | None = None,
+def strips(pair: Pair, first: tuple[np.ndarray, int], lo: float, hi: float, p: Params,
+           noise: Noise, cancelled: Callable[[], bool] | None = None,
            progress: Callable[[int, int], None] | None = None
            ) -> Iterator[tuple[int, np.ndarray]]:
     """(first row, disparities (rows, wL) float32 NaN where none) strip by strip, each valid
-    only where both plates' masks hold."""
-    d_coarse, times = coarse(pair, lo, hi, p)
+    only where both plates' masks hold; ``first`` is ``coarse(pair, lo, hi, p)``."""
+    d_coarse, times = first
     s = 2 ** times
     h, wl = pair.left.shape
     wr = pair.right.shape[1]

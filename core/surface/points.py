@@ -19,7 +19,7 @@ from .. import intersect as ix
 from ..stations import Stations
 from .rectify import Rectified
 
-CHUNK = 200_000  # matches intersected at a time
+CHUNK = 50_000  # matches intersected at a time: ~50 MB of designs and covariances
 
 
 @dataclass
