@@ -5,7 +5,7 @@ from __future__ import annotations
 
 SCREENSHOT_SIZE = (1440, 900)
 #: the window's stages in their order of work (stages.py); also the screenshot's ``--view``
-STAGES = ("book", "plates", "orientation", "objects", "report")
+STAGES = ("book", "plates", "orientation", "objects", "report", "surface")
 
 
 def preload() -> None:
@@ -105,6 +105,9 @@ def save_screenshot(window, path: str, view: str | None = None,
         window.plots.redraw_all_now()
         if view == "report":
             window.report_page.wait_ready()
+        if view == "surface":
+            window.surface_page.compute()
+            window.surface_page.wait_ready()
         QApplication.processEvents()
     elif view is not None:  # "plate-L" / "plate-R": that scan in front, loaded and fitted
         station = view.rsplit("-", 1)[-1]

@@ -60,6 +60,7 @@ from .solution_text import cell_problems, focal_problems, solved_status
 from .solve_runner import SolveRunner, outlier_flags
 from .stages import BookPage, Stages
 from .stations_panel import StationsPanel
+from .surface_stage import SurfacePage
 from .table_gestures import TableGestures
 
 
@@ -156,6 +157,8 @@ class MainWindow(DropOpen):
         self.stages.add("objects", self.objects_view)
         self.report_page = ReportPage(self)
         self.stages.add("report", self.report_page)
+        self.surface_page = SurfacePage(self)
+        self.stages.add("surface", self.surface_page)
         self.stages.set_stage_visible("objects", bool(self.document.fieldbook.objects))
         for action in self.stages.actions_by_stage.values():
             self.addAction(action)
@@ -272,6 +275,7 @@ class MainWindow(DropOpen):
         self.stages.retranslate()
         self.book.retranslate()
         self.report_page.retranslate()
+        self.surface_page.retranslate()
         self.table_boxes["L"].setTitle(self.tr("Left station (L) — field book"))
         self.table_boxes["R"].setTitle(self.tr("Right station (R) — field book"))
         for model in self.table_models.values():

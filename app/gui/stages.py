@@ -1,6 +1,7 @@
-"""The window by the surveyor's stages: Book, Plates, Orientation, Object points, Report.
+"""The window by the surveyor's stages: Book, Plates, Orientation, Object points, Report,
+Surface.
 
-Each stage is a page with the room it needs; the tab bar is always visible, Ctrl+1 … Ctrl+5
+Each stage is a page with the room it needs; the tab bar is always visible, Ctrl+1 … Ctrl+6
 switch, and the stage shown at closing comes back at the next start. The selected point is the
 window's (``MainWindow.selected``), so it stays selected whichever stage shows it.
 """
@@ -19,7 +20,8 @@ def stage_title(name: str) -> str:
               "plates": QCoreApplication.translate("Stages", "Plates"),
               "orientation": QCoreApplication.translate("Stages", "Orientation"),
               "objects": QCoreApplication.translate("Stages", "Object points"),
-              "report": QCoreApplication.translate("Stages", "Report")}
+              "report": QCoreApplication.translate("Stages", "Report"),
+              "surface": QCoreApplication.translate("Stages", "Surface")}
     return titles[name]
 
 

@@ -196,6 +196,9 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
     from .combined import blocks as combined_blocks  # §14, when adjusted together
 
     rep.blocks += combined_blocks(solution, lang)
+    from .surface import blocks as surface_blocks  # §15, when a surface was computed
+
+    rep.blocks += surface_blocks(solution, lang, figures)
     if figures and solution.images:
         rep.blocks.append(Heading(text("report.figures", lang)))
         shown = plots.plot_sample(solution)  # a large book: an even sample, and the plots say so

@@ -589,12 +589,12 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>Не удаётся восстановить</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="261"/>
+        <location filename="../../app/gui/main_window.py" line="275"/>
         <source>Left station (L) — field book</source>
         <translation>Левая станция (L) — полевой журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="262"/>
+        <location filename="../../app/gui/main_window.py" line="276"/>
         <source>Right station (R) — field book</source>
         <translation>Правая станция (R) — полевой журнал</translation>
     </message>
@@ -609,7 +609,7 @@ The previous file is intact; the changes are not saved yet.</source>
         <translation>использование точек: %1</translation>
     </message>
     <message>
-        <location filename="../../app/gui/main_window.py" line="384"/>
+        <location filename="../../app/gui/main_window.py" line="398"/>
         <source>Solving…</source>
         <translation>Решение…</translation>
     </message>
@@ -1259,37 +1259,42 @@ The previous file is intact; the changes are not saved yet.</source>
 <context>
     <name>Stages</name>
     <message>
-        <location filename="../../app/gui/stages.py" line="18"/>
+        <location filename="../../app/gui/stages.py" line="19"/>
         <source>Book</source>
         <translation>Журнал</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="19"/>
+        <location filename="../../app/gui/stages.py" line="20"/>
         <source>Plates</source>
         <translation>Снимки</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="20"/>
+        <location filename="../../app/gui/stages.py" line="21"/>
         <source>Orientation</source>
         <translation>Ориентирование</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="21"/>
+        <location filename="../../app/gui/stages.py" line="22"/>
         <source>Object points</source>
         <translation>Точки объекта</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="22"/>
+        <location filename="../../app/gui/stages.py" line="23"/>
         <source>Report</source>
         <translation>Отчёт</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="143"/>
+        <location filename="../../app/gui/stages.py" line="24"/>
+        <source>Surface</source>
+        <translation>Поверхность</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/stages.py" line="148"/>
         <source>Project and stations</source>
         <translation>Проект и станции</translation>
     </message>
     <message>
-        <location filename="../../app/gui/stages.py" line="144"/>
+        <location filename="../../app/gui/stages.py" line="149"/>
         <source>Show or hide the project&apos;s and the stations&apos; fields beside the tables</source>
         <translation>Показать или скрыть поля проекта и станций рядом с таблицами</translation>
     </message>
@@ -1312,6 +1317,36 @@ The previous file is intact; the changes are not saved yet.</source>
         <location filename="../../app/gui/report_stage.py" line="129"/>
         <source>The report of the book as it is now</source>
         <translation>Отчёт по журналу в его нынешнем виде</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/surface_stage.py" line="113"/>
+        <source>Cell</source>
+        <translation>Ячейка</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/surface_stage.py" line="114"/>
+        <source>Contour interval</source>
+        <translation>Высота сечения</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/surface_stage.py" line="115"/>
+        <source>Compute surface</source>
+        <translation>Построить поверхность</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/surface_stage.py" line="116"/>
+        <source>Cancel</source>
+        <translation>Отмена</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/surface_stage.py" line="118"/>
+        <source>Both plates scanned and oriented and both stations known: match them densely into a DEM</source>
+        <translation>Оба снимка отсканированы и ориентированы, обе станции известны: сопоставить их плотно и построить ЦМР</translation>
+    </message>
+    <message>
+        <location filename="../../app/gui/surface_stage.py" line="140"/>
+        <source>Matching the pair…</source>
+        <translation>Сопоставление стереопары…</translation>
     </message>
 </context>
 <context>

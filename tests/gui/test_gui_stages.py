@@ -37,16 +37,16 @@ def _survey(make_window):
 def test_the_stages_in_their_order_with_their_names(window):
     tabs = window.stages
     assert [tabs.tabText(i) for i in range(tabs.count())] == [
-        "Book", "Plates", "Orientation", "Object points", "Report"]
+        "Book", "Plates", "Orientation", "Object points", "Report", "Surface"]
     assert list(tabs.pages) == list(STAGES)
     window.set_language("ru")
     assert [tabs.tabText(i) for i in range(tabs.count())] == [
-        "Журнал", "Снимки", "Ориентирование", "Точки объекта", "Отчёт"]
+        "Журнал", "Снимки", "Ориентирование", "Точки объекта", "Отчёт", "Поверхность"]
 
 
 @pytest.mark.parametrize("key, stage", [(Qt.Key.Key_1, "book"), (Qt.Key.Key_2, "plates"),
                                         (Qt.Key.Key_3, "orientation"), (Qt.Key.Key_4, "objects"),
-                                        (Qt.Key.Key_5, "report")])
+                                        (Qt.Key.Key_5, "report"), (Qt.Key.Key_6, "surface")])
 def test_ctrl_and_a_digit_switches_the_stage(make_window, qtbot, key, stage):
     window = _survey(make_window)
     window.show()

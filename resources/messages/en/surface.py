@@ -32,4 +32,19 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "surface.summary": "{points:,} points, {cells:,} cells of {cell:g} m, {coverage:.0%} of "
                        "the area seen on both plates; median σ_H {sigma:.2f} m",
     "surface.local_frame": "PhotoTheo local frame: E, N, H in metres of the stations",
+    # the picture and the report's page (app/plots_surface.py, app/report/surface.py)
+    "plot.surface.title": "Surface: hillshade and contours, cells of {cell:g} m",
+    "plot.surface.e": "E (m)",
+    "plot.surface.n": "N (m)",
+    "plot.surface.area": "area seen on both plates",
+    "plot.surface.stations": "stations",
+    "plot.surface.control": "control points",
+    "report.surface.heading": "Surface of the object",
+    "report.surface.points": "Points matched and intersected",
+    "report.surface.cells": "DEM cells with a height",
+    "report.surface.cell": "Cell (m)",
+    "report.surface.coverage": "Share of the area seen on both plates",
+    "report.surface.sigma_h": "Median σ_H of a cell (m)",
+    "report.surface.sigma_d": "σ of a disparity (px of the matched level)",
+    "report.surface.figure": "Hillshade, contours, stations and control points",
 }

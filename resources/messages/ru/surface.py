@@ -31,4 +31,19 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "surface.summary": "{points:,} точек, {cells:,} ячеек по {cell:g} м, {coverage:.0%} "
                        "области, видимой на обоих снимках; медиана σ_H {sigma:.2f} м",
     "surface.local_frame": "Локальная система PhotoTheo: E, N, H в метрах станций",
+    # the picture and the report's page (app/plots_surface.py, app/report/surface.py)
+    "plot.surface.title": "Поверхность: отмывка и горизонтали, ячейки {cell:g} м",
+    "plot.surface.e": "E (м)",
+    "plot.surface.n": "N (м)",
+    "plot.surface.area": "область, видимая на обоих снимках",
+    "plot.surface.stations": "станции",
+    "plot.surface.control": "опорные точки",
+    "report.surface.heading": "Поверхность объекта",
+    "report.surface.points": "Сопоставлено и засечено точек",
+    "report.surface.cells": "Ячеек ЦМР с высотой",
+    "report.surface.cell": "Ячейка (м)",
+    "report.surface.coverage": "Доля области, видимой на обоих снимках",
+    "report.surface.sigma_h": "Медиана σ_H ячейки (м)",
+    "report.surface.sigma_d": "σ параллакса (пкс уровня сопоставления)",
+    "report.surface.figure": "Отмывка, горизонтали, станции и опорные точки",
 }
