@@ -23,7 +23,7 @@ from .points import Cloud, intersect_matches, orientation_var
 from .rectify import Rectified, _Cancelled, level_for, read_level, rectify_geometry, stretch_of
 
 MAX_CELL_M = 1000.0
-MAX_CELLS = 25_000_000
+MAX_CELLS = 2_000_000  # the fit holds ~700 bytes a cell: 1.4 GB at most
 MAX_LEVEL_PX = 25_000_000  # a level's pixels at most (a 100-Mpx scan is matched at level 1)
 POINT_BUDGET = 4_000_000  # matches kept at most: a coarser stride beyond
 MIN_OVERLAP = 0.05  # share of the left plate that can be on the right one

@@ -23,7 +23,7 @@ import numpy as np
 from .rectify import Rectified, _Cancelled, rectify_rows
 
 COARSE_SIDE = 900
-STRIP_ROWS = 160
+STRIP_ROWS = 96
 MAX_DISPARITIES = 1024  # a strip's search range at most (px of the level)
 REFINE_ITERATIONS = 6
 REFINE_SIGMA_PX = 2.0  # the refinement's Gaussian window

@@ -80,8 +80,13 @@ class Dem:
 def _sums(flat: np.ndarray, size: int, x: np.ndarray, y: np.ndarray, h: np.ndarray,
           w: np.ndarray) -> np.ndarray:
     """Σw·(1, x, y, x², xy, y², h, hx, hy) per cell: (9, size)."""
-    terms = (w, w * x, w * y, w * x * x, w * x * y, w * y * y, w * h, w * h * x, w * h * y)
-    return np.stack([np.bincount(flat, t, size) for t in terms])
+    out = np.empty((9, size))
+    wh = w * h
+    # one product at a time: nine of them at once were 9 × 8 bytes a point (96 MB at 1.3 M)
+    for k, (a, b) in enumerate(((w, None), (w, x), (w, y), (w * x, x), (w * x, y), (w * y, y),
+                                (wh, None), (wh, x), (wh, y))):
+        out[k] = np.bincount(flat, a if b is None else a * b, size)
+    return out
 
 
 def _neighbourhood(s: np.ndarray, grid: Grid) -> np.ndarray:
@@ -123,26 +128,32 @@ def _solve(s: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray, np.ndarr
 def fit(cloud: Cloud, grid: Grid, sigma_d: float, correlated: float) -> Dem:
     """The DEM of ``cloud`` on ``grid`` for a disparity σ of ``sigma_d`` px whose errors are
     correlated over ``correlated`` points (see the module's text)."""
-    e, n, h = cloud.enh[:, 0], cloud.enh[:, 1], cloud.enh[:, 2]
+    # per point float32, relative to the cell's centre and the median height: 4 bytes a
+    # value, where float64 would make the fit the largest memory of the whole surface
+    e, n = cloud.enh[:, 0], cloud.enh[:, 1]
+    h0 = float(np.median(cloud.enh[:, 2]))
+    h = (cloud.enh[:, 2] - h0).astype(np.float32)
     i, j = grid.index(e, n)
     kept = (i >= 0) & (j >= 0) & (i < grid.rows) & (j < grid.cols)
     size = grid.rows * grid.cols
+    flat = np.where(kept, i * grid.cols + j, 0).astype(np.int32)
+    del i, j
     ce, cn = grid.centres()
-    flat = np.where(kept, i * grid.cols + j, 0)
-    x = e - ce.ravel()[flat]
-    y = n - cn.ravel()[flat]
+    x = (e - ce.ravel()[flat]).astype(np.float32)
+    y = (n - cn.ravel()[flat]).astype(np.float32)
+    dp = cloud.dp_dd
     for rnd in range(2):
-        s = _sums(flat, size, x, y, h, kept.astype(np.float64))
+        s = _sums(flat, size, x, y, h, kept.astype(np.float32))
         own, inv_own, good_own = _solve(s, grid.cell)
         near, inv_near, good_near = _solve(_neighbourhood(s, grid), grid.cell)
         use_own = good_own & (s[0] >= MIN_POINTS)
         filled = use_own | ((s[0] >= 1) & good_near)
-        planes = np.where(use_own[:, None], own, near)
+        planes = np.where(use_own[:, None], own, near).astype(np.float32)
         inv = np.where(use_own[:, None, None], inv_own, inv_near)
-        p = planes[flat]
-        resid = h - (p[:, 0] + p[:, 1] * x + p[:, 2] * y)
-        across = (-p[:, 1] * cloud.dp_dd[:, 0] - p[:, 2] * cloud.dp_dd[:, 1]
-                  + cloud.dp_dd[:, 2])
+        pa, pb, pc = planes[flat, 0], planes[flat, 1], planes[flat, 2]
+        resid = h - (pa + pb * x + pc * y)
+        across = -pb * dp[:, 0] - pc * dp[:, 1] + dp[:, 2]
+        del pa, pb, pc
         if rnd == 1:
             break
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -161,7 +172,7 @@ def fit(cloud: Cloud, grid: Grid, sigma_d: float, correlated: float) -> Dem:
     used = np.where(use_own, s[0], _neighbourhood(s, grid)[0])
     n_used, a_c = np.maximum(used, 1.0), max(correlated, 1.0)
     var = var * (n_used * a_c / (n_used + a_c - 1.0))
-    height = np.where(filled, planes[:, 0], np.nan)
+    height = np.where(filled, planes[:, 0].astype(np.float64) + h0, np.nan)
     var = np.where(filled, np.maximum(var, 0.0), np.nan)
     shape = (grid.rows, grid.cols)
     return Dem(grid, height.reshape(shape).astype(np.float32),
