@@ -43,8 +43,8 @@ def draw_surface(fig: Figure, result, lines, lang: str = "en") -> None:
         pts = np.array(list(result.control.values()))
         ax.plot(pts[:, 0], pts[:, 1], "o", color="crimson", ms=4,
                 label=text("plot.surface.control", lang))
-    ax.set_aspect("equal")
+    ax.set_aspect("equal", adjustable="datalim")  # the box fills the figure, the plan stays true
     ax.set_xlabel(text("plot.surface.e", lang))
     ax.set_ylabel(text("plot.surface.n", lang))
     ax.set_title(text("plot.surface.title", lang, cell=g.cell))
-    ax.legend(loc="lower right", fontsize="small")
+    ax.legend(loc="best", fontsize="small", framealpha=0.85)
