@@ -39,6 +39,21 @@ def main() -> None:
         print(f"wrote {name}: {n} points, model {model}")
     write_survey()
     write_scanned_pair()
+    write_surface_pair()
+
+
+def write_surface_pair() -> None:
+    """A textured hillside at 1–3 km on two scanned plates (§15): 480 × 348 px at 0.075 mm,
+    oriented by 12 control points, for ``phototheo surface``; the truth is the scene's."""
+    from core.synth_match import Scene, scene_book, write_scene
+
+    sc = Scene(width=480, height=348, pitch_mm=0.075, seed=3)
+    sc.render()
+    fb, _ = scene_book(sc, n_control=12, n_match=0, seed=3)
+    fb.meta.update({"name": "Hillside at 1–3 km on scanned plates, for the surface",
+                    "operator": "I. I. Ivanov", "date": "2026-06-15"})
+    write_scene(sc, fb, OUT, "surface_pair")
+    print("wrote surface_pair: 12 control points, scans of 480 x 348 px")
 
 
 def write_survey() -> None:
