@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -21,6 +22,9 @@ from .dense import Noise, Params, coarse, rectified_pair, strips
 from .grid import Dem, Grid, fit, grid_over
 from .points import Cloud, intersect_matches, orientation_var
 from .rectify import Rectified, _Cancelled, level_for, read_level, rectify_geometry, stretch_of
+
+if TYPE_CHECKING:
+    from ..fieldbook import FieldBook
 
 MAX_CELL_M = 1000.0
 MAX_CELLS = 2_000_000  # the fit holds ~700 bytes a cell: 1.4 GB at most
@@ -77,7 +81,7 @@ class SurfaceResult:
         return float(np.median(s)) if len(s) else math.nan
 
 
-def surface(fb: object, images: dict[str, np.ndarray], cell: float, *, source: str = "",
+def surface(fb: FieldBook, images: dict[str, np.ndarray], cell: float, *, source: str = "",
             progress: Callable[[int, int], None] | None = None,
             cancelled: Callable[[], bool] | None = None,
             params: Params | None = None) -> SurfaceResult:
@@ -163,18 +167,18 @@ def surface(fb: object, images: dict[str, np.ndarray], cell: float, *, source: s
     return _grid(cloud, cell, noise, stride, rect, stations, control)
 
 
-def _setup(fb: object, images: dict[str, np.ndarray], source: str
+def _setup(fb: FieldBook, images: dict[str, np.ndarray], source: str
            ) -> tuple[tuple[View, View], Stations, tuple[float, float], dict]:
     """Both plates' views, the stations, the depths the scene allows and the control points."""
     from ..match_book import MatchError, _depths, _view
     from ..objects import object_points, prepare
     from ..solver import solve
 
-    obs = fb.checked_observations(source)  # type: ignore[attr-defined]
-    prep = prepare(fb)  # type: ignore[arg-type]
+    obs = fb.checked_observations(source)
+    prep = prepare(fb)
     if prep.stations is None:
         raise SurfaceError(msg("surface.no_stations"))
-    sol = solve(obs, fb.settings)  # type: ignore[attr-defined]
+    sol = solve(obs, fb.settings)
     for st in "LR":
         r = sol.images.get(st)
         if r is None or not r.success:
@@ -184,11 +188,11 @@ def _setup(fb: object, images: dict[str, np.ndarray], source: str
         if st not in images:
             raise SurfaceError(msg("surface.no_scan", station=st))
     try:
-        views = (_view(fb, sol, obs, "L", prep.stations),  # type: ignore[arg-type]
-                 _view(fb, sol, obs, "R", prep.stations))  # type: ignore[arg-type]
+        views = (_view(fb, sol, obs, "L", prep.stations),
+                 _view(fb, sol, obs, "R", prep.stations))
     except MatchError as exc:
         raise SurfaceError(str(exc)) from None
-    objects = object_points(fb, sol, obs, prep)  # type: ignore[arg-type]
+    objects = object_points(fb, sol, obs, prep)
     control = {}
     if objects is not None:
         for r in objects.table.to_dict("records"):
