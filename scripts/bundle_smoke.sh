@@ -9,7 +9,8 @@
 #   1. `phototheo solve SAMPLE --json` prints exactly what the installed program prints, with the
 #      same exit code, for every bundled sample, from a folder named with spaces and Cyrillic;
 #      the report (PDF with its fonts embedded, HTML, XLSX) is written, and `phototheo gsi`
-#      prints what the installed program prints;
+#      prints what the installed program prints, and `phototheo surface` of the surface
+#      sample writes its DEM, cloud and contours with the installed program's numbers;
 #   2. `phototheo gui SAMPLE --screenshot out.png` writes a valid, non-trivial PNG;
 #   3. a copy of the bundle in a read-only folder named with spaces and Cyrillic, started
 #      without HOME (as an unprivileged user when run as root, since root ignores read-only
@@ -141,6 +142,27 @@ for cmd in "fiducials" "match"; do
         fail "$cmd scanned_pair.csv: exit $got (installed $want): $(head -c 300 "$WORK/got.err")"
     fi
 done
+# the surface (§15): OpenCV, contourpy, pyproj, tifffile and laspy in the bundle
+set +e
+"$INSTALLED" surface "$SAMPLES/surface_pair.csv" --cell 10 --crs EPSG:32632 --json \
+    > "$WORK/want.json" 2> "$WORK/want.err"; want=$?
+clean_env "$(mktemp -d "$WORK/home.XXXX")" "$BUNDLE/phototheo" surface \
+    "$SAMPLES/surface_pair.csv" --cell 10 --crs EPSG:32632 --json -o "$WORK/dem.tif" \
+    --cloud "$WORK/pts.las" --contours 10 --contours-out "$WORK/plan.dxf" \
+    > "$WORK/got.json" 2> "$WORK/got.err"; got=$?
+set -e
+if [ "$want" = "$got" ] && [ "$got" = 0 ] && [ -s "$WORK/dem.tif" ] && [ -s "$WORK/pts.las" ] \
+        && [ -s "$WORK/plan.dxf" ] && "$PYTHON" - "$WORK/want.json" "$WORK/got.json" <<'EOF'
+import json, sys
+want, got = (json.load(open(p))["surface"] for p in sys.argv[1:])
+keys = ("points", "cells", "coverage")
+assert {k: want[k] for k in keys} == {k: got[k] for k in keys}, (want, got)
+EOF
+then
+    ok "surface surface_pair.csv: the installed program's DEM, with its GeoTIFF, LAS and DXF"
+else
+    fail "surface surface_pair.csv: exit $got (installed $want): $(head -c 300 "$WORK/got.err")"
+fi
 mkdir -p "$WORK/home1"
 
 # 2. the window's picture
