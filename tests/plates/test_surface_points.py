@@ -73,3 +73,26 @@ def test_dp_dd_is_the_derivative_by_the_disparity(pair):
     c = intersect_matches(rect, sc.stations, col, row, d)
     np.testing.assert_allclose(c.dp_dd, (b.enh - a.enh) / 0.02, rtol=2e-3, atol=2e-3)
     assert (c.var_theta > 0).all()
+
+
+def test_a_level_is_read_strip_by_strip_without_a_float_copy(tmp_path):
+    import tracemalloc
+
+    from core.surface.rectify import STRIP_ROWS, read_level, stretch_of
+
+    h, w = 3000, 4000
+    scan = np.lib.format.open_memmap(tmp_path / "scan.npy", "w+", np.uint16, (h, w))
+    scan[:] = (np.arange(w, dtype=np.uint32)[None, :] * 7 + np.arange(h)[:, None] * 3) % 60000
+    scan.flush()
+    tracemalloc.start()
+    level = read_level(scan, 1, stretch_of(scan))
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert level.shape == (h // 2, w // 2) and level.dtype == np.uint8
+    # the level itself and two strips' floats at most, whatever the scan's height: a float32
+    # copy of this scan alone would be 48 MB
+    strip = 2 * STRIP_ROWS * w * 4
+    assert peak < level.nbytes + 2 * strip < h * w * 4
+    block = scan[:2, :2].astype(float).mean()
+    lo, hi = stretch_of(scan)
+    assert abs(level[0, 0] - np.clip((block - lo) * 255 / (hi - lo), 0, 255)) <= 1
