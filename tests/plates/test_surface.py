@@ -84,3 +84,35 @@ def test_uint16_scans_give_the_same_surface(hill):
     both = np.isfinite(res.dem.height) & np.isfinite(res16.dem.height)
     assert both.sum() > 0.95 * np.isfinite(res.dem.height).sum()
     assert nmad(res.dem.height[both] - res16.dem.height[both]) < 0.1
+
+
+def test_a_finer_scan_matched_at_its_pyramid_level_gives_the_same_dem(hill, monkeypatch):
+    """The pair upsampled 4× (uint16, pixels of 0.01875 mm, the clicks and the principal point
+    carried over) and matched at level 2 sees what the pair itself does at level 0: the level's
+    pixel centres, (u + 0.5)/4 − 0.5, are where the scan's are."""
+    import cv2
+
+    sc, res, ce, cn = hill
+    k = 4
+    fine = book(sc)
+    for st in ("L", "R"):
+        fine.plates[st].pixel_mm = sc.pitch_mm / k
+        fine.plates[st].principal_px = ((sc.u0 + 0.5) * k - 0.5, (sc.v0 + 0.5) * k - 0.5)
+        t = fine.stations[st]
+        for i in range(len(t)):
+            for c in ("u", "v"):
+                t.at[i, c] = f"{(float(t[c].iat[i]) + 0.5) * k - 0.5:.3f}"
+    images = {st: np.clip(cv2.resize(img.astype(np.float32), None, fx=k, fy=k,
+                                     interpolation=cv2.INTER_CUBIC) * 256, 0, 65535
+                          ).astype(np.uint16) for st, img in sc.images.items()}
+    monkeypatch.setattr("core.surface.level_for", lambda *a, **kw: 2)
+    res4 = surface(fine, images, CELL)
+    assert res4.level == 2
+    ok = seen_by_both(sc, ce, cn) & np.isfinite(res.dem.height)
+    err = res.dem.height[ok] - true_height(sc, ce[ok], cn[ok])
+    ce4, cn4 = res4.grid.centres()
+    ok4 = seen_by_both(sc, ce4, cn4) & np.isfinite(res4.dem.height)
+    err4 = res4.dem.height[ok4] - true_height(sc, ce4[ok4], cn4[ok4])
+    assert abs(float(np.median(err4) - np.median(err))) < 0.03
+    assert abs(nmad(err4) - nmad(err)) < 0.05
+    assert abs(ok4.sum() - ok.sum()) < 0.05 * ok.sum()
