@@ -40,6 +40,7 @@ def add_parser(sub) -> None:
 
 def _check(args) -> tuple[float, float | None, object]:
     """The cell, the contour interval and the CRS, or ``SurfaceError`` before any work."""
+    from core.atomic import WriteError
     from core.surface import MAX_CELL_M, SurfaceError
 
     cell = _length(args.cell)
@@ -50,6 +51,8 @@ def _check(args) -> tuple[float, float | None, object]:
                                  (args.contours_out, (".dxf",), "surface.dxf_suffix")):
         if path and Path(path).suffix.lower() not in suffixes:
             raise SurfaceError(msg(code, path=path))
+        if path and not Path(path).resolve().parent.is_dir():  # said now, not after the work
+            raise WriteError(path, msg("surface.no_folder"))
     if (args.contours is None) != (args.contours_out is None):
         raise SurfaceError(msg("surface.contours"))
     interval = None

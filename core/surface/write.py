@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ..atomic import open_atomic, replace_with, scratch_beside, write_bytes
+from ..atomic import WriteError, describe, open_atomic, replace_with, scratch_beside, write_bytes
 from ..hints import StrPath
 from ..messages import msg
 from . import SurfaceError, SurfaceResult
@@ -78,6 +78,9 @@ def write_geotiff(path: StrPath, result: SurfaceResult, crs: Any = None) -> None
     try:
         tifffile.imwrite(tmp, data, planarconfig="separate", photometric="minisblack",
                          extratags=tags, metadata=None)
+    except OSError as exc:
+        _drop(tmp)
+        raise WriteError(path, describe(exc)) from None
     except BaseException:
         _drop(tmp)
         raise
@@ -130,6 +133,9 @@ def _write_las(path: StrPath, result: SurfaceResult, crs: Any) -> None:
     tmp = scratch_beside(path, ".las")
     try:
         las.write(os.fspath(tmp))
+    except OSError as exc:
+        _drop(tmp)
+        raise WriteError(path, describe(exc)) from None
     except BaseException:
         _drop(tmp)
         raise

@@ -178,3 +178,37 @@ def test_a_scan_missing(folder, capsys, tmp_path):
     fb.plates["L"].scan = None
     io.write_csv(fb, path)
     _fails(path, capsys, tmp_path, "no scan")
+
+
+def test_an_output_folder_that_does_not_exist(folder, capsys, tmp_path):
+    code, out, err = _run(["surface", str(folder / "terrain.csv"), "--cell", "5", "-o",
+                           str(tmp_path / "no" / "dem.tif")], capsys)
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert "folder does not exist" in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("which", ["dem", "cloud"])
+def test_a_disk_that_fills_up_leaves_no_partial_file(folder, capsys, tmp_path, monkeypatch,
+                                                     which):
+    import errno
+
+    import laspy
+    import tifffile
+
+    def full(target, *a, **kw):
+        with open(target, "wb") as f:  # a part written, then the disk is full
+            f.write(b"II*\x00" + bytes(1000))
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    if which == "dem":
+        monkeypatch.setattr(tifffile, "imwrite", full)
+    else:
+        monkeypatch.setattr(laspy.LasData, "write", lambda self, target, *a, **kw: full(target))
+    out_dir = tmp_path / "out"
+    out_dir.mkdir()
+    arg = ["-o", str(out_dir / "dem.tif")] if which == "dem" else \
+        ["--cloud", str(out_dir / "c.las")]
+    code, out, err = _run(["surface", str(folder / "terrain.csv"), "--cell", "10", *arg], capsys)
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert "no space left" in err
+    assert _no_files(out_dir) == []

@@ -28,6 +28,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                         "metres above 0",
     "surface.cloud_suffix": "--cloud {path}: the point cloud is written as .ply or .las",
     "surface.dem_suffix": "-o {path}: the DEM is written as GeoTIFF (.tif or .tiff)",
+    "surface.no_folder": "its folder does not exist",
     "surface.dxf_suffix": "--contours-out {path}: the contours are written as .dxf",
     "surface.summary": "{points:,} points, {cells:,} cells of {cell:g} m, {coverage:.0%} of "
                        "the area seen on both plates; median σ_H {sigma:.2f} m",

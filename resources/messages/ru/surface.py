@@ -27,6 +27,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "surface.interval": "--contours {interval}: высота сечения — длина в метрах больше 0",
     "surface.cloud_suffix": "--cloud {path}: облако точек записывается как .ply или .las",
     "surface.dem_suffix": "-o {path}: ЦМР записывается как GeoTIFF (.tif или .tiff)",
+    "surface.no_folder": "его папки не существует",
     "surface.dxf_suffix": "--contours-out {path}: горизонтали записываются как .dxf",
     "surface.summary": "{points:,} точек, {cells:,} ячеек по {cell:g} м, {coverage:.0%} "
                        "области, видимой на обоих снимках; медиана σ_H {sigma:.2f} м",
