@@ -77,11 +77,12 @@ chmod -R a+rX "$SAMPLES"
 
 echo "bundle: $BUNDLE ($(du -sh "$BUNDLE" | cut -f1) unpacked)"
 
-# 1. the same answers as the installed program
+# 1. the same answers as the installed program, run in the same clean environment: a variable
+#    such as OPENBLAS_CORETYPE picks other BLAS kernels, and the last digits follow them
 for sample in "$SAMPLES"/*.csv "$SAMPLES"/*.phototheo; do
     name=$(basename "$sample")
     set +e
-    "$INSTALLED" solve "$sample" --json > "$WORK/want.json" 2> "$WORK/want.err"; want=$?
+    clean_env "$(mktemp -d "$WORK/home.XXXX")" "$INSTALLED" solve "$sample" --json > "$WORK/want.json" 2> "$WORK/want.err"; want=$?
     home=$(mktemp -d "$WORK/home.XXXX")  # an empty HOME for every run
     clean_env "$home" "$BUNDLE/phototheo" solve "$sample" --json \
         > "$WORK/got.json" 2> "$WORK/got.err"; got=$?
@@ -117,7 +118,7 @@ fi
 if "$INSTALLED" gsi --help > /dev/null 2>&1; then
     for gsi in "$SAMPLES"/*_L.gsi; do
         set +e
-        "$INSTALLED" gsi "$gsi" --station L --ref-azimuth 73.5 > "$WORK/want.csv" 2>&1; want=$?
+        clean_env "$(mktemp -d "$WORK/home.XXXX")" "$INSTALLED" gsi "$gsi" --station L --ref-azimuth 73.5 > "$WORK/want.csv" 2>&1; want=$?
         clean_env "$(mktemp -d "$WORK/home.XXXX")" "$BUNDLE/phototheo" gsi "$gsi" --station L \
             --ref-azimuth 73.5 > "$WORK/got.csv" 2>&1; got=$?
         set -e
@@ -132,7 +133,7 @@ fi
 for cmd in "fiducials" "match"; do
     sample="$SAMPLES/scanned_pair.csv"
     set +e
-    "$INSTALLED" $cmd "$sample" --json > "$WORK/want.json" 2> "$WORK/want.err"; want=$?
+    clean_env "$(mktemp -d "$WORK/home.XXXX")" "$INSTALLED" $cmd "$sample" --json > "$WORK/want.json" 2> "$WORK/want.err"; want=$?
     clean_env "$(mktemp -d "$WORK/home.XXXX")" "$BUNDLE/phototheo" $cmd "$sample" --json \
         > "$WORK/got.json" 2> "$WORK/got.err"; got=$?
     set -e
@@ -144,7 +145,7 @@ for cmd in "fiducials" "match"; do
 done
 # the surface (§15): OpenCV, contourpy, pyproj, tifffile and laspy in the bundle
 set +e
-"$INSTALLED" surface "$SAMPLES/surface_pair.csv" --cell 10 --crs EPSG:32632 --json \
+clean_env "$(mktemp -d "$WORK/home.XXXX")" "$INSTALLED" surface "$SAMPLES/surface_pair.csv" --cell 10 --crs EPSG:32632 --json \
     > "$WORK/want.json" 2> "$WORK/want.err"; want=$?
 clean_env "$(mktemp -d "$WORK/home.XXXX")" "$BUNDLE/phototheo" surface \
     "$SAMPLES/surface_pair.csv" --cell 10 --crs EPSG:32632 --json -o "$WORK/dem.tif" \
@@ -198,7 +199,7 @@ set +e
 "${AS[@]}" env -i PATH=/usr/bin:/bin QT_QPA_PLATFORM=offscreen \
     "$RO/phototheo" solve "$SAMPLES/general_pair.csv" --json > "$OUT/ro.json" 2> "$OUT/ro.err"
 ro=$?
-"$INSTALLED" solve "$SAMPLES/general_pair.csv" --json > "$OUT/want.json" 2>/dev/null
+clean_env "$(mktemp -d "$WORK/home.XXXX")" "$INSTALLED" solve "$SAMPLES/general_pair.csv" --json > "$OUT/want.json" 2>/dev/null
 "${AS[@]}" env -i PATH=/usr/bin:/bin QT_QPA_PLATFORM=offscreen \
     "$RO/phototheo" gui "$SAMPLES/general_pair.csv" --screenshot "$OUT/ro.png" 2> "$OUT/gui.err"
 rg=$?
