@@ -168,6 +168,7 @@ class SurfacePage(QWidget):
 
     def _done(self, value) -> None:
         self._finish()
+        self.bar.setValue(1)  # done: a full bar, not the 0 % of a surface never computed
         result, lines, image = value
         self.result = result
         solution = self.window_.solution

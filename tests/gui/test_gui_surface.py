@@ -48,6 +48,7 @@ def test_compute_shows_the_surface_and_gives_it_to_the_report(w, qtbot):
     assert not page.picture.pixmap().isNull()
     assert "points" in page.note.text()
     assert steps and steps[-1][0] == steps[-1][1]
+    assert page.bar.value() == page.bar.maximum() > page.bar.minimum()  # a full bar, not 0 %
     assert w.solution.surface[0] is page.result
     from app.report.content import Figure, Heading, build
 
