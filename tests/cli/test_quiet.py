@@ -57,8 +57,10 @@ from PySide6.QtCore import QTimer, qWarning
 from PySide6.QtWidgets import QApplication
 from app import gui
 app = QApplication(sys.argv[:1])
-QTimer.singleShot(1500, lambda: qWarning("a real warning"))
-QTimer.singleShot(1600, app.quit)
+def warn_then_quit():  # in one timer: a slow start must not let the quit come first
+    qWarning("a real warning")
+    QTimer.singleShot(100, app.quit)
+QTimer.singleShot(1500, warn_then_quit)
 sys.exit(gui.run())
 """
 
