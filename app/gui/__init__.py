@@ -3,9 +3,10 @@
 
 from __future__ import annotations
 
+from .stage_names import STAGES
+
 SCREENSHOT_SIZE = (1440, 900)
-#: the window's stages in their order of work (stages.py); also the screenshot's ``--view``
-STAGES = ("book", "plates", "orientation", "objects", "report", "surface")
+__all__ = ["SCREENSHOT_SIZE", "STAGES", "run"]
 
 
 def preload() -> None:
