@@ -172,7 +172,7 @@ def normalised(fb: FieldBook) -> FieldBook:
 
 
 def example_fieldbook() -> FieldBook:
-    """The bundled example project, or the built-in one."""
+    """The bundled example project, or an empty book where the installation lacks it."""
     try:
         from importlib.resources import files
 
@@ -183,9 +183,7 @@ def example_fieldbook() -> FieldBook:
             return io.project_from_json(sample.read_text(encoding="utf-8"), str(sample))
     except (ImportError, AttributeError, OSError):
         pass
-    from core.synth import synthetic_pair  # the samples are made the same way
-
-    return synthetic_pair(11, 12)[0]
+    return normalised(FieldBook())
 
 
 def default_recovery_dir() -> Path:

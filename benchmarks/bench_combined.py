@@ -28,7 +28,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from core import combined as c  # noqa: E402
 from core.combined_book import network  # noqa: E402
 from core.pipeline import solve_fieldbook  # noqa: E402
-from core.synth_objects import objects_pair  # noqa: E402
+from tests.synthetic.synth_objects import objects_pair  # noqa: E402
 
 
 def best(fn, repeat):

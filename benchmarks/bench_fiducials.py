@@ -31,7 +31,7 @@ from core.interior import Fiducial  # noqa: E402
 from core.marks.find import find_marks  # noqa: E402
 from core.marks.locate import grey_window  # noqa: E402
 from core.marks.shapes import WIDTH_RATIO, template  # noqa: E402
-from core.marks.synth import SCAN_MM, as_uint8, as_uint16, render  # noqa: E402
+from tests.synthetic.marks_synth import SCAN_MM, as_uint8, as_uint16, render  # noqa: E402
 
 
 def centroid(image, u, v, half):

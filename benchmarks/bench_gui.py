@@ -122,7 +122,7 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
     from app.gui.main_window import MainWindow
     from app.model import Document
     from core.pipeline import solve_fieldbook
-    from core.synth import synthetic_pair
+    from tests.synthetic.synth import synthetic_pair
 
     app = QApplication.instance() or QApplication([])
     tmp = Path(tempfile.mkdtemp(prefix="phototheo-bench-"))
@@ -198,7 +198,7 @@ def bench_stalls(rows: int, folder: Path) -> StallWatch:
     from app.gui.main_window import MainWindow
     from app.model import Document
     from core import io
-    from core.synth import synthetic_pair
+    from tests.synthetic.synth import synthetic_pair
 
     app = QApplication.instance() or QApplication([])
     path = folder / f"book{rows}.csv"

@@ -2,7 +2,7 @@
 
     python benchmarks/bench_match.py [--seeds 5 6] [--points 200] [--mc 20] [--supersample 2]
 
-Per seed: a hillside from 1 to 3 km (core.synth_match: base 250 m, f 190 mm, plates of
+Per seed: a hillside from 1 to 3 km (tests.synthetic.synth_match: base 250 m, f 190 mm, plates of
 2400 × 1740 px at 0.075 mm, 4.2 Mpx; blur 0.7 px, white noise 1.5 grey values on a texture of
 σ 30) is rendered through both cameras, oriented by 12 control points (λ, β with 2″, clicks
 with 0.1 px), and ``--points`` new points measured on L — each seen by R, not hidden, at
@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from core.match_book import match_book  # noqa: E402
 from core.match_point import MATCHED  # noqa: E402
-from core.synth_match import Scene, scene_book  # noqa: E402
+from tests.synthetic.synth_match import Scene, scene_book  # noqa: E402
 
 WIDTH, HEIGHT, PITCH = 2400, 1740, 0.075
 

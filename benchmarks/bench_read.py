@@ -32,7 +32,7 @@ from app.textsummary import summary  # noqa: E402
 from core import io, jsonout  # noqa: E402
 from core.serialize import solution_to_dict  # noqa: E402
 from core.solver import solve  # noqa: E402
-from core.synth import synthetic_pair  # noqa: E402
+from tests.synthetic.synth import synthetic_pair  # noqa: E402
 
 TABLE = ("x", "z", "x0", "z0", "v_x", "v_z", "w_x", "w_z")
 

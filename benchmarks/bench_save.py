@@ -21,7 +21,7 @@ from PySide6.QtWidgets import QApplication, QWidget  # noqa: E402
 from app.gui.files import FileActions  # noqa: E402
 from app.model import Document  # noqa: E402
 from core import atomic, io  # noqa: E402
-from core.synth import synthetic_pair  # noqa: E402
+from tests.synthetic.synth import synthetic_pair  # noqa: E402
 
 
 def main() -> int:

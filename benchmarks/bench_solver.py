@@ -26,7 +26,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from core import geometry as g  # noqa: E402
 from core.adjust import Block, adjust  # noqa: E402
 from core.solver import solve_image  # noqa: E402
-from core.synth import synthetic_image  # noqa: E402
+from tests.synthetic.synth import synthetic_image  # noqa: E402
 
 
 def best(fn, repeat, number):

@@ -3,7 +3,7 @@ plain OpenCV pipeline run in the same process.
 
     python benchmarks/bench_surface.py [--seed 5] [--cell 5] [--width 2400 --height 1740]
 
-The hillside of ``tests/surface_scene.py`` (core.synth_match: 1 to 3 km, base 250 m,
+The hillside of ``tests/surface_scene.py`` (tests.synthetic.synth_match: 1 to 3 km, base 250 m,
 f 190 mm, 0.075 mm pixels, blur 0.7 px, noise 1.5 grey values on a texture of σ 30) is rendered
 through both cameras (not timed) and oriented from 12 control points (λ, β ± 2″, clicks
 ± 0.1 px). Then, each timed with its peak memory (resident set, sampled every 5 ms, above what

@@ -109,7 +109,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = args.keep or Path(tmp)
         folder.mkdir(parents=True, exist_ok=True)
-        from core.synth_match import write_scene
+        from tests.synthetic.synth_match import write_scene
 
         small = write_scene(sc, book(sc), folder, "small")
         t0 = time.perf_counter()

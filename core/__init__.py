@@ -11,12 +11,10 @@ solver     least-squares orientation of one image / a pair, result objects
 stats      redundancy numbers, standardized residuals, the global chi-square test
 fieldbook  the field book: raw typed cells, validation, numeric observations
 io         CSV / XLSX / project-file readers and writers
-synth      seeded synthetic field books with known truth
 interior   interior orientation of a scanned plate: pixels ↔ plate millimetres (§9)
 plate      a station's plate setup (scan, model, pitch, fiducial marks) and its header keys
 plate_rows rows measured on the scan (u, v) or not yet measured, around the x, z parser
 predict    predicted positions x°, z°, u°, v° of every point with λ, β, with their 1σ
-synth_plate the synthetic pair on scanned plates, and a picture of such a scan
 """
 
 __all__ = ["__version__"]

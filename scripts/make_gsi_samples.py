@@ -9,10 +9,13 @@ script writes and that ``phototheo gsi`` gives back the book's λ, β.
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
-from core import io
-from core.gsi_write import sample_text
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the synthetic truth: tests/
+
+from core import io  # noqa: E402
+from tests.synthetic.gsi_write import sample_text  # noqa: E402
 
 OUT = Path(__file__).resolve().parent.parent / "resources" / "samples"
 #: station → (unit, GSI-16, direction angle of the circle's zero)

@@ -7,10 +7,13 @@ script does. Zeiss Photheo 19/1318: f = 190 mm, 13×18 cm plates; image noise 5 
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
-from core import io
-from core.synth import synthetic_pair
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the synthetic truth: tests/
+
+from core import io  # noqa: E402
+from tests.synthetic.synth import synthetic_pair  # noqa: E402
 
 OUT = Path(__file__).resolve().parent.parent / "resources" / "samples"
 
@@ -45,7 +48,7 @@ def main() -> None:
 def write_surface_pair() -> None:
     """A textured hillside at 1–3 km on two scanned plates (§15): 480 × 348 px at 0.075 mm,
     oriented by 12 control points, for ``phototheo surface``; the truth is the scene's."""
-    from core.synth_match import Scene, scene_book, write_scene
+    from tests.synthetic.synth_match import Scene, scene_book, write_scene
 
     sc = Scene(width=480, height=348, pitch_mm=0.075, seed=3)
     sc.render()
@@ -58,7 +61,7 @@ def write_surface_pair() -> None:
 
 def write_survey() -> None:
     """Stations, control points by directions and by coordinates, new points (§10)."""
-    from core.synth_objects import objects_pair
+    from tests.synthetic.synth_objects import objects_pair
 
     fb, truth = objects_pair(21, n_dir=8, n_coord=3, n_new=6)
     fb.meta.update({"name": "Valley slope at 1–3 km: stations, control and new points",
@@ -72,7 +75,7 @@ def write_scanned_pair() -> None:
     """The general pair on scanned plates (§9): 8 fiducial marks per plate, a 1200 dpi scan
     with an affine distortion of a few hundred ppm, u, v instead of x, z for most points and
     control points left unmeasured; a small picture of each scan beside it."""
-    from core.synth_plate import draw_scan, scanned_pair
+    from tests.synthetic.synth_plate import draw_scan, scanned_pair
 
     _, _, seed, n, base, az, focal, _ = SAMPLES[0]
     fb, truth = scanned_pair(seed, n, f=focal, base=base, base_azimuth=az)

@@ -1,7 +1,7 @@
 """A small textured hillside seen from both ends of a 250 m base, and its truth, for the
-surface's tests and benchmark: ``core.synth_match.Scene`` at the benchmark's 0.075 mm pixels
-(the same texture and relief a pixel), its true height at any E, N, and which cells both
-plates really see (on the hill, not hidden, on both plates)."""
+surface's tests and benchmark: ``tests.synthetic.synth_match.Scene`` at the benchmark's
+0.075 mm pixels (the same texture and relief a pixel), its true height at any E, N, and which
+cells both plates really see (on the hill, not hidden, on both plates)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import functools
 
 import numpy as np
 
-from core.synth_match import H_FOOT, N_CREST, N_FOOT, SLOPE, Scene, _bumps, scene_book
+from tests.synthetic.synth_match import H_FOOT, N_CREST, N_FOOT, SLOPE, Scene, _bumps, scene_book
 
 
 def scene(width: int = 480, height: int = 348, seed: int = 3) -> Scene:
@@ -66,8 +66,8 @@ def apart_book(width: int = 480, height: int = 348, n_control: int = 8):
     from core.fieldbook import FieldBook, Settings
     from core.plate import PlateSetup
     from core.stations import ObjectBook
-    from core.synth_match import hill_pixels
     from core.table import Table
+    from tests.synthetic.synth_match import hill_pixels
 
     sc = Scene(width=width, height=height, pitch_mm=0.075,
                angles_deg={"L": (-30.0, 4.0, 0.0), "R": (30.0, 4.0, 0.0)})

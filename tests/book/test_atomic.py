@@ -13,7 +13,7 @@ import pytest
 
 from core import atomic, io
 from core.atomic import WriteError
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"

@@ -7,8 +7,8 @@ from core.cells import parse_cell, parse_number, parse_use
 from core.errors import FieldBookError
 from core.fieldbook import FieldBook, Settings, empty_table
 from core.pipeline import solve_fieldbook
-from core.synth import synthetic_pair
 from core.table import Table
+from tests.synthetic.synth import synthetic_pair
 
 
 def _book(rows, st="L", **settings):

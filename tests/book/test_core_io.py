@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 from core import io
 from core.errors import FieldBookError
 from core.pipeline import solve_fieldbook
-from core.synth import synthetic_pair
 from resources import samples
+from tests.synthetic.synth import synthetic_pair
 
 SAMPLES = io.Path(samples.__file__).parent
 

@@ -28,7 +28,7 @@ from core.gsi import (
     read_gsi,
     station_directions,
 )
-from core.gsi_write import angle_data, sample_text, synthetic_readings, write_gsi
+from tests.synthetic.gsi_write import angle_data, sample_text, synthetic_readings, write_gsi
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = ROOT / "resources" / "samples"
@@ -350,7 +350,7 @@ def test_gsi_tables_with_the_plates_x_z_solve_like_the_book_in_the_base_frame(tm
 @given(hst.floats(0.0, 359.99999, allow_nan=False), hst.floats(0.01, 179.99, allow_nan=False),
        hst.sampled_from(list(UNITS)), hst.booleans())
 def test_any_reading_written_reads_back_within_half_a_last_digit(hz, v, unit, gsi16):
-    from core.gsi_write import Sighting
+    from tests.synthetic.gsi_write import Sighting
 
     face2 = v > 90.0  # half the cases as face II readings, V beyond 180°
     v_read = 360.0 - v if face2 else v

@@ -12,7 +12,7 @@ from app.cli import main
 from core import io
 from core.csv_cells import csv_name, name_from_csv
 from core.pipeline import solve_fieldbook
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 FORMULAS = ["=cmd|' /C calc'!A0", "+SUM(1,1)", "@A1", "-2+3", "'=already quoted", "''@x"]
 

@@ -12,7 +12,7 @@ from app.cli import main
 from core import io
 from core.objects_io import write_points
 from core.pipeline import solve_fieldbook
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 HEAD = "point,lambda_L,beta_L,x_L,z_L,lambda_R,beta_R,x_R,z_R,E,N,H\n"
 
@@ -196,7 +196,7 @@ def test_half_coordinates_name_the_point_and_column(tmp_path, capsys):
 
 def test_nearly_parallel_rays_keep_their_row_without_coordinates(capsys):
     from core.geometry import rotation
-    from core.synth_objects import objects_pair as make
+    from tests.synthetic.synth_objects import objects_pair as make
 
     fb, truth = make(2, n_new=2)
     # a new point far beyond: where the left ray's direction falls on the right image, but for a

@@ -21,9 +21,9 @@ from core.interior import MODELS as INTERIOR_MODELS
 from core.messages import text
 from core.pipeline import solve_fieldbook
 from core.stats import ChiSquareTest
-from core.synth import synthetic_pair
 from core.vocab import FRAMES, MODELS, STATIONS, UNITS
 from resources.messages import CATALOGUES, ENGLISH
+from tests.synthetic.synth import synthetic_pair
 
 ROOT = Path(__file__).resolve().parents[2]
 SECTIONS = ("plot", "plan", "report")
@@ -98,7 +98,7 @@ def test_the_families_cover_the_values_the_code_really_makes():
 
 
 def test_the_objects_kinds_are_a_family():
-    from core.synth_objects import objects_pair
+    from tests.synthetic.synth_objects import objects_pair
 
     fb, _ = objects_pair(1)
     kinds = set(solve_fieldbook(fb).objects.points["kind"])

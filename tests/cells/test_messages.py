@@ -22,8 +22,8 @@ from core.messages import Msg, message_of, render
 from core.plate import PlateSetup, apply_plate_lines
 from core.predict import predict, predict_image
 from core.solver import solve, solve_image
-from core.synth import synthetic_image
 from resources.messages import ENGLISH
+from tests.synthetic.synth import synthetic_image
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -12,11 +12,11 @@ from core import atomic, book_points, intersect, io, limits, objects, stations
 from core.errors import FieldBookError, Problem
 from core.fieldbook import FieldBook, Settings
 from core.gsi import GsiError, average_faces, parse_gsi, station_directions
-from core.gsi_write import point_word
 from core.messages import Msg, message_of, render
 from core.objects_io import ExportError, write_points
 from core.project_file import project_from_json
 from resources.messages import ENGLISH
+from tests.synthetic.gsi_write import point_word
 
 HEAD = "point,lambda_L,beta_L,x_L,z_L,lambda_R,beta_R,x_R,z_R\n"
 ROW = "1,10,1,1.5,2,350,1,-1.5,2\n"

@@ -6,8 +6,8 @@ import pandas as pd
 import pytest
 
 from core.fieldbook import FieldBook, empty_table
-from core.synth import synthetic_pair
 from core.table import Column, Table, concat
+from tests.synthetic.synth import synthetic_pair
 
 
 def _cells():

@@ -12,9 +12,9 @@ import pytest
 from core import io, vocab
 from core.fieldbook import Settings
 from core.pipeline import solve_fieldbook
-from core.synth import ImpossibleScene, synthetic_pair
-from core.synth_objects import scene
 from core.vocab import AngleUnit, Frame, Model, SolveStatus, Station, Vertical
+from tests.synthetic.synth import ImpossibleScene, synthetic_pair
+from tests.synthetic.synth_objects import scene
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"

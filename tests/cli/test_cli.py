@@ -10,7 +10,7 @@ import pytest
 
 from app.cli import main
 from core import io
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = ROOT / "resources" / "samples"

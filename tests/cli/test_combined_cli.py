@@ -11,8 +11,8 @@ import pytest
 from app.cli import main
 from core import io
 from core.geometry import rotation
-from core.synth import synthetic_pair
-from core.synth_objects import objects_pair
+from tests.synthetic.synth import synthetic_pair
+from tests.synthetic.synth_objects import objects_pair
 
 
 def _book(**settings):

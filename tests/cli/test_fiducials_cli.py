@@ -10,7 +10,7 @@ from PIL import Image
 
 from app.cli import main
 from core import io
-from core.marks.synth import as_uint8, as_uint16, render
+from tests.synthetic.marks_synth import as_uint8, as_uint16, render
 
 LAYOUT = {"A": (-25.0, 0.0), "B": (25.0, 0.0), "C": (0.0, 18.0), "D": (0.0, -18.0),
           "E": (-24.0, 17.0), "F": (24.0, -17.0)}

@@ -10,8 +10,8 @@ from app.cli import main
 from core import io
 from core.pipeline import solve_fieldbook
 from core.serialize import solution_to_dict
-from core.synth_plate import true_interior
 from resources import samples
+from tests.synthetic.synth_plate import true_interior
 
 SAMPLES = io.Path(samples.__file__).parent
 SCANNED = SAMPLES / "scanned_pair.csv"

@@ -7,7 +7,7 @@ import json
 import pytest
 
 from app.cli import main
-from core.synth_match import Scene, scene_book, write_scene
+from tests.synthetic.synth_match import Scene, scene_book, write_scene
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,8 @@ from PIL import Image
 
 from app.cli import main
 from core import io
-from core.synth_match import write_scene
 from tests.surface_scene import apart_book, book, rendered
+from tests.synthetic.synth_match import write_scene
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ import pytest
 
 from app.gui.blit import data_artists
 from core.pipeline import solve_fieldbook
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 
 def _settled(window, qtbot):

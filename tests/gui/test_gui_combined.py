@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from app import i18n
 from app.model import normalised
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 
 def test_the_adjustment_combo_solves_combined_and_undoes(make_window):

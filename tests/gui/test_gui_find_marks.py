@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import tifffile
 
-from core.marks.synth import as_uint8, render
+from tests.synthetic.marks_synth import as_uint8, render
 
 SAMPLES = files("resources.samples")
 TRUTH = json.loads((SAMPLES / "scanned_pair.truth.json").read_text())

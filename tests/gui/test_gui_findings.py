@@ -8,7 +8,7 @@ from PySide6.QtCore import Qt
 
 from app.gui.fieldbook_table import INVALID, OUTLIER
 from core.solver import NOT_CONVERGED, ImageResult, Solution
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 TIP = Qt.ItemDataRole.ToolTipRole
 BG = Qt.ItemDataRole.BackgroundRole

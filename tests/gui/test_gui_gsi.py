@@ -12,7 +12,7 @@ from app.gui.gsi_import import GsiImportDialog, merge_into
 from app.model import example_fieldbook
 from core.cells import parse_cell
 from core.fieldbook import Settings
-from core.gsi_write import synthetic_readings, write_gsi
+from tests.synthetic.gsi_write import synthetic_readings, write_gsi
 
 AZIMUTH_R = 73.5  # the example's base azimuth: the direction angle of R from L
 

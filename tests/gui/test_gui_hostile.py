@@ -139,7 +139,7 @@ def test_a_big_book_is_normalised_off_the_gui_thread_and_empty_pixels_not_parsed
     import app.gui.files as files
     from app.gui import plates
     from core import io
-    from core.synth import synthetic_pair
+    from tests.synthetic.synth import synthetic_pair
 
     fb, _ = synthetic_pair(5, 2000)
     path = tmp_path / "big.csv"

@@ -11,7 +11,7 @@ import pytest
 from PySide6.QtWidgets import QMessageBox
 
 from core import io
-from core.synth_match import Scene, scene_book, write_scene
+from tests.synthetic.synth_match import Scene, scene_book, write_scene
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,7 @@ from __future__ import annotations
 from PySide6.QtCore import Qt
 
 from app.model import normalised
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 
 def _survey_window(make_window):

@@ -7,7 +7,7 @@ import pytest
 from PySide6.QtCore import Qt
 
 from app.gui.fieldbook_table import DERIVED, INVALID, MODEL_COLUMNS
-from core.synth_plate import scanned_pair
+from tests.synthetic.synth_plate import scanned_pair
 
 U, V, X, Z = (MODEL_COLUMNS.index(c) for c in ("u", "v", "x", "z"))
 

@@ -41,7 +41,7 @@ def _bench():
 
 def test_no_step_of_a_big_book_holds_the_gui_thread(make_window, tmp_path, qtbot):
     from core import io
-    from core.synth import synthetic_pair
+    from tests.synthetic.synth import synthetic_pair
 
     bench = _bench()
     path = tmp_path / "big.csv"

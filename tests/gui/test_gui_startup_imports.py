@@ -32,7 +32,7 @@ print(json.dumps({"solved": solved, "modules": sorted(sys.modules)}))
 #: Loaded on first use only: each is tens of milliseconds or more of a start that is measured
 #: against a bare PySide6 + matplotlib window.
 LAZY = ("pandas", "scipy", "openpyxl", "ezdxf", "tifffile", "imagecodecs", "pypdf", "app.report",
-        "app.textsummary", "app.cli_gsi", "core.gsi", "core.gsi_write", "app.gsi_merge")
+        "app.textsummary", "app.cli_gsi", "core.gsi", "tests.synthetic.gsi_write", "app.gsi_merge")
 
 
 def test_the_window_starts_without_the_libraries_it_loads_on_first_use(tmp_path):

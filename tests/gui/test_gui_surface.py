@@ -9,8 +9,8 @@ import pytest
 from PySide6.QtWidgets import QApplication
 
 from core import io
-from core.synth_match import write_scene
 from tests.surface_scene import book, rendered
+from tests.synthetic.synth_match import write_scene
 
 
 @pytest.fixture(scope="module")

@@ -90,7 +90,7 @@ def test_large_book_solves_off_the_gui_thread(make_window, qtbot, monkeypatch):
     import threading
 
     from app.gui import solve_runner
-    from core.synth import synthetic_pair
+    from tests.synthetic.synth import synthetic_pair
 
     threads, ticked, ticks = [], threading.Event(), []
     real = solve_runner.solve_fieldbook

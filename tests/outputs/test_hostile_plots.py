@@ -11,7 +11,7 @@ from matplotlib.figure import Figure
 
 from app import plots
 from core.pipeline import solve_fieldbook
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 
 def test_a_third_of_the_book_outliers_draws_a_bounded_sample_and_says_so():

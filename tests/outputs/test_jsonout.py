@@ -14,10 +14,10 @@ from core import io, jsonout
 from core.pipeline import solve_fieldbook
 from core.serialize import _num, solution_to_dict
 from core.solver import solve
-from core.synth import synthetic_pair
-from core.synth_objects import objects_pair
-from core.synth_plate import scanned_pair
 from resources import samples
+from tests.synthetic.synth import synthetic_pair
+from tests.synthetic.synth_objects import objects_pair
+from tests.synthetic.synth_plate import scanned_pair
 
 SAMPLES = io.Path(samples.__file__).parent
 NAMES = ['q"uote', "back\\slash", "Точка-7", "tab\u200bzero-width", "\ufeffbom", "a/b%s%%",

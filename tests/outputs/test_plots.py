@@ -14,7 +14,7 @@ from matplotlib.figure import Figure
 from app import plots
 from core.messages import text
 from core.pipeline import solve_fieldbook
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 OUTLIER = ("L", "3")
 EXCLUDED = ("R", "5")

@@ -16,8 +16,8 @@ from matplotlib.figure import Figure  # noqa: E402
 
 from app import plots_plan  # noqa: E402
 from core.pipeline import solve_fieldbook  # noqa: E402
-from core.synth import synthetic_pair  # noqa: E402
-from core.synth_objects import objects_pair  # noqa: E402
+from tests.synthetic.synth import synthetic_pair  # noqa: E402
+from tests.synthetic.synth_objects import objects_pair  # noqa: E402
 
 
 @pytest.fixture(scope="module")

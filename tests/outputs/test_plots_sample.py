@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 from app import plots
 from app.report import blocks
 from core.pipeline import solve_fieldbook
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 
 def _big(n=1000):

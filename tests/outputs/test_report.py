@@ -18,7 +18,7 @@ from app.report import export
 from core.angles import format_dms
 from core.errors import PhotoTheoError
 from core.pipeline import solve_fieldbook
-from core.synth import synthetic_pair
+from tests.synthetic.synth import synthetic_pair
 
 ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = "<script>alert(1)</script>"
@@ -216,8 +216,9 @@ def test_failed_and_convergent_solutions_still_report(qapp, tmp_path):
 def test_pdf_from_a_headless_process_without_qt_platform(tmp_path):
     """The command line has no QApplication and maybe no QT_QPA_PLATFORM: export makes its own."""
     out = tmp_path / "cli.pdf"
-    code = ("from core.synth import synthetic_pair; from core.pipeline import solve_fieldbook;"
-            "from app.report import export; fb, _ = synthetic_pair(1, n=6);"
+    code = ("from tests.synthetic.synth import synthetic_pair;"
+            "from core.pipeline import solve_fieldbook; from app.report import export;"
+            "fb, _ = synthetic_pair(1, n=6);"
             f"export({str(out)!r}, fb, solve_fieldbook(fb))")
     env = {k: v for k, v in os.environ.items() if k not in ("QT_QPA_PLATFORM", "DISPLAY")}
     run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True,

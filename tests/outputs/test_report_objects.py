@@ -10,7 +10,7 @@ import pytest
 
 from app.report import export
 from core.pipeline import solve_fieldbook
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 
 @pytest.fixture(scope="module")

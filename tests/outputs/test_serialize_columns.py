@@ -10,8 +10,8 @@ import pytest
 from core import io
 from core.pipeline import solve_fieldbook
 from core.serialize import solution_to_dict
-from core.synth import synthetic_pair
 from resources import samples
+from tests.synthetic.synth import synthetic_pair
 
 SAMPLES = io.Path(samples.__file__).parent
 

@@ -9,8 +9,8 @@ from PIL import Image
 
 from core import io
 from core.interior import Fiducial, fit_interior
-from core.synth_plate import FIDUCIALS_MM, PITCH_MM, scan_size, true_interior
 from resources import samples
+from tests.synthetic.synth_plate import FIDUCIALS_MM, PITCH_MM, scan_size, true_interior
 
 SAMPLES = io.Path(samples.__file__).parent
 TRUTH = json.loads((SAMPLES / "scanned_pair.truth.json").read_text())

@@ -7,7 +7,7 @@ import pytest
 
 from core.interior import Fiducial
 from core.marks.find import FOUND, NOT_FOUND, REJECTED, MarksError, find_marks
-from core.marks.synth import render
+from tests.synthetic.marks_synth import render
 
 #: a small plate (60 × 46 mm at 0.04 mm/px: 1500 × 1150 px) so that a test takes a second
 LAYOUT = {"A": (-25.0, 0.0), "B": (25.0, 0.0), "C": (0.0, 18.0), "D": (0.0, -18.0),

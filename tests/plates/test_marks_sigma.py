@@ -14,7 +14,7 @@ from PIL import Image
 from core import io as books
 from core.interior import Fiducial
 from core.marks.find import find_marks
-from core.marks.synth import as_uint8, as_uint16, render
+from tests.synthetic.marks_synth import as_uint8, as_uint16, render
 
 LAYOUT = {"A": (-25.0, 0.0), "B": (25.0, 0.0), "C": (0.0, 18.0), "D": (0.0, -18.0),
           "E": (-24.0, 17.0), "F": (24.0, -17.0), "G": (-24.0, -17.0), "H": (24.0, 17.0)}

@@ -12,8 +12,8 @@ import core.marks.shapes as shapes
 from core.interior import Fiducial
 from core.marks.find import find_marks
 from core.marks.locate import corner_fit
-from core.marks.synth import SCAN_MM, render
 from tests.plates.test_marks_locate import _mark
+from tests.synthetic.marks_synth import SCAN_MM, render
 
 
 def test_a_corner_fit_evaluates_the_error_function_a_few_dozen_times_a_pixel(monkeypatch):

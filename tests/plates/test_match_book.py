@@ -9,7 +9,7 @@ import pytest
 from core.errors import FieldBookError
 from core.match_book import MatchError, fill, match_book, to_dict
 from core.match_point import MATCHED, STATUSES
-from core.synth_match import Scene, scene_book
+from tests.synthetic.synth_match import Scene, scene_book
 
 N_MATCH = 24
 

@@ -11,7 +11,7 @@ from core.epipolar import View
 from core.interior import fit_interior
 from core.surface.points import intersect_matches
 from core.surface.rectify import rectify_geometry
-from core.synth_match import Scene
+from tests.synthetic.synth_match import Scene
 
 
 @pytest.fixture(scope="module")

@@ -15,7 +15,7 @@ from core import combined as c
 from core.combined_book import network
 from core.combined_result import solve_combined
 from core.pipeline import solve_fieldbook
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 RHO = 180 / math.pi * 3600
 R_EARTH, K = 6_371_000.0, 0.13

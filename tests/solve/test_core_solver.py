@@ -22,7 +22,7 @@ from core.solver import (
     solve,
     solve_image,
 )
-from core.synth import synthetic_image, synthetic_pair
+from tests.synthetic.synth import synthetic_image, synthetic_pair
 
 
 def _dang(a, b):

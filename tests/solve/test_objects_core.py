@@ -13,7 +13,7 @@ from core.objects import object_points
 from core.pipeline import solve_fieldbook
 from core.solver import solve_image
 from core.stations import EARTH_RADIUS
-from core.synth_objects import objects_pair, scene
+from tests.synthetic.synth_objects import objects_pair, scene
 
 F = 190.0
 
@@ -247,7 +247,7 @@ def test_object_points_of_a_pair_with_the_base_by_length_and_azimuth():
 
 
 def test_object_points_of_a_book_without_stations_is_none():
-    from core.synth import synthetic_pair
+    from tests.synthetic.synth import synthetic_pair
 
     fb, _ = synthetic_pair(3, 8)
     sol = solve_fieldbook(fb)

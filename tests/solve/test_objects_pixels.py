@@ -8,7 +8,7 @@ import pandas as pd
 
 from core.pipeline import solve_fieldbook
 from core.plate import PlateSetup
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 PITCH = 0.02  # mm per pixel
 CENTRE = (4500.0, 3250.0)

@@ -8,7 +8,7 @@ import numpy as np
 from app.cli import main
 from core import io
 from core.pipeline import solve_fieldbook
-from core.synth_objects import objects_pair
+from tests.synthetic.synth_objects import objects_pair
 
 
 def _book_with_lone(seed: int = 3):
@@ -67,7 +67,7 @@ def test_with_lambda_beta_it_orients_its_image_as_before():
 
 
 def test_on_a_scan_by_u_v_it_keeps_its_pixels():
-    from core.synth_plate import scanned_pair
+    from tests.synthetic.synth_plate import scanned_pair
 
     fb, _ = scanned_pair(11, 12)
     fb.stations["L"].append({"point": "LONE", "u": "812.5", "v": "640.25", "use": True})

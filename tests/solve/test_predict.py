@@ -9,7 +9,7 @@ from core import geometry as g
 from core.interior import Fiducial, fit_interior
 from core.predict import error_ellipse, predict, predict_image
 from core.solver import solve_image
-from core.synth import image_directions
+from tests.synthetic.synth import image_directions
 
 F = 190.0
 TRUTH = np.radians([37.0, 1.2, -0.6])

@@ -16,7 +16,7 @@ from core import geometry as g
 from core.angles import parse_angle
 from core.intersect import OK, PARALLEL, intersect, project
 from core.solver import solve_image
-from core.synth import synthetic_image
+from tests.synthetic.synth import synthetic_image
 
 SIGMA_UM = 5.0
 

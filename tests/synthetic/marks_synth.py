@@ -1,10 +1,11 @@
 """Synthetic scans of a plate's fiducial marks with a known sub-pixel truth (tests, benchmark).
 
-The camera's calibrated layout (core.synth_plate's eight marks) is put on the scan by a known
-affine map — the plate turned on the scanner bed, shifted, the film shrunk differently in x and
-z — and every mark drawn anti-aliased (each pixel's inked share from 8×8 samples), then blurred.
-Around it: the picture's own structure beside the marks (an edge, blobs), a scratch, film grain
-(correlated, multiplicative), white noise, marks covered by a patch or cut off by the scan's edge.
+The camera's calibrated layout (tests.synthetic.synth_plate's eight marks) is put on the scan by
+a known affine map — the plate turned on the scanner bed, shifted, the film shrunk differently
+in x and z — and every mark drawn anti-aliased (each pixel's inked share from 8×8 samples), then
+blurred. Around it: the picture's own structure beside the marks (an edge, blobs), a scratch,
+film grain (correlated, multiplicative), white noise, marks covered by a patch or cut off by the
+scan's edge.
 """
 
 from __future__ import annotations
@@ -15,8 +16,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
-from ..synth_plate import FIDUCIALS_MM
-from .shapes import WIDTH_RATIO, ink
+from core.marks.shapes import WIDTH_RATIO, ink
+from tests.synthetic.synth_plate import FIDUCIALS_MM
 
 SCAN_MM = (186.0, 136.0)
 

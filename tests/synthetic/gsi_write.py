@@ -11,13 +11,13 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from .angles import wrap360
-from .cells import parse_cell
-from .fieldbook import Settings
-from .gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
-from .messages import msg
-from .table import Table
-from .vocab import AngleUnit, Station
+from core.angles import wrap360
+from core.cells import parse_cell
+from core.fieldbook import Settings
+from core.gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
+from core.messages import msg
+from core.table import Table
+from core.vocab import AngleUnit, Station
 
 _DIGIT = {name: digit for digit, (name, _, _) in ANGLE_UNITS.items()}
 

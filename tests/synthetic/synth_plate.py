@@ -17,11 +17,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .fieldbook import FieldBook
-from .hints import StrPath
-from .interior import Fiducial
-from .plate import PlateSetup
-from .synth import synthetic_pair
+from core.fieldbook import FieldBook
+from core.hints import StrPath
+from core.interior import Fiducial
+from core.plate import PlateSetup
+from tests.synthetic.synth import synthetic_pair
 
 if TYPE_CHECKING:
     from PIL.ImageDraw import ImageDraw

@@ -14,13 +14,13 @@ from typing import Any
 
 import numpy as np
 
-from . import geometry as g
-from .angles import wrap360
-from .fieldbook import FieldBook, Settings
-from .stations import ObjectBook, Stations, directions_from
-from .synth import points_on_both
-from .table import Table
-from .vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS, Model
+from core import geometry as g
+from core.angles import wrap360
+from core.fieldbook import FieldBook, Settings
+from core.stations import ObjectBook, Stations, directions_from
+from core.table import Table
+from core.vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS, Model
+from tests.synthetic.synth import points_on_both
 
 PLATE = PLATE_MM
 
@@ -109,8 +109,9 @@ def objects_pair(seed: int = 0, n_dir: int = 8, n_coord: int = 3, n_new: int = 5
                    "station_R": " ".join(f"{v:.4f}" for v in st.R)}
     if not curvature:
         ob.keys["curvature"] = "off"
-    # As core.synth does: the a-priori σ the unweighted adjustment sees is the plate's noise and
-    # the theodolite's carried onto the plate (f·σ_dir); the intersection uses the same σ.
+    # As tests.synthetic.synth does: the a-priori σ the unweighted adjustment sees is the
+    # plate's noise and the theodolite's carried onto the plate (f·σ_dir); the intersection uses
+    # the same σ.
     seen = math.hypot(sigma_xz_um, f * sigma_dir_arcsec / RHO * 1000)
     settings = Settings(model=Model.GENERAL, base_azimuth=round(theta_b, 10),
                         sigma_xz_um=round(max(seen, 0.1), 1), sigma_dir_arcsec=sigma_dir_arcsec)
