@@ -29,6 +29,7 @@ from .cli_common import (
     direction_angle,
     notes_on_failure,
     one_line,
+    positive,
     print_json,
     say_notices,
 )
@@ -38,16 +39,6 @@ from .cli_common import say as _say
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # one line, not argparse's usage block
         raise UsageError(message)
-
-
-def _positive(text: str) -> float:
-    try:
-        value = float(text.replace(",", "."))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"{text!r} must be positive and finite")
-    return value
 
 
 def _non_negative(text: str) -> float:
@@ -82,14 +73,14 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--frame", choices=plain(FRAMES))
     s.add_argument("--base-azimuth", type=direction_angle, metavar="ANGLE",
                    help="direction angle of the base from L to R (for --frame base)")
-    s.add_argument("--focal", type=_positive, metavar="MM")
-    s.add_argument("--focal-left", type=_positive, metavar="MM")
-    s.add_argument("--focal-right", type=_positive, metavar="MM")
+    s.add_argument("--focal", type=positive, metavar="MM")
+    s.add_argument("--focal-left", type=positive, metavar="MM")
+    s.add_argument("--focal-right", type=positive, metavar="MM")
     s.add_argument("--angles", choices=plain(UNITS),
                    help="how bare numbers are read and angles shown")
     s.add_argument("--vertical", choices=plain(VERTICALS),
                    help="vertical angles as elevation or zenith")
-    s.add_argument("--sigma-xz", type=_positive, metavar="UM", help="a-priori σ of x, z (µm)")
+    s.add_argument("--sigma-xz", type=positive, metavar="UM", help="a-priori σ of x, z (µm)")
     s.add_argument("--sigma-dir", type=_non_negative, metavar="ARCSEC",
                    help="a-priori σ of directions (″)")
     s.add_argument("--weighted", action="store_true",

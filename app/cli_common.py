@@ -9,6 +9,7 @@ internal error (one line, no traceback).
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -37,6 +38,17 @@ def print_json(doc: object) -> None:
     sys.stdout.flush()
     jsonout.write(doc, sys.stdout.buffer)
     sys.stdout.buffer.flush()
+
+
+def positive(text: str) -> float:
+    """A positive, finite number argument (a decimal comma read as a point)."""
+    try:
+        value = float(text.replace(",", "."))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"{text!r} must be positive and finite")
+    return value
 
 
 def direction_angle(text: str) -> float:

@@ -8,12 +8,11 @@ input (one line on stderr, never a traceback). ``-o`` writes only when a mark wa
 
 from __future__ import annotations
 
-import argparse
 import math
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from app.cli_common import notes_on_failure, one_line, print_json, say_notices
+from app.cli_common import notes_on_failure, one_line, positive, print_json, say_notices
 from app.cli_common import say as _say
 from core import atomic
 from core.errors import PhotoTheoError, printable
@@ -37,19 +36,9 @@ def add_parser(sub) -> None:
     f.add_argument("--json", action="store_true", help="print one JSON object (array for several)")
     f.add_argument("-o", "--output", metavar="OUT",
                    help="write the book with U V of the found marks (several books: OUT_<book>)")
-    f.add_argument("--search-px", type=_search_px, metavar="N",
+    f.add_argument("--search-px", type=positive, metavar="N",
                    help="how far (px) the plate may lie off the scan's centre, besides a 3° "
                         "turn (default 300)")
-
-
-def _search_px(text: str) -> float:
-    try:
-        value = float(text.replace(",", "."))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of px") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"{text!r} must be a positive number of px")
-    return value
 
 
 def _decode(data: bytes) -> tuple[str, str]:

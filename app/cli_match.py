@@ -64,23 +64,31 @@ def load_grey(path: Path) -> np.ndarray:
     return cast(np.ndarray, GreyScan(pixels))
 
 
-def _images(fb, book: Path, need: set[str]) -> dict[str, np.ndarray]:
+def plate_images(fb, book: Path, stations, error: type[PhotoTheoError],
+                 no_scan: str) -> dict[str, np.ndarray]:
+    """The grey scans of ``stations``' plates; ``error`` (with the code ``no_scan`` for a plate
+    without a scan) for anything that keeps one from being read."""
     from app.scan.reader import ScanError
-    from core.match_book import MatchError
 
     images = {}
-    for st in sorted(need):
+    for st in sorted(stations):
         setup = fb.plates.get(st)
         if setup is None or not setup.scan:
-            raise MatchError(msg("match.no_scan", station=st))
+            raise error(msg(no_scan, station=st))
         path = scan_file(book, setup.scan)
         try:
             images[st] = load_grey(path)
         except ScanError as exc:
-            raise MatchError(str(exc)) from None
+            raise error(str(exc)) from None
         except (OSError, ValueError) as exc:
-            raise MatchError(f"{path}: {exc}") from None
+            raise error(f"{path}: {exc}") from None
     return images
+
+
+def _images(fb, book: Path, need: set[str]) -> dict[str, np.ndarray]:
+    from core.match_book import MatchError
+
+    return plate_images(fb, book, need, MatchError, "match.no_scan")
 
 
 def run(args) -> int:

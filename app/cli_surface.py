@@ -68,23 +68,10 @@ def _check(args) -> tuple[float, float | None, object]:
 
 
 def _images(fb, book: Path) -> dict:
-    from app.cli_match import load_grey, scan_file
-    from app.scan.reader import ScanError
+    from app.cli_match import plate_images
     from core.surface import SurfaceError
 
-    images = {}
-    for st in ("L", "R"):
-        setup = fb.plates.get(st)
-        if setup is None or not setup.scan:
-            raise SurfaceError(msg("surface.no_scan", station=st))
-        path = scan_file(book, setup.scan)
-        try:
-            images[st] = load_grey(path)
-        except ScanError as exc:
-            raise SurfaceError(str(exc)) from None
-        except (OSError, ValueError) as exc:
-            raise SurfaceError(f"{path}: {exc}") from None
-    return images
+    return plate_images(fb, book, ("L", "R"), SurfaceError, "surface.no_scan")
 
 
 def run(args) -> int:
