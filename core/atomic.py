@@ -18,6 +18,7 @@ import errno
 import os
 import secrets
 import stat
+from collections.abc import Callable
 from pathlib import Path
 from types import TracebackType
 
@@ -189,6 +190,24 @@ def scratch_beside(path: StrPath, suffix: str = "") -> Path:
     ``WriteError`` at once when ``path`` is a device, FIFO or folder."""
     target = _target(path)
     return _beside(target.with_name(target.stem), f".{secrets.token_hex(4)}.part{suffix}")
+
+
+def write_with(path: StrPath, make: Callable[[Path], object], suffix: str = "") -> None:
+    """``make(scratch)`` writes the whole file (a library's writer that wants a file name), then
+    it takes the place of ``path`` as ``replace_with`` puts it; on any error the scratch file
+    is removed, an ``OSError`` said as ``WriteError``, and ``path`` stays as it was."""
+    scratch = scratch_beside(path, suffix)
+    try:
+        make(scratch)
+    except BaseException as exc:
+        try:
+            os.unlink(scratch)
+        except OSError:
+            pass
+        if isinstance(exc, OSError):
+            raise WriteError(path, describe(exc)) from None
+        raise
+    replace_with(path, scratch)
 
 
 def replace_with(path: StrPath, finished: StrPath) -> None:

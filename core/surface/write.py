@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ..atomic import WriteError, describe, open_atomic, replace_with, scratch_beside, write_bytes
+from ..atomic import open_atomic, write_bytes, write_with
 from ..hints import StrPath
 from ..messages import msg
 from . import SurfaceError, SurfaceResult
@@ -74,17 +74,9 @@ def write_geotiff(path: StrPath, result: SurfaceResult, crs: Any = None) -> None
             (34735, 3, len(keys), tuple(keys), False),
             (34737, 2, 0, citation, False),
             (42113, 2, 0, f"{NODATA:g}", False)]
-    tmp = scratch_beside(path, ".tif")
-    try:
-        tifffile.imwrite(tmp, data, planarconfig="separate", photometric="minisblack",
-                         extratags=tags, metadata=None)
-    except OSError as exc:
-        _drop(tmp)
-        raise WriteError(path, describe(exc)) from None
-    except BaseException:
-        _drop(tmp)
-        raise
-    replace_with(path, tmp)
+    write_with(path, lambda tmp: tifffile.imwrite(
+        tmp, data, planarconfig="separate", photometric="minisblack", extratags=tags,
+        metadata=None), ".tif")
 
 
 def write_cloud(path: StrPath, result: SurfaceResult, crs: Any = None) -> None:
@@ -130,16 +122,7 @@ def _write_las(path: StrPath, result: SurfaceResult, crs: Any) -> None:
     las.x, las.y, las.z = result.enh[:, 0], result.enh[:, 1], result.enh[:, 2]
     for j, c in enumerate("ENH"):
         setattr(las, f"sigma_{c}", result.sigma_enh[:, j])
-    tmp = scratch_beside(path, ".las")
-    try:
-        las.write(os.fspath(tmp))
-    except OSError as exc:
-        _drop(tmp)
-        raise WriteError(path, describe(exc)) from None
-    except BaseException:
-        _drop(tmp)
-        raise
-    replace_with(path, tmp)
+    write_with(path, lambda tmp: las.write(os.fspath(tmp)), ".las")
 
 
 def write_contours(path: StrPath, lines: list[Contour]) -> None:
@@ -160,9 +143,3 @@ def write_contours(path: StrPath, lines: list[Contour]) -> None:
     doc.write(buf)
     write_bytes(path, buf.getvalue().encode("utf-8"))
 
-
-def _drop(tmp: Path) -> None:
-    try:
-        os.unlink(tmp)
-    except OSError:
-        pass
