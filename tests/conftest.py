@@ -12,15 +12,28 @@ import pytest  # noqa: E402
 
 
 @pytest.fixture
-def tiny_disk(tmp_path):
-    """A real file system of 64 KiB, to fill up: a tmpfs mounted for the test (needs root)."""
-    folder = tmp_path / "tiny"
-    folder.mkdir()
-    done = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(folder)],
-                          capture_output=True)
-    if done.returncode != 0:
-        pytest.skip(f"cannot mount a tmpfs here: {done.stderr.decode(errors='replace').strip()}")
-    try:
-        yield folder
-    finally:
+def small_disk(tmp_path):
+    """``small_disk(size)``: a real file system of that size ("64k", "2m"), to fill up, a tmpfs
+    mounted for the test (needs root) and unmounted after it (-l: even with a file open)."""
+    mounted = []
+
+    def mount(size: str):
+        folder = tmp_path / f"disk{len(mounted)}"
+        folder.mkdir()
+        done = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs",
+                               str(folder)], capture_output=True)
+        if done.returncode != 0:
+            reason = done.stderr.decode(errors="replace").strip()
+            pytest.skip(f"cannot mount a tmpfs here: {reason}")
+        mounted.append(folder)
+        return folder
+
+    yield mount
+    for folder in mounted:
         subprocess.run(["umount", "-l", str(folder)], capture_output=True)
+
+
+@pytest.fixture
+def tiny_disk(small_disk):
+    """A real file system of 64 KiB, to fill up (see small_disk)."""
+    return small_disk("64k")

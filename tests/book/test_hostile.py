@@ -227,29 +227,22 @@ def test_a_control_character_in_a_scan_path_is_named_escaped(tmp_path, capsys):
     assert "\x1b" not in str(caught.value) and "\\x1b[2J" in str(caught.value)
 
 
-def test_an_autosave_on_a_full_disk_names_the_file(tmp_path):
-    if os.geteuid() != 0:
-        pytest.skip("mounting a small tmpfs (a full disk) needs root")
+def test_an_autosave_on_a_full_disk_names_the_file(tiny_disk):
     from app.recovery import Recovery
     from core.atomic import WriteError
 
-    full = tmp_path / "full"
-    full.mkdir()
-    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(full)], check=True)
-    try:
-        with open(full / "filler", "wb") as fh:  # the disk is full before the first copy
-            try:
-                fh.write(b"\0" * (1 << 20))
-            except OSError:
-                pass
-        recovery = Recovery(full / "recovery")
-        with pytest.raises(WriteError) as caught:
-            recovery.write(PROJECT.read_text(encoding="utf-8"), {"path": None})
-        said = str(caught.value)
-        assert str(full / "recovery") in said and "no space left" in said, said
-        assert "Errno" not in said
-    finally:
-        subprocess.run(["umount", "-l", str(full)], check=True)  # -l: even with a file open
+    full = tiny_disk
+    with open(full / "filler", "wb") as fh:  # the disk is full before the first copy
+        try:
+            fh.write(b"\0" * (1 << 20))
+        except OSError:
+            pass
+    recovery = Recovery(full / "recovery")
+    with pytest.raises(WriteError) as caught:
+        recovery.write(PROJECT.read_text(encoding="utf-8"), {"path": None})
+    said = str(caught.value)
+    assert str(full / "recovery") in said and "no space left" in said, said
+    assert "Errno" not in said
 
 
 def test_a_reference_sighted_again_12_degrees_off_is_named_not_averaged(tmp_path, capsys):

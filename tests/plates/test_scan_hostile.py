@@ -101,17 +101,9 @@ def _child(code: str, *args, timeout=120):
                           cwd=root, capture_output=True, text=True, timeout=timeout)
 
 
-def test_a_full_disk_under_the_cache_is_an_oserror_not_sigbus(tmp_path):
-    import os
-    import subprocess
-
-    if os.geteuid() != 0:
-        pytest.skip("mounting a small tmpfs (a full disk) needs root")
-    cache = tmp_path / "full"
-    cache.mkdir()
-    subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(cache)], check=True)
-    try:
-        run = _child("""
+def test_a_full_disk_under_the_cache_is_an_oserror_not_sigbus(tmp_path, small_disk):
+    cache = small_disk("2m")
+    run = _child("""
             import errno, sys
             import numpy as np, tifffile
             from app.scan import pyramid as pyr
@@ -125,8 +117,6 @@ def test_a_full_disk_under_the_cache_is_an_oserror_not_sigbus(tmp_path):
             import os
             print(sorted(os.listdir(cache)))
             """, tmp_path / "smooth.tif", cache)
-    finally:
-        subprocess.run(["umount", "-l", str(cache)], check=True)  # -l: even with a file open
     assert run.returncode == 0, (run.returncode, run.stderr[-2000:])  # -7 is SIGBUS
     assert run.stdout.split("\n")[:2] == ["ENOSPC", "[]"]  # the half-built folder is gone
 
