@@ -45,7 +45,7 @@ def _cpu(fn):
 
 #: The child's own peak RSS: VmHWM of its address space after exec (ru_maxrss would count the
 #: memory of this process, which the child had before exec).
-_RUN = """import atexit, sys
+CHILD_RUN = """import atexit, sys
 def hwm():
     with open("/proc/self/status") as f:
         kb = [line.split()[1] for line in f if line.startswith("VmHWM:")][0]
@@ -60,7 +60,7 @@ def _child(args: list[str], root: Path = ROOT) -> tuple[float, float]:
     """CPU seconds (user + system) and peak RSS (MB) of one command-line run of ``root``."""
     env = dict(os.environ, PYTHONPATH=str(root))
     # cwd too: ``python -c`` puts the working folder before PYTHONPATH on sys.path
-    proc = subprocess.Popen([sys.executable, "-c", _RUN, *args], stdout=subprocess.DEVNULL,
+    proc = subprocess.Popen([sys.executable, "-c", CHILD_RUN, *args], stdout=subprocess.DEVNULL,
                             stderr=subprocess.PIPE, env=env, text=True, cwd=root)
     err = proc.stderr.read()
     _, status, usage = os.wait4(proc.pid, 0)

@@ -26,17 +26,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests.surface_scene import book, nmad, rendered, seen_by_both, true_height  # noqa: E402
+from bench_read import CHILD_RUN  # noqa: E402 — the child that says its own peak memory
 
-_RUN = """import atexit, sys
-def hwm():
-    with open("/proc/self/status") as f:
-        kb = [line.split()[1] for line in f if line.startswith("VmHWM:")][0]
-    sys.stderr.write(f"VmHWM {kb}\\n")
-atexit.register(hwm)
-from app.cli import main
-sys.exit(main(sys.argv[1:]))
-"""
+from tests.surface_scene import book, nmad, rendered, seen_by_both, true_height  # noqa: E402
 
 
 def _write_big(sc, k: int, folder: Path) -> Path:
@@ -86,7 +78,7 @@ def _dem_errors(sc, dem_path: Path) -> tuple[float, float, float]:
 
 def _run(book_path: Path, cell: float, out: Path) -> tuple[float, float, float, dict]:
     t0 = time.perf_counter()
-    done = subprocess.run([sys.executable, "-c", _RUN, "surface", str(book_path), "--cell",
+    done = subprocess.run([sys.executable, "-c", CHILD_RUN, "surface", str(book_path), "--cell",
                            str(cell), "-o", str(out), "--json"], capture_output=True,
                           text=True, cwd=ROOT)
     wall = time.perf_counter() - t0
