@@ -151,14 +151,14 @@ def _clipped(widget) -> str | None:
     return None
 
 
-@pytest.mark.parametrize("lang", ["en", "ru"])
-@pytest.mark.parametrize("stage", STAGES)
-def test_every_text_of_every_stage_fits_at_1024_by_700(make_window, qtbot, lang, stage):
+def _small_window(make_window, qtbot, lang: str, stage: str, scans: bool):
+    """The window at 1024 × 700 in ``lang`` on ``stage``; with ``scans``, a book with scans
+    opened as a person does and both plates shown (the plates' tools)."""
     from app.model import normalised
     from core import io
 
     window = make_window(normalised(io.load(SAMPLES / "survey_pair.csv")))
-    if stage == "plates":  # a book with scans, opened as a person does: the plates' tools
+    if scans:
         assert window.files.open_file(str(SAMPLES / "scanned_pair.csv"))
         for st in "LR":
             assert window.plates.show_plate(st)
@@ -168,6 +168,13 @@ def test_every_text_of_every_stage_fits_at_1024_by_700(make_window, qtbot, lang,
     qtbot.waitExposed(window)
     assert window.stages.show_stage(stage)
     QApplication.processEvents()
+    return window
+
+
+@pytest.mark.parametrize("lang", ["en", "ru"])
+@pytest.mark.parametrize("stage", STAGES)
+def test_every_text_of_every_stage_fits_at_1024_by_700(make_window, qtbot, lang, stage):
+    window = _small_window(make_window, qtbot, lang, stage, scans=stage == "plates")
     page = window.stages.currentWidget()
     kinds = (QLabel, QAbstractButton, QComboBox, QGroupBox, QLineEdit, QTabBar, QTableView)
     widgets = [w for w in page.findChildren(QWidget) if isinstance(w, kinds) and w.isVisible()]
@@ -187,19 +194,7 @@ def test_every_text_of_every_stage_fits_at_1024_by_700(make_window, qtbot, lang,
 @pytest.mark.parametrize("lang", ["en", "ru"])
 def test_find_marks_is_on_the_plates_tool_bar_at_1024_by_700(make_window, qtbot, lang):
     """Not folded behind the tool bar's arrow, where a person would not look for it."""
-    from app.model import normalised
-    from core import io
-
-    window = make_window(normalised(io.load(SAMPLES / "survey_pair.csv")))
-    assert window.files.open_file(str(SAMPLES / "scanned_pair.csv"))
-    for st in "LR":
-        assert window.plates.show_plate(st)
-    window.set_language(lang)
-    window.resize(1024, 700)
-    window.show()
-    qtbot.waitExposed(window)
-    assert window.stages.show_stage("plates")
-    QApplication.processEvents()
+    window = _small_window(make_window, qtbot, lang, "plates", scans=True)
     for panel in window.plates.panels.values():
         assert panel.find_button.isVisible() and _clipped(panel.find_button) is None
 
