@@ -70,6 +70,9 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
                 return 2
             return save_screenshot(window, screenshot, view, size)
         finally:
+            from .plate_panel import stop_loaders
+
+            stop_loaders()  # a loader still reading a scan at exit aborts the process
             set_interactive(True)  # the next window in this process has a person again
     if file:
         window.files.open_file(file)

@@ -81,7 +81,9 @@ class ScanLoader(QThread):
 _RUNNING: set[ScanLoader] = set()  # loaders alive; none may be destroyed while it runs
 
 
-def _stop_all() -> None:
+def stop_loaders() -> None:
+    """Stop every scan loader still running and wait for it: before the process ends, with
+    or without an event loop (a screenshot run never enters one, so never says aboutToQuit)."""
     for loader in list(_RUNNING):
         loader.cancel()
         loader.wait()
@@ -94,7 +96,7 @@ def _keep(loader: ScanLoader) -> None:
 
     app = QApplication.instance()
     if app is not None and not app.property("phototheo_scan_quit_hook"):
-        app.aboutToQuit.connect(_stop_all)
+        app.aboutToQuit.connect(stop_loaders)
         app.setProperty("phototheo_scan_quit_hook", True)
     _RUNNING.add(loader)
     loader.finished.connect(lambda: _RUNNING.discard(loader))

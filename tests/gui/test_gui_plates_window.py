@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+import pytest
 import tifffile
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtTest import QTest
@@ -114,3 +117,23 @@ def test_scan_texts_in_russian(window):
     assert window.plates.panels["L"].view.tr("residual vectors × %1") == "векторы поправок × %1"
     window.set_language("en")
     assert window.plates.boxes["R"].title() == "Plate R"
+
+
+@pytest.mark.parametrize("attempt", [1, 2])
+def test_a_screenshot_with_scans_still_loading_ends_cleanly(tmp_path, attempt):
+    """A cold scan cache: the plates' loaders still read the scans when the picture is saved;
+    the run waits for them rather than let Python end under running threads (an abort)."""
+    import os
+    import subprocess
+    import sys
+
+    root = Path(__file__).resolve().parents[2]
+    env = {k: v for k, v in os.environ.items() if k != "HOME"}
+    env.update(HOME=str(tmp_path), XDG_CACHE_HOME=str(tmp_path / "cache"),
+               QT_QPA_PLATFORM="offscreen")
+    run = subprocess.run([sys.executable, "-m", "app", "gui",
+                          str(root / "resources" / "samples" / "scanned_pair.csv"),
+                          "--screenshot", str(tmp_path / "shot.png")],
+                         cwd=root, env=env, capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, (run.returncode, run.stderr[-2000:])  # -6: aborted
+    assert (tmp_path / "shot.png").stat().st_size > 10_000
