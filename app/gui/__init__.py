@@ -107,6 +107,12 @@ def save_screenshot(window, path: str, view: str | None = None,
             plate_ok = False
         QApplication.processEvents()
         window.plots.redraw_all_now()
+        if view == "plates":  # the scans read and fitted, not the loaders' progress
+            from .plates import scan_path
+
+            for st in ("L", "R"):
+                if scan_path(window.document, st):
+                    window.plates.show_plate(st)
         if view == "report":
             window.report_page.wait_ready()
         if view == "surface":

@@ -137,3 +137,28 @@ def test_a_screenshot_with_scans_still_loading_ends_cleanly(tmp_path, attempt):
                          cwd=root, env=env, capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, (run.returncode, run.stderr[-2000:])  # -6: aborted
     assert (tmp_path / "shot.png").stat().st_size > 10_000
+
+
+def test_a_screenshot_of_the_plates_stage_shows_both_scans_read(make_window, tmp_path,
+                                                                monkeypatch):
+    """--view plates waits for the scans, as --view plate-L does: never the loaders' bars."""
+    import time
+
+    from app.gui import plate_panel, save_screenshot
+
+    real = plate_panel.pyr.build
+
+    def slow(*args, **kw):  # a big scan: still read when the picture would be taken
+        time.sleep(2.0)
+        return real(*args, **kw)
+
+    monkeypatch.setattr(plate_panel.pyr, "build", slow)
+    root = Path(__file__).resolve().parents[2]
+    window = make_window()
+    for st in "LR":
+        window.plates.panels[st].cache_root = tmp_path / "cache"  # cold: read now
+    assert window.files.open_file(str(root / "resources" / "samples" / "scanned_pair.csv"))
+    assert save_screenshot(window, str(tmp_path / "plates.png"), "plates", (1024, 700)) == 0
+    for st in "LR":
+        panel = window.plates.panels[st]
+        assert panel.view.pyramid is not None and not panel.progress.isVisible()
