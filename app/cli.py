@@ -16,8 +16,8 @@ from pathlib import Path
 from app import desktop, paths
 from app.gui import STAGES
 from core import __version__
-from core.errors import PhotoTheoError
-from core.vocab import FRAMES, MODELS, UNITS, VERTICALS, Adjustment, Frame, plain
+from core.base.errors import PhotoTheoError
+from core.base.vocab import FRAMES, MODELS, UNITS, VERTICALS, Adjustment, Frame, plain
 from resources.messages import LANGUAGES
 
 from .cli_common import (
@@ -140,7 +140,7 @@ def _out_path(template: str, src: Path, many: bool) -> Path:
 
 
 def _solve_one(path: Path, args, many: bool):
-    from core import io
+    from core.run import io
 
     fb = io.load(path)
     with notes_on_failure(fb):
@@ -150,8 +150,8 @@ def _solve_one(path: Path, args, many: bool):
 
 
 def _solve_loaded(fb, path: Path, args, many: bool):
-    from core.errors import FieldBookError
-    from core.solver import BEHIND, CONVERGED, SINGULAR, solve
+    from core.base.errors import FieldBookError
+    from core.solve.solver import BEHIND, CONVERGED, SINGULAR, solve
 
     _apply_options(fb, args)
     obs = _observations(fb, path)
@@ -177,8 +177,8 @@ def _observations(fb, path: Path):
     point on one image only without directions is no error: it is listed as not adjusted."""
     if fb.settings.adjustment != Adjustment.COMBINED:
         return fb.checked_observations(str(path))
-    from core.errors import FieldBookError
-    from core.messages import msg
+    from core.base.errors import FieldBookError
+    from core.base.messages import msg
 
     obs, problems = fb.observations()
     problems = [p for p in problems if getattr(p.message, "code", "") != "objects.one_image"]
@@ -191,8 +191,8 @@ def _observations(fb, path: Path):
 
 def _combined(fb, sol, obs, path: Path, args, many: bool):
     """§14: the combined adjustment from the separate solution, and its --points catalogue."""
-    from core.combined_result import solve_combined
-    from core.errors import FieldBookError
+    from core.base.errors import FieldBookError
+    from core.run.combined_result import solve_combined
 
     if not sol.success:  # the separate solution said why; nothing to start from
         return sol
@@ -206,7 +206,7 @@ def _combined(fb, sol, obs, path: Path, args, many: bool):
 
 def _object_points(fb, sol, obs, path: Path, args, many: bool) -> None:
     """The intersection of the object points (§10) and the --points catalogue."""
-    from core.objects import object_points
+    from core.solve.objects import object_points
 
     sol.objects = object_points(fb, sol, obs)
     if fb.settings.adjustment != Adjustment.COMBINED:
@@ -214,21 +214,21 @@ def _object_points(fb, sol, obs, path: Path, args, many: bool) -> None:
 
 
 def _write_points(sol, path: Path, args, many: bool) -> None:
-    from core.errors import FieldBookError
+    from core.base.errors import FieldBookError
 
     if not args.points:
         return
     if sol.objects is None:
         raise FieldBookError("--points needs both stations: give station_L and station_R "
                              "(E N H), or base_length and base_azimuth", source=str(path))
-    from core.objects_io import write_points
+    from core.run.objects_io import write_points
 
     write_points(sol.objects, _out_path(args.points, path, many))
 
 
 def _cmd_solve(args) -> int:
     from app.textsummary import summary
-    from core.serialize import solution_to_dict
+    from core.run.serialize import solution_to_dict
 
     if args.report and Path(args.report).suffix.lower() not in (".pdf", ".html", ".htm"):
         raise UsageError(f"--report {args.report}: the report is .pdf or .html")

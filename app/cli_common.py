@@ -15,8 +15,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from core.angles import parse_angle
-from core.errors import AngleError, PhotoTheoError, printable
+from core.base.angles import parse_angle
+from core.base.errors import AngleError, PhotoTheoError, printable
 
 EXIT_OK, EXIT_NOT_CONVERGED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 
@@ -33,7 +33,7 @@ def say(message: str) -> None:
 
 def print_json(doc: object) -> None:
     """The document as §8's JSON on stdout (bytes straight to the stream)."""
-    from core import jsonout
+    from core.base import jsonout
 
     sys.stdout.flush()
     jsonout.write(doc, sys.stdout.buffer)

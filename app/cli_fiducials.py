@@ -14,16 +14,16 @@ from typing import TYPE_CHECKING
 
 from app.cli_common import notes_on_failure, one_line, positive, print_json, say_notices
 from app.cli_common import say as _say
-from core import atomic
-from core.errors import PhotoTheoError, printable
-from core.limits import read_limited
-from core.messages import Msg, msg, term
-from core.vocab import PROJECT_SUFFIX, STATIONS, plain
+from core.base import atomic
+from core.base.errors import PhotoTheoError, printable
+from core.base.limits import read_limited
+from core.base.messages import Msg, msg, term
+from core.base.vocab import PROJECT_SUFFIX, STATIONS, plain
 
 if TYPE_CHECKING:
-    from core.marks.find import PlateMarks
+    from core.photo.marks.find import PlateMarks
 
-FOUND = "found"  # core.marks.find.FOUND, which loads scipy: only a run of the command does
+FOUND = "found"  # core.photo.marks.find.FOUND, which loads scipy: only a run of the command does
 
 EXIT_OK, EXIT_SOME_MISSING, EXIT_BAD_INPUT = 0, 1, 2
 MARK_MODELS = ("similarity", "affine", "projective")
@@ -69,7 +69,7 @@ def plate_pitch(plate, scan_path: Path | str | None, station: str) -> float:
     """The plate's nominal pitch (mm/px): ``pixel_mm_S``, else the scan's resolution tag; the
     window's Find marks takes it from here too. ``MarksError`` when neither is there."""
     from app.scan.resolution import tagged_pixel_mm
-    from core.marks.find import MarksError
+    from core.photo.marks.find import MarksError
 
     if plate.pixel_mm:
         return float(plate.pixel_mm)
@@ -80,7 +80,7 @@ def plate_pitch(plate, scan_path: Path | str | None, station: str) -> float:
 
 
 def _stations(fb, wanted: str | None) -> list[str]:
-    from core.marks.find import MarksError
+    from core.photo.marks.find import MarksError
 
     if wanted:
         plate = fb.plates.get(wanted)
@@ -96,7 +96,7 @@ def _stations(fb, wanted: str | None) -> list[str]:
 
 
 def _interior(plate, marks: PlateMarks, pitch: float):
-    from core.interior import InteriorError, fit_interior
+    from core.photo.interior import InteriorError, fit_interior
 
     model = plate.interior if plate.interior in MARK_MODELS else "affine"
     try:
@@ -129,8 +129,8 @@ def _mark_doc(m) -> dict:
 
 
 def _one(path: Path, args, many: bool) -> tuple[dict, int, list[str]]:
-    from core import io
-    from core.marks.find import MarksError
+    from core.photo.marks.find import MarksError
+    from core.run import io
 
     suffix = path.suffix.lower()
     if args.output and suffix not in (".csv", ".txt", ".tsv", PROJECT_SUFFIX, ".json"):
@@ -143,8 +143,8 @@ def _one(path: Path, args, many: bool) -> tuple[dict, int, list[str]]:
 
 
 def _one_loaded(fb, path: Path, suffix: str, args, many: bool) -> tuple[dict, int, list[str]]:
-    from core.marks.book import find_plate_marks
-    from core.serialize import interior_to_dict
+    from core.book.marks import find_plate_marks
+    from core.run.serialize import interior_to_dict
 
     text, enc = ("", "utf-8")
     if suffix in (".csv", ".txt", ".tsv"):
@@ -182,14 +182,14 @@ def _out(template: str, src: Path, many: bool) -> Path:
 
 
 def _write(path: Path, fb, text: str, enc: str, filled: dict, out: Path) -> None:
-    from core.marks.book import fill_csv
+    from core.book.marks import fill_csv
 
     if text:
         for st, fids in filled.items():
             text = fill_csv(text, st, fids)
         atomic.write_text(out, text, "utf-8" if enc == "utf-8-sig" else enc)
         return
-    from core.project_file import save_project
+    from core.run.project_file import save_project
 
     for st, fids in filled.items():
         fb.plates[st].fiducials = fids

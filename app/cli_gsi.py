@@ -10,9 +10,10 @@ import sys
 from pathlib import Path
 
 from app.cli_common import direction_angle
-from core import atomic
-from core.errors import FieldBookError, printable
-from core.gsi import (
+from core.base import atomic
+from core.base.errors import FieldBookError, printable
+from core.base.vocab import STATIONS, plain
+from core.book.gsi import (
     OTHER_STATION,
     GsiError,
     average_faces,
@@ -21,7 +22,6 @@ from core.gsi import (
     station_directions,
     table_csv,
 )
-from core.vocab import STATIONS, plain
 
 EXIT_OK, EXIT_BAD_INPUT = 0, 2
 

@@ -14,9 +14,9 @@ import numpy as np
 
 from app.cli_common import notes_on_failure, one_line, print_json, say_notices
 from app.cli_common import say as _say
-from core.errors import PhotoTheoError, printable
-from core.messages import msg
-from core.vocab import PROJECT_SUFFIX, STATIONS, other, plain
+from core.base.errors import PhotoTheoError, printable
+from core.base.messages import msg
+from core.base.vocab import PROJECT_SUFFIX, STATIONS, other, plain
 
 EXIT_OK, EXIT_SOME, EXIT_BAD_INPUT = 0, 1, 2
 OUT_SUFFIXES = (".csv", PROJECT_SUFFIX, ".json")
@@ -86,14 +86,14 @@ def plate_images(fb, book: Path, stations, error: type[PhotoTheoError],
 
 
 def _images(fb, book: Path, need: set[str]) -> dict[str, np.ndarray]:
-    from core.match_book import MatchError
+    from core.run.match_book import MatchError
 
     return plate_images(fb, book, need, MatchError, "match.no_scan")
 
 
 def run(args) -> int:
-    from core import io
-    from core.match_book import MATCHED, fill, match_book, pending, to_dict
+    from core.run import io
+    from core.run.match_book import MATCHED, fill, match_book, pending, to_dict
 
     book = Path(args.file)
     out = Path(args.output) if args.output else None
@@ -126,7 +126,7 @@ def run(args) -> int:
 
 
 def _text(matches, book: Path) -> str:
-    from core.match_book import MATCHED
+    from core.run.match_book import MATCHED
 
     lines = [f"{printable(book)}: " + msg("match.summary", total=len(matches),
                                            matched=sum(m.status == MATCHED for m in matches)),

@@ -12,8 +12,8 @@ import math
 from pathlib import Path
 
 from app.cli_common import say as _say
-from core.errors import PhotoTheoError, printable
-from core.messages import msg
+from core.base.errors import PhotoTheoError, printable
+from core.base.messages import msg
 
 EXIT_OK, EXIT_BAD_INPUT = 0, 2
 
@@ -40,7 +40,7 @@ def add_parser(sub) -> None:
 
 def _check(args) -> tuple[float, float | None, object]:
     """The cell, the contour interval and the CRS, or ``SurfaceError`` before any work."""
-    from core.atomic import WriteError
+    from core.base.atomic import WriteError
     from core.surface import MAX_CELL_M, SurfaceError
 
     cell = _length(args.cell)
@@ -76,7 +76,7 @@ def _images(fb, book: Path) -> dict:
 
 def run(args) -> int:
     from app.cli_common import notes_on_failure, one_line, print_json, say_notices
-    from core import io
+    from core.run import io
     from core.surface import surface
     from core.surface.contours import contours
     from core.surface.write import write_cloud, write_contours, write_geotiff

@@ -17,8 +17,8 @@ import sys
 from importlib.resources import files
 from pathlib import Path
 
-from core import atomic
-from core.vocab import PROJECT_SUFFIX
+from core.base import atomic
+from core.base.vocab import PROJECT_SUFFIX
 
 MIME_TYPE = "application/x-phototheo"
 MIME_ICON = MIME_TYPE.replace("/", "-")  # the icon-naming spec's name of a type's icon

@@ -12,13 +12,13 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from core.angles import GON, format_dms, wrap180
-from core.cells import parse_cell
-from core.errors import AngleError
-from core.fieldbook import TEXT_COLUMNS, FieldBook, Settings, empty_table
-from core.gsi import StationDirection
-from core.table import Table
-from core.vocab import AngleUnit, Vertical
+from core.base.angles import GON, format_dms, wrap180
+from core.base.errors import AngleError
+from core.base.table import Table
+from core.base.vocab import AngleUnit, Vertical
+from core.book.cells import parse_cell
+from core.book.fieldbook import TEXT_COLUMNS, FieldBook, Settings, empty_table
+from core.book.gsi import StationDirection
 
 from .model import InsertRows, SetCells
 

@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from core.angles import GON
-from core.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
-from core.numbers import is_plain, typed
-from core.table import Table, concat
-from core.vocab import PROJECT_SUFFIX, AngleUnit  # the window imports it from here too
+from core.base.angles import GON
+from core.base.numbers import is_plain, typed
+from core.base.table import Table, concat
+from core.base.vocab import PROJECT_SUFFIX, AngleUnit  # the window imports it from here too
+from core.book.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
 
 if TYPE_CHECKING:
     from app.recovery import Recovery
@@ -176,7 +176,7 @@ def example_fieldbook() -> FieldBook:
     try:
         from importlib.resources import files
 
-        from core import io
+        from core.run import io
 
         sample = files("resources.samples") / f"example{PROJECT_SUFFIX}"
         if sample.is_file():
@@ -224,7 +224,7 @@ class Document:
     # -- files: the text is made here, the atomic write is the caller's (QSaveFile) ------------
 
     def project_text(self) -> str:
-        from core import io
+        from core.run import io
 
         return io.project_to_json(self.fieldbook)
 
@@ -281,7 +281,7 @@ class Document:
         return bool(copies)
 
     def restore_recovery(self, copy) -> None:
-        from core import io
+        from core.run import io
 
         fb = io.project_from_json(copy.read_text(), str(copy.path))
         self.fieldbook = normalised(fb)
@@ -316,7 +316,7 @@ def angle_unit_changes(fb: FieldBook, old: str, new: str) -> list[SetCells]:
     every typed angle means: a bare number is read in the unit (degrees for deg and dms, gon for
     gon), so between gon and the others each bare number is converted (12.6 gon ↔ 11.34). DMS
     text and numbers with a ``g`` suffix say their unit and stay as typed; so do invalid cells."""
-    from core.angles import parse_angle
+    from core.base.angles import parse_angle
 
     if (old == AngleUnit.GON) == (new == AngleUnit.GON):
         return []  # deg and dms read a bare number alike

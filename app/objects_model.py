@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from core.stations import COORDINATES, empty_coordinates
-from core.table import Table, concat
+from core.base.table import Table, concat
+from core.book.stations import COORDINATES, empty_coordinates
 
 COORD_COLUMNS = ("point", *COORDINATES)
 

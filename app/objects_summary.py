@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from core.vocab import POINT_OK
+from core.base.vocab import POINT_OK
 
 
 def _m(v, width=11, digits=3) -> str:

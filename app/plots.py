@@ -22,10 +22,10 @@ from matplotlib.ticker import AutoLocator, ScalarFormatter
 
 # the sample of a large book: the window, the report and tests find it here
 from app.plots_sample import PLOT_LIMIT, plot_sample  # noqa: F401
-from core.angles import format_angle, format_dms  # noqa: F401 - format_dms for callers
-from core.errors import elide
-from core.messages import render, text
-from core.vocab import DEFAULT_PLATE, PLATE_MM, STATIONS, AngleUnit, Frame, plate_mm
+from core.base.angles import format_angle, format_dms  # noqa: F401 - format_dms for callers
+from core.base.errors import elide
+from core.base.messages import render, text
+from core.base.vocab import DEFAULT_PLATE, PLATE_MM, STATIONS, AngleUnit, Frame, plate_mm
 
 PLATE_X, PLATE_Z = PLATE_MM[0] / 2, PLATE_MM[1] / 2  # half sizes of the default plate, mm
 CC_ARCSEC = 0.324  # one centesimal second in arc-seconds (gon: σ in cc)
@@ -141,7 +141,7 @@ def _kinds(points, component: str | None = None) -> np.ndarray:
     used = points["used"].to_numpy(bool)
     out = points["outlier"].to_numpy(bool)
     if component is not None and f"w_{component}" in points:
-        from core.stats import OUTLIER_W
+        from core.photo.stats import OUTLIER_W
 
         w = np.nan_to_num(np.abs(points[f"w_{component}"].to_numpy(float)), nan=0.0)
         out = out & (w > OUTLIER_W)

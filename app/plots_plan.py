@@ -17,9 +17,9 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from app.plots import COLOR_SELECTED, LABEL_ALL, LABEL_CHARS, TITLE_Y, _axes, _message, _nice
-from core.errors import elide
-from core.messages import render, text
-from core.vocab import STATIONS
+from core.base.errors import elide
+from core.base.messages import render, text
+from core.base.vocab import STATIONS
 
 COLOR_CONTROL = "#2a8a3a"
 COLOR_NEW = "#c0392b"

@@ -8,7 +8,7 @@ import numpy as np
 from matplotlib.colors import LightSource
 from matplotlib.figure import Figure
 
-from core.messages import text
+from core.base.messages import text
 
 
 def draw_surface(fig: Figure, result, lines, lang: str = "en") -> None:

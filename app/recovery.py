@@ -19,8 +19,8 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from core import atomic
-from core.vocab import PROJECT_SUFFIX, RECOVERY_PREFIX
+from core.base import atomic
+from core.base.vocab import PROJECT_SUFFIX, RECOVERY_PREFIX
 
 try:
     import fcntl

@@ -7,9 +7,9 @@ import math
 import numpy as np
 
 from core import __version__
-from core.angles import format_angle, format_dms
-from core.errors import printable
-from core.vocab import AngleUnit, Frame, Interior, Model
+from core.base.angles import format_angle, format_dms
+from core.base.errors import printable
+from core.base.vocab import AngleUnit, Frame, Interior, Model
 
 _NAMES = {"L": "left", "R": "right"}
 _SYMBOLS = (("alpha", "α"), ("omega", "ω"), ("kappa", "κ"))

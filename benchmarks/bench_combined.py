@@ -3,11 +3,11 @@
     python benchmarks/bench_combined.py [--points 500,1000,2000,5000] [--dense-max 1000]
                                         [--repeat 3]
 
-PhotoTheo's ``core.combined.adjust`` reduces the 3×3 point blocks of the normal matrix onto the
-six angles (a Schur complement), so an iteration — and the covariance of every unknown and the
+PhotoTheo's ``core.solve.combined.adjust`` reduces the 3×3 point blocks of the normal matrix onto
+the six angles (a Schur complement), so an iteration — and the covariance of every unknown and the
 redundancy number of every observation at the end — costs O(points). The peer is the same
-Gauss–Newton on the same rows (``core.combined.rows``) with the whole normal matrix built (from
-a sparse design) and solved and inverted densely, as one would without the reduction. Both
+Gauss–Newton on the same rows (``core.solve.combined.rows``) with the whole normal matrix built
+(from a sparse design) and solved and inverted densely, as one would without the reduction. Both
 reach the same angles (the largest difference is printed). Each time is the best of
 ``--repeat`` runs (the least disturbed by other work on the machine).
 """
@@ -25,9 +25,9 @@ import scipy.sparse as sp
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from core import combined as c  # noqa: E402
-from core.combined_book import network  # noqa: E402
-from core.pipeline import solve_fieldbook  # noqa: E402
+from core.run.combined_book import network  # noqa: E402
+from core.run.pipeline import solve_fieldbook  # noqa: E402
+from core.solve import combined as c  # noqa: E402
 from tests.synthetic.synth_objects import objects_pair  # noqa: E402
 
 

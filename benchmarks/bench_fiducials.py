@@ -27,10 +27,10 @@ from scipy import ndimage
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from core.interior import Fiducial  # noqa: E402
-from core.marks.find import find_marks  # noqa: E402
-from core.marks.locate import grey_window  # noqa: E402
-from core.marks.shapes import WIDTH_RATIO, template  # noqa: E402
+from core.photo.interior import Fiducial  # noqa: E402
+from core.photo.marks.find import find_marks  # noqa: E402
+from core.photo.marks.locate import grey_window  # noqa: E402
+from core.photo.marks.shapes import WIDTH_RATIO, template  # noqa: E402
 from tests.synthetic.marks_synth import SCAN_MM, as_uint8, as_uint16, render  # noqa: E402
 
 

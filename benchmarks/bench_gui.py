@@ -121,7 +121,7 @@ def bench_edit_cycle(n_points: int = 50, repeats: int = 30) -> dict:
 
     from app.gui.main_window import MainWindow
     from app.model import Document
-    from core.pipeline import solve_fieldbook
+    from core.run.pipeline import solve_fieldbook
     from tests.synthetic.synth import synthetic_pair
 
     app = QApplication.instance() or QApplication([])
@@ -197,7 +197,7 @@ def bench_stalls(rows: int, folder: Path) -> StallWatch:
 
     from app.gui.main_window import MainWindow
     from app.model import Document
-    from core import io
+    from core.run import io
     from tests.synthetic.synth import synthetic_pair
 
     app = QApplication.instance() or QApplication([])

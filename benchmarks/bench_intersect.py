@@ -22,7 +22,7 @@ from scipy.optimize import least_squares
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from core import intersect as ix  # noqa: E402
+from core.photo import intersect as ix  # noqa: E402
 from tests.synthetic.synth_objects import scene  # noqa: E402
 
 F = 190.0

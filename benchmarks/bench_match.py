@@ -6,7 +6,7 @@ Per seed: a hillside from 1 to 3 km (tests.synthetic.synth_match: base 250 m, f 
 2400 × 1740 px at 0.075 mm, 4.2 Mpx; blur 0.7 px, white noise 1.5 grey values on a texture of
 σ 30) is rendered through both cameras, oriented by 12 control points (λ, β with 2″, clicks
 with 0.1 px), and ``--points`` new points measured on L — each seen by R, not hidden, at
-least 40 px inside both plates — are matched on R by ``core.match_book.match_book``. For every
+least 40 px inside both plates — are matched on R by ``core.run.match_book.match_book``. For every
 point the exact R pixel of its L click is known. Reported: the share matched, the RMS and the
 share over 1 px of the matched against the truth, the time per point (orientation, search,
 correlation and LSM; the scans are in memory), and in the same run correlation alone (integer
@@ -28,8 +28,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from core.match_book import match_book  # noqa: E402
-from core.match_point import MATCHED  # noqa: E402
+from core.photo.match_point import MATCHED  # noqa: E402
+from core.run.match_book import match_book  # noqa: E402
 from tests.synthetic.synth_match import Scene, scene_book  # noqa: E402
 
 WIDTH, HEIGHT, PITCH = 2400, 1740, 0.075

@@ -5,7 +5,7 @@ Run: .venv/bin/python benchmarks/bench_read.py [N_POINTS] [--before CHECKOUT]
 ratios, not the seconds). Peers, the least any program writing the same must do: pandas.read_csv
 of the file as text (reading), numpy.savetxt of the numbers in the summary's tables, points and
 parallaxes (the text), json.dumps of ``solution_to_dict``, the dict ``--json`` prints
-(``core.jsonout``, orjson, writes it; the text read back is checked against the peer's). Then
+(``core.base.jsonout``, orjson, writes it; the text read back is checked against the peer's). Then
 ``phototheo solve big.csv`` and ``… --json`` as the command line runs them, in a child each: CPU
 time (user + system) and peak RSS (budget: < 5 s, 800 MB); with ``--before``, the same two of
 another checkout (e.g. the main branch) in the same sitting, interleaved.
@@ -29,9 +29,10 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from app.textsummary import summary  # noqa: E402
-from core import io, jsonout  # noqa: E402
-from core.serialize import solution_to_dict  # noqa: E402
-from core.solver import solve  # noqa: E402
+from core.base import jsonout  # noqa: E402
+from core.run import io  # noqa: E402
+from core.run.serialize import solution_to_dict  # noqa: E402
+from core.solve.solver import solve  # noqa: E402
 from tests.synthetic.synth import synthetic_pair  # noqa: E402
 
 TABLE = ("x", "z", "x0", "z0", "v_x", "v_z", "w_x", "w_z")

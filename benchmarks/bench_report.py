@@ -15,7 +15,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from app.report import export  # noqa: E402
-from core.pipeline import solve_fieldbook  # noqa: E402
+from core.run.pipeline import solve_fieldbook  # noqa: E402
 from tests.synthetic.synth import synthetic_pair  # noqa: E402
 
 TARGET_S = 1.5

@@ -20,7 +20,8 @@ from PySide6.QtWidgets import QApplication, QWidget  # noqa: E402
 
 from app.gui.files import FileActions  # noqa: E402
 from app.model import Document  # noqa: E402
-from core import atomic, io  # noqa: E402
+from core.base import atomic  # noqa: E402
+from core.run import io  # noqa: E402
 from tests.synthetic.synth import synthetic_pair  # noqa: E402
 
 

@@ -23,9 +23,9 @@ from scipy.optimize import least_squares
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from core import geometry as g  # noqa: E402
-from core.adjust import Block, adjust  # noqa: E402
-from core.solver import solve_image  # noqa: E402
+from core.photo import geometry as g  # noqa: E402
+from core.photo.adjust import Block, adjust  # noqa: E402
+from core.solve.solver import solve_image  # noqa: E402
 from tests.synthetic.synth import synthetic_image  # noqa: E402
 
 
@@ -68,7 +68,7 @@ def main() -> None:
     t_jac = best(lambda: least_squares(fun, t0, jac=jac), args.repeat, n)
     print("one image, 12 points")
     print(f"  phototheo solve_image                 {t_ours * 1e3:8.3f} ms")
-    print(f"  phototheo kernel only (core.adjust)   {t_kernel * 1e3:8.3f} ms")
+    print(f"  phototheo kernel only (core.photo.adjust)   {t_kernel * 1e3:8.3f} ms")
     print(f"  least_squares, 2-point Jacobian       {t_fd * 1e3:8.3f} ms   "
           f"ratio {t_fd / t_ours:5.1f}x (kernel {t_fd / t_kernel:5.1f}x)")
     print(f"  least_squares, our analytic Jacobian  {t_jac * 1e3:8.3f} ms   "

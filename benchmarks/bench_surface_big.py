@@ -35,7 +35,7 @@ def _write_big(sc, k: int, folder: Path) -> Path:
     import cv2
     import tifffile
 
-    from core import io
+    from core.run import io
 
     fb = book(sc)
     for st in ("L", "R"):

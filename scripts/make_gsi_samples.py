@@ -14,7 +14,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the synthetic truth: tests/
 
-from core import io  # noqa: E402
+from core.run import io  # noqa: E402
 from tests.synthetic.gsi_write import sample_text  # noqa: E402
 
 OUT = Path(__file__).resolve().parent.parent / "resources" / "samples"

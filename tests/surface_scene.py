@@ -63,10 +63,10 @@ def rendered() -> Scene:
 def apart_book(width: int = 480, height: int = 348, n_control: int = 8):
     """A book of two plates that look away from each other (L 30° left, R 30° right of the
     hill): each oriented from its own control points, with almost nothing in common."""
-    from core.fieldbook import FieldBook, Settings
-    from core.plate import PlateSetup
-    from core.stations import ObjectBook
-    from core.table import Table
+    from core.base.table import Table
+    from core.book.fieldbook import FieldBook, Settings
+    from core.book.plate import PlateSetup
+    from core.book.stations import ObjectBook
     from tests.synthetic.synth_match import hill_pixels
 
     sc = Scene(width=width, height=height, pitch_mm=0.075,

@@ -19,7 +19,7 @@ def preload() -> None:
 
     import app.model  # noqa: F401
     import app.plots  # noqa: F401
-    import core.solver  # noqa: F401
+    import core.solve.solver  # noqa: F401
 
 
 def run(file: str | None = None, screenshot: str | None = None, lang: str | None = None,

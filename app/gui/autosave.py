@@ -1,6 +1,6 @@
 """The timer's autosave off the GUI thread: a copy of the book is serialised on a worker (a big
 book's project text takes long enough to stall typing every 30 s), and the finished text is
-written on the GUI thread through the one atomic writer (``Recovery.write``: ``core.atomic``).
+written on the GUI thread through the one atomic writer (``Recovery.write``: ``core.base.atomic``).
 
 The text is written only if it still stands for the window's book: the same document and field
 book (not replaced by New, Open or a recovery), no save since the copy was taken (a copy older
@@ -18,8 +18,8 @@ from typing import TYPE_CHECKING
 from PySide6.QtCore import QCoreApplication
 
 from app.i18n import current_language
-from core.fieldbook import FieldBook
-from core.messages import message_of, render
+from core.base.messages import message_of, render
+from core.book.fieldbook import FieldBook
 
 from .background import _Task, pool
 
@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 
 
 def _serialise(fieldbook: FieldBook) -> str:
-    from core import io
+    from core.run import io
 
     return io.project_to_json(fieldbook)
 

@@ -7,8 +7,8 @@ from PySide6.QtGui import QUndoCommand
 
 from app.i18n import current_language
 from app.model import InsertRows, RemoveRows, SetCells, SetProject
-from core.messages import text as words
-from core.vocab import Station
+from core.base.messages import text as words
+from core.base.vocab import Station
 from resources.messages import ENGLISH
 
 translate = QCoreApplication.translate  # lupdate reads calls of this name with literal texts

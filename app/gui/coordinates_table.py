@@ -12,8 +12,8 @@ from app.objects_model import (
     RemoveCoordinateRows,
     SetCoordinate,
 )
-from core.messages import render
-from core.stations import parse_coordinates
+from core.base.messages import render
+from core.book.stations import parse_coordinates
 
 from .fieldbook_table import INVALID
 from .typed_delegate import TypedDelegate

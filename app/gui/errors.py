@@ -11,8 +11,8 @@ from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QMessageBox, QWidget
 
 from app.i18n import current_language
-from core.errors import FieldBookError, PhotoTheoError
-from core.messages import message_of, render
+from core.base.errors import FieldBookError, PhotoTheoError
+from core.base.messages import message_of, render
 
 #: False in a run nobody watches (``--screenshot``): a box would wait for a click forever, so
 #: what it would say goes to stderr as one line instead
@@ -27,7 +27,7 @@ def set_interactive(interactive: bool) -> None:
 def _said_on_stderr(title: str, text: str) -> bool:
     if INTERACTIVE:
         return False
-    from core.errors import printable
+    from core.base.errors import printable
 
     print(f"phototheo: {printable(title)}: {printable(text)}", file=sys.stderr)
     return True

@@ -3,7 +3,7 @@
 ``ReportExport`` is a collaborator the window owns, given the document, the settings, a parent
 widget for its dialogs, and callables for the solution now and the language. The report is
 written to a scratch file beside the target by the report writers' public ``export``; only a
-finished, not cancelled report is put in place, by the one atomic writer (``core.atomic``:
+finished, not cancelled report is put in place, by the one atomic writer (``core.base.atomic``:
 fsynced, renamed, the folder fsynced, never over a device), so Cancel leaves no file and an
 existing report is untouched.
 """
@@ -19,17 +19,17 @@ from typing import TYPE_CHECKING
 from PySide6.QtCore import QCoreApplication, QObject, QSettings, QStandardPaths, Signal
 from PySide6.QtWidgets import QFileDialog, QWidget
 
-from core import atomic
-from core.errors import PhotoTheoError
-from core.vocab import PROJECT_SUFFIX
+from core.base import atomic
+from core.base.errors import PhotoTheoError
+from core.base.vocab import PROJECT_SUFFIX
 
 from .background import Cancelled, run_long
 from .errors import known_error
 
 if TYPE_CHECKING:
     from app.model import Document
-    from core.fieldbook import FieldBook
-    from core.solver import Solution
+    from core.book.fieldbook import FieldBook
+    from core.solve.solver import Solution
 
 REPORT_SUFFIXES = (".pdf", ".html", ".xlsx")
 SHORT_NAME = 32  # characters of a suggested file name, before the suffix

@@ -15,17 +15,17 @@ import numpy as np
 from PySide6.QtCore import QAbstractTableModel, QCoreApplication, Qt
 from PySide6.QtGui import QColor
 
-from core.cells import parse_cell
-from core.errors import AngleError
-from core.fieldbook import COLUMNS, PIXEL_COLUMNS, FieldBook
-from core.vocab import is_blank as _blank
+from core.base.errors import AngleError
+from core.base.vocab import is_blank as _blank
+from core.book.cells import parse_cell
+from core.book.fieldbook import COLUMNS, PIXEL_COLUMNS, FieldBook
 
 if TYPE_CHECKING:
     from PySide6.QtCore import SignalInstance
 
     from app.model import Document
-    from core.interior import InteriorResult
-    from core.table import Table
+    from core.base.table import Table
+    from core.photo.interior import InteriorResult
 
     _Model = QAbstractTableModel  # what the mixin is mixed into: its index() and dataChanged
 else:
@@ -106,7 +106,7 @@ class ExtraColumns(_Model):
         ``notify=False`` inside a model reset, where no cell may be said to change."""
         table = self.table
         if rows is None:
-            from core.plate import fit_or_problem
+            from core.book.plate import fit_or_problem
 
             old_derived = self.derived
             plates = getattr(self.document.fieldbook, "plates", None) or {}

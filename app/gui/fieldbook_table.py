@@ -8,12 +8,12 @@ from PySide6.QtWidgets import QAbstractItemView, QApplication, QHeaderView, QMen
 
 from app.i18n import current_language
 from app.model import SetCells
-from core.cells import parse_cell, parse_use
-from core.errors import AngleError
-from core.fieldbook import COLUMNS, PIXEL_COLUMNS, TEXT_COLUMNS
-from core.messages import message_of, render
-from core.vocab import Vertical
-from core.vocab import is_blank as _blank
+from core.base.errors import AngleError
+from core.base.messages import message_of, render
+from core.base.vocab import Vertical
+from core.base.vocab import is_blank as _blank
+from core.book.cells import parse_cell, parse_use
+from core.book.fieldbook import COLUMNS, PIXEL_COLUMNS, TEXT_COLUMNS
 
 from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tests read them
     BOOK_COLUMNS,
@@ -157,7 +157,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
 
     def _computed_data(self, row: int, col: str, role):
         """A λ or β the book does not give, computed from the point's coordinates."""
-        from core.angles import format_angle
+        from core.base.angles import format_angle
 
         settings = self.document.fieldbook.settings
         value = self.computed[row][0 if col == "lam" else 1]

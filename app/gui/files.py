@@ -20,11 +20,11 @@ from PySide6.QtWidgets import QFileDialog, QMenu, QMessageBox, QWidget
 
 from app.i18n import current_language
 from app.model import DEFAULTS, Document, normalised
-from core import atomic
-from core.errors import PhotoTheoError
-from core.fieldbook import FieldBook, Settings, empty_table
-from core.messages import message_of, render
-from core.vocab import DEFAULT_FOCAL, PROJECT_SUFFIX, STATIONS, AngleUnit
+from core.base import atomic
+from core.base.errors import PhotoTheoError
+from core.base.messages import message_of, render
+from core.base.vocab import DEFAULT_FOCAL, PROJECT_SUFFIX, STATIONS, AngleUnit
+from core.book.fieldbook import FieldBook, Settings, empty_table
 
 from .autosave import BackgroundAutosave
 from .background import Cancelled, read_long
@@ -39,7 +39,7 @@ translate = QCoreApplication.translate  # lupdate reads translate("MainWindow", 
 
 
 def write_atomic(path: str | os.PathLike[str], text: str) -> None:
-    """All or nothing (``core.atomic``; QSaveFile ignored a short write on a full disk)."""
+    """All or nothing (``core.base.atomic``; QSaveFile ignored a short write on a full disk)."""
     atomic.write_text(path, text)
 
 
@@ -160,7 +160,7 @@ class FileActions(QObject):
             )
             if not path:
                 return False
-        from core import io
+        from core.run import io
 
         title = translate("MainWindow", "Cannot open the file")
         try:

@@ -9,9 +9,9 @@ from dataclasses import replace
 
 from app.cli_fiducials import plate_pitch
 from app.i18n import current_language
-from core.marks.book import find_plate_marks
-from core.marks.find import MarksError, PlateMarks
-from core.messages import message_of, msg, render, text
+from core.base.messages import message_of, msg, render, text
+from core.book.marks import find_plate_marks
+from core.photo.marks.find import MarksError, PlateMarks
 
 from .background import Cancelled, run_long
 from .plate_commands import SetFiducial, plate_of

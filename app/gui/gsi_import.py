@@ -2,7 +2,7 @@
 
 The dialog previews what the file gives (λ, β, faces, spreads; bad lines by number); on OK the
 directions are merged by point name as one undo step, asking first where a typed value differs.
-The reading and the merge are pure (core.gsi, app.gsi_merge); this module only shows them.
+The reading and the merge are pure (core.book.gsi, app.gsi_merge); this module only shows them.
 """
 
 from __future__ import annotations
@@ -28,9 +28,11 @@ from PySide6.QtWidgets import (
 
 from app.gsi_merge import plan_merge
 from app.i18n import current_language
-from core.angles import format_angle, parse_angle
-from core.errors import AngleError, FieldBookError, printable
-from core.gsi import (
+from core.base.angles import format_angle, parse_angle
+from core.base.errors import AngleError, FieldBookError, printable
+from core.base.messages import msg, render
+from core.base.vocab import STATIONS, Station
+from core.book.gsi import (
     OTHER_STATION,
     GsiError,
     GsiFile,
@@ -41,8 +43,6 @@ from core.gsi import (
     reference_note,
     station_directions,
 )
-from core.messages import msg, render
-from core.vocab import STATIONS, Station
 from resources.messages import ENGLISH
 
 from .fieldbook_table import INVALID

@@ -35,10 +35,10 @@ from app.model import (
     angle_unit_changes,
 )
 from app.objects_model import COMMANDS as COORDINATE_COMMANDS
-from core.fieldbook import STATIONS
-from core.messages import render
-from core.objects import ObjectResult
-from core.solver import Solution
+from core.base.messages import render
+from core.book.fieldbook import STATIONS
+from core.solve.objects import ObjectResult
+from core.solve.solver import Solution
 
 from .actions import build_actions, retranslate_actions, update_undo_texts
 from .background import settle_big_book, share_the_interpreter

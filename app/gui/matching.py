@@ -5,7 +5,7 @@ line of the selected point drawn on the other plate (the Plates stage shows both
 Each find is one undo step that fills the u, v of the matched points (a new row where the other
 table has none). A point found so is drawn with the "matched" marker until a person moves it or
 accepts the matches (Solution → Accept matched points); a point already measured on the other
-plate is replaced only after asking. The matching itself is ``core.match_book``.
+plate is replaced only after asking. The matching itself is ``core.run.match_book``.
 """
 
 from __future__ import annotations
@@ -20,15 +20,15 @@ from PySide6.QtGui import QAction, QPainterPath, QPen
 from PySide6.QtWidgets import QGraphicsPathItem, QMessageBox, QProgressDialog
 
 from app.model import InsertRows, SetCells
-from core.fieldbook import empty_table
-from core.messages import render
-from core.vocab import is_blank, other
+from core.base.messages import render
+from core.base.vocab import is_blank, other
+from core.book.fieldbook import empty_table
 
 from .plate_items import COLOURS
 from .plates import px, scan_path
 
 if TYPE_CHECKING:
-    from core.match_book import Epipolar
+    from core.run.match_book import Epipolar
 
 translate = QCoreApplication.translate
 
@@ -41,7 +41,7 @@ class MatchWorker(QThread):
     """Reads both scans and matches ``points`` (None: every pending point) off the GUI thread."""
 
     progress = Signal(int, int)
-    done = Signal(object)  # list of core.match_book.Match
+    done = Signal(object)  # list of core.run.match_book.Match
     failed = Signal(str)
 
     def __init__(self, fb, scans: dict[str, str | None], points: set[str] | None, parent=None):
@@ -51,9 +51,9 @@ class MatchWorker(QThread):
     def run(self) -> None:
         from app.cli_match import load_grey
         from app.scan.reader import ScanError
-        from core.errors import PhotoTheoError
-        from core.match_book import MatchError, match_book
-        from core.messages import msg
+        from core.base.errors import PhotoTheoError
+        from core.base.messages import msg
+        from core.run.match_book import MatchError, match_book
 
         try:
             images = {}
@@ -189,7 +189,7 @@ class Matching:
 
     def _apply(self, matches) -> None:
         """The matched points' u, v into the other tables: one undo step."""
-        from core.match_book import MATCHED
+        from core.run.match_book import MATCHED
 
         w = self.window
         fb = w.document.fieldbook
@@ -269,7 +269,7 @@ class Matching:
             return
         # here, not above: its import (scipy) took 1.3-8 s of the GUI thread at the first
         # row selected in a book with no scans
-        from core.match_book import Epipolar
+        from core.run.match_book import Epipolar
 
         if self._epipolar is None or self._epipolar[0] is not sol:  # once per solution
             self._epipolar = (sol, Epipolar(self.window.document.fieldbook, sol))

@@ -8,7 +8,7 @@ import re
 from PySide6.QtCore import QCoreApplication
 
 from app.model import InsertRows, SetCells
-from core.fieldbook import STATIONS
+from core.book.fieldbook import STATIONS
 
 from .fieldbook_columns import MODEL_COLUMNS
 

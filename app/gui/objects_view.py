@@ -14,10 +14,10 @@ from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QLabel, QTabWidget, QVBoxLayout, QWidget
 
 from app import plots_plan
-from core.messages import render
-from core.stations import KEYS
-from core.table import Table
-from core.vocab import POINT_OK
+from core.base.messages import render
+from core.base.table import Table
+from core.base.vocab import POINT_OK
+from core.book.stations import KEYS
 
 from .results_view import FrameTableModel, _sorted_view
 

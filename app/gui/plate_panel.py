@@ -27,7 +27,7 @@ from PySide6.QtWidgets import (
 from app.i18n import current_language
 from app.scan import pyramid as pyr
 from app.scan.reader import Cancelled, ScanError, open_scan
-from core.messages import message_of, render, text
+from core.base.messages import message_of, render, text
 
 from .plate_view import PlateView
 

@@ -22,8 +22,8 @@ from PySide6.QtWidgets import QGroupBox, QVBoxLayout
 
 from app.model import SetCells
 from app.scan.overlay import Mark, Prediction, Residual
-from core.cells import parse_number
-from core.fieldbook import STATIONS
+from core.book.cells import parse_number
+from core.book.fieldbook import STATIONS
 
 from .plate_commands import SetFiducial, plate_of
 from .plate_panel import PlatePanel

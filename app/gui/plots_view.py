@@ -13,7 +13,7 @@ from PySide6.QtWidgets import QTabWidget, QVBoxLayout, QWidget
 
 from app import plots
 from app.gui.blit import Blitter
-from core.vocab import DEFAULT_PLATE
+from core.base.vocab import DEFAULT_PLATE
 
 # (key, drawing function, takes ``selected``)
 # (the signatures differ: draw(figure, solution, [selected=...,] lang=..., **extra))

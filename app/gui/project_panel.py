@@ -18,12 +18,11 @@ from PySide6.QtWidgets import (
 from app.i18n import current_language
 from app.model import project_value
 from app.plots import is_plate
-from core.angles import format_angle, parse_angle
-from core.errors import AngleError
-from core.fieldbook import ADJUSTMENTS, SIGMA_ENH_M
-from core.messages import message_of, msg, render
-from core.messages import text as catalogue_text
-from core.vocab import (
+from core.base.angles import format_angle, parse_angle
+from core.base.errors import AngleError
+from core.base.messages import message_of, msg, render
+from core.base.messages import text as catalogue_text
+from core.base.vocab import (
     FOCAL_MM,
     FRAMES,
     MODELS,
@@ -36,6 +35,7 @@ from core.vocab import (
     Frame,
     plain,
 )
+from core.book.fieldbook import ADJUSTMENTS, SIGMA_ENH_M
 
 from .spinbox import NumberBox
 

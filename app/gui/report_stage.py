@@ -101,7 +101,7 @@ def bounded(blocks: list, lang: str) -> list:
     from dataclasses import replace
 
     from app.report.blocks import Para, Table
-    from core.messages import text
+    from core.base.messages import text
 
     out = []
     for block in blocks:
@@ -233,6 +233,6 @@ class ReportPage(QWidget):
 
     def _failed(self, exc: BaseException) -> None:
         if self._finished():
-            from core.messages import message_of, render
+            from core.base.messages import message_of, render
 
             self.note.setText(render(message_of(exc), self.window_.language))

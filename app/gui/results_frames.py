@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 from PySide6.QtWidgets import QTableView
 
-from core.table import Table
-from core.vocab import STATIONS
+from core.base.table import Table
+from core.base.vocab import STATIONS
 
 #: the columns of the points' table (key, header, decimals or None for text)
 POINT_COLUMNS = [("station", "Image", None), ("point", "Point", None), ("used", "Used", None),

@@ -28,11 +28,11 @@ from PySide6.QtWidgets import (
 )
 
 from app.i18n import current_language
-from core.angles import format_angle
-from core.messages import msg, render
-from core.stats import OUTLIER_W
-from core.table import Table
-from core.vocab import STATIONS, AngleUnit, Frame, Station
+from core.base.angles import format_angle
+from core.base.messages import msg, render
+from core.base.table import Table
+from core.base.vocab import STATIONS, AngleUnit, Frame, Station
+from core.photo.stats import OUTLIER_W
 
 from .fieldbook_table import OUTLIER, SKIPPED
 from .headers import keep_headers_fitted

@@ -1,7 +1,8 @@
 """Save / Save As off the GUI thread: the project text of 2 × 100 000 rows took about 22 s to make.
 
 The window hands over a copy of the book (``FieldBook.copy``: milliseconds, where the text takes
-seconds); a worker makes the text and writes it through the one atomic writer (``core.atomic``),
+seconds); a worker makes the text and writes it through the one atomic writer
+(``core.base.atomic``),
 while the GUI thread keeps handling events and a progress dialog (``run_long``) offers Cancel.
 
 Cancel is honoured until the write starts: the worker checks it, under a lock, just before
@@ -19,9 +20,9 @@ from pathlib import Path
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QWidget
 
-from core import atomic
-from core import io as core_io
-from core.fieldbook import FieldBook
+from core.base import atomic
+from core.book.fieldbook import FieldBook
+from core.run import io as core_io
 
 from .background import Cancelled, run_long
 

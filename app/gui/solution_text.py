@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from PySide6.QtCore import QCoreApplication
 
-from core.messages import render
-from core.messages import text as words
-from core.solver import Solution
+from core.base.messages import render
+from core.base.messages import text as words
+from core.solve.solver import Solution
 
 from .fieldbook_columns import MODEL_COLUMNS
 

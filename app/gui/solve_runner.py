@@ -11,7 +11,7 @@ from PySide6.QtCore import QObject, QRunnable, QThreadPool, QTimer, Signal
 
 def solve_fieldbook(fb):
     # One name for the worker to call, which tests replace to watch the worker's thread.
-    from core.pipeline import solve_fieldbook as solve
+    from core.run.pipeline import solve_fieldbook as solve
 
     return solve(fb)
 
@@ -21,7 +21,7 @@ def outlier_flags(result) -> dict[str, dict[str, float]]:
     did not converge flags nothing: its residuals belong to no solution."""
     if result is None or not result.success or not len(result.columns.get("point", ())):
         return {}
-    from core.stats import OUTLIER_W
+    from core.photo.stats import OUTLIER_W
 
     c = result.columns
     flags: dict[str, dict[str, float]] = {}

@@ -43,7 +43,7 @@ def compute(fb, paths: dict, cell: float, interval: float, stop: threading.Event
 
     from app.cli_match import load_grey
     from app.plots_surface import draw_surface
-    from core.messages import msg
+    from core.base.messages import msg
     from core.surface import SurfaceError, surface
     from core.surface.contours import contours
 
@@ -176,7 +176,7 @@ class SurfacePage(QWidget):
             solution.surface = (result, lines)  # the report's page
             self.window_.report_page.invalidate()
         self.picture.setPixmap(QPixmap.fromImage(image))
-        from core.messages import text
+        from core.base.messages import text
 
         self.note.setText(text("surface.summary", self.window_.language, points=len(result.enh),
                                cells=result.cells, cell=result.grid.cell,
@@ -184,6 +184,6 @@ class SurfacePage(QWidget):
 
     def _failed(self, exc: BaseException) -> None:
         self._finish()
-        from core.messages import message_of, render
+        from core.base.messages import message_of, render
 
         self.note.setText(render(message_of(exc), self.window_.language))

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from core.cells import parse_use
-from core.fieldbook import COLUMNS
-from core.table import Table
+from core.base.table import Table
+from core.book.cells import parse_use
+from core.book.fieldbook import COLUMNS
 
 from .fieldbook_columns import BOOK_COLUMNS
 

@@ -15,8 +15,8 @@ from PySide6.QtWidgets import QWidget
 
 from app.i18n import current_language
 from app.model import InsertRows, RemoveRows, SetCells
-from core.messages import text as words
-from core.vocab import STATIONS
+from core.base.messages import text as words
+from core.base.vocab import STATIONS
 
 from . import table_edits
 from .commands import table_name

@@ -10,9 +10,9 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from core.atomic import describe
-from core.errors import PhotoTheoError
-from core.messages import msg
+from core.base.atomic import describe
+from core.base.errors import PhotoTheoError
+from core.base.messages import msg
 
 if TYPE_CHECKING:
     from PySide6.QtGui import QGuiApplication

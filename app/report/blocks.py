@@ -17,8 +17,8 @@ from typing import Any
 import matplotlib
 from matplotlib.figure import Figure as MplFigure
 
-from core.angles import format_angle
-from core.messages import text
+from core.base.angles import format_angle
+from core.base.messages import text
 
 FIG_SIZE = (7.2, 3.9)  # inches: the text width of an A4 page with 15 mm margins
 # Real text, not glyph paths: a sixth of the PDF's size, and the plots' labels stay searchable.

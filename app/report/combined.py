@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 
-from core.messages import render, text
+from core.base.messages import render, text
 
 from .blocks import Heading, KeyValues, Para, Table, columns, num
 

@@ -13,9 +13,9 @@ from typing import Any
 
 import core
 from app import plots
-from core.angles import format_dms
-from core.messages import render, text
-from core.vocab import STATIONS, AngleUnit, Frame
+from core.base.angles import format_dms
+from core.base.messages import render, text
+from core.base.vocab import STATIONS, AngleUnit, Frame
 from resources.messages import CATALOGUES
 
 from .blocks import (

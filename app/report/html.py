@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from html import escape
 
-from core import atomic
+from core.base import atomic
 
 from .blocks import Figure, Heading, KeyValues, Para, Report, Table
 

@@ -10,9 +10,9 @@ import matplotlib
 from matplotlib.figure import Figure as MplFigure
 
 from app import plots_plan
-from core.angles import format_dms
-from core.messages import render, text
-from core.vocab import POINT_OK, STATIONS
+from core.base.angles import format_dms
+from core.base.messages import render, text
+from core.base.vocab import POINT_OK, STATIONS
 
 from .blocks import (
     SVG_FONTTYPE,

@@ -28,9 +28,9 @@ from PySide6.QtGui import (
 from PySide6.QtSvg import QSvgRenderer
 
 import core
-from core import atomic
-from core.errors import PhotoTheoError
-from core.messages import message_of, msg, text
+from core.base import atomic
+from core.base.errors import PhotoTheoError
+from core.base.messages import message_of, msg, text
 
 from .blocks import Figure, Heading, KeyValues, Para, Report, Table
 from .html import cell_text

@@ -6,8 +6,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from core.messages import text
-from core.vocab import Interior
+from core.base.messages import text
+from core.base.vocab import Interior
 
 from .blocks import KeyValues, Table, columns, num
 from .strings import named

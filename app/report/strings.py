@@ -3,7 +3,7 @@ this names a value of a setting or a result the way the catalogue does, when it 
 
 from __future__ import annotations
 
-from core.messages import text
+from core.base.messages import text
 from resources.messages import ENGLISH
 
 

@@ -9,7 +9,7 @@ import matplotlib
 from matplotlib.figure import Figure as MplFigure
 
 from app import plots_surface
-from core.messages import text
+from core.base.messages import text
 
 from .blocks import SVG_FONTTYPE, Figure, Heading, KeyValues, drop_empty_glyphs
 

@@ -17,9 +17,9 @@ from openpyxl.cell.cell import ILLEGAL_CHARACTERS_RE
 from openpyxl.styles import Font, PatternFill
 from openpyxl.utils import get_column_letter
 
-from core import atomic
-from core.errors import printable
-from core.messages import text
+from core.base import atomic
+from core.base.errors import printable
+from core.base.messages import text
 
 from .blocks import Fixed, KeyValues, Report, Table
 

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from core.errors import printable
-from core.messages import msg
+from core.base.errors import printable
+from core.base.messages import msg
 
 
 class ScanError(Exception):

@@ -14,17 +14,24 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..epipolar import DEPTH_MARGIN, View
-from ..errors import PhotoTheoError
-from ..messages import msg
-from ..stations import Stations
-from .dense import Noise, Params, coarse, rectified_pair, strips
-from .grid import Dem, Grid, fit, grid_over
-from .points import Cloud, intersect_matches, orientation_var
-from .rectify import Rectified, _Cancelled, level_for, read_level, rectify_geometry, stretch_of
+from core.base.errors import PhotoTheoError
+from core.base.messages import msg
+from core.book.stations import Stations
+from core.solve.epipolar import DEPTH_MARGIN, View
+from core.surface.dense import Noise, Params, coarse, rectified_pair, strips
+from core.surface.grid import Dem, Grid, fit, grid_over
+from core.surface.points import Cloud, intersect_matches, orientation_var
+from core.surface.rectify import (
+    Rectified,
+    _Cancelled,
+    level_for,
+    read_level,
+    rectify_geometry,
+    stretch_of,
+)
 
 if TYPE_CHECKING:
-    from ..fieldbook import FieldBook
+    from core.book.fieldbook import FieldBook
 
 MAX_CELL_M = 1000.0
 MAX_CELLS = 2_000_000  # the fit holds ~700 bytes a cell: 1.4 GB at most
@@ -170,9 +177,9 @@ def surface(fb: FieldBook, images: dict[str, np.ndarray], cell: float, *, source
 def _setup(fb: FieldBook, images: dict[str, np.ndarray], source: str
            ) -> tuple[tuple[View, View], Stations, tuple[float, float], dict]:
     """Both plates' views, the stations, the depths the scene allows and the control points."""
-    from ..match_book import MatchError, _depths, _view
-    from ..objects import object_points, prepare
-    from ..solver import solve
+    from core.run.match_book import MatchError, _depths, _view
+    from core.solve.objects import object_points, prepare
+    from core.solve.solver import solve
 
     obs = fb.checked_observations(source)
     prep = prepare(fb)
@@ -206,7 +213,7 @@ def _setup(fb: FieldBook, images: dict[str, np.ndarray], source: str
 def _texture(station: str, img: np.ndarray) -> None:
     """A plate with (nearly) no 16-px block whose contrast stands above its noise is
     featureless: nothing a matcher could lock on."""
-    from ..matching import noise_sigma
+    from core.photo.matching import noise_sigma
 
     noise = max(noise_sigma(img), 0.5)
     h, w = (img.shape[0] // 16) * 16, (img.shape[1] // 16) * 16

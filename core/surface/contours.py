@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .grid import Dem
+from core.surface.grid import Dem
 
 INDEX_EVERY = 5
 MAX_LEVELS = 10_000

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .rectify import Rectified, _Cancelled, rectify_rows
+from core.surface.rectify import Rectified, _Cancelled, rectify_rows
 
 COARSE_SIDE = 900
 STRIP_ROWS = 96

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .points import Cloud
+from core.surface.points import Cloud
 
 MIN_POINTS = 20  # fewer: the 3 × 3 cells around give the plane (a 0.24 m NMAD, not 0.31, at 4 Mpx)
 REJECT_SIGMA = 4.0

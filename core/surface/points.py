@@ -2,7 +2,7 @@
 
 A valid disparity d at rectified pixel (c, r) of L pairs that pixel with (c − d, r) of R; both
 go back to x, z (mm) on their plates through the rectified rays, and the four image coordinates
-are intersected by §10's rigorous least squares (``core.intersect``), heights then raised by
+are intersected by §10's rigorous least squares (``core.photo.intersect``), heights then raised by
 (c(D_L) + c(D_R))/2. The matching error is a disparity error: the R point moves along its
 epipolar line, e = ∂(x_R, z_R)/∂d, so the position moves by ∂p/∂d = G·(0, 0, e) with
 G = (AᵀA)⁻¹Aᵀ, and Σ_image = σ_d²·(∂p/∂d)(∂p/∂d)ᵀ once σ_d is known (``grid``). The orientation's
@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import intersect as ix
-from ..stations import Stations
-from .rectify import Rectified
+from core.book.stations import Stations
+from core.photo import intersect as ix
+from core.surface.rectify import Rectified
 
 CHUNK = 50_000  # matches intersected at a time: ~50 MB of designs and covariances
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..epipolar import View
+from core.solve.epipolar import View
 
 STRIP_ROWS = 256  # level rows read at a time
 EDGE_SAMPLES = 64  # points along each edge of a plate to bound its rectified image

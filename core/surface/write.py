@@ -1,6 +1,6 @@
 """The surface's files (§15): a GeoTIFF of heights and σ_H, the cloud as PLY or LAS with σ as
 extra fields, the contours as DXF 3-D polylines. Each is written to a hidden file beside its
-target and renamed over it (``core.atomic``): a failure leaves no partial file.
+target and renamed over it (``core.base.atomic``): a failure leaves no partial file.
 
 The GeoTIFF carries its georeferencing as the GeoTIFF tags (ModelPixelScale 33550,
 ModelTiepoint 33922, GeoKeyDirectory 34735, GeoAsciiParams 34737) and GDAL's no-data tag
@@ -17,11 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from ..atomic import open_atomic, write_bytes, write_with
-from ..hints import StrPath
-from ..messages import msg
-from . import SurfaceError, SurfaceResult
-from .contours import Contour
+from core.base.atomic import open_atomic, write_bytes, write_with
+from core.base.hints import StrPath
+from core.base.messages import msg
+from core.surface import SurfaceError, SurfaceResult
+from core.surface.contours import Contour
 
 NODATA = -9999.0
 USER_DEFINED = 32767

@@ -11,8 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from core import atomic, io
-from core.atomic import WriteError
+from core.base import atomic
+from core.base.atomic import WriteError
+from core.run import io
 from tests.synthetic.synth import synthetic_pair
 
 ROOT = Path(__file__).resolve().parents[2]

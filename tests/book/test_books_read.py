@@ -14,10 +14,10 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
-from core import geometry as g
-from core import io
-from core.intersect import project
-from core.pipeline import solve_fieldbook
+from core.photo import geometry as g
+from core.photo.intersect import project
+from core.run import io
+from core.run.pipeline import solve_fieldbook
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLES = ROOT / "resources" / "samples"

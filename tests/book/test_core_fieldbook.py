@@ -3,11 +3,11 @@ changed or lost."""
 
 import pytest
 
-from core.cells import parse_cell, parse_number, parse_use
-from core.errors import FieldBookError
-from core.fieldbook import FieldBook, Settings, empty_table
-from core.pipeline import solve_fieldbook
-from core.table import Table
+from core.base.errors import FieldBookError
+from core.base.table import Table
+from core.book.cells import parse_cell, parse_number, parse_use
+from core.book.fieldbook import FieldBook, Settings, empty_table
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 
 

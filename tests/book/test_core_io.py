@@ -7,9 +7,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from core import io
-from core.errors import FieldBookError
-from core.pipeline import solve_fieldbook
+from core.base.errors import FieldBookError
+from core.run import io
+from core.run.pipeline import solve_fieldbook
 from resources import samples
 from tests.synthetic.synth import synthetic_pair
 

@@ -16,11 +16,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as hst
 
 from app.cli import main
-from core import io
-from core.angles import wrap180
-from core.cells import parse_cell
-from core.fieldbook import Settings
-from core.gsi import (
+from core.base.angles import wrap180
+from core.book.cells import parse_cell
+from core.book.fieldbook import Settings
+from core.book.gsi import (
     GsiError,
     Reading,
     average_faces,
@@ -28,6 +27,7 @@ from core.gsi import (
     read_gsi,
     station_directions,
 )
+from core.run import io
 from tests.synthetic.gsi_write import angle_data, sample_text, synthetic_readings, write_gsi
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 
 from app.cli import main
-from core import io
-from core.errors import FieldBookError
+from core.base.errors import FieldBookError
+from core.run import io
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"
@@ -154,7 +154,7 @@ def test_a_hostile_gsi_file_is_read_in_bounded_memory(tmp_path, name, body):
 
 
 def test_gsi_problems_beyond_the_first_thousand_are_counted():
-    from core.gsi import MAX_PROBLEMS, parse_gsi
+    from core.book.gsi import MAX_PROBLEMS, parse_gsi
 
     gsi = parse_gsi("x\n" * 5000 + "y " * 100)  # the last: 64 bad words, then too many
     assert len(gsi.problems) == MAX_PROBLEMS and gsi.problem_count == 5000 + 64 + 1
@@ -184,7 +184,7 @@ def test_a_100000_character_name_is_refused_and_a_long_one_elided_on_plots(tmp_p
     from matplotlib.figure import Figure
 
     from app import plots
-    from core.pipeline import solve_fieldbook
+    from core.run.pipeline import solve_fieldbook
 
     lines[row] = "M" * 100 + lines[row][100_000:]
     fb = io.read_csv(_book(tmp_path, "ok.csv", "\n".join(lines)))
@@ -229,7 +229,7 @@ def test_a_control_character_in_a_scan_path_is_named_escaped(tmp_path, capsys):
 
 def test_an_autosave_on_a_full_disk_names_the_file(tiny_disk):
     from app.recovery import Recovery
-    from core.atomic import WriteError
+    from core.base.atomic import WriteError
 
     full = tiny_disk
     with open(full / "filler", "wb") as fh:  # the disk is full before the first copy

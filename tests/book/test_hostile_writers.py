@@ -9,9 +9,9 @@ import csv
 import pytest
 
 from app.cli import main
-from core import io
-from core.csv_cells import csv_name, name_from_csv
-from core.pipeline import solve_fieldbook
+from core.book.csv_cells import csv_name, name_from_csv
+from core.run import io
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth_objects import objects_pair
 
 FORMULAS = ["=cmd|' /C calc'!A0", "+SUM(1,1)", "@A1", "-2+3", "'=already quoted", "''@x"]
@@ -52,7 +52,7 @@ def test_every_csv_written_quotes_a_formula_name_and_reads_it_back(tmp_path, cap
 
 
 def test_the_gsi_table_quotes_a_formula_name(tmp_path):
-    from core.gsi import Direction, StationDirection, table_csv
+    from core.book.gsi import Direction, StationDirection, table_csv
 
     d = Direction("=1+1", 10.0, 90.0, 1, 0, None, None, None, None, (1,))
     text = table_csv([StationDirection("=1+1", 10.0, 0.0, d)], "L")
@@ -67,7 +67,7 @@ def test_the_gsi_table_quotes_a_formula_name(tmp_path):
 def test_dxf_labels_show_percent_codes_as_typed_and_fit_autocads_limit(tmp_path):
     import ezdxf
 
-    from core.objects_io import DXF_TEXT_BYTES, write_points
+    from core.run.objects_io import DXF_TEXT_BYTES, write_points
 
     fb = _named(["%%c%%d%%p%%u", "50%", "Ж" * 100])
     result = solve_fieldbook(fb).objects

@@ -5,11 +5,11 @@ import json
 import numpy as np
 import pytest
 
-from core import io
-from core.errors import FieldBookError
-from core.interior import Fiducial
-from core.pipeline import solve_fieldbook
-from core.plate import PlateSetup
+from core.base.errors import FieldBookError
+from core.book.plate import PlateSetup
+from core.photo.interior import Fiducial
+from core.run import io
+from core.run.pipeline import solve_fieldbook
 
 HEAD = """# focal_L: 190
 # interior_L: affine
@@ -154,8 +154,8 @@ def test_plate_setup_copy_is_independent():
 
 
 def _plate_messages(tmp_path):
-    from core.interior import InteriorError, fit_interior
-    from core.messages import message_of
+    from core.base.messages import message_of
+    from core.photo.interior import InteriorError, fit_interior
 
     out = []
     fb = _book(tmp_path, ["1,10,1,1.0,2.0,4500,3500", "2,12,2,,,4500,"], head="# focal_L: 190\n")
@@ -182,7 +182,7 @@ def _plate_messages(tmp_path):
 def test_every_plate_message_reads_in_russian(tmp_path):
     import re
 
-    from core.messages import Msg, render
+    from core.base.messages import Msg, render
 
     messages = set(_plate_messages(tmp_path))
     assert len(messages) >= 12
@@ -206,7 +206,7 @@ def test_rows_of_pixels_only_are_named(tmp_path):
 
 
 def test_unmeasured_rows_without_pixel_columns():
-    from core.fieldbook import FieldBook, Settings, empty_table
+    from core.book.fieldbook import FieldBook, Settings, empty_table
 
     t = empty_table(3).to_frame().drop(columns=["u", "v"])
     for i, r in enumerate([("1", "10", "1", "1.0", "2.0"), ("2", "11", "1", "", ""),

@@ -13,8 +13,9 @@ from pathlib import Path
 import pytest
 from openpyxl import Workbook
 
-from core import io, limits
-from core.errors import FieldBookError
+from core.base import limits
+from core.base.errors import FieldBookError
+from core.run import io
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "resources" / "samples" / "general_pair.csv"
@@ -146,7 +147,7 @@ def test_too_many_columns_are_refused(tmp_path):
 
 
 def test_a_folder_named_like_a_field_book_is_said_to_be_a_folder(tmp_path):
-    from core.limits import read_limited
+    from core.base.limits import read_limited
 
     folder = tmp_path / "book.csv"
     folder.mkdir()

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from app.cli import main
-from core import io
-from core.objects_io import write_points
-from core.pipeline import solve_fieldbook
+from core.run import io
+from core.run.objects_io import write_points
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth_objects import objects_pair
 
 HEAD = "point,lambda_L,beta_L,x_L,z_L,lambda_R,beta_R,x_R,z_R,E,N,H\n"
@@ -195,7 +195,7 @@ def test_half_coordinates_name_the_point_and_column(tmp_path, capsys):
 
 
 def test_nearly_parallel_rays_keep_their_row_without_coordinates(capsys):
-    from core.geometry import rotation
+    from core.photo.geometry import rotation
     from tests.synthetic.synth_objects import objects_pair as make
 
     fb, truth = make(2, n_new=2)
@@ -209,7 +209,7 @@ def test_nearly_parallel_rays_keep_their_row_without_coordinates(capsys):
     row = sol.objects.points.set_index("point").loc["FAR"]  # the DataFrame, for a library user
     assert row["status"] == "parallel" and "FAR" in row["message"]
     assert np.isnan(row["E"]) and np.isnan(row["sigma_E"])
-    from core.serialize import solution_to_dict
+    from core.run.serialize import solution_to_dict
 
     d = {p["point"]: p for p in solution_to_dict(sol)["object_points"]}
     assert d["FAR"]["E"] is None and d["FAR"]["ellipse"] is None

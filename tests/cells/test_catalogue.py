@@ -11,9 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from core.angles import parse_angle
-from core.errors import AngleError
-from core.messages import Msg, fields, message_of, msg, render, term
+from core.base.angles import parse_angle
+from core.base.errors import AngleError
+from core.base.messages import Msg, fields, message_of, msg, render, term
 from resources.messages import CATALOGUES, ENGLISH
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -117,7 +117,7 @@ def test_the_gsi_dialog_words_every_problem_the_reader_makes():
     the reader can make without its dialog text would fall back to the command line's advice."""
     import ast
 
-    tree = ast.parse((ROOT / "core" / "gsi.py").read_text(encoding="utf-8"))
+    tree = ast.parse((ROOT / "core" / "book" / "gsi.py").read_text(encoding="utf-8"))
     kinds = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Call) and getattr(node.func, "id", "") in ("_problem", "add"):

@@ -17,11 +17,11 @@ import pytest
 from app.plots import _STYLE
 from app.report.content import Heading, KeyValues, Para, Table, build
 from app.report.strings import named
-from core.interior import MODELS as INTERIOR_MODELS
-from core.messages import text
-from core.pipeline import solve_fieldbook
-from core.stats import ChiSquareTest
-from core.vocab import FRAMES, MODELS, STATIONS, UNITS
+from core.base.messages import text
+from core.base.vocab import FRAMES, MODELS, STATIONS, UNITS
+from core.photo.interior import MODELS as INTERIOR_MODELS
+from core.photo.stats import ChiSquareTest
+from core.run.pipeline import solve_fieldbook
 from resources.messages import CATALOGUES, ENGLISH
 from tests.synthetic.synth import synthetic_pair
 
@@ -66,7 +66,7 @@ def _verdicts() -> set[str]:
 FAMILIES = {
     "plot.image": STATIONS,
     "plot.kind": tuple(_STYLE),
-    "plan.kind": ("control", "new"),  # core.objects' kinds; see the solved survey below
+    "plan.kind": ("control", "new"),  # core.solve.objects' kinds; see the solved survey below
     "report.image": STATIONS,
     "report.model": MODELS,
     "report.frame": FRAMES,

@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.angles import (
+from core.base.angles import (
     AngleError,
     format_angle,
     format_dms,

@@ -8,9 +8,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.cells import parse_cell
-from core.fastparse import parse_column
-from core.fieldbook import COLUMNS, Settings
+from core.book.cells import parse_cell
+from core.book.fastparse import parse_column
+from core.book.fieldbook import COLUMNS, Settings
 
 CELLS = ["12", "-12.5", "+3", ".5", "5.", "1e3", "1e999", "-0", "330°51'29.5\"", "-9°50'20.1\"",
          "12°60'00\"", "12°30'60.0\"", "12°30′15″", " 12 ", "12,5", "12 30 15", "abc", "", "nan",

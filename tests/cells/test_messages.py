@@ -12,16 +12,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from core import geometry as g
-from core.angles import parse_angle
-from core.cells import parse_cell
-from core.errors import AngleError, CellError, FieldBookError
-from core.fieldbook import FieldBook, Settings, empty_table
-from core.interior import Fiducial, InteriorError, fit_interior
-from core.messages import Msg, message_of, render
-from core.plate import PlateSetup, apply_plate_lines
-from core.predict import predict, predict_image
-from core.solver import solve, solve_image
+from core.base.angles import parse_angle
+from core.base.errors import AngleError, CellError, FieldBookError
+from core.base.messages import Msg, message_of, render
+from core.book.cells import parse_cell
+from core.book.fieldbook import FieldBook, Settings, empty_table
+from core.book.plate import PlateSetup, apply_plate_lines
+from core.photo import geometry as g
+from core.photo.interior import Fiducial, InteriorError, fit_interior
+from core.photo.predict import predict, predict_image
+from core.solve.solver import solve, solve_image
 from resources.messages import ENGLISH
 from tests.synthetic.synth import synthetic_image
 

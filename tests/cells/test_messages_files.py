@@ -8,13 +8,17 @@ import zipfile
 import pandas as pd
 import pytest
 
-from core import atomic, book_points, intersect, io, limits, objects, stations
-from core.errors import FieldBookError, Problem
-from core.fieldbook import FieldBook, Settings
-from core.gsi import GsiError, average_faces, parse_gsi, station_directions
-from core.messages import Msg, message_of, render
-from core.objects_io import ExportError, write_points
-from core.project_file import project_from_json
+from core.base import atomic, limits
+from core.base.errors import FieldBookError, Problem
+from core.base.messages import Msg, message_of, render
+from core.book import book_points, stations
+from core.book.fieldbook import FieldBook, Settings
+from core.book.gsi import GsiError, average_faces, parse_gsi, station_directions
+from core.photo import intersect
+from core.run import io
+from core.run.objects_io import ExportError, write_points
+from core.run.project_file import project_from_json
+from core.solve import objects
 from resources.messages import ENGLISH
 from tests.synthetic.gsi_write import point_word
 
@@ -38,7 +42,7 @@ def refused(call, *args, **kwargs) -> Msg:
     return message_of(info.value)
 
 
-# -- core/limits.py -------------------------------------------------------------------------
+# -- core/base/limits.py -------------------------------------------------------------------------
 
 
 def test_limits_refuse_in_codes(tmp_path):
@@ -68,7 +72,7 @@ def test_a_zip_bomb_is_refused_in_codes(tmp_path, monkeypatch):
     assert str(m).startswith("the workbook unpacks to 200000 bytes, more than the 100000 bytes")
 
 
-# -- core/io.py, core/io_values.py -----------------------------------------------------------
+# -- core/run/io.py, core/run/io_values.py ---------------------------------------------------------
 
 
 @pytest.mark.parametrize("text, code", [
@@ -114,7 +118,7 @@ def test_an_unknown_suffix_and_a_broken_workbook_are_coded(tmp_path):
     coded(refused(io.read_xlsx, x), "read.not_xlsx")
 
 
-# -- core/project_file.py --------------------------------------------------------------------
+# -- core/run/project_file.py --------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("text, code", [
@@ -138,7 +142,7 @@ def test_a_project_that_is_not_utf8_is_coded(tmp_path):
     assert str(m).startswith("cannot read: not UTF-8 text (invalid start byte at byte 0)")
 
 
-# -- core/atomic.py, core/objects_io.py ------------------------------------------------------
+# -- core/base/atomic.py, core/run/objects_io.py ---------------------------------------------------
 
 
 def test_write_failures_are_coded(tmp_path):
@@ -164,7 +168,7 @@ def test_a_catalogue_that_cannot_be_written_is_coded(tmp_path):
     coded(message_of(info.value), "write.failed")
 
 
-# -- core/stations.py ------------------------------------------------------------------------
+# -- core/book/stations.py ------------------------------------------------------------------------
 
 
 @pytest.mark.parametrize("keys, azimuth, code", [
@@ -206,7 +210,7 @@ def test_coordinate_problems_are_coded():
                                         "этой есть только E N")
 
 
-# -- core/objects.py ---------------------------------------------------------------------------
+# -- core/solve/objects.py -------------------------------------------------------------------------
 
 
 def _book(keys: dict, rows: list[list[str]], coords: list[list[str]] | None = None) -> FieldBook:
@@ -258,7 +262,7 @@ def test_an_unoriented_image_fills_the_message_column_with_msg():
         "image L is not oriented: no object points"
 
 
-# -- core/gsi.py, core/gsi_write.py ------------------------------------------------------------
+# -- core/book/gsi.py, core/gsi_write.py -----------------------------------------------------------
 
 GOOD = "110001+0000000A 21.102+30000000 22.102+10000000\n"
 
@@ -319,7 +323,7 @@ def test_gsi_directions_refuse_in_codes():
     coded(message_of(bad.value), "gsi.name_long")
 
 
-# -- core/errors.py: the framing --------------------------------------------------------------
+# -- core/base/errors.py: the framing --------------------------------------------------------------
 
 
 def test_a_field_book_error_frames_in_the_language_and_keeps_its_english():

@@ -3,13 +3,13 @@
 import pytest
 
 from app.model import angle_unit_changes
-from core.angles import parse_angle
-from core.cells import parse_number
-from core.errors import AngleError, CellError
-from core.fastparse import parse_column
-from core.fieldbook import FieldBook, Settings, empty_table
-from core.numbers import is_plain, typed
-from core.stations import parse_stations
+from core.base.angles import parse_angle
+from core.base.errors import AngleError, CellError
+from core.base.numbers import is_plain, typed
+from core.book.cells import parse_number
+from core.book.fastparse import parse_column
+from core.book.fieldbook import FieldBook, Settings, empty_table
+from core.book.stations import parse_stations
 
 PLAIN = ["0", "-56.83", "+1", ".5", "5.", "1e3", "-2.5E-3", "007", "1.e2"]
 NOT_PLAIN = ["", "-", ".", "e3", "1e", "1..2", "1.2.3", "--1", "+-1", "0x10", "1_000", "inf",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from core.messages import msg, render
+from core.base.messages import msg, render
 from resources.messages import CATALOGUES, PLURAL
 
 FORMS = {"en": 2, "ru": 3}  # gettext's nplurals

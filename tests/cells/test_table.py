@@ -1,12 +1,12 @@
-"""core.table.Table keeps the meaning of the DataFrame operations the program uses: each is
+"""core.base.table.Table keeps the meaning of the DataFrame operations the program uses: each is
 checked against pandas doing the same on the same cells (pandas is the oracle here)."""
 
 import numpy as np
 import pandas as pd
 import pytest
 
-from core.fieldbook import FieldBook, empty_table
-from core.table import Column, Table, concat
+from core.base.table import Column, Table, concat
+from core.book.fieldbook import FieldBook, empty_table
 from tests.synthetic.synth import synthetic_pair
 
 

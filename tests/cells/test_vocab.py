@@ -9,10 +9,11 @@ from pathlib import Path
 
 import pytest
 
-from core import io, vocab
-from core.fieldbook import Settings
-from core.pipeline import solve_fieldbook
-from core.vocab import AngleUnit, Frame, Model, SolveStatus, Station, Vertical
+from core.base import vocab
+from core.base.vocab import AngleUnit, Frame, Model, SolveStatus, Station, Vertical
+from core.book.fieldbook import Settings
+from core.run import io
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import ImpossibleScene, synthetic_pair
 from tests.synthetic.synth_objects import scene
 
@@ -79,7 +80,7 @@ def test_plate_sizes_are_read_in_one_place():
     assert not is_plate("huge") and is_plate(vocab.DEFAULT_PLATE)
 
 
-# Literals that must be written only in core/vocab.py.
+# Literals that must be written only in core/base/vocab.py.
 _ONCE = [r"180\.0 / math\.pi \* 3600", r"206264\.8", r'"\.phototheo"', r'\{"lam": "lambda"\}',
          r'= \(?"13x18"', r"\(180\.0, 130\.0\)", r"PLATE_X, PLATE_Z = 90\.0", r"def _blank\(",
          r'MODELS = \("general"', r'UNITS = \("deg"']
@@ -93,7 +94,7 @@ def test_each_constant_is_written_once(pattern):
     where = [str(p.relative_to(ROOT)) for d in ("core", "app") for p in (ROOT / d).rglob("*.py")
              if re.search(pattern, p.read_text(encoding="utf-8"))
              and str(p.relative_to(ROOT)) not in _LATER]
-    assert where in ([], ["core/vocab.py"]), where
+    assert where in ([], ["core/base/vocab.py"]), where
 
 
 def test_an_impossible_truth_raises_instead_of_looping():
@@ -135,8 +136,8 @@ def test_an_unknown_choice_is_named_plainly():
 def test_predicting_on_an_unsolved_image_says_so():
     # Found by mypy: ImageResult.cov is None without a solution and predict() then failed with
     # "cov_theta must be 3×3 (α, ω, κ), not ()", a message about an argument nobody passed.
-    from core.predict import predict_image
-    from core.solver import solve_image
+    from core.photo.predict import predict_image
+    from core.solve.solver import solve_image
 
     r = solve_image([10.0], [1.0], [0.5], [3.0], 190.0)  # one point: the general model needs 2
     assert r.status is SolveStatus.TOO_FEW and r.cov is None
@@ -149,7 +150,7 @@ def test_the_quick_blank_checks_never_say_more_than_is_blank():
     callers' cell-by-cell way (is_blank) still decides NaN, None and numbers."""
     import math
 
-    from core.vocab import all_empty, all_filled
+    from core.base.vocab import all_empty, all_filled
 
     assert all_filled(["a", " 1 ", "x"]) and not all_filled(["a", "  ", "x"])
     assert not all_filled(["a", None]) and not all_filled(["a", 1.5]) and all_filled([])

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from app.cli import main
-from core import io
+from core.run import io
 from tests.synthetic.synth import synthetic_pair
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -154,12 +154,12 @@ def test_not_converging_exits_1(tmp_path, capsys):
 
 
 def test_internal_errors_never_show_a_traceback(monkeypatch, capsys):
-    import core.io
+    import core.run.io
 
     def boom(path):
         raise RuntimeError("boom")
 
-    monkeypatch.setattr(core.io, "load", boom)
+    monkeypatch.setattr(core.run.io, "load", boom)
     assert main(["solve", "whatever.csv"]) == 3
     err = capsys.readouterr().err
     assert "internal error" in err and "Traceback" not in err

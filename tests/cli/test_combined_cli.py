@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from app.cli import main
-from core import io
-from core.geometry import rotation
+from core.photo.geometry import rotation
+from core.run import io
 from tests.synthetic.synth import synthetic_pair
 from tests.synthetic.synth_objects import objects_pair
 

@@ -9,7 +9,7 @@ import tifffile
 from PIL import Image
 
 from app.cli import main
-from core import io
+from core.run import io
 from tests.synthetic.marks_synth import as_uint8, as_uint16, render
 
 LAYOUT = {"A": (-25.0, 0.0), "B": (25.0, 0.0), "C": (0.0, 18.0), "D": (0.0, -18.0),
@@ -162,9 +162,9 @@ def test_a_scan_without_marks_is_a_verdict_not_an_error(tmp_path, capsys):
 def test_an_rgb_tiff_read_in_place_and_a_project_written_whole(tmp_path, capsys):
     """An uncompressed RGB TIFF is memory-mapped (only the windows are read); a project file's
     -o is the project with the marks measured."""
-    from core.interior import Fiducial
-    from core.plate import PlateSetup
-    from core.project_file import save_project
+    from core.book.plate import PlateSetup
+    from core.photo.interior import Fiducial
+    from core.run.project_file import save_project
 
     pl = _plate(4)
     grey = as_uint8(pl.image)

@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from app.cli import main
-from core import io
-from core.pipeline import solve_fieldbook
-from core.serialize import solution_to_dict
+from core.run import io
+from core.run.pipeline import solve_fieldbook
+from core.run.serialize import solution_to_dict
 from resources import samples
 from tests.synthetic.synth_plate import true_interior
 

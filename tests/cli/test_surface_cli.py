@@ -10,7 +10,7 @@ import pytest
 from PIL import Image
 
 from app.cli import main
-from core import io
+from core.run import io
 from tests.surface_scene import apart_book, book, rendered
 from tests.synthetic.synth_match import write_scene
 

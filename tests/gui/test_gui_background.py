@@ -123,7 +123,7 @@ def test_stale_queued_solves_are_dropped(window, qtbot, monkeypatch):
 
 
 def test_opening_a_file_reads_it_off_the_gui_thread(window, tmp_path, monkeypatch):
-    from core import io
+    from core.run import io
 
     path = tmp_path / "book.phototheo"
     path.write_text(window.document.project_text(), encoding="utf-8")

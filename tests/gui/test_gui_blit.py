@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from app.gui.blit import data_artists
-from core.pipeline import solve_fieldbook
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 
 
@@ -124,7 +124,7 @@ def test_labels_stay_on_the_canvas_after_an_image_failed_and_solved_again(make_w
 
 @pytest.mark.parametrize("tab", ["angles", "parallax", "per_point"])
 def test_results_written_in_tick_labels_are_never_left_stale(make_window, qtbot, tab):
-    from core.angles import format_dms, parse_angle
+    from core.base.angles import format_dms, parse_angle
 
     window = make_window(synthetic_pair(5, 10)[0])
     window.plots.setCurrentIndex(list(window.plots.pages).index(tab))

@@ -1,4 +1,4 @@
-"""The window says the solve path's coded messages in its language (core.messages.render)."""
+"""The window says the solve path's coded messages in its language (core.base.messages.render)."""
 
 from PySide6.QtCore import Qt
 
@@ -32,8 +32,8 @@ def test_a_direction_angle_out_of_range_is_refused_in_russian(window):
 
 def test_where_a_problem_is_is_said_in_the_language_too():
     """The results' and the objects' notes took str(problem), English, for the where part."""
-    from core.errors import Problem
-    from core.messages import msg
+    from core.base.errors import Problem
+    from core.base.messages import msg
 
     p = Problem("L", -1, "", "focal_L", "", msg("book.focal_positive"))
     assert p.render("en") == str(p)

@@ -38,8 +38,8 @@ def test_a_failed_save_names_the_reason_in_russian(window, messages, tmp_path):
 
 def test_the_problems_of_a_book_are_detailed_in_russian(window, messages, tmp_path):
     from app.gui.errors import known_error
-    from core.errors import FieldBookError, Problem
-    from core.messages import msg
+    from core.base.errors import FieldBookError, Problem
+    from core.base.messages import msg
 
     window.set_language("ru")
     problems = [Problem("", 0, "A", "H", "", msg("objects.coordinates_twice", point="A"), 4),

@@ -8,7 +8,7 @@ import stat
 
 import pytest
 
-from core import atomic
+from core.base import atomic
 
 
 def test_a_report_is_committed_through_core_atomic(window, tmp_path, monkeypatch):

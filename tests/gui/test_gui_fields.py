@@ -63,7 +63,7 @@ def test_fields_show_every_value_the_core_accepts_unclamped(make_window):
     """The σ fields stopped at 1000 µm and 600″ and the focal field at 2000 mm while the core
     accepts up to 10000 µm, 3600″ and 10 m: a book with larger values showed wrong numbers."""
     from app.model import example_fieldbook
-    from core.vocab import FOCAL_MM, SIGMA_DIR_ARCSEC, SIGMA_XZ_UM
+    from core.base.vocab import FOCAL_MM, SIGMA_DIR_ARCSEC, SIGMA_XZ_UM
 
     fb = example_fieldbook()
     fb.settings.sigma_xz_um, fb.settings.sigma_dir_arcsec = 5000.0, 1200.0
@@ -80,10 +80,10 @@ def test_fields_show_every_value_the_core_accepts_unclamped(make_window):
 
 
 def test_every_setting_has_a_field_in_the_project_panel(window):
-    """A setting added to core.fieldbook.Settings without its widget fails here."""
+    """A setting added to core.book.fieldbook.Settings without its widget fails here."""
     from dataclasses import fields
 
-    from core.fieldbook import Settings
+    from core.book.fieldbook import Settings
 
     wanted = {f"settings.{f.name}" for f in fields(Settings)}
     assert wanted <= set(window.project_panel.widgets)

@@ -37,7 +37,7 @@ def test_save_and_open_round_trip(window, tmp_path, make_window):
 @pytest.mark.parametrize("kind", ["csv", "xlsx"])
 def test_opening_a_field_book_is_not_an_unsaved_change(window, qtbot, tmp_path, kind):
     """Opening a CSV leaves the book unmodified: nothing to save on close."""
-    from core import io
+    from core.run import io
 
     sample = files("resources.samples") / "general_pair.csv"
     path = str(sample)

@@ -19,7 +19,7 @@ TRUTH = json.loads((SAMPLES / "scanned_pair.truth.json").read_text())
 
 @pytest.fixture
 def scanned(make_window, tmp_path):
-    from core import io
+    from core.run import io
 
     fb = io.load(str(SAMPLES / "scanned_pair.csv"))
     w = make_window(fb)
@@ -48,9 +48,9 @@ def test_find_marks_places_every_mark_in_one_undo_step(scanned):
 
 
 def test_a_covered_mark_is_listed_and_chosen_for_the_next_click(make_window, tmp_path):
-    from core.fieldbook import FieldBook
-    from core.interior import Fiducial
-    from core.plate import PlateSetup
+    from core.book.fieldbook import FieldBook
+    from core.book.plate import PlateSetup
+    from core.photo.interior import Fiducial
 
     layout = {"A": (-25.0, 0.0), "B": (25.0, 0.0), "C": (0.0, 18.0), "D": (0.0, -18.0),
               "E": (-24.0, 17.0), "F": (24.0, -17.0)}
@@ -84,9 +84,9 @@ def test_a_hinted_book_gives_the_window_the_marks_of_the_command_line(make_windo
     as they reach `phototheo fiducials`: the same statuses and positions, to 1e-9 px, on a plate
     where the hints change the answer (the size told, not guessed)."""
     from app.cli import main
-    from core import io
-    from core.interior import Fiducial
-    from core.marks.find import find_marks
+    from core.photo.interior import Fiducial
+    from core.photo.marks.find import find_marks
+    from core.run import io
 
     layout = {"A": (-25.0, 0.0), "B": (25.0, 0.0), "C": (0.0, 18.0), "D": (0.0, -18.0),
               "E": (-24.0, 17.0), "F": (24.0, -17.0)}

@@ -7,7 +7,7 @@ from matplotlib.patches import Rectangle
 from PySide6.QtCore import Qt
 
 from app.gui.fieldbook_table import INVALID, OUTLIER
-from core.solver import NOT_CONVERGED, ImageResult, Solution
+from core.solve.solver import NOT_CONVERGED, ImageResult, Solution
 from tests.synthetic.synth import synthetic_pair
 
 TIP = Qt.ItemDataRole.ToolTipRole

@@ -10,8 +10,8 @@ from app.gsi_merge import cell_text, plan_merge
 from app.gui import gsi_import
 from app.gui.gsi_import import GsiImportDialog, merge_into
 from app.model import example_fieldbook
-from core.cells import parse_cell
-from core.fieldbook import Settings
+from core.book.cells import parse_cell
+from core.book.fieldbook import Settings
 from tests.synthetic.gsi_write import synthetic_readings, write_gsi
 
 AZIMUTH_R = 73.5  # the example's base azimuth: the direction angle of R from L
@@ -179,7 +179,7 @@ def test_cells_are_written_in_the_projects_unit():
     fb = example_fieldbook()
     fb.settings.vertical = "zenith"
     fb.stations["L"].loc[0, "beta"] = "90"  # zenith 90°: β = 0 — typed as the book reads it
-    from core.gsi import Direction, StationDirection
+    from core.book.gsi import Direction, StationDirection
     d = Direction("1", 0.0, 90.0, 1, 1, None, None, 0.0, 0.0, (1,))
     plan = plan_merge(fb, "L", [StationDirection("1", parse_cell(
         "lam", fb.stations["L"].loc[0, "lam"], fb.settings), 0.0, d)])
@@ -212,7 +212,7 @@ def test_a_typed_value_agrees_within_half_its_last_digit():
     fb = example_fieldbook()
     t = fb.stations["L"]
     typed = parse_cell("lam", t.loc[0, "lam"], fb.settings)  # typed with 0.1″
-    from core.gsi import Direction, StationDirection
+    from core.book.gsi import Direction, StationDirection
     d = Direction("1", 0.0, 90.0, 1, 1, None, None, 0.0, 0.0, (1,))
     beta = parse_cell("beta", t.loc[0, "beta"], fb.settings)
     near = plan_merge(fb, "L", [StationDirection("1", typed + 0.04 / 3600, beta, d)])
@@ -231,8 +231,8 @@ def test_the_base_frame_note_says_how_to_match_the_books_azimuths(qtbot, window,
 
 def test_imported_points_go_above_a_new_books_blank_rows():
     from app.gui.files import NEW_ROWS
-    from core.fieldbook import FieldBook, empty_table
-    from core.gsi import Direction, StationDirection
+    from core.book.fieldbook import FieldBook, empty_table
+    from core.book.gsi import Direction, StationDirection
 
     fb = FieldBook({"L": empty_table(NEW_ROWS), "R": empty_table(NEW_ROWS)})
     d = Direction("1", 0.0, 90.0, 1, 1, None, None, 0.0, 0.0, (1,))

@@ -101,7 +101,7 @@ def test_a_lone_surrogate_in_a_name_is_named_not_an_abort(tmp_path):
 
 def test_the_gsi_dialog_lists_the_first_problems_and_refuses_a_fifo(qtbot, window, tmp_path):
     from app.gui.gsi_import import GsiImportDialog
-    from core.gsi import MAX_PROBLEMS
+    from core.book.gsi import MAX_PROBLEMS
 
     path = tmp_path / "bad.gsi"
     path.write_text("x\n" * (MAX_PROBLEMS + 500), encoding="ascii")
@@ -138,7 +138,7 @@ def test_a_big_book_is_normalised_off_the_gui_thread_and_empty_pixels_not_parsed
 
     import app.gui.files as files
     from app.gui import plates
-    from core import io
+    from core.run import io
     from tests.synthetic.synth import synthetic_pair
 
     fb, _ = synthetic_pair(5, 2000)

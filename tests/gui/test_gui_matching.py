@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from PySide6.QtWidgets import QMessageBox
 
-from core import io
+from core.run import io
 from tests.synthetic.synth_match import Scene, scene_book, write_scene
 
 

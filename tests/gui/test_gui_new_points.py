@@ -83,7 +83,7 @@ def test_a_new_point_follows_the_measured_series_not_the_coordinates():
 
 def test_add_new_point_in_the_survey_sample_proposes_p7(make_window):
     from app.model import normalised
-    from core import io
+    from core.run import io
 
     sample = Path(__file__).resolve().parents[2] / "resources" / "samples" / "survey_pair.csv"
     window = make_window(normalised(io.load(sample)))

@@ -14,7 +14,7 @@ SAMPLE = files("resources.samples") / "scanned_pair.csv"
 
 @pytest.fixture
 def scanned(make_window, qtbot, tmp_path):
-    from core import io
+    from core.run import io
 
     fb = io.load(str(SAMPLE))
     w = make_window(fb)
@@ -91,7 +91,7 @@ def test_a_fiducial_is_measured_by_a_click(scanned, qtbot):
 
 def _plate_of_book(make_window, tmp_path, text: str, station: str):
     """The plate panel of ``station`` in a window on ``text`` saved as tmp_path/book.csv."""
-    from core import io
+    from core.run import io
 
     book = tmp_path / "book.csv"
     book.write_text(text, encoding="utf-8")

@@ -105,7 +105,7 @@ def test_run_keeps_its_old_signature(tmp_path):
 def test_scan_texts_in_russian(window):
     from app.i18n import current_language
     from app.scan.reader import ScanError
-    from core.messages import message_of, render
+    from core.base.messages import message_of, render
 
     window.set_language("ru")
     err = ScanError("too_big", "a.tif", width=50000, height=40000, mpx="2000", limit="1000")

@@ -11,8 +11,8 @@ import threading
 from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QApplication, QPushButton
 
-import core.atomic
-import core.io
+import core.base.atomic
+import core.run.io
 from app.gui.background import pool
 
 
@@ -23,13 +23,13 @@ def _edit(window, text):
 
 def _gated_serialiser(monkeypatch, gate, seen):
     """The project text waits for ``gate`` (set by the GUI thread) before it is made."""
-    real = core.io.project_to_json
+    real = core.run.io.project_to_json
 
     def serialise(fb, *args, **kw):
         seen.append((threading.current_thread(), gate.wait(5)))
         return real(fb, *args, **kw)
 
-    monkeypatch.setattr(core.io, "project_to_json", serialise)
+    monkeypatch.setattr(core.run.io, "project_to_json", serialise)
 
 
 def test_the_gui_thread_keeps_handling_events_while_the_text_is_made(window, tmp_path,
@@ -94,7 +94,7 @@ def test_a_failed_write_on_the_worker_leaves_the_old_file_whole(window, tmp_path
         os.write(fd, bytes(memoryview(data)[: len(data) // 2]))
         raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC), os.fspath(where))
 
-    monkeypatch.setattr(core.atomic, "_write_all", half_then_full)
+    monkeypatch.setattr(core.base.atomic, "_write_all", half_then_full)
     assert not window.files.save()
     assert threads and threads[0] is not threading.main_thread()
     title, text, _ = messages[-1]
@@ -127,14 +127,14 @@ def test_cancel_while_the_file_is_written_reports_the_save_that_happened(window,
     """Cancel pressed after the write began: the write completes, so the book is saved and
     the window says so (it said "not saved" over a file that held the edit)."""
     writing, gate = threading.Event(), threading.Event()
-    real = core.atomic.write_text
+    real = core.base.atomic.write_text
 
     def slow_write(path, text, *a, **kw):
         writing.set()
         gate.wait(5)
         return real(path, text, *a, **kw)
 
-    monkeypatch.setattr(core.atomic, "write_text", slow_write)
+    monkeypatch.setattr(core.base.atomic, "write_text", slow_write)
     path = tmp_path / "new.phototheo"
     _edit(window, "written")
 

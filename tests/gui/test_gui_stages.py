@@ -29,7 +29,7 @@ SAMPLES = Path(__file__).resolve().parents[2] / "resources" / "samples"
 
 def _survey(make_window):
     from app.model import normalised
-    from core import io
+    from core.run import io
 
     return make_window(normalised(io.load(SAMPLES / "survey_pair.csv")))
 
@@ -155,7 +155,7 @@ def _small_window(make_window, qtbot, lang: str, stage: str, scans: bool):
     """The window at 1024 × 700 in ``lang`` on ``stage``; with ``scans``, a book with scans
     opened as a person does and both plates shown (the plates' tools)."""
     from app.model import normalised
-    from core import io
+    from core.run import io
 
     window = make_window(normalised(io.load(SAMPLES / "survey_pair.csv")))
     if scans:

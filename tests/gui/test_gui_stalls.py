@@ -40,7 +40,7 @@ def _bench():
 
 
 def test_no_step_of_a_big_book_holds_the_gui_thread(make_window, tmp_path, qtbot):
-    from core import io
+    from core.run import io
     from tests.synthetic.synth import synthetic_pair
 
     bench = _bench()

@@ -3,7 +3,7 @@
 A fresh interpreter builds the window on the bundled example offscreen, solves and draws, as
 benchmarks/bench_gui.py does, then lists sys.modules: the libraries for reports, workbooks, DXF,
 scans and statistics load when they are first used, never at start; nor does pandas: the
-field book and the results are ``core.table.Table``s (pandas was a seventh of a cold start)."""
+field book and the results are ``core.base.table.Table``s (pandas was a seventh of a cold start)."""
 
 import importlib.util
 import json
@@ -32,7 +32,8 @@ print(json.dumps({"solved": solved, "modules": sorted(sys.modules)}))
 #: Loaded on first use only: each is tens of milliseconds or more of a start that is measured
 #: against a bare PySide6 + matplotlib window.
 LAZY = ("pandas", "scipy", "openpyxl", "ezdxf", "tifffile", "imagecodecs", "pypdf", "app.report",
-        "app.textsummary", "app.cli_gsi", "core.gsi", "tests.synthetic.gsi_write", "app.gsi_merge")
+        "app.textsummary", "app.cli_gsi", "core.book.gsi", "tests.synthetic.gsi_write",
+        "app.gsi_merge")
 
 
 def test_the_window_starts_without_the_libraries_it_loads_on_first_use(tmp_path):

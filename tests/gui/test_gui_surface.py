@@ -8,7 +8,7 @@ import time
 import pytest
 from PySide6.QtWidgets import QApplication
 
-from core import io
+from core.run import io
 from tests.surface_scene import book, rendered
 from tests.synthetic.synth_match import write_scene
 

@@ -8,7 +8,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QAbstractItemView
 
-from core import io
+from core.run import io
 
 
 def _type_without_enter(window, qtbot, row, col, text):

@@ -65,7 +65,7 @@ def _survey(make_window):
     from pathlib import Path
 
     from app.model import normalised
-    from core import io
+    from core.run import io
 
     sample = Path(__file__).parents[2] / "resources" / "samples" / "survey_pair.csv"
     return make_window(normalised(io.load(sample)))

@@ -56,7 +56,7 @@ def test_unexpected_exception_opens_a_dialog_and_the_window_goes_on(window, mess
 
 
 def test_known_error_becomes_a_titled_message(window, messages):
-    from core.errors import FieldBookError
+    from core.base.errors import FieldBookError
 
     hook = ExceptHook(lambda: window)
     try:

@@ -10,7 +10,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from app import plots
-from core.pipeline import solve_fieldbook
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 
 
@@ -45,7 +45,7 @@ def test_a_third_of_the_book_outliers_draws_a_bounded_sample_and_says_so():
 
 
 def test_the_parallax_pairs_match_the_names_as_a_dict_did_and_take_no_python_loop():
-    from core.solver import _pairs
+    from core.solve.solver import _pairs
 
     rng = np.random.default_rng(3)
     for _ in range(300):

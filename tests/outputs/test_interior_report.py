@@ -9,8 +9,8 @@ import pytest
 
 from app.report import export
 from app.report.content import Table, build
-from core import io
-from core.pipeline import solve_fieldbook
+from core.run import io
+from core.run.pipeline import solve_fieldbook
 from resources import samples
 
 SCANNED = io.Path(samples.__file__).parent / "scanned_pair.csv"

@@ -1,4 +1,4 @@
-"""core.jsonout writes the solution through orjson: the text read back is the document, each
+"""core.base.jsonout writes the solution through orjson: the text read back is the document, each
 point row is the image's DataFrame row (the oracle: pandas), one format for every book."""
 
 import json
@@ -10,10 +10,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from app import cli
-from core import io, jsonout
-from core.pipeline import solve_fieldbook
-from core.serialize import _num, solution_to_dict
-from core.solver import solve
+from core.base import jsonout
+from core.run import io
+from core.run.pipeline import solve_fieldbook
+from core.run.serialize import _num, solution_to_dict
+from core.solve.solver import solve
 from resources import samples
 from tests.synthetic.synth import synthetic_pair
 from tests.synthetic.synth_objects import objects_pair

@@ -12,8 +12,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from app import plots
-from core.messages import text
-from core.pipeline import solve_fieldbook
+from core.base.messages import text
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 
 OUTLIER = ("L", "3")
@@ -202,7 +202,7 @@ def test_russian_labels(solution):
 def test_empty_solution_draws_a_message():
     import pandas as pd
 
-    from core.solver import Solution
+    from core.solve.solver import Solution
 
     sol = Solution("general", "azimuth", 90.0, {}, pd.DataFrame())
     for draw in (plots.draw_residual_vectors, plots.draw_residuals_per_point, plots.draw_angles,

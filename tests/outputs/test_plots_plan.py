@@ -15,7 +15,7 @@ from matplotlib.collections import EllipseCollection, LineCollection  # noqa: E4
 from matplotlib.figure import Figure  # noqa: E402
 
 from app import plots_plan  # noqa: E402
-from core.pipeline import solve_fieldbook  # noqa: E402
+from core.run.pipeline import solve_fieldbook  # noqa: E402
 from tests.synthetic.synth import synthetic_pair  # noqa: E402
 from tests.synthetic.synth_objects import objects_pair  # noqa: E402
 
@@ -95,7 +95,7 @@ def test_plan_redraw_reuses_the_axes_and_a_click_names_the_point(solution):
 def test_the_plan_of_a_book_with_an_unoriented_image_says_so_in_the_language():
     from dataclasses import replace
 
-    from core.objects import object_points
+    from core.solve.objects import object_points
 
     fb, _ = objects_pair(1)
     sol = solve_fieldbook(fb)

@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 
 from app import plots
 from app.report import blocks
-from core.pipeline import solve_fieldbook
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 
 

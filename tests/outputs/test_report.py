@@ -15,9 +15,9 @@ import pypdf
 import pytest
 
 from app.report import export
-from core.angles import format_dms
-from core.errors import PhotoTheoError
-from core.pipeline import solve_fieldbook
+from core.base.angles import format_dms
+from core.base.errors import PhotoTheoError
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -217,7 +217,7 @@ def test_pdf_from_a_headless_process_without_qt_platform(tmp_path):
     """The command line has no QApplication and maybe no QT_QPA_PLATFORM: export makes its own."""
     out = tmp_path / "cli.pdf"
     code = ("from tests.synthetic.synth import synthetic_pair;"
-            "from core.pipeline import solve_fieldbook; from app.report import export;"
+            "from core.run.pipeline import solve_fieldbook; from app.report import export;"
             "fb, _ = synthetic_pair(1, n=6);"
             f"export({str(out)!r}, fb, solve_fieldbook(fb))")
     env = {k: v for k, v in os.environ.items() if k not in ("QT_QPA_PLATFORM", "DISPLAY")}
@@ -230,9 +230,9 @@ def test_pdf_from_a_headless_process_without_qt_platform(tmp_path):
 
 def test_the_report_refusals_are_coded_and_read_in_russian(tmp_path):
     from app.report import export
-    from core.errors import PhotoTheoError
-    from core.fieldbook import FieldBook
-    from core.messages import message_of, render
+    from core.base.errors import PhotoTheoError
+    from core.base.messages import message_of, render
+    from core.book.fieldbook import FieldBook
 
     with pytest.raises(PhotoTheoError) as info:
         export(tmp_path / "r.docx", FieldBook(), None)

@@ -9,7 +9,7 @@ import pypdf
 import pytest
 
 from app.report import export
-from core.pipeline import solve_fieldbook
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth_objects import objects_pair
 
 

@@ -1,4 +1,4 @@
-"""core.serialize builds the §8–§9 JSON column by column; it must give, byte for byte, what the
+"""core.run.serialize builds the §8–§9 JSON column by column; it must give, byte for byte, what the
 row-by-row code it replaced gave (kept here as the oracle, unchanged)."""
 
 import json
@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from core import io
-from core.pipeline import solve_fieldbook
-from core.serialize import solution_to_dict
+from core.run import io
+from core.run.pipeline import solve_fieldbook
+from core.run.serialize import solution_to_dict
 from resources import samples
 from tests.synthetic.synth import synthetic_pair
 

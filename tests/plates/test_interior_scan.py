@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from core import io
-from core.interior import Fiducial, fit_interior
+from core.photo.interior import Fiducial, fit_interior
+from core.run import io
 from resources import samples
 from tests.synthetic.synth_plate import FIDUCIALS_MM, PITCH_MM, scan_size, true_interior
 

@@ -1,12 +1,13 @@
-"""Every fiducial mark of a synthetic plate found, judged, never invented (core/marks/find.py)."""
+"""Every fiducial mark of a synthetic plate found, judged, never invented
+(core/photo/marks/find.py)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from core.interior import Fiducial
-from core.marks.find import FOUND, NOT_FOUND, REJECTED, MarksError, find_marks
+from core.photo.interior import Fiducial
+from core.photo.marks.find import FOUND, NOT_FOUND, REJECTED, MarksError, find_marks
 from tests.synthetic.marks_synth import render
 
 #: a small plate (60 × 46 mm at 0.04 mm/px: 1500 × 1150 px) so that a test takes a second

@@ -1,4 +1,5 @@
-"""Sub-pixel location of one mark against anti-aliased synthetic truth (core/marks/locate.py)."""
+"""Sub-pixel location of one mark against anti-aliased synthetic truth
+(core/photo/marks/locate.py)."""
 
 import math
 
@@ -7,8 +8,8 @@ import pytest
 from scipy import ndimage
 
 from app.scan.centring import refine_mark
-from core.marks.locate import centre_on_click, corner_fit, symmetric_centre
-from core.marks.shapes import ink
+from core.photo.marks.locate import centre_on_click, corner_fit, symmetric_centre
+from core.photo.marks.shapes import ink
 
 
 def _mark(kind, u, v, *, half=20.0, width=4.0, blur=1.0, noise=0.0, seed=0, dark=True,

@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from core import io as books
-from core.interior import Fiducial
-from core.marks.find import find_marks
+from core.photo.interior import Fiducial
+from core.photo.marks.find import find_marks
+from core.run import io as books
 from tests.synthetic.marks_synth import as_uint8, as_uint16, render
 
 LAYOUT = {"A": (-25.0, 0.0), "B": (25.0, 0.0), "C": (0.0, 18.0), "D": (0.0, -18.0),

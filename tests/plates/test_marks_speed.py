@@ -8,10 +8,10 @@ import time
 import numpy as np
 import pytest
 
-import core.marks.shapes as shapes
-from core.interior import Fiducial
-from core.marks.find import find_marks
-from core.marks.locate import corner_fit
+import core.photo.marks.shapes as shapes
+from core.photo.interior import Fiducial
+from core.photo.marks.find import find_marks
+from core.photo.marks.locate import corner_fit
 from tests.plates.test_marks_locate import _mark
 from tests.synthetic.marks_synth import SCAN_MM, render
 

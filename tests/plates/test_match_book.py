@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from core.errors import FieldBookError
-from core.match_book import MatchError, fill, match_book, to_dict
-from core.match_point import MATCHED, STATUSES
+from core.base.errors import FieldBookError
+from core.photo.match_point import MATCHED, STATUSES
+from core.run.match_book import MatchError, fill, match_book, to_dict
 from tests.synthetic.synth_match import Scene, scene_book
 
 N_MATCH = 24
@@ -174,8 +174,8 @@ def test_only_some_points_with_progress(scene):
 
 
 def test_the_epipolar_line_for_the_window_passes_through_the_truth(scene):
-    from core.match_book import epipolar_of
-    from core.pipeline import solve_fieldbook
+    from core.run.match_book import epipolar_of
+    from core.run.pipeline import solve_fieldbook
 
     fb, truth = _book(scene)
     t = fb.stations["L"]

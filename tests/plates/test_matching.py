@@ -1,4 +1,4 @@
-"""Correlation and least-squares matching (core.matching) against a warped texture whose truth
+"""Correlation and least-squares matching (core.photo.matching) against a warped texture whose truth
 is known to the pixel's thousandth, and LSM's σ against the scatter of a Monte Carlo run."""
 
 import math
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from core.matching import (
+from core.photo.matching import (
     HALF,
     lsm,
     ncc_map,

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
-from core.epipolar import View
-from core.interior import fit_interior
+from core.photo.interior import fit_interior
+from core.solve.epipolar import View
 from core.surface.points import intersect_matches
 from core.surface.rectify import rectify_geometry
 from tests.synthetic.synth_match import Scene

@@ -10,8 +10,8 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_core_imports_no_qt_matplotlib_or_app():
     code = (
         "import sys, pkgutil, importlib, core\n"
-        "for m in pkgutil.iter_modules(core.__path__):\n"
-        "    importlib.import_module('core.' + m.name)\n"
+        "for m in pkgutil.walk_packages(core.__path__, 'core.'):\n"
+        "    importlib.import_module(m.name)\n"
         "bad = sorted(n for n in sys.modules if n.split('.')[0] in "
         "('PySide6', 'shiboken6', 'matplotlib', 'app'))\n"
         "print(','.join(bad))\n"
@@ -22,7 +22,7 @@ def test_core_imports_no_qt_matplotlib_or_app():
 
 
 def test_core_source_has_no_forbidden_import_lines():
-    for path in (ROOT / "core").glob("*.py"):
+    for path in (ROOT / "core").rglob("*.py"):
         for line in path.read_text(encoding="utf-8").splitlines():
             s = line.strip()
             for mod in ("PySide6", "shiboken6", "matplotlib", "app"):

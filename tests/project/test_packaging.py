@@ -15,7 +15,7 @@ def test_wheel_carries_packages_resources_and_entry_point(tmp_path):
     assert out.returncode == 0, out.stderr[-2000:]
     wheel = next(tmp_path.glob("phototheo-*.whl"))
     names = set(zipfile.ZipFile(wheel).namelist())
-    for needed in ("core/solver.py", "app/cli.py", "app/gui/__init__.py",
+    for needed in ("core/solve/solver.py", "app/cli.py", "app/gui/__init__.py",
                    "app/report/__init__.py", "resources/samples/general_pair.csv",
                    "resources/samples/example.phototheo",
                    "resources/samples/general_pair.truth.json",

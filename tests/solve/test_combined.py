@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
-from core import combined as c
-from core.combined_book import network
-from core.combined_result import solve_combined
-from core.pipeline import solve_fieldbook
+from core.run.combined_book import network
+from core.run.combined_result import solve_combined
+from core.run.pipeline import solve_fieldbook
+from core.solve import combined as c
 from tests.synthetic.synth_objects import objects_pair
 
 RHO = 180 / math.pi * 3600

@@ -4,7 +4,7 @@ and the paper's misprints, each shown wrong against finite differences."""
 import numpy as np
 import pytest
 
-from core import geometry as g
+from core.photo import geometry as g
 
 F = 190.0
 

@@ -9,10 +9,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as hs
 from scipy.optimize import least_squares
 
-from core import geometry as g
-from core.fieldbook import Observations, Settings
-from core.pipeline import solve_fieldbook
-from core.solver import (
+from core.book.fieldbook import Observations, Settings
+from core.photo import geometry as g
+from core.run.pipeline import solve_fieldbook
+from core.solve.solver import (
     BEHIND,
     CONVERGED,
     NOT_CONVERGED,
@@ -304,7 +304,7 @@ def test_any_orientation_converges_from_the_closed_form_start(alpha, omega, kapp
 def test_chi2_bounds_are_scipy_quantiles(dof, level):
     from scipy.stats import chi2
 
-    from core.stats import chi2_bounds
+    from core.photo.stats import chi2_bounds
 
     lo, hi = chi2_bounds(dof, level)
     assert lo == pytest.approx(chi2.ppf(level / 2, dof), rel=1e-10)

@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import least_squares
 
-from core.interior import (
+from core.photo.interior import (
     MODELS,
     DuplicateMarkError,
     Fiducial,

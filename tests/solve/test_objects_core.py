@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 from scipy.optimize import least_squares
 
-from core import adjust
-from core import intersect as ix
-from core.geometry import rotation
-from core.objects import object_points
-from core.pipeline import solve_fieldbook
-from core.solver import solve_image
-from core.stations import EARTH_RADIUS
+from core.book.stations import EARTH_RADIUS
+from core.photo import adjust
+from core.photo import intersect as ix
+from core.photo.geometry import rotation
+from core.run.pipeline import solve_fieldbook
+from core.solve.objects import object_points
+from core.solve.solver import solve_image
 from tests.synthetic.synth_objects import objects_pair, scene
 
 F = 190.0

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from core.pipeline import solve_fieldbook
-from core.plate import PlateSetup
+from core.book.plate import PlateSetup
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth_objects import objects_pair
 
 PITCH = 0.02  # mm per pixel

@@ -7,9 +7,9 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core import intersect as ix
-from core.geometry import rotation
-from core.stations import KEYS, parse_stations
+from core.book.stations import KEYS, parse_stations
+from core.photo import intersect as ix
+from core.photo.geometry import rotation
 
 TEXT = st.text(alphabet="0123456789 .,-+eE;nafx\u2212", max_size=30)
 

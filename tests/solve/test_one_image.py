@@ -6,8 +6,8 @@ import json
 import numpy as np
 
 from app.cli import main
-from core import io
-from core.pipeline import solve_fieldbook
+from core.run import io
+from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth_objects import objects_pair
 
 

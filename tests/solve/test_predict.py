@@ -5,10 +5,10 @@ import math
 import numpy as np
 import pytest
 
-from core import geometry as g
-from core.interior import Fiducial, fit_interior
-from core.predict import error_ellipse, predict, predict_image
-from core.solver import solve_image
+from core.photo import geometry as g
+from core.photo.interior import Fiducial, fit_interior
+from core.photo.predict import error_ellipse, predict, predict_image
+from core.solve.solver import solve_image
 from tests.synthetic.synth import image_directions
 
 F = 190.0

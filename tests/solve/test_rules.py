@@ -12,10 +12,10 @@ import math
 import numpy as np
 import pytest
 
-from core import geometry as g
-from core.angles import parse_angle
-from core.intersect import OK, PARALLEL, intersect, project
-from core.solver import solve_image
+from core.base.angles import parse_angle
+from core.photo import geometry as g
+from core.photo.intersect import OK, PARALLEL, intersect, project
+from core.solve.solver import solve_image
 from tests.synthetic.synth import synthetic_image
 
 SIGMA_UM = 5.0

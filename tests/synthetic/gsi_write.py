@@ -11,13 +11,13 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from core.angles import wrap360
-from core.cells import parse_cell
-from core.fieldbook import Settings
-from core.gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
-from core.messages import msg
-from core.table import Table
-from core.vocab import AngleUnit, Station
+from core.base.angles import wrap360
+from core.base.messages import msg
+from core.base.table import Table
+from core.base.vocab import AngleUnit, Station
+from core.book.cells import parse_cell
+from core.book.fieldbook import Settings
+from core.book.gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
 
 _DIGIT = {name: digit for digit, (name, _, _) in ANGLE_UNITS.items()}
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
-from core.marks.shapes import WIDTH_RATIO, ink
+from core.photo.marks.shapes import WIDTH_RATIO, ink
 from tests.synthetic.synth_plate import FIDUCIALS_MM
 
 SCAN_MM = (186.0, 136.0)

@@ -12,11 +12,11 @@ from collections.abc import Callable
 
 import numpy as np
 
-from core import geometry as g
-from core.angles import format_dms, wrap360
-from core.errors import PhotoTheoError
-from core.fieldbook import FieldBook, Settings, table_from_values
-from core.vocab import DEFAULT_FOCAL, PLATE_MM, RHO, Model, coerce
+from core.base.angles import format_dms, wrap360
+from core.base.errors import PhotoTheoError
+from core.base.vocab import DEFAULT_FOCAL, PLATE_MM, RHO, Model, coerce
+from core.book.fieldbook import FieldBook, Settings, table_from_values
+from core.photo import geometry as g
 
 PLATE = PLATE_MM  # the default plate, x by z, mm
 MAX_TRIES = 1000  # draws per wanted point before a scene is called impossible

@@ -20,13 +20,13 @@ from typing import Any
 import numpy as np
 from scipy import ndimage
 
-from core.fieldbook import FieldBook, Settings
-from core.geometry import rotation
-from core.hints import StrPath
-from core.plate import PlateSetup
-from core.stations import ObjectBook, Stations
-from core.table import Table
-from core.vocab import DEFAULT_FOCAL, other
+from core.base.hints import StrPath
+from core.base.table import Table
+from core.base.vocab import DEFAULT_FOCAL, other
+from core.book.fieldbook import FieldBook, Settings
+from core.book.plate import PlateSetup
+from core.book.stations import ObjectBook, Stations
+from core.photo.geometry import rotation
 
 N_FOOT, H_FOOT, N_CREST = 1000.0, -50.0, 3000.0
 SLOPE = 3.0  # metres of N per metre of H: a hillside rising 620 m over 2 km
@@ -262,7 +262,7 @@ def write_scene(scene: Scene, fb: FieldBook, folder: StrPath, name: str = "terra
     book as CSV; returns the book's path."""
     from PIL import Image
 
-    from core import io
+    from core.run import io
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)

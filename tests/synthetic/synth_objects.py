@@ -14,12 +14,12 @@ from typing import Any
 
 import numpy as np
 
-from core import geometry as g
-from core.angles import wrap360
-from core.fieldbook import FieldBook, Settings
-from core.stations import ObjectBook, Stations, directions_from
-from core.table import Table
-from core.vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS, Model
+from core.base.angles import wrap360
+from core.base.table import Table
+from core.base.vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS, Model
+from core.book.fieldbook import FieldBook, Settings
+from core.book.stations import ObjectBook, Stations, directions_from
+from core.photo import geometry as g
 from tests.synthetic.synth import points_on_both
 
 PLATE = PLATE_MM

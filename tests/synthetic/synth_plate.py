@@ -17,10 +17,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from core.fieldbook import FieldBook
-from core.hints import StrPath
-from core.interior import Fiducial
-from core.plate import PlateSetup
+from core.base.hints import StrPath
+from core.book.fieldbook import FieldBook
+from core.book.plate import PlateSetup
+from core.photo.interior import Fiducial
 from tests.synthetic.synth import synthetic_pair
 
 if TYPE_CHECKING:

@@ -1,4 +1,4 @@
-"""English: every message code there is, with its template (see core/messages.py)."""
+"""English: every message code there is, with its template (see core/base/messages.py)."""
 
 from . import combined, files, hostile, marks, matching, solve, surface, words
 

@@ -1,12 +1,12 @@
-"""English: the combined adjustment of both images (§14; core/combined*.py)."""
+"""English: the combined adjustment of both images (§14; core/solve/combined*.py)."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
-    # settings (core/fieldbook.py Settings.validate)
+    # settings (core/book/fieldbook.py Settings.validate)
     "settings.adjustment": "adjustment must be one of {choices}, not {value!r}",
     "settings.sigma_enh": "sigma_enh_m {value} is outside {lo} … {hi} m (0 holds the control "
                           "coordinates fixed)",
     "settings.variance_components": "variance_components must be on or off, not {value!r}",
-    # setting up (core/combined_book.py)
+    # setting up (core/run/combined_book.py)
     "combined.no_stations": "the combined adjustment needs both stations: give station_L and "
                             "station_R (E N H), or base_length and base_azimuth",
     "combined.sigma_dir": "the combined adjustment weighs the directions by sigma_dir_arcsec: "
@@ -22,7 +22,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "combined.nothing": "the combined adjustment has no point to adjust",
     "combined.no_start": "point {point!r}: its rays from L and R do not meet in front of both "
                          "stations: check its x, z or λ, β",
-    # the iteration (core/combined.py)
+    # the iteration (core/solve/combined.py)
     "combined.converged": "combined adjustment converged in {n} iterations",
     "combined.not_converged": "the combined adjustment did not converge in {n} iterations",
     "combined.diverged": "the combined adjustment diverged (a correction went infinite)",

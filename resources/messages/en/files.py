@@ -2,7 +2,7 @@
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- files, stations, object points, GSI (section B) ---
-    # reading a file (core/limits.py, core/io.py, core/io_values.py)
+    # reading a file (core/base/limits.py, core/run/io.py, core/run/io_values.py)
     "read.no_file": "no such file",
     "read.cannot": "cannot read: {reason}",
     "read.not_utf8": "cannot read: not UTF-8 text ({reason} at byte {start})",
@@ -34,7 +34,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "read.row_width": "line {line} has {n} cells, the header has {width} "
                       "(a decimal comma in a ',' separated file?)",
     "read.focal": "the focal length must be a positive number of mm, at most {limit:g}",
-    # limits a file may not pass (core/limits.py, core/io.py)
+    # limits a file may not pass (core/base/limits.py, core/run/io.py)
     "limit.mib": "{n:.0f} MiB",
     "limit.bytes": "{n} bytes",
     "limit.file_size": "the file has {size}, more than the {limit} a field book may have",
@@ -45,7 +45,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "limit.sheet_rows": "the sheet {sheet!r} has more than {limit} rows, the most a field book "
                         "may have",
     "limit.columns": "the table has {n} columns, more than the {limit} a field book may have",
-    # the project file (core/project_file.py)
+    # the project file (core/run/project_file.py)
     "project.not_json": "not a project file: {reason} at line {line}",
     "project.too_deep": "not a project file: nested too deeply",
     "project.not_json_value": "not a project file: {reason}",
@@ -54,14 +54,14 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                        "(it reads version {known})",
     "project.invalid": "broken project file: {part}: {reason}",
     "project.broken": "broken project file: {part} is not valid",
-    # writing a file (core/atomic.py, core/objects_io.py)
+    # writing a file (core/base/atomic.py, core/run/objects_io.py)
     "write.failed": "{path}: cannot write ({reason}); the previous file is intact",
     "write.too_big": "the file is larger than this process may write (file-size limit)",
     "write.no_space": "no space left on the device",
     "write.not_regular": "not a regular file",
     "write.folder_sync": "the folder could not be synced: {reason}",
     "write.catalogue_suffix": "{path}: the catalogue is .csv or .dxf",
-    # stations and control points by coordinates (core/stations.py)
+    # stations and control points by coordinates (core/book/stations.py)
     "stations.not_number": "{text} is not a number",
     "stations.not_finite": "{text} is not a finite number",
     "stations.curvature": "curvature is on or off, not {text}",
@@ -82,7 +82,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "objects.coordinates_twice": "point {point!r} has coordinates twice",
     "objects.coordinate_empty": "{column} is empty: a control point by coordinates needs E, N "
                                 "and H (m), this one gives {given}",
-    # object points (core/objects.py)
+    # object points (core/solve/objects.py)
     "objects.no_stations": "{n} points have coordinates E, N, H (the first is {first!r}) but the "
                            "stations are not given: give station_L and station_R (E N H), or "
                            "base_length and base_azimuth",
@@ -96,7 +96,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                       "images",
     "objects.not_determined": "point {point!r}: the intersection is not determined",
     "objects.not_converged": "point {point!r}: the intersection did not converge",
-    # Leica GSI (core/gsi.py, core/gsi_write.py)
+    # Leica GSI (core/book/gsi.py, core/gsi_write.py)
     "gsi.empty": "the file is empty (no GSI blocks)",
     "gsi.mixed_format": "a {which} block in a {format} file (line {first} is {format})",
     "gsi.bad_word": "not a {format} word (WI, 4 information characters, sign and {data} data "
@@ -127,7 +127,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "gsi.station": "station must be L or R, not {station!r}",
     "gsi.ref_azimuth": "the reference azimuth must be finite",
     "gsi.name_long": "point name {name!r} is longer than {width} characters",
-    # where a problem is (core/errors.py Problem, FieldBookError; core/gsi.py GsiProblem)
+    # where a problem is (core/base/errors.py Problem, FieldBookError; core/book/gsi.py GsiProblem)
     "problem.line": "line {line}",
     "problem.station": "station {station}",
     "problem.row": "row {row}",

@@ -1,7 +1,7 @@
-"""English: fiducial marks found on the scan (core/marks, `phototheo fiducials`, §12)."""
+"""English: fiducial marks found on the scan (core/photo/marks, `phototheo fiducials`, §12)."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
-    # the plate (core/marks/find.py)
+    # the plate (core/photo/marks/find.py)
     "marks.scale": "the marks' layout at {pitch:g} mm/px spans {span_u:.0f} × {span_v:.0f} px "
                    "but the scan is {width} × {height} px ({ratio:.2f} of it): the pitch or the "
                    "scan is not what the field book says",

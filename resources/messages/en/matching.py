@@ -2,7 +2,7 @@
 app/cli_match.py)."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
-    # statuses of one point (core/match_book.py)
+    # statuses of one point (core/run/match_book.py)
     "match.matched": "point {point!r} found on plate {to}: σ {su:.2f}, {sv:.2f} px, "
                      "correlation {score:.2f}",
     "match.ambiguous": "point {point!r}: a second place on plate {to} correlates nearly as "

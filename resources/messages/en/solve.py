@@ -2,7 +2,7 @@
 plates) and the terms."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
-    # --- angles (core/angles.py) ---
+    # --- angles (core/base/angles.py) ---
     "angle.decimals_last": "only the last part of {text} may have decimals",
     "angle.minutes": "minutes must be below 60 in {text}",
     "angle.seconds": "seconds must be below 60 in {text}",
@@ -14,7 +14,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
 
     # --- solve path: cells, settings, field book, solver, interior, plates (section A) ---
 
-    # cells (core/fieldbook.py parse_number, parse_use, parse_cell)
+    # cells (core/book/fieldbook.py parse_number, parse_use, parse_cell)
     "cell.not_number": "{text} is not a number",
     "cell.not_finite": "{text} is not a finite number",
     "cell.blank_number": "empty",
@@ -24,7 +24,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "cell.zenith": "zenith distance {text} is not between 0° and 180°",
     "cell.vertical": "vertical angle {text} is not between −90° and +90°",
     "cell.empty": "{column} is empty",
-    # settings (core/fieldbook.py Settings.validate)
+    # settings (core/book/fieldbook.py Settings.validate)
     "settings.model": "model must be one of {choices}, not {value!r}",
     "settings.frame": "frame must be one of {choices}, not {value!r}",
     "settings.angle_unit": "angle unit must be one of {choices}, not {value!r}",
@@ -34,7 +34,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "settings.base_azimuth": "base azimuth must be an angle of 0 … 360°, not {value!r}",
     "settings.weighted": "weighted must be true or false, not {value!r}",
     "settings.direction": "{text!r} is not a direction angle of 0 … 360°",
-    # the field book (core/fieldbook.py)
+    # the field book (core/book/fieldbook.py)
     "book.no_station": "the field book has no station with points",
     "book.focal_positive": "the focal length must be a positive number of mm",
     "book.focal_max": "the focal length {f:g} mm is more than {most:g} mm",
@@ -44,7 +44,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                       "a misplaced decimal point?",
     "book.repeated_line": "point {point!r} is already in line {line}",
     "book.repeated_row": "point {point!r} is already in row {row}",
-    # the solver (core/adjust.py, core/solver.py, core/predict.py)
+    # the solver (core/photo/adjust.py, core/solve/solver.py, core/photo/predict.py)
     "solve.converged": ("converged in {n} iteration", "converged in {n} iterations"),
     "solve.not_converged": ("did not converge in {n} iteration",
                             "did not converge in {n} iterations"),
@@ -64,7 +64,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "solve.focal": "f must be a positive focal length in mm, not {f!r}",
     "solve.cov_shape": "cov_theta must be 3×3 (α, ω, κ), not {shape}",
     "solve.no_solution": "image {station} has no solution to predict from",
-    # interior orientation (core/interior.py)
+    # interior orientation (core/photo/interior.py)
     "interior.failed": "the {model} interior orientation failed: {reason}",
     "interior.repeated_mark": "fiducial mark {name!r} is measured twice",
     "interior.mark_not_finite": "fiducial mark {name!r}: a coordinate is not a finite number",
@@ -85,7 +85,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                                "did not converge in {n} iterations"),
     "interior.fitted": "{model} from {marks} marks, dof {dof} (fitted)",
     "interior.given": "pitch {pitch:g} mm, {marks} marks checked (given)",
-    # plates (core/plate.py, core/plate_rows.py)
+    # plates (core/book/plate.py, core/book/plate_rows.py)
     "plate.interior_model": "the interior orientation is one of {choices}",
     "plate.pitch": "the pixel pitch must be a positive number of mm",
     "plate.principal": "the principal point is two numbers: U0 V0 (px)",
@@ -113,7 +113,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "term.interior.projective": "projective",
     # --- end of section A ---
 
-    # --- terms: values named per language (core.messages.term) ---
+    # --- terms: values named per language (core.base.messages.term) ---
     "term.model.general": "general",
     "term.model.convergent": "convergent",
     "term.model.uniform": "uniform",

@@ -1,4 +1,4 @@
-"""Русский: совместное уравнивание обоих снимков (§14; core/combined*.py)."""
+"""Русский: совместное уравнивание обоих снимков (§14; core/solve/combined*.py)."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
     "settings.adjustment": "уравнивание — одно из {choices}, а не {value!r}",

@@ -3,7 +3,7 @@ arguments as en/files.py)."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
     # --- files, stations, object points, GSI (section B) ---
-    # чтение файла (core/limits.py, core/io.py, core/io_values.py)
+    # чтение файла (core/base/limits.py, core/run/io.py, core/run/io_values.py)
     "read.no_file": "файла нет",
     "read.cannot": "не удаётся прочитать: {reason}",
     "read.not_utf8": "не удаётся прочитать: текст не в кодировке UTF-8 ({reason} в байте {start})",
@@ -36,7 +36,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                       "(десятичная запятая в файле с разделителем ','?)",
     "read.focal": "фокусное расстояние должно быть положительным числом миллиметров, "
                   "не больше {limit:g}",
-    # пределы, которые файл не может превысить (core/limits.py, core/io.py)
+    # пределы, которые файл не может превысить (core/base/limits.py, core/run/io.py)
     "limit.mib": "{n:.0f} МиБ",
     "limit.bytes": "{n} байт",
     "limit.file_size": "размер файла {size} — больше допустимых для полевого журнала {limit}",
@@ -47,7 +47,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "limit.sheet_rows": "на листе {sheet!r} больше {limit} строк — больше, чем допустимо для "
                         "полевого журнала",
     "limit.columns": "в таблице {n} столбцов — больше допустимых для полевого журнала {limit}",
-    # файл проекта (core/project_file.py)
+    # файл проекта (core/run/project_file.py)
     "project.not_json": "не файл проекта: {reason} в строке {line}",
     "project.too_deep": "не файл проекта: слишком глубокая вложенность",
     "project.not_json_value": "не файл проекта: {reason}",
@@ -56,14 +56,14 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                        "(она читает версию {known})",
     "project.invalid": "файл проекта повреждён: {part}: {reason}",
     "project.broken": "файл проекта повреждён: недопустимое значение {part}",
-    # запись файла (core/atomic.py, core/objects_io.py)
+    # запись файла (core/base/atomic.py, core/run/objects_io.py)
     "write.failed": "{path}: не удаётся записать ({reason}); прежний файл не тронут",
     "write.too_big": "файл больше, чем этому процессу разрешено записать (предел размера файла)",
     "write.no_space": "на устройстве не осталось места",
     "write.not_regular": "не обычный файл",
     "write.folder_sync": "не удалось синхронизировать папку: {reason}",
     "write.catalogue_suffix": "{path}: каталог записывается в .csv или .dxf",
-    # станции и опорные точки по координатам (core/stations.py)
+    # станции и опорные точки по координатам (core/book/stations.py)
     "stations.not_number": "{text} — не число",
     "stations.not_finite": "{text} — не конечное число",
     "stations.curvature": "curvature — on или off, а не {text}",
@@ -84,7 +84,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "objects.coordinates_twice": "координаты точки {point!r} даны дважды",
     "objects.coordinate_empty": "{column} не заполнено: опорной точке по координатам нужны E, N "
                                 "и H (м), у этой есть только {given}",
-    # точки объекта (core/objects.py)
+    # точки объекта (core/solve/objects.py)
     "objects.no_stations": "у {n} точек есть координаты E, N, H (первая — {first!r}), но "
                            "станции не заданы: укажите station_L и station_R (E N H) или "
                            "base_length и base_azimuth",
@@ -98,7 +98,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                       "на обоих снимках",
     "objects.not_determined": "точка {point!r}: засечка не определена",
     "objects.not_converged": "точка {point!r}: засечка не сошлась",
-    # Leica GSI (core/gsi.py, core/gsi_write.py)
+    # Leica GSI (core/book/gsi.py, core/gsi_write.py)
     "gsi.empty": "файл пуст (нет блоков GSI)",
     "gsi.mixed_format": "блок {which} в файле {format} (строка {first} — {format})",
     "gsi.bad_word": "не слово {format} (WI, 4 знака информации, знак и {data} знаков "
@@ -129,7 +129,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "gsi.station": "станция — L или R, а не {station!r}",
     "gsi.ref_azimuth": "дирекционный угол начального направления должен быть конечным",
     "gsi.name_long": "название точки {name!r} длиннее {width} знаков",
-    # где проблема (core/errors.py Problem, FieldBookError; core/gsi.py GsiProblem)
+    # где проблема (core/base/errors.py Problem, FieldBookError; core/book/gsi.py GsiProblem)
     "problem.line": "строка {line}",
     "problem.station": "станция {station}",
     "problem.row": "строка {row}",

@@ -1,4 +1,5 @@
-"""Русский: координатные метки, найденные на скане (core/marks, `phototheo fiducials`, §12)."""
+"""Русский: координатные метки, найденные на скане (core/photo/marks,
+`phototheo fiducials`, §12)."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
     "marks.scale": "расположение меток при шаге {pitch:g} мм/пкс занимает {span_u:.0f} × "

@@ -2,7 +2,7 @@
 plates) and the terms (the same codes and arguments as en/solve.py)."""
 
 MESSAGES: dict[str, str | tuple[str, ...]] = {
-    # --- angles (core/angles.py) ---
+    # --- angles (core/base/angles.py) ---
     "angle.decimals_last": "дробной может быть только последняя часть: {text}",
     "angle.minutes": "минут должно быть меньше 60: {text}",
     "angle.seconds": "секунд должно быть меньше 60: {text}",
@@ -14,7 +14,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
 
     # --- solve path: cells, settings, field book, solver, interior, plates (section A) ---
 
-    # cells (core/fieldbook.py parse_number, parse_use, parse_cell)
+    # cells (core/book/fieldbook.py parse_number, parse_use, parse_cell)
     "cell.not_number": "{text} — не число",
     "cell.not_finite": "{text} — не конечное число",
     "cell.blank_number": "не заполнено",
@@ -24,7 +24,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "cell.zenith": "зенитное расстояние {text} вне пределов 0° … 180°",
     "cell.vertical": "вертикальный угол {text} вне пределов −90° … +90°",
     "cell.empty": "{column}: не заполнено",
-    # settings (core/fieldbook.py Settings.validate)
+    # settings (core/book/fieldbook.py Settings.validate)
     "settings.model": "модель — одна из {choices}, а не {value!r}",
     "settings.frame": "система отсчёта — одна из {choices}, а не {value!r}",
     "settings.angle_unit": "единица углов — одна из {choices}, а не {value!r}",
@@ -35,7 +35,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "settings.base_azimuth": "дирекционный угол базиса — угол от 0 до 360°, а не {value!r}",
     "settings.weighted": "«с весами» — да или нет (true или false), а не {value!r}",
     "settings.direction": "{text!r} — не дирекционный угол (0 … 360°)",
-    # the field book (core/fieldbook.py)
+    # the field book (core/book/fieldbook.py)
     "book.no_station": "в полевом журнале нет станции с точками",
     "book.focal_positive": "фокусное расстояние должно быть положительным числом миллиметров",
     "book.focal_max": "фокусное расстояние {f:g} мм больше {most:g} мм",
@@ -45,7 +45,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                       "запятая не на месте?",
     "book.repeated_line": "точка {point!r} уже есть в строке {line}",
     "book.repeated_row": "точка {point!r} уже есть в строке таблицы {row}",
-    # the solver (core/adjust.py, core/solver.py, core/predict.py)
+    # the solver (core/photo/adjust.py, core/solve/solver.py, core/photo/predict.py)
     "solve.converged": ("сошлось за {n} итерацию", "сошлось за {n} итерации",
                         "сошлось за {n} итераций"),
     "solve.not_converged": ("не сошлось за {n} итерацию", "не сошлось за {n} итерации",
@@ -66,7 +66,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "solve.focal": "f — фокусное расстояние, положительное число миллиметров, а не {f!r}",
     "solve.cov_shape": "cov_theta должна быть 3×3 (α, ω, κ), а не {shape}",
     "solve.no_solution": "у снимка {station} нет решения, предвычислять не из чего",
-    # interior orientation (core/interior.py)
+    # interior orientation (core/photo/interior.py)
     "interior.failed": "внутреннее ориентирование «{model}» не получилось: {reason}",
     "interior.repeated_mark": "координатная метка {name!r} измерена дважды",
     "interior.mark_not_finite": "координатная метка {name!r}: координата — не конечное число",
@@ -90,7 +90,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
                                "не сошлось за {n} итераций"),
     "interior.fitted": "{model}: меток {marks}, степеней свободы {dof} (уравнено)",
     "interior.given": "шаг пикселя {pitch:g} мм, проверено меток: {marks} (задано)",
-    # plates (core/plate.py, core/plate_rows.py)
+    # plates (core/book/plate.py, core/book/plate_rows.py)
     "plate.interior_model": "внутреннее ориентирование — одно из {choices}",
     "plate.pitch": "шаг пикселя должен быть положительным числом миллиметров",
     "plate.principal": "главная точка — два числа: U0 V0 (пикселы)",
@@ -119,7 +119,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "term.interior.projective": "проективное",
     # --- end of section A ---
 
-    # --- terms: values named per language (core.messages.term) ---
+    # --- terms: values named per language (core.base.messages.term) ---
     "term.model.general": "общий случай",
     "term.model.convergent": "конвергентный",
     "term.model.uniform": "равномерно отклонённый",
