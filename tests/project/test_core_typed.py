@@ -33,8 +33,8 @@ def test_the_check_finds_a_missing_type():
 
 
 def test_every_core_function_is_annotated():
-    found = {p.name: unannotated(p.read_text(encoding="utf-8"))
-             for p in sorted((ROOT / "core").glob("*.py"))}
+    found = {str(p.relative_to(ROOT)): unannotated(p.read_text(encoding="utf-8"))
+             for p in sorted((ROOT / "core").rglob("*.py"))}
     assert {name: m for name, m in found.items() if m} == {}
 
 
