@@ -68,6 +68,9 @@ def _write(kind: str, path: Path, h: int, w: int) -> None:
     g = _plate(h, w)
     if kind == "jpeg":
         Image.fromarray(_rgb(g)).save(path, quality=90)
+    elif kind == "jpeg-dense":  # noise at full quality: the packed file is bands long
+        rgb = np.random.default_rng(1).integers(0, 256, (h, w, 3), dtype=np.uint8)
+        Image.fromarray(rgb).save(path, quality=100)
     elif kind == "tiff-raw":
         tifffile.imwrite(path, _rgb(g), photometric="rgb")
     elif kind == "tiff-lzw":
@@ -99,7 +102,7 @@ def _write(kind: str, path: Path, h: int, w: int) -> None:
 
 
 def _measure(tmp_path: Path, kind: str, h: int, w: int) -> tuple[int, int, int, int]:
-    suffix = ".jpg" if kind == "jpeg" else ".png" if kind.startswith("png") else ".tif"
+    suffix = ".jpg" if kind.startswith("jpeg") else ".png" if kind.startswith("png") else ".tif"
     small, path = tmp_path / f"small{suffix}", tmp_path / f"scan{suffix}"
     _write(kind, small, 300, 500)
     _write(kind, path, h, w)
@@ -148,3 +151,38 @@ def test_a_deflate_strip_larger_than_a_band_reads_as_written(tmp_path, monkeypat
     with pytest.raises(Exception) as caught:
         open_scan(path)
     assert getattr(caught.value, "kind", None) == "truncated"
+
+
+def test_a_jpeg_longer_than_its_bands_is_not_held_in_memory_while_decoded(tmp_path):
+    """libjpeg decodes from memory: the packed file is mapped from a private copy beside the
+    cache (page cache, which the kernel may drop), not read into the process."""
+    band, anon, traced, image = _measure(tmp_path, "jpeg-dense", 3000, 8000)
+    packed = (tmp_path / "scan.jpg").stat().st_size
+    assert packed >= 2 * band  # held in memory, it alone would break the bound
+    assert traced <= 1.5 * band, traced / band
+    assert anon <= 1.5 * band, anon / band
+
+
+def test_a_jpeg_opens_when_the_cache_has_no_room_for_its_copy(tmp_path, small_disk, caplog):
+    """The private copy is a saving, not a need: on a disk that holds level 0 but not the
+    packed file beside it, the bytes are read into memory instead, and the pixels are the same."""
+    import logging
+    import os
+
+    from app.scan.reader import open_scan
+
+    rgb = np.random.default_rng(2).integers(0, 256, (600, 800, 3), dtype=np.uint8)
+    path = tmp_path / "dense.jpg"
+    Image.fromarray(rgb).save(path, quality=100)
+    disk = small_disk("1600k")  # level 0 (1.44 MB) fits, the packed file (> 0.5 MB) beside not
+    assert path.stat().st_size > 1600 * 1024 - 600 * 800 * 3
+    out = np.lib.format.open_memmap(disk / "level0.npy", "w+", np.uint8, (600, 800, 3))
+    with open(disk / "level0.npy", "r+b") as fh:  # its blocks, as the cache reserves them
+        os.posix_fallocate(fh.fileno(), 0, out.offset + out.nbytes)
+    with caplog.at_level(logging.DEBUG, "phototheo.scan"):
+        open_scan(path).decode_into(out)
+    assert "No space left" in caplog.text
+    with Image.open(path) as img:
+        pillow = np.asarray(img)
+    assert np.abs(out.astype(int) - pillow).max() <= 2  # libjpeg-turbo and Pillow's libjpeg
+    assert not any(disk.iterdir()) or [p.name for p in disk.iterdir()] == ["level0.npy"]
