@@ -3,29 +3,22 @@
 Pillow decodes into an image of its own, which then has to be copied into the cache: the whole
 scan in the process's memory once or twice (a 900-Mpx grey PNG: 0.9 GB, beside the cache's
 pages). libpng and libjpeg-turbo through imagecodecs write into an array we give them, here the
-memory-mapped (and reserved) level 0. The packed file is decoded from a private copy beside the
-cache, mapped: its pages are then the kernel's page cache, not memory the process holds (73 MB
-of a 192-Mpx JPEG, three bands), and the copy has no name, so nothing can cut it short while
-it is read (a mapped file truncated under a reader is SIGBUS). Used where the file's samples
+memory-mapped (and reserved) level 0, from the packed file mapped (``packed``), so neither
+the image nor the file is held in the process. Used where the file's samples
 are exactly those kept (8- or 16-bit grey, 8-bit RGB, no palette, no alpha); Pillow reads the
 rest.
 """
 
 from __future__ import annotations
 
-import contextlib
-import errno
 import logging
 import mmap
-import os
-import shutil
-import tempfile
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 
 from .errors import ScanError
+from .packed import beside, packed
 
 #: (bit depth, PNG colour type) → (sample type, channels) read straight
 _PNG = {(8, 0): (np.uint8, 1), (16, 0): (np.uint16, 1), (8, 2): (np.uint8, 3)}
@@ -51,53 +44,10 @@ def decode_direct(path: Path, fmt: str, mode: str, out: np.ndarray) -> bool:
         decode = imagecodecs.jpeg8_decode
     else:
         return False
-    with _packed(path, Path(getattr(out, "filename", None) or "").parent) as data:
+    with packed(path, beside(out)) as data:
         if fmt == "JPEG" and not bytes(data[-4096:]).rstrip(b"\0\r\n ").endswith(b"\xff\xd9"):
             return False  # cut short: libjpeg would fill it grey, Pillow says it is truncated
         return _decode(decode, data, out, path)
-
-
-@contextlib.contextmanager
-def _packed(path: Path, beside: Path) -> Iterator[mmap.mmap | bytes]:
-    """The packed file (at most 1/256 of the image, reader.BOMB_RATIO) as a map of an unnamed
-    copy in ``beside``; where no copy can be made there (no such folder, a full disk) its bytes
-    read into memory."""
-    try:
-        copy = tempfile.TemporaryFile(dir=beside) if str(beside) not in ("", ".") else None
-    except OSError:
-        copy = None
-    if copy is None:
-        yield path.read_bytes()
-        return
-    with copy, open(path, "rb") as src:
-        try:
-            _copy(src, copy)
-            size = copy.tell()
-        except OSError as exc:  # the disk is full: read it instead
-            logging.getLogger("phototheo.scan").debug("%s: %r", path, exc)
-            size = 0
-        if size == 0:
-            src.seek(0)
-            yield src.read()
-            return
-        with mmap.mmap(copy.fileno(), size, access=mmap.ACCESS_READ) as mapped:
-            yield mapped
-
-
-def _copy(src, dst) -> None:
-    """In the kernel where it can (no bytes through the process), else by 1-MB blocks."""
-    try:
-        while os.sendfile(dst.fileno(), src.fileno(), None, 1 << 30):
-            pass
-    except OSError as exc:
-        if exc.errno not in (errno.EINVAL, errno.ENOSYS, errno.EOPNOTSUPP):  # no sendfile here
-            raise
-        src.seek(0)
-        dst.seek(0)
-        dst.truncate()
-        shutil.copyfileobj(src, dst, 1 << 20)
-    dst.flush()
-    dst.seek(0, os.SEEK_END)
 
 
 def _decode(decode, data: mmap.mmap | bytes, out: np.ndarray, path: Path) -> bool:

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import Cancelled, ScanError
+from .packed import beside, packed
 from .pngrows import PIECE, Inflater
 from .source import _LOG, GuardedSource, ScanInfo, ScanSource, _check_bomb, _check_size, _normalize
 
@@ -213,7 +214,17 @@ class TiffSource(ScanSource):
             big = self.contig and not self.tiled and int(page.compression) in (8, 32946) \
                 and int(page.predictor) in (1, 2) and page.fillorder == 1 \
                 and self.seg_h * row > self._budget()
-            if big:  # a deflate strip larger than a band: inflated a few rows at a time
+            lzw = self.contig and not self.tiled and int(page.compression) == 5 \
+                and int(page.predictor) in (1, 2) and page.fillorder == 1 \
+                and self.seg_h * row > self._budget() and self._as_stored(page, out)
+            if lzw:  # an LZW strip larger than a band: decoded straight into level 0
+                for i in range(self.segments):
+                    if cancelled is not None and cancelled():
+                        raise Cancelled
+                    self._lzw_strip(page, i, out)
+                    if progress is not None:
+                        progress((i + 1) / self.segments)
+            elif big:  # a deflate strip larger than a band: inflated a few rows at a time
                 for i in range(self.segments):
                     if cancelled is not None and cancelled():
                         raise Cancelled
@@ -222,6 +233,49 @@ class TiffSource(ScanSource):
                         progress((i + 1) / self.segments)
             else:
                 self._each(page, list(range(self.segments)), place, progress, cancelled)
+
+    def _as_stored(self, page, out) -> bool:
+        """``out`` holds the strips' samples as they are stored (no alpha to drop, no byte
+        order to swap), in one block of memory: a strip can be decoded straight into it."""
+        samples = out.shape[2] if out.ndim == 3 else 1
+        native = page.dtype.itemsize == 1 or page.parent.byteorder == (
+            "<" if np.little_endian else ">")
+        return (beside(out) is not None and out.flags.c_contiguous and native
+                and page.samplesperpixel == samples and out.dtype == page.dtype)
+
+    def _lzw_strip(self, page, i: int, out) -> None:
+        """Strip ``i`` of an LZW TIFF decoded into ``out``'s own rows, from its packed bytes
+        mapped: LZW cannot be decoded by parts with the libraries kept here, and one strip can
+        be the whole image, which would otherwise be held in the process twice over."""
+        import imagecodecs
+        import tifffile
+
+        y0 = i * self.seg_h
+        rows = min(self.seg_h, self.info.height - y0)
+        if rows <= 0:
+            return
+        target = _lzw_rows(out, y0, rows)
+        count = int(page.databytecounts[i])
+        try:
+            with packed(self.path, beside(out), int(page.dataoffsets[i]), count) as data:
+                if len(data) < count or count == 0:
+                    raise ScanError("truncated", self.path)
+                got = len(imagecodecs.lzw_decode(data, out=target.data))
+        except (ScanError, MemoryError):
+            raise
+        except Exception as exc:  # the codec's words for a damaged stream
+            _LOG.debug("%s: %r", self.path, exc)
+            raise ScanError("truncated", self.path) from exc
+        if got < target.size:
+            raise ScanError("truncated", self.path)
+        w, samples = self.info.width, page.samplesperpixel
+        step = max(1, self._budget() // (w * samples * page.dtype.itemsize))
+        for y in range(y0, y0 + rows, step):  # in place, a part of a band at a time
+            a = out[y:min(y + step, y0 + rows)].reshape(-1, w, samples)
+            if int(page.predictor) == 2:  # horizontal differencing, row by row
+                tifffile.TIFF.UNPREDICTORS[2](a, axis=-2, out=a)
+            if self.invert:
+                np.invert(a, out=a)
 
     def _stream_strip(self, page, i: int, out) -> None:
         """Strip ``i`` of a deflate TIFF inflated into ``out`` a quarter of a band at a time,
@@ -253,6 +307,11 @@ class TiffSource(ScanSource):
         except Exception as exc:  # zlib's words for a damaged stream
             _LOG.debug("%s: %r", self.path, exc)
             raise ScanError("truncated", self.path) from exc
+
+
+def _lzw_rows(out, y0: int, rows: int) -> np.ndarray:
+    """Rows ``y0 …`` of ``out`` as the bytes a strip decodes to (a view: no copy)."""
+    return out[y0:y0 + rows].reshape(-1).view(np.uint8)
 
 
 def _pieces(fh, offset: int, count: int):

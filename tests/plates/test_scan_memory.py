@@ -84,6 +84,9 @@ def _write(kind: str, path: Path, h: int, w: int) -> None:
     elif kind == "tiff-deflate-one-strip":
         tifffile.imwrite(path, _rgb(g), photometric="rgb", compression="zlib", predictor=True,
                          rowsperstrip=h)
+    elif kind == "tiff-lzw-one-strip":
+        tifffile.imwrite(path, _rgb(g), photometric="rgb", compression="lzw", predictor=True,
+                         rowsperstrip=h)
     elif kind == "png-grey":
         Image.fromarray(g).save(path, compress_level=1)
     elif kind == "png-rgb16":
@@ -115,7 +118,7 @@ def _measure(tmp_path: Path, kind: str, h: int, w: int) -> tuple[int, int, int, 
 
 
 @pytest.mark.parametrize("kind", ["jpeg", "tiff-raw", "tiff-lzw", "tiff-deflate", "tiff-planar",
-                                  "tiff-deflate-one-strip",
+                                  "tiff-deflate-one-strip", "tiff-lzw-one-strip",
                                   "png-grey", "png-rgb16", "png-palette", "png-grey-alpha",
                                   "png-rgba"])
 def test_opening_a_scan_allocates_at_most_one_and_a_half_bands(tmp_path, kind):
@@ -186,3 +189,29 @@ def test_a_jpeg_opens_when_the_cache_has_no_room_for_its_copy(tmp_path, small_di
         pillow = np.asarray(img)
     assert np.abs(out.astype(int) - pillow).max() <= 2  # libjpeg-turbo and Pillow's libjpeg
     assert not any(disk.iterdir()) or [p.name for p in disk.iterdir()] == ["level0.npy"]
+
+
+@pytest.mark.parametrize("dtype", [np.uint8, np.uint16])
+@pytest.mark.parametrize("kw", [{"predictor": True, "photometric": "rgb"},
+                                {"photometric": "miniswhite"},
+                                {"photometric": "minisblack", "byteorder": ">"}])
+def test_an_lzw_strip_larger_than_a_band_reads_as_written(tmp_path, monkeypatch, dtype, kw):
+    """Decoded into level 0's own rows when they hold the samples as stored, else as before;
+    the pixels are the same either way, and a strip cut short is said to be truncated."""
+    from app.scan import pyramid as pyr
+    from app.scan import tiff
+    from app.scan.reader import open_scan
+
+    monkeypatch.setattr(tiff, "MIN_PACKED", 1024)  # a quarter of this small image's band
+    shape = (301, 413, 3) if kw.get("photometric") == "rgb" else (301, 413)
+    a = np.random.default_rng(4).integers(0, 256, shape).astype(dtype) * (
+        257 if dtype == np.uint16 else 1)
+    path = tmp_path / "one-strip.tif"
+    tifffile.imwrite(path, a, compression="lzw", rowsperstrip=301, **kw)
+    p = pyr.build(open_scan(path), tmp_path / "cache", preview=lambda _a: None)
+    want = ~a if kw.get("photometric") == "miniswhite" else a
+    assert np.array_equal(np.asarray(p.levels[0][:, :]), want)
+    path.write_bytes(path.read_bytes()[:len(path.read_bytes()) * 2 // 3])  # cut in the strip
+    with pytest.raises(Exception) as caught:
+        pyr.build(open_scan(path), tmp_path / "cache2", preview=lambda _a: None)
+    assert getattr(caught.value, "kind", None) == "truncated"
