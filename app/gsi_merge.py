@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 
 from core.base.angles import GON, format_dms, wrap180
 from core.base.errors import AngleError
-from core.base.table import Table
 from core.base.vocab import AngleUnit, Vertical
 from core.book.cells import parse_cell
 from core.book.fieldbook import TEXT_COLUMNS, FieldBook, Settings, empty_table
 from core.book.gsi import StationDirection
+from core.book.rows import BookRows
 
 from .model import InsertRows, SetCells
 
@@ -73,7 +73,7 @@ class MergePlan:
     fills: list[tuple[int, str, object, object]] = field(default_factory=list)
     conflicts: list[Conflict] = field(default_factory=list)
     new_rows: list[StationDirection] = field(default_factory=list)
-    new_table: Table | None = None
+    new_table: BookRows | None = None
     unchanged: list[str] = field(default_factory=list)  # points whose typed λ, β agree
     insert_at: int = 0  # new points go below the rows typed in
 
@@ -95,7 +95,7 @@ def plan_merge(fb: FieldBook, station: str, rows: list[StationDirection]) -> Mer
     """What importing ``rows`` into ``station``'s table would change."""
     settings = fb.settings
     table = fb.stations[station]
-    names = [str(p).strip() for p in table["point"]]
+    names = [str(p).strip() for p in table.cells("point")]
     first: dict[str, int] = {}
     for row, n in enumerate(names):
         if n and n not in first:
@@ -103,7 +103,7 @@ def plan_merge(fb: FieldBook, station: str, rows: list[StationDirection]) -> Mer
     plan = MergePlan(station)
     # below the last row anything is typed in: a new book's blank rows stay below the points
     typed_rows = [row for row in range(len(table))
-             if any(str(table.iat[row, c]).strip() for c in range(len(TEXT_COLUMNS)))]
+             if any(str(table.get(row, c)).strip() for c in TEXT_COLUMNS)]
     plan.insert_at = typed_rows[-1] + 1 if typed_rows else 0
     for r in rows:
         i = first.get(r.point)
@@ -112,7 +112,7 @@ def plan_merge(fb: FieldBook, station: str, rows: list[StationDirection]) -> Mer
             continue
         same = True
         for column, value in (("lam", r.lam), ("beta", r.beta)):
-            typed = table.at[i, column]
+            typed = table.get(i, column)
             text = cell_text(value, column, settings)
             if typed is None or str(typed).strip() == "":
                 plan.fills.append((i, column, typed, text))
@@ -131,8 +131,8 @@ def plan_merge(fb: FieldBook, station: str, rows: list[StationDirection]) -> Mer
             plan.unchanged.append(r.point)
     if plan.new_rows:
         new = empty_table(len(plan.new_rows))
-        new["point"] = [r.point for r in plan.new_rows]
-        new["lam"] = [cell_text(r.lam, "lam", settings) for r in plan.new_rows]
-        new["beta"] = [cell_text(r.beta, "beta", settings) for r in plan.new_rows]
+        new.set_column("point", [r.point for r in plan.new_rows])
+        new.set_column("lam", [cell_text(r.lam, "lam", settings) for r in plan.new_rows])
+        new.set_column("beta", [cell_text(r.beta, "beta", settings) for r in plan.new_rows])
         plan.new_table = new
     return plan

@@ -16,9 +16,9 @@ from typing import TYPE_CHECKING
 
 from core.base.angles import GON
 from core.base.numbers import is_plain, typed
-from core.base.table import Table, concat
 from core.base.vocab import PROJECT_SUFFIX, AngleUnit  # the window imports it from here too
-from core.book.fieldbook import PIXEL_COLUMNS, STATIONS, TEXT_COLUMNS, FieldBook, empty_table
+from core.book.fieldbook import BOOK_COLUMNS, STATIONS, FieldBook, empty_table
+from core.book.rows import BookRows
 
 if TYPE_CHECKING:
     from app.recovery import Recovery
@@ -53,9 +53,9 @@ class SetCells:
         self._put(fb, 2)
 
     def _put(self, fb, which):
-        table = fb.stations[self.station]
+        rows = fb.stations[self.station]
         for change in self.changes:
-            table.at[change[0], change[1]] = change[which]
+            rows.set(change[0], change[1], change[which])
 
 
 @dataclass
@@ -65,21 +65,14 @@ class InsertRows:
     station: str
     row: int
     count: int
-    rows: Table | None = None
+    rows: BookRows | None = None
 
     def do(self, fb: FieldBook) -> None:
-        table = fb.stations[self.station]
-        new = Table(self.rows) if self.rows is not None else empty_table(self.count)
-        fb.stations[self.station] = concat([table.iloc[: self.row], new, table.iloc[self.row:]])
+        new = self.rows.copy() if self.rows is not None else empty_table(self.count)
+        fb.stations[self.station].insert(self.row, new)
 
     def undo(self, fb: FieldBook) -> None:
-        _drop_rows(fb, self.station, self.row, self.count)
-
-
-def _drop_rows(fb: FieldBook, station: str, row: int, count: int) -> None:
-    table = fb.stations[station]
-    fb.stations[station] = table.take([i for i in range(len(table))
-                                       if not row <= i < row + count])
+        fb.stations[self.station].remove(self.row, self.count)
 
 
 @dataclass
@@ -89,12 +82,10 @@ class RemoveRows:
     station: str
     row: int
     count: int
-    removed: Table | None = None
+    removed: BookRows | None = None
 
     def do(self, fb: FieldBook) -> None:
-        table = fb.stations[self.station]
-        self.removed = table.iloc[self.row: self.row + self.count].copy()
-        _drop_rows(fb, self.station, self.row, self.count)
+        self.removed = fb.stations[self.station].remove(self.row, self.count)
 
     def undo(self, fb: FieldBook) -> None:
         InsertRows(self.station, self.row, self.count, self.removed).do(fb)
@@ -156,14 +147,13 @@ def normalised(fb: FieldBook) -> FieldBook:
         table = fb.stations.get(st)
         if table is None:
             table = empty_table(0)
-        n, out = len(table), dict[str, list]()
-        for c in (*TEXT_COLUMNS, "use", *PIXEL_COLUMNS):
+        out = dict[str, list]()
+        for c in BOOK_COLUMNS:
             if c == "use":  # as DataFrame.astype(bool) had it: any value is True or False
-                out[c] = [bool(v) for v in table[c]] if c in table else [True] * n
+                out[c] = [bool(v) for v in table.cells(c)]
             else:  # a missing cell (None, NaN) is an empty one
-                out[c] = ["" if _missing(v) else v for v in table[c]] if c in table \
-                    else [""] * n
-        fb.stations[st] = Table(out)
+                out[c] = ["" if _missing(v) else v for v in table.cells(c)]
+        fb.stations[st] = BookRows(out)
     known = [f for f in fb.focal.values() if isinstance(f, (int, float))]
     for st in STATIONS:
         if st not in fb.focal and known:
@@ -326,7 +316,7 @@ def angle_unit_changes(fb: FieldBook, old: str, new: str) -> list[SetCells]:
         for col in ("lam", "beta"):
             if col not in table:
                 continue
-            for row, value in enumerate(table[col].tolist()):  # a list: iat per cell is slow
+            for row, value in enumerate(table.cells(col)):
                 if not _bare_number(value):
                     continue
                 try:

@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from core.base.table import Table, concat
-from core.book.stations import COORDINATES, empty_coordinates
+from core.book.rows import BookRows
+from core.book.stations import COORDINATE_COLUMNS, empty_coordinates
 
-COORD_COLUMNS = ("point", *COORDINATES)
+COORD_COLUMNS = COORDINATE_COLUMNS  # the columns the coordinates table shows, in order
 
 
 @dataclass
@@ -25,12 +25,10 @@ class SetCoordinate:
     undo_text: str = field(default="", compare=False)
 
     def do(self, fb) -> None:
-        fb.objects.table = _table(fb)
-        fb.objects.table.at[self.row, self.column] = self.new
+        fb.objects.table.set(self.row, self.column, self.new)
 
     def undo(self, fb) -> None:
-        fb.objects.table = _table(fb)
-        fb.objects.table.at[self.row, self.column] = self.old
+        fb.objects.table.set(self.row, self.column, self.old)
 
 
 @dataclass
@@ -40,40 +38,27 @@ class InsertCoordinateRows:
     undo_text: str = field(default="", compare=False)
 
     def do(self, fb) -> None:
-        t = _table(fb)
-        fb.objects.table = concat([t.iloc[:self.row], empty_coordinates(self.count),
-                                   t.iloc[self.row:]])
+        fb.objects.table.insert(self.row, empty_coordinates(self.count))
         fb.objects.lines = []  # rows moved: the file's line numbers no longer apply
 
     def undo(self, fb) -> None:
-        t = _table(fb)
-        fb.objects.table = t.without(range(self.row, self.row + self.count))
+        fb.objects.table.remove(self.row, self.count)
 
 
 @dataclass
 class RemoveCoordinateRows:
     row: int
     count: int = 1
-    removed: Table | None = None
+    removed: BookRows | None = None
     undo_text: str = field(default="", compare=False)
 
     def do(self, fb) -> None:
-        t = _table(fb)
-        self.removed = t.iloc[self.row:self.row + self.count].copy()
-        fb.objects.table = t.without(range(self.row, self.row + self.count))
+        self.removed = fb.objects.table.remove(self.row, self.count)
         fb.objects.lines = []
 
     def undo(self, fb) -> None:
-        t = _table(fb)
-        fb.objects.table = concat([t.iloc[:self.row], Table(self.removed), t.iloc[self.row:]])
-
-
-def _table(fb) -> Table:
-    t = fb.objects.table
-    for c in COORD_COLUMNS:  # a table read from an old project may lack a column
-        if c not in t:
-            t[c] = [""] * len(t)
-    return t.select(COORD_COLUMNS)
+        assert self.removed is not None  # done before undone
+        fb.objects.table.insert(self.row, self.removed.copy())
 
 
 COMMANDS = (SetCoordinate, InsertCoordinateRows, RemoveCoordinateRows)

@@ -63,9 +63,9 @@ def rendered() -> Scene:
 def apart_book(width: int = 480, height: int = 348, n_control: int = 8):
     """A book of two plates that look away from each other (L 30° left, R 30° right of the
     hill): each oriented from its own control points, with almost nothing in common."""
-    from core.base.table import Table
     from core.book.fieldbook import FieldBook, Settings
     from core.book.plate import PlateSetup
+    from core.book.rows import BookRows
     from core.book.stations import ObjectBook
     from tests.synthetic.synth_match import hill_pixels
 
@@ -77,7 +77,7 @@ def apart_book(width: int = 480, height: int = 348, n_control: int = 8):
         u, v = hill_pixels(sc, st, n_control, rng, margin=30.0)
         p, _ = sc.hit(st, sc.ray(st, u, v))
         lam, beta = sc.directions(st, p)
-        tables[st] = Table({"point": [f"{st}{k}" for k in range(n_control)],
+        tables[st] = BookRows({"point": [f"{st}{k}" for k in range(n_control)],
                             "lam": [f"{x:.7f}" for x in lam], "beta": [f"{x:.7f}" for x in beta],
                             "x": [""] * n_control, "z": [""] * n_control,
                             "use": [True] * n_control, "u": [f"{x:.3f}" for x in u],

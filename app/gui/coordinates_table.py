@@ -41,7 +41,7 @@ class CoordinatesModel(QAbstractTableModel):
     def _check(self) -> None:
         _, problems = parse_coordinates(self.table)
         self.problems = {(p.row, p.column): render(p.message, self.language) for p in problems}
-        names = self.table["point"] if "point" in self.table and len(self.table) else ()
+        names = self.table.cells("point") if len(self.table) else ()
         # every station's names, only when there are coordinates to look up: a set of a
         # 1 000 000-row book's names took 2.4 s at every edit of a book with none
         observed = _observed_names(self.document.fieldbook) if names else set()
@@ -77,7 +77,7 @@ class CoordinatesModel(QAbstractTableModel):
         if not index.isValid() or not 0 <= index.row() < len(self.table):
             return None
         col = COORD_COLUMNS[index.column()]
-        value = self.table[col].iat[index.row()] if col in self.table else ""
+        value = self.table.get(index.row(), col)
         if role in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole):
             return "" if value is None else str(value)
         problem = self.problems.get((index.row(), col))
@@ -91,7 +91,7 @@ class CoordinatesModel(QAbstractTableModel):
         if not index.isValid() or role != Qt.ItemDataRole.EditRole:
             return False
         col = COORD_COLUMNS[index.column()]
-        old = str(self.table[col].iat[index.row()])
+        old = str(self.table.get(index.row(), col))
         new = "" if value is None else str(value)
         if old == new:
             return False
@@ -179,4 +179,4 @@ class CoordinatesView(QWidget):
 def _observed_names(fb) -> set[str]:
     """The point names of every station's field book."""
     return {str(p).strip() for table in fb.stations.values() if "point" in table
-            for p in table["point"]}
+            for p in table.cells("point")}

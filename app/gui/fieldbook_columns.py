@@ -18,13 +18,13 @@ from PySide6.QtGui import QColor
 from core.base.errors import AngleError
 from core.base.vocab import is_blank as _blank
 from core.book.cells import parse_cell
-from core.book.fieldbook import COLUMNS, PIXEL_COLUMNS, FieldBook
+from core.book.fieldbook import BOOK_COLUMNS, PIXEL_COLUMNS, FieldBook
 
 if TYPE_CHECKING:
     from PySide6.QtCore import SignalInstance
 
     from app.model import Document
-    from core.base.table import Table
+    from core.book.rows import BookRows
     from core.photo.interior import InteriorResult
 
     _Model = QAbstractTableModel  # what the mixin is mixed into: its index() and dataChanged
@@ -34,10 +34,8 @@ else:
 SKIPPED = QColor(235, 235, 235)
 DERIVED = QColor(20, 120, 60)  # text of x, z derived from a scan's u, v
 KIND = QColor(90, 90, 90)  # text of the point kind, which nobody types
-#: The columns of a station's typed table: the book's own, then u, v of a scan (§9) after
-#: ``use``, so that the positions of ``COLUMNS`` stay.
-BOOK_COLUMNS = (*COLUMNS, *PIXEL_COLUMNS)
-#: The model's columns: those, then the point kind (control / new, §10), read off the rows.
+#: The model's columns: the book's own (``BOOK_COLUMNS``: ``COLUMNS``, then u, v of a scan
+#: (§9) after ``use``), then the point kind (control / new, §10), read off the rows.
 #: The view hides u, v while a station has no plate nor pixels, the kind while the book says
 #: nothing of coordinates: an orientation-only book looks as it always did.
 MODEL_COLUMNS = (*BOOK_COLUMNS, "kind")
@@ -57,7 +55,7 @@ class ExtraColumns(_Model):
         columns_changed: SignalInstance
 
         @property
-        def table(self) -> Table: ...
+        def table(self) -> BookRows: ...
 
     def init_extra(self) -> None:
         #: row → (x, z) mm derived from its u, v through the plate's interior orientation
@@ -115,7 +113,7 @@ class ExtraColumns(_Model):
             if "u" in table and "v" in table and len(table):
                 from .plates import typed_cells
 
-                us, vs = table["u"].tolist(), table["v"].tolist()
+                us, vs = table.column("u"), table.column("v")
                 # candidates found in numpy (a Python loop over 1 000 000 rows took 0.8 s at
                 # every refresh), then the few looked at in full
                 candidates = np.flatnonzero(typed_cells(us) | typed_cells(vs)).tolist()
@@ -144,13 +142,13 @@ class ExtraColumns(_Model):
         the core does (§10): coordinates or λ, β make a control point, image coordinates
         alone a new point."""
         t = self.table
-        name = str(t.iat[row, 0]).strip()
+        name = str(t.get(row, "point")).strip()
         if not name:
             return ""
-        if name in self.control_names or not (_blank(t.at[row, "lam"])
-                                              and _blank(t.at[row, "beta"])):
+        if name in self.control_names or not (_blank(t.get(row, "lam"))
+                                              and _blank(t.get(row, "beta"))):
             return "control"
-        if any(c in t and not _blank(t.at[row, c]) for c in ("x", "z", *PIXEL_COLUMNS)):
+        if any(not _blank(t.get(row, c)) for c in ("x", "z", *PIXEL_COLUMNS)):
             return "new"
         return ""
 
@@ -167,7 +165,7 @@ class ExtraColumns(_Model):
                     "new": translate("FieldBookTableModel", "A new point: intersected from "
                                      "its image coordinates")}.get(kind)
         if role == Qt.ItemDataRole.BackgroundRole:
-            return None if self.table.iat[row, COLUMNS.index("use")] else SKIPPED
+            return None if self.table.get(row, "use") else SKIPPED
         return None
 
     def _derive(self, row: int) -> None:
@@ -175,12 +173,12 @@ class ExtraColumns(_Model):
         self.derived.pop(row, None)
         if not (0 <= row < len(self.table)) or "u" not in self.table:
             return
-        u, v = self.table.at[row, "u"], self.table.at[row, "v"]
+        u, v = self.table.get(row, "u"), self.table.get(row, "v")
         if _blank(u) and _blank(v):
             return
         self.pixel_rows.add(row)
-        if self._interior is None or not (_blank(self.table.at[row, "x"])
-                                          and _blank(self.table.at[row, "z"])):
+        if self._interior is None or not (_blank(self.table.get(row, "x"))
+                                          and _blank(self.table.get(row, "z"))):
             return  # no interior orientation, or x, z typed too (a problem named on u)
         settings = self.document.fieldbook.settings
         try:
@@ -201,7 +199,7 @@ class ExtraColumns(_Model):
         if role == Qt.ItemDataRole.EditRole:
             return ""
         if role == Qt.ItemDataRole.BackgroundRole:
-            return None if self.table.iat[row, COLUMNS.index("use")] else SKIPPED
+            return None if self.table.get(row, "use") else SKIPPED
         return None
 
 
@@ -209,8 +207,8 @@ def _control_names(fb: FieldBook) -> set[str]:
     """The points of the coordinates table that give any of E, N, H."""
     objects = getattr(fb, "objects", None)
     table = getattr(objects, "table", None)
-    if table is None or not len(table) or "point" not in table:
+    if table is None or not len(table):
         return set()
-    coords = [c for c in ("E", "N", "H") if c in table]
-    return {str(p).strip() for i, p in enumerate(table["point"])
-            if str(p).strip() and any(not _blank(table[c].iat[i]) for c in coords)}
+    coords = [table.cells(c) for c in ("E", "N", "H")]
+    return {str(p).strip() for i, p in enumerate(table.cells("point"))
+            if str(p).strip() and any(not _blank(c[i]) for c in coords)}

@@ -13,7 +13,7 @@ from core.base.messages import message_of, render
 from core.base.vocab import Vertical
 from core.base.vocab import is_blank as _blank
 from core.book.cells import parse_cell, parse_use
-from core.book.fieldbook import COLUMNS, PIXEL_COLUMNS, TEXT_COLUMNS
+from core.book.fieldbook import PIXEL_COLUMNS, TEXT_COLUMNS
 
 from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tests read them
     BOOK_COLUMNS,
@@ -114,7 +114,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
             return None
         if col == "kind":
             return self._kind_data(row, role)
-        value = self.table.at[row, col] if col in self.table else ""
+        value = self.table.get(row, col)
         if col == "use":
             if role == Qt.ItemDataRole.CheckStateRole:
                 return Qt.CheckState.Checked if value else Qt.CheckState.Unchecked
@@ -130,7 +130,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         if role == Qt.ItemDataRole.BackgroundRole:
             if self.cell_problem(row, col):
                 return INVALID
-            if not self.table.iat[row, COLUMNS.index("use")]:
+            if not self.table.get(row, "use"):
                 return SKIPPED
             if self._outlier(row, col) is not None:
                 return OUTLIER
@@ -148,7 +148,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         """The w of a flagged component in this cell (x or z; the point cell: the larger)."""
         if col not in ("point", "x", "z") or not self.outliers:
             return None
-        flags = self.outliers.get(str(self.table.iat[row, 0]).strip())
+        flags = self.outliers.get(str(self.table.get(row, "point")).strip())
         if not flags:
             return None
         if col == "point":
@@ -193,7 +193,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
             new = "" if value is None else str(value)
         else:
             return False
-        old = self.table.at[row, col] if col in self.table else ""
+        old = self.table.get(row, col)
         if old == new:
             return False
         self.submit_command(SetCells(self.station, [(row, col, old, new)]))
@@ -246,7 +246,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
                   if self.outliers.get(p) != outliers.get(p)}
         self.problems, self.outliers = problems, outliers
         if points:
-            for row, name in enumerate(self.table["point"]):
+            for row, name in enumerate(self.table.cells("point")):
                 if str(name).strip() in points:
                     cells.update((row, c) for c in ("point", "x", "z"))
         self.emit_cells(cells, [Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ToolTipRole])
@@ -259,20 +259,20 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
     def cell_problem(self, row: int, col: str) -> str | None:
         """Why the cell cannot be used, or None; a wholly empty row is not a mistake."""
         table = self.table
-        value = table.at[row, col] if col in table else ""
+        value = table.get(row, col)
         if col in PIXEL_COLUMNS:
-            other = table.at[row, "v" if col == "u" else "u"] if "u" in table else ""
+            other = table.get(row, "v" if col == "u" else "u")
             if _blank(value) and _blank(other):
                 return self._found(row, col)  # an x, z row: u, v are no concern of it
         if col in ("lam", "beta") and row in self.new_rows and _blank(value):
             return None  # a new point (§10): intersected, not used to orient
-        if _blank(value) and all(_blank(table.iat[row, i]) for i in range(len(TEXT_COLUMNS))):
+        if _blank(value) and all(_blank(table.get(row, c)) for c in TEXT_COLUMNS):
             return None
         if col in ("x", "z") and _blank(value):
             # Empty x, z are right for a point measured on the scan (u, v) or not yet measured
             # (§9); the field book's own check says when they are not.
-            other = table.iat[row, COLUMNS.index("z" if col == "x" else "x")]
-            pixels = any(c in table and not _blank(table.at[row, c]) for c in PIXEL_COLUMNS)
+            other = table.get(row, "z" if col == "x" else "x")
+            pixels = any(not _blank(table.get(row, c)) for c in PIXEL_COLUMNS)
             if pixels or _blank(other):
                 return self._found(row, col)
         try:
@@ -289,7 +289,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         return None if problem is None else render(problem, current_language())
 
     def row_of_point(self, point: str) -> int:
-        for i, name in enumerate(self.table["point"]):
+        for i, name in enumerate(self.table.cells("point")):
             if str(name).strip() == point:
                 return i
         return -1
@@ -312,7 +312,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
                 row = top + i
                 if col not in BOOK_COLUMNS:
                     continue  # the kind is read off the row
-                old = self.table.at[row, col] if row < n_rows and col in self.table else (
+                old = self.table.get(row, col) if row < n_rows else (
                     "" if col != "use" else True)
                 new: bool | str
                 if col == "use":

@@ -315,7 +315,7 @@ class GsiImportDialog(QDialog):
         plan = plan_merge(self.fieldbook, self.station, self.directions)
         status = {r.point: self.tr("new") for r in plan.new_rows}
         status.update({p: self.tr("same") for p in plan.unchanged})
-        status.update({self.fieldbook.stations[self.station].at[r, "point"].strip():
+        status.update({str(self.fieldbook.stations[self.station].get(r, "point")).strip():
                        self.tr("to fill") for r, *_ in plan.fills})
         status.update({c.point: self.tr("differs") for c in plan.conflicts})
         return status

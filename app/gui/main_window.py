@@ -426,7 +426,7 @@ class MainWindow(DropOpen):
         self.gestures.last_station = station
         model = self.table_models[station]
         if 0 <= row < len(model.table):
-            point = str(model.table.iat[row, 0]).strip()
+            point = str(model.table.get(row, "point")).strip()
             if point:
                 self.selected = (station, point)
                 self.plots.set_selected(self.selected)

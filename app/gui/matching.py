@@ -123,13 +123,12 @@ class Matching:
             self._note(st, translate("Matching", "Select the row of a point measured on this "
                                      "plate first."))
             return
-        name = str(table["point"].iat[row]).strip()
+        name = str(table.get(row, "point")).strip()
         fb = w.document.fieldbook.copy()
         other = fb.stations.get(_other(st))
-        if other is not None and name in [str(p).strip() for p in other["point"]]:
-            j = [str(p).strip() for p in other["point"]].index(name)
-            typed = [c for c in ("x", "z", "u", "v") if c in other
-                     and not is_blank(other[c].iat[j])]
+        if other is not None and name in [str(p).strip() for p in other.cells("point")]:
+            j = [str(p).strip() for p in other.cells("point")].index(name)
+            typed = [c for c in ("x", "z", "u", "v") if not is_blank(other.get(j, c))]
             if typed:
                 buttons = QMessageBox.StandardButton
                 box = QMessageBox(QMessageBox.Icon.Question, translate("Matching", "Replace?"),
@@ -141,12 +140,11 @@ class Matching:
                     return
                 # matched as if not measured there (the document changes only on push): a row
                 # with λ, β stays, unmeasured; one without goes, or it would be an empty row
-                if all(is_blank(other[c].iat[j]) for c in ("lam", "beta") if c in other):
-                    fb.stations[_other(st)] = other.take([i for i in range(len(other))
-                                                          if i != j])
+                if all(is_blank(other.get(j, c)) for c in ("lam", "beta")):
+                    other.remove(j, 1)
                 else:
                     for c in typed:
-                        other.at[j, c] = ""
+                        other.set(j, c, "")
         self._start(fb, {name})
 
     def find_all(self, _checked: bool = False) -> None:
@@ -200,23 +198,24 @@ class Matching:
             if m.status != MATCHED:
                 continue
             table = fb.stations.get(m.dst)
-            if table is None or "u" not in table.columns:
+            if table is None or "u" not in table:
                 continue
             u, v = px(m.u), px(m.v)
-            names = [str(p).strip() for p in table["point"]]
+            names = [str(p).strip() for p in table.cells("point")]
             if m.point in names:
                 i = names.index(m.point)
-                changes = [(i, "u", table.at[i, "u"], u), (i, "v", table.at[i, "v"], v)]
-                changes += [(i, c, table.at[i, c], "") for c in ("x", "z")
-                            if c in table and not is_blank(table.at[i, c])]
+                changes = [(i, "u", table.get(i, "u"), u), (i, "v", table.get(i, "v"), v)]
+                changes += [(i, c, table.get(i, c), "") for c in ("x", "z")
+                            if not is_blank(table.get(i, c))]
                 commands.append(SetCells(m.dst, changes))
             else:
                 new_rows.setdefault(m.dst, []).append((m.point, u, v))
             found.append((m.dst, m.point, u, v))
         for st, rows in new_rows.items():
             t = empty_table(len(rows))
-            t["point"] = [r[0] for r in rows]
-            t["u"], t["v"] = [r[1] for r in rows], [r[2] for r in rows]
+            t.set_column("point", [r[0] for r in rows])
+            t.set_column("u", [r[1] for r in rows])
+            t.set_column("v", [r[2] for r in rows])
             n = len(fb.stations[st])
             commands.append(InsertRows(st, n, len(rows), t))
         said = [render(m.message, self._lang()) for m in matches if m.status != MATCHED]
@@ -262,7 +261,7 @@ class Matching:
         table = self.window.document.fieldbook.stations.get(st)
         if sol is None or table is None or not 0 <= row < len(table) or "u" not in table:
             return
-        u, v = _number(table["u"].iat[row]), _number(table["v"].iat[row])
+        u, v = _number(table.get(row, "u")), _number(table.get(row, "v"))
         if not (math.isfinite(u) and math.isfinite(v)):
             return
         if panel.view.pyramid is None:  # no scan shown there: nothing to draw the line on

@@ -38,8 +38,8 @@ def add_new_point(window) -> str:
     fb = window.document.fieldbook
     # the series of the field books' last point: a new point follows the points measured,
     # not the control points listed by coordinates
-    names = [p for st in STATIONS for p in fb.stations[st]["point"]]
-    coordinates = fb.objects.table["point"] if "point" in fb.objects.table else ()
+    names = [p for st in STATIONS for p in fb.stations[st].cells("point")]
+    coordinates = fb.objects.table.cells("point")
     name = fresh_name(names, coordinates)
     commands = []
     for st in STATIONS:

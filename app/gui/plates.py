@@ -57,15 +57,15 @@ def scan_path(document, station: str) -> str | None:
 
 
 def table_marks(table) -> list[Mark]:
-    if "u" not in table.columns or "v" not in table.columns:
+    if "u" not in table or "v" not in table:
         return []
     marks = []
-    us, vs = table["u"].tolist(), table["v"].tolist()
+    us, vs, points = table.cells("u"), table.cells("v"), table.cells("point")
     # only rows with both cells typed are parsed, and they are found in numpy: a big book
     # measured on no scan had its 2 × 1 000 000 empty cells looked at in Python at every edit
     typed = np.flatnonzero(typed_cells(us) & typed_cells(vs))
     for i in typed.tolist():
-        u, v, point = _number(us[i]), _number(vs[i]), str(table["point"][i]).strip()
+        u, v, point = _number(us[i]), _number(vs[i]), str(points[i]).strip()
         if point and math.isfinite(u) and math.isfinite(v):
             marks.append(Mark(point, u, v))
     return marks
@@ -228,10 +228,11 @@ class PlateTabs:
 
     def _set_uv(self, st: str, row: int, u: float, v: float) -> None:
         table = self.window.document.fieldbook.stations[st]
-        changes = [(row, "u", table.at[row, "u"], px(u)), (row, "v", table.at[row, "v"], px(v))]
+        changes = [(row, "u", table.get(row, "u"), px(u)),
+                   (row, "v", table.get(row, "v"), px(v))]
         for col in ("x", "z"):  # a row gives x, z or u, v: the scan's pair replaces typed ones
-            if str(table.at[row, col]).strip():
-                changes.append((row, col, table.at[row, col], ""))
+            if str(table.get(row, col)).strip():
+                changes.append((row, col, table.get(row, col), ""))
         self.window.push(SetCells(st, changes))
 
     def move_point(self, st: str, name: str, u: float, v: float) -> None:
@@ -258,8 +259,8 @@ class PlateTabs:
     def row_selected(self, st: str, row: int) -> None:
         table = self.window.document.fieldbook.stations.get(st)
         if table is not None and 0 <= row < len(table):
-            self.panels[st].view.select(str(table.iat[row, 0]).strip())
-            self.panels[st].selected = str(table.iat[row, 0]).strip()
+            self.panels[st].view.select(str(table.get(row, "point")).strip())
+            self.panels[st].selected = str(table.get(row, "point")).strip()
 
     def _went_next(self, st: str) -> None:
         name = self.panels[st].selected

@@ -5,23 +5,21 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from core.base.table import Table
 from core.book.cells import parse_use
-from core.book.fieldbook import COLUMNS
-
-from .fieldbook_columns import BOOK_COLUMNS
+from core.book.fieldbook import BOOK_COLUMNS
+from core.book.rows import BookRows
 
 Change = tuple[int, str, object, object]  # row, column, old value, new value
-_USE = COLUMNS.index("use")
 
 
-def clear_changes(table: Table, cells: Iterable[tuple[int, int]]) -> list[Change]:
+def clear_changes(table: BookRows, cells: Iterable[tuple[int, int]]) -> list[Change]:
     """Delete on selected cells: typed text goes, the Use tick and the kind stay."""
-    return [(r, BOOK_COLUMNS[c], table.iat[r, c], "") for r, c in cells
-            if c < len(BOOK_COLUMNS) and BOOK_COLUMNS[c] != "use" and table.iat[r, c] != ""]
+    return [(r, BOOK_COLUMNS[c], table.get(r, BOOK_COLUMNS[c]), "") for r, c in cells
+            if c < len(BOOK_COLUMNS) and BOOK_COLUMNS[c] != "use"
+            and table.get(r, BOOK_COLUMNS[c]) != ""]
 
 
-def fill_changes(table: Table, cells: Iterable[tuple[int, int]],
+def fill_changes(table: BookRows, cells: Iterable[tuple[int, int]],
                  text: str) -> list[Change]:
     """One pasted value into every selected cell (a Use cell takes it only if it reads as one)."""
     changes: list[Change] = []
@@ -37,15 +35,15 @@ def fill_changes(table: Table, cells: Iterable[tuple[int, int]],
                 continue
         else:
             new = text.strip()
-        if table.iat[r, c] != new:
-            changes.append((r, col, table.iat[r, c], new))
+        if table.get(r, col) != new:
+            changes.append((r, col, table.get(r, col), new))
     return changes
 
 
-def use_changes(table: Table, rows: Iterable[int], use: bool) -> list[Change]:
+def use_changes(table: BookRows, rows: Iterable[int], use: bool) -> list[Change]:
     """Rows (un)used; rows already so, or not found (-1), are left out."""
-    return [(r, "use", bool(table.iat[r, _USE]), use) for r in rows
-            if r >= 0 and bool(table.iat[r, _USE]) != use]
+    return [(r, "use", bool(table.get(r, "use")), use) for r in rows
+            if r >= 0 and bool(table.get(r, "use")) != use]
 
 
 def row_blocks(rows: Iterable[int]) -> list[tuple[int, int]]:

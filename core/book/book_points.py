@@ -16,10 +16,10 @@ import numpy as np
 
 from core.base.errors import Problem
 from core.base.messages import msg
-from core.base.table import Table
 from core.base.vocab import Vertical, all_filled, other
 from core.base.vocab import is_blank as _blank
 from core.book.cells import parse_number
+from core.book.rows import BookRows
 from core.book.stations import Stations, directions_from, parse_coordinates, parse_stations
 from core.photo.interior import InteriorError
 
@@ -54,7 +54,7 @@ def prepare(fb: FieldBook) -> Prepared:
         first = next(iter(coords))
         problems.append(Problem("", -1, first, "E", "",
                                 msg("objects.no_stations", n=len(coords), first=first)))
-    tables: dict[str, Table] = {}
+    tables: dict[str, BookRows] = {}
     computed: dict[str, dict[int, tuple[float, float]]] = {}
     new_rows: dict[str, set[int]] = {}
     one_image: dict[str, set[int]] = {}
@@ -63,20 +63,20 @@ def prepare(fb: FieldBook) -> Prepared:
     def names(st: str) -> set[str]:
         if st not in names_of:
             t = fb.stations.get(st)
-            names_of[st] = set(str(p).strip() for p in t["point"]) \
+            names_of[st] = set(str(p).strip() for p in t.cells("point")) \
                 if t is not None and "point" in t else set()
         return names_of[st]
     zenith = fb.settings.vertical == Vertical.ZENITH
     key_trouble = bool(problems)  # a bad station key is said already; no echo on every row
     for st, table in fb.stations.items():
         computed[st], new_rows[st], one_image[st] = {}, set(), set()
-        lam = table["lam"].tolist() if "lam" in table else [""] * len(table)
-        beta = table["beta"].tolist() if "beta" in table else [""] * len(table)
+        lam = table.cells("lam") if "lam" in table else [""] * len(table)
+        beta = table.cells("beta") if "beta" in table else [""] * len(table)
         fill = {}
         # a row acts here only when both its λ and β are blank: none does in a book whose
         # every λ (or β) is typed, told at C speed (100 000 rows)
         points = [] if all_filled(lam) or all_filled(beta) else \
-            [str(p).strip() for p in table["point"]] if "point" in table else []
+            [str(p).strip() for p in table.cells("point")] if "point" in table else []
         for i, name in enumerate(points):
             if not (_blank(lam[i]) and _blank(beta[i])):
                 continue
@@ -84,7 +84,7 @@ def prepare(fb: FieldBook) -> Prepared:
                 fill[i] = name
             elif name in coords:
                 continue  # the missing stations are the problem, already said
-            elif name and any(not _blank(table[c].iat[i]) for c in ("x", "z", "u", "v")
+            elif name and any(not _blank(table.get(i, c)) for c in ("x", "z", "u", "v")
                               if c in table):
                 new_rows[st].add(i)
                 if name not in names(other(st)):
@@ -99,8 +99,8 @@ def prepare(fb: FieldBook) -> Prepared:
             lam_c, beta_c = directions_from(stations[st], pts, stations)
             for i, lv, bv in zip(rows, lam_c, beta_c, strict=True):
                 # Text that parses to the same number in every angle unit (° marks degrees).
-                table.at[i, "lam"] = f"{lv:.12f}°"
-                table.at[i, "beta"] = f"{(90.0 - bv) if zenith else bv:.12f}°"
+                table.set(i, "lam", f"{lv:.12f}°")
+                table.set(i, "beta", f"{(90.0 - bv) if zenith else bv:.12f}°")
             computed[st] = {i: (float(lv), float(bv))
                             for i, lv, bv in zip(rows, lam_c, beta_c, strict=True)}
         tables[st] = table
@@ -139,9 +139,9 @@ def with_one_image(prep: Prepared, station: str, obs: Observations | None,
         except (ValueError, InteriorError):
             continue  # the parser named the bad x, z or u, v already
         u = v = math.nan
-        if _blank(table["x"].iat[i] if "x" in table else "") and "u" in table:
-            u, v = parse_number(table["u"].iat[i]), parse_number(table["v"].iat[i])
-        add.append((i, str(table["point"].iat[i]).strip(), x, z, u, v))
+        if _blank(table.get(i, "x") if "x" in table else "") and "u" in table:
+            u, v = parse_number(table.get(i, "u")), parse_number(table.get(i, "v"))
+        add.append((i, str(table.get(i, "point")).strip(), x, z, u, v))
     if not add:
         return obs
     k = len(add)
@@ -166,12 +166,12 @@ def keep_problem(prep: Prepared, station: str, p: Problem) -> bool:
                 and p.text == "")
 
 
-def new_point_xz(table: Table, i: int,
+def new_point_xz(table: BookRows, i: int,
                   interior: InteriorResult | None) -> tuple[float, float]:
     """A new point's x, z in mm: as typed, or from its u, v through the plate's interior
     orientation (§9) — a point measured on the scans only."""
     def cell(c: str) -> object:
-        return table[c].iat[i] if c in table else ""
+        return table.get(i, c) if c in table else ""
 
     if _blank(cell("x")) and _blank(cell("z")) and interior is not None:
         x, z = interior.to_mm(parse_number(cell("u")), parse_number(cell("v")))

@@ -19,7 +19,6 @@ from core.base.errors import FieldBookError, Problem
 from core.base.hints import Column
 from core.base.limits import FOCAL_MAX
 from core.base.messages import Msg, message_of, msg, term
-from core.base.table import Table
 from core.base.vocab import (
     BASE_AZIMUTH_DEG,
     DEFAULT_PLATE,
@@ -46,6 +45,7 @@ from core.book.csv_cells import name_from_csv
 from core.book.fastparse import parse_column
 from core.book.plate import PlateSetup
 from core.book.plate_rows import plate_observations
+from core.book.rows import BookRows
 from core.book.stations import ObjectBook
 from core.photo.interior import InteriorResult
 
@@ -55,6 +55,8 @@ TEXT_COLUMNS = ("point", "lam", "beta", "x", "z")
 #: Pixel coordinates on the station's scan (§9), kept after ``use`` so that the positions of
 #: ``COLUMNS`` in a table stay as they were; a row gives x, z or u, v.
 PIXEL_COLUMNS = ("u", "v")
+#: Every column of a station's rows, in the order a project file keeps them.
+BOOK_COLUMNS = (*COLUMNS, *PIXEL_COLUMNS)
 
 
 
@@ -169,30 +171,27 @@ class Observations:
         return len(self.point)
 
 
-def empty_table(n: int = 0) -> Table:
-    data: dict[str, list] = {c: [""] * n for c in TEXT_COLUMNS}
-    data["use"] = [True] * n
-    for c in PIXEL_COLUMNS:
-        data[c] = [""] * n
-    return Table(data)
+def empty_table(n: int = 0) -> BookRows:
+    """``n`` empty rows of a station's book, every column there."""
+    return BookRows.blank(BOOK_COLUMNS, n)
 
 
 class StationTables(dict):
-    """The tables per station; a table given as a DataFrame (a library user, a test) becomes a
-    ``Table`` as it is put in."""
+    """The rows per station; rows given as a DataFrame or a mapping of columns (a library user,
+    a test) become ``BookRows`` as they are put in, with every column of a station's book."""
 
     def __init__(self, tables: object = (), /, **kw: object) -> None:
         super().__init__()
         self.update(tables, **kw)
 
     def __setitem__(self, station: str, table: object) -> None:
-        super().__setitem__(station, table if isinstance(table, Table) else Table(table))
+        super().__setitem__(station, BookRows.of(table, BOOK_COLUMNS))
 
     def update(self, other: Any = (), /, **kw: object) -> None:
         for k, v in dict(other, **kw).items():
             self[k] = v
 
-    def setdefault(self, station: str, table: object = None) -> Table:
+    def setdefault(self, station: str, table: object = None) -> BookRows:
         if station not in self:
             self[station] = table
         return self[station]
@@ -202,7 +201,7 @@ class StationTables(dict):
 class FieldBook:
     """Typed tables per base end, focal lengths, settings and the project's description."""
 
-    stations: dict[str, Table] = field(default_factory=StationTables)
+    stations: dict[str, BookRows] = field(default_factory=StationTables)
     focal: dict[str, float] = field(default_factory=dict)
     settings: Settings = field(default_factory=Settings)
     meta: dict[str, str] = field(default_factory=dict)  # name, operator, date, camera, notes
@@ -277,7 +276,7 @@ def plate_limit(settings: Settings, f: float) -> tuple[float, str]:
     return PLATE_LIMIT * f, msg("book.plate_any")
 
 
-def _station_observations(st: str, table: Table, f: object, settings: Settings,
+def _station_observations(st: str, table: BookRows, f: object, settings: Settings,
                           lines: list[int] | None = None
                           ) -> tuple[Observations | None, list[Problem]]:
     """The rows of one station's table without problems, and the problems; ``f`` is the focal
@@ -293,7 +292,7 @@ def _station_observations(st: str, table: Table, f: object, settings: Settings,
         problems.append(Problem(st, -1, "", f"focal_{st}", str(f),
                                 msg("book.focal_max", f=f, most=FOCAL_MAX)))
     n = len(table)
-    cols = {c: table[c].tolist() if c in table else [""] * n for c in COLUMNS}
+    cols: dict[str, list] = {c: table.column(c) if c in table else [""] * n for c in COLUMNS}
     if "use" not in table:
         cols["use"] = [True] * n
     limit, what = plate_limit(settings, fv) if focal_ok else (math.inf, "")
@@ -360,14 +359,14 @@ def _station_observations(st: str, table: Table, f: object, settings: Settings,
 
 def table_from_values(point: Column, lam: Column, beta: Column, x: Column, z: Column,
                       use: Column | None = None,
-                      angle_fmt: Callable[[float], str] | None = None) -> Table:
+                      angle_fmt: Callable[[float], str] | None = None) -> BookRows:
     """A typed table from numbers (for synthetic books and imports): angles as text.
 
     point, lam, beta, x, z, use: (n,); lam, beta in degrees, x, z in mm."""
     fmt = angle_fmt or (lambda a: f"{a:.8f}")
     n = len(point)
     use = [True] * n if use is None else [bool(u) for u in use]
-    return Table({
+    return BookRows({
         "point": [str(p) for p in point],
         "lam": [fmt(a) for a in lam],
         "beta": [fmt(a) for a in beta],

@@ -23,15 +23,15 @@ from core.base.vocab import is_blank as _blank
 from core.book.plate import PlateSetup, fit_or_problem
 
 if TYPE_CHECKING:
-    from core.base.table import Table
     from core.book.fieldbook import Observations, Settings
+    from core.book.rows import BookRows
 
 #: fieldbook._station_observations: (st, table, f, settings, lines) → (observations, problems)
-Parser = Callable[[str, "Table", object, "Settings", "list[int] | None"],
+Parser = Callable[[str, "BookRows", object, "Settings", "list[int] | None"],
                   "tuple[Observations | None, list[Problem]]"]
 
 
-def plate_observations(st: str, table: Table, f: object, settings: Settings,
+def plate_observations(st: str, table: BookRows, f: object, settings: Settings,
                        lines: list[int] | None, plate: PlateSetup | None,
                        base: Parser) -> tuple[Observations | None, list[Problem]]:
     """``base(st, table, f, settings, lines)`` with the plate's pixel and unmeasured rows:
@@ -43,7 +43,7 @@ def plate_observations(st: str, table: Table, f: object, settings: Settings,
     n = len(table)
 
     def col(c: str) -> list:
-        return table[c].tolist() if c in table else [""] * n
+        return table.column(c) if c in table else [""] * n
 
     x, z, u, v = col("x"), col("z"), col("u"), col("v")
     # the plain book (no u, v; x or z on every row) is known at C speed: 100 000 rows
@@ -99,7 +99,8 @@ def plate_observations(st: str, table: Table, f: object, settings: Settings,
         # to the picometre: exact for any use, and a message quoting it stays readable
         xs[i], zs[i] = repr(round(float(xi), 9)), repr(round(float(zi), 9))
     derived = table.copy()
-    derived["x"], derived["z"] = xs, zs
+    derived.set_column("x", xs)
+    derived.set_column("z", zs)
     obs, problems = base(st, derived, f, settings, lines)
     # an x, z the parser refuses (off the plate) came from the u, v typed: name those cells
     problems = [replace(p, column="u" if p.column == "x" else "v",

@@ -24,8 +24,8 @@ from core.base.errors import Problem, quote
 from core.base.hints import Cell
 from core.base.messages import message_of, msg
 from core.base.numbers import is_plain, typed
-from core.base.table import Table
 from core.base.vocab import STATIONS, Station
+from core.book.rows import BookRows
 
 EARTH_RADIUS = 6_371_000.0  # m
 DEFAULT_K = 0.13  # coefficient of refraction
@@ -48,8 +48,12 @@ def coordinate_column(name: str) -> str | None:
     return n if n in COORDINATES else None
 
 
-def empty_coordinates(n: int = 0) -> Table:
-    return Table({c: [""] * n for c in ("point", *COORDINATES)})
+#: The columns of the coordinates' rows.
+COORDINATE_COLUMNS = ("point", *COORDINATES)
+
+
+def empty_coordinates(n: int = 0) -> BookRows:
+    return BookRows.blank(COORDINATE_COLUMNS, n)
 
 
 @dataclass
@@ -57,12 +61,12 @@ class ObjectBook:
     """What the field book says of the object frame, as typed: header keys and an E, N, H table."""
 
     keys: dict[str, str] = field(default_factory=dict)  # KEYS → typed text
-    table: Table = field(default_factory=empty_coordinates)  # point, E, N, H (text)
+    table: BookRows = field(default_factory=empty_coordinates)  # point, E, N, H (text)
     lines: list[int] = field(default_factory=list)  # the file's line of each table row
 
     def __setattr__(self, name: str, value: object) -> None:
-        if name == "table" and not isinstance(value, Table):  # a DataFrame (a library user)
-            value = Table(value)
+        if name == "table":  # a DataFrame or a mapping of columns too (a library user)
+            value = BookRows.of(value, COORDINATE_COLUMNS)
         super().__setattr__(name, value)
 
     def copy(self) -> ObjectBook:
@@ -72,8 +76,8 @@ class ObjectBook:
         return bool(self.keys) or len(self.table) > 0
 
     def to_dict(self) -> dict:
-        rows = [{c: _text(r.get(c, "")) for c in ("point", *COORDINATES)}
-                for r in self.table.to_dict("records")]
+        rows = [{c: _text(r.get(c, "")) for c in COORDINATE_COLUMNS}
+                for r in self.table.records()]
         return {"keys": dict(self.keys), "points": rows}
 
     @classmethod
@@ -91,9 +95,7 @@ class ObjectBook:
             if name is None:
                 raise ValueError(k)
             known[name] = _text(v)
-        table = empty_coordinates(len(rows))
-        for c in ("point", *COORDINATES):
-            table[c] = [_text(r.get(c, "")) for r in rows]
+        table = BookRows({c: [_text(r.get(c, "")) for r in rows] for c in COORDINATE_COLUMNS})
         return cls(known, table)
 
 
@@ -234,16 +236,17 @@ def parse_stations(keys: dict, base_azimuth: float | None) -> tuple[Stations | N
     return Stations(pos["L"], pos["R"], curvature, k), problems
 
 
-def parse_coordinates(table: Table, lines: list[int] | None = None
+def parse_coordinates(table: BookRows, lines: list[int] | None = None
                       ) -> tuple[dict[str, np.ndarray], list[Problem]]:
     """{point: (E, N, H)} of the valid rows, each (3,) m, and a Problem for each invalid cell or
     row."""
     coords, problems, seen = {}, [], {}
+    table = BookRows.of(table)  # a library user's DataFrame too
 
     def line(i: int) -> int:
         return lines[i] if lines and i < len(lines) else 0
 
-    for i, r in enumerate(table.to_dict("records")):
+    for i, r in enumerate(table.records()):
         texts = {c: _text(r.get(c, "")).strip() for c in ("point", *COORDINATES)}
         if not any(texts[c] for c in COORDINATES):
             continue

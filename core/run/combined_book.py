@@ -80,7 +80,7 @@ def _collect(fb: FieldBook, obs: dict[str, Observations], prep: Prepared) -> dic
                 x, z = new_point_xz(table, i, interior)  # type: ignore[arg-type]
             except (ValueError, InteriorError):
                 continue  # its problem is in the solution's skipped list already
-            s = seen.setdefault(str(table["point"].iat[i]).strip(), _Seen())  # type: ignore[index]
+            s = seen.setdefault(str(table.get(i, "point")).strip(), _Seen())  # type: ignore[union-attr]
             s.image.setdefault(st, (x, z, -1))
     return seen
 

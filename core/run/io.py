@@ -213,8 +213,9 @@ def wide_table(fb: FieldBook) -> pd.DataFrame:
     order, rows = [], {}
     for st, t in fb.stations.items():
         # pixel columns only for a plate measured on its scan
-        pixels = any(_cell_text(v).strip() for c in PIXEL_COLUMNS if c in t for v in t[c])
-        for r in t.to_dict("records"):
+        pixels = any(_cell_text(v).strip() for c in PIXEL_COLUMNS if c in t
+                     for v in t.cells(c))
+        for r in t.records():
             name = _cell_text(r["point"])
             if name not in rows:
                 order.append(name)
@@ -225,7 +226,7 @@ def wide_table(fb: FieldBook) -> pd.DataFrame:
             if pixels:
                 for c in PIXEL_COLUMNS:
                     rows[name][f"{c}_{st}"] = _cell_text(r.get(c, ""))
-    for r in fb.objects.table.to_dict("records"):  # control points by coordinates
+    for r in fb.objects.table.records():  # control points by coordinates
         name = _cell_text(r["point"])
         if name not in rows:
             order.append(name)

@@ -379,17 +379,15 @@ def fill(fb: FieldBook, matches: list[Match]) -> tuple[FieldBook, int]:
         t = out.stations.get(m.dst)
         if t is None:
             continue
-        for c in ("u", "v"):
-            if c not in t:
-                t[c] = [""] * len(t)
-        names = [str(p).strip() for p in t["point"]]
+        names = [str(p).strip() for p in t.cells("point")]
         cells = {"u": f"{m.u:.3f}", "v": f"{m.v:.3f}"}
         if m.point in names:
             i = names.index(m.point)
-            if all(_blank(t[c].iat[i]) for c in ("x", "z", "u", "v") if c in t):
-                t.at[i, "u"], t.at[i, "v"] = cells["u"], cells["v"]
+            if all(_blank(t.get(i, c)) for c in ("x", "z", "u", "v")):
+                t.set(i, "u", cells["u"])
+                t.set(i, "v", cells["v"])
                 n += 1
         else:
-            t.append({"point": m.point, "use": True, **cells})
+            t.append({"point": m.point, **cells})
             n += 1
     return out, n

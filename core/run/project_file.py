@@ -34,7 +34,7 @@ def project_to_json(fb: FieldBook) -> str:
     for st, t in fb.stations.items():
         stations[st] = [{c: (bool(r[c]) if c == "use" else _cell_text(r[c])) for c in t.columns
                          if c in (*TEXT_COLUMNS, "use", *PIXEL_COLUMNS)}
-                        for r in t.to_dict("records")]
+                        for r in t.records()]
     doc = {"format": PROJECT_FORMAT, "version": PROJECT_VERSION, "meta": dict(fb.meta),
            "settings": asdict(fb.settings), "focal": dict(fb.focal), "stations": stations,
            "plates": {st: plate_to_dict(p) for st, p in fb.plates.items() if not p.empty}}
@@ -74,8 +74,8 @@ def project_from_json(text: str, source: str = "") -> FieldBook:
                 raise ValueError(st)
             t = empty_table(len(rows))
             for c in (*TEXT_COLUMNS, *PIXEL_COLUMNS):
-                t[c] = [_cell_text(r.get(c, "")) for r in rows]
-            t["use"] = [parse_use(r.get("use", True)) for r in rows]
+                t.set_column(c, [_cell_text(r.get(c, "")) for r in rows])
+            t.set_column("use", [parse_use(r.get("use", True)) for r in rows])
             stations[st] = t
         plates = {}
         for st, d in _mapping(doc, "plates").items():

@@ -13,7 +13,6 @@ from typing import TYPE_CHECKING
 
 from core.base.errors import FieldBookError, printable, quote
 from core.base.messages import Msg, message_of, msg
-from core.base.table import Table
 from core.base.vocab import COLUMN_NAMES, DEFAULT_FOCAL
 from core.book import stations as objects_keys
 from core.book.cells import parse_use
@@ -26,6 +25,7 @@ from core.book.fieldbook import (
     empty_table,
 )
 from core.book.plate import PLATE_HINTS, PLATE_KEYS, apply_plate_lines
+from core.book.rows import BookRows
 from core.run.io_values import _SETTING_KEYS, _cell_text, _Invalid, _setting_value, focal_value
 
 if TYPE_CHECKING:
@@ -141,13 +141,13 @@ def table_to_fieldbook(raw: RawTable, meta_lines: dict | None = None,
         subset = keep if len(keep) < len(point) else None  # None: every row
 
         t = empty_table(len(keep))
-        t["point"] = _kept(point, subset)  # Table's setter keeps a copy
+        t.set_column("point", _kept(point, subset))  # set_column keeps a copy
         for c, values in texts.items():
-            t[c] = _kept(values, subset)
+            t.set_column(c, _kept(values, subset))
         if "use" in cols:
             try:
-                t["use"] = [_USE.get(v) if type(v) is str and v in _USE else parse_use(v)
-                            for v in _kept(column(cols["use"]), subset)]
+                t.set_column("use", [_USE.get(v) if type(v) is str and v in _USE else parse_use(v)
+                            for v in _kept(column(cols["use"]), subset)])
             except ValueError as exc:
                 raise FieldBookError(msg("read.use_column", station=st, reason=message_of(exc)),
                                      source=source) from None
@@ -186,7 +186,7 @@ def _coordinates(raw: RawTable, point: list,
         data[c] = ([_cell_text(v).strip() for v in raw.column(cols[c])] if c in cols
                    else [""] * n)
     keep = [i for i in range(n) if any(data[c][i] for c in objects_keys.COORDINATES)]
-    book.table = Table({k: [v[i] for i in keep] for k, v in data.items()})
+    book.table = BookRows({k: [v[i] for i in keep] for k, v in data.items()})
     book.lines = [lines[i] for i in keep] if lines is not None else []
     return book
 

@@ -19,6 +19,7 @@ from core.base.messages import msg
 from core.base.table import Table
 from core.base.vocab import POINT_OK, RHO, STATIONS, Frame, Model
 from core.book.book_points import Prepared, new_point_xz, prepare
+from core.book.rows import BookRows
 from core.book.stations import Stations
 from core.photo import intersect as ix
 from core.photo.geometry import rotation
@@ -81,7 +82,7 @@ def _theta_cov(result: ImageResult) -> np.ndarray:
     return cov
 
 
-def _image_points(table: Table, obs: Observations | None,
+def _image_points(table: BookRows, obs: Observations | None,
                   new_rows: Iterable[int]) -> Seen:
     """point → (x, z, λ, β) on one image: the valid rows of the solution and the new points."""
     out = {}
@@ -99,7 +100,7 @@ def _image_points(table: Table, obs: Observations | None,
             x, z = new_point_xz(table, i, interior)
         except (ValueError, InteriorError):
             continue  # the row's problem is already in the solution's skipped list
-        out.setdefault(str(table["point"].iat[i]).strip(), (x, z, math.nan, math.nan))
+        out.setdefault(str(table.get(i, "point")).strip(), (x, z, math.nan, math.nan))
     return out
 
 
@@ -119,7 +120,7 @@ def object_points(fb: FieldBook, solution: Solution,
         return None
     if observations is None:
         observations, _ = fb.observations()
-    seen = {st: _image_points(prep.tables.get(st, Table()), observations.get(st),
+    seen = {st: _image_points(prep.tables.get(st, BookRows()), observations.get(st),
                               prep.new_rows.get(st, ())) for st in STATIONS}
     names = [p for p in seen["L"] if p in seen["R"]]
     n = len(names)

@@ -79,7 +79,7 @@ def test_a_real_full_disk_keeps_the_previous_project(tiny_disk):
         io.save_project(big, target)
     assert "no space left" in str(exc.value) and str(target) in str(exc.value)
     assert target.read_bytes() == before
-    assert io.read_project(target).stations["L"].shape[0] == 4
+    assert len(io.read_project(target).stations["L"]) == 4
     assert _leftovers(tiny_disk) == []
     with pytest.raises(WriteError):
         io.write_csv(big, tiny_disk / "p.csv")

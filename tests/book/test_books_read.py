@@ -67,10 +67,10 @@ def test_coordinates_only_agrees_with_scipy_on_the_computed_directions(tmp_path)
     fb = io.load(path)
     sol = solve_fieldbook(fb)
     t = fb.stations["L"]
-    e, n, h = (np.array([float(v) for v in fb.objects.table[c]]) for c in "ENH")
+    e, n, h = (np.array([float(v) for v in fb.objects.table.cells(c)]) for c in "ENH")
     lam, beta = np.arctan2(e, n), np.arctan2(h, np.hypot(e, n))
-    x = np.array([float(v) for v in t["x"]])
-    z = np.array([float(v) for v in t["z"]])
+    x = np.array([float(v) for v in t.cells("x")])
+    z = np.array([float(v) for v in t.cells("z")])
 
     def resid(theta):
         m = g.rotation(*theta)

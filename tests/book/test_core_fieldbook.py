@@ -4,9 +4,9 @@ changed or lost."""
 import pytest
 
 from core.base.errors import FieldBookError
-from core.base.table import Table
 from core.book.cells import parse_cell, parse_number, parse_use
 from core.book.fieldbook import FieldBook, Settings, empty_table
+from core.book.rows import BookRows
 from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 
@@ -15,7 +15,7 @@ def _book(rows, st="L", **settings):
     t = empty_table(len(rows))
     for i, r in enumerate(rows):
         for c, v in zip(("point", "lam", "beta", "x", "z"), r, strict=False):
-            t.loc[i, c] = v
+            t.set(i, c, v)
     return FieldBook({st: t}, {st: 190.0}, Settings(**settings), {})
 
 
@@ -39,7 +39,7 @@ def test_every_problem_is_reported_with_station_row_point_and_column():
     assert any("already in row 1" in t for t in text)
     assert any("z is empty" in t for t in text)
     # the typed text is untouched
-    assert fb.stations["L"].loc[1, "lam"] == "10°61'00\"" and fb.stations["L"].loc[1, "x"] == "abc"
+    assert fb.stations["L"].get(1, "lam") == "10°61'00\"" and fb.stations["L"].get(1, "x") == "abc"
 
 
 def test_empty_rows_are_not_problems():
@@ -90,7 +90,7 @@ def test_bad_focal_and_settings_are_named():
 
 def test_solution_uses_valid_rows_and_lists_skipped():
     fb, _ = synthetic_pair(2, 10)
-    fb.stations["L"].loc[3, "x"] = "12,3,4"
+    fb.stations["L"].set(3, "x", "12,3,4")
     sol = solve_fieldbook(fb)
     assert sol.images["L"].success and len(sol.images["L"].points) == 9
     assert len(sol.skipped) == 1 and sol.skipped[0].point == "4" and sol.skipped[0].column == "x"
@@ -111,9 +111,9 @@ def test_cell_parsers():
 def test_copy_is_deep():
     fb, _ = synthetic_pair(2, 4)
     c = fb.copy()
-    c.stations["L"].loc[0, "x"] = "changed"
+    c.stations["L"].set(0, "x", "changed")
     c.settings.model = "convergent"
-    assert fb.stations["L"].loc[0, "x"] != "changed" and fb.settings.model == "general"
-    assert isinstance(c.stations["L"], Table)
-    fb.stations["R"] = fb.stations["R"].to_frame()  # a DataFrame given becomes a Table
-    assert isinstance(fb.stations["R"], Table) and fb.stations["R"].equals(c.stations["R"])
+    assert fb.stations["L"].get(0, "x") != "changed" and fb.settings.model == "general"
+    assert isinstance(c.stations["L"], BookRows)
+    fb.stations["R"] = fb.stations["R"].to_frame()  # a DataFrame given becomes rows
+    assert isinstance(fb.stations["R"], BookRows) and fb.stations["R"] == c.stations["R"]

@@ -21,7 +21,7 @@ def test_csv_round_trip(tmp_path):
     io.write_csv(fb, tmp_path / "a.csv")
     back = io.load(tmp_path / "a.csv")
     for s in "LR":
-        assert back.stations[s].equals(fb.stations[s])
+        assert back.stations[s] == fb.stations[s]
     assert back.focal == fb.focal and back.settings == fb.settings
 
 
@@ -46,8 +46,8 @@ def test_points_seen_from_one_station_only(tmp_path):
     p.write_text("point;lambda_L;beta_L;x_L;z_L;lambda_R;beta_R;x_R;z_R\n"
                  "1;10;1;0,5;3;;;;\n2;;;;;20;2;33;6\n")
     fb = io.load(p)
-    assert list(fb.stations["L"]["point"]) == ["1"] and list(fb.stations["R"]["point"]) == ["2"]
-    assert fb.stations["L"].loc[0, "x"] == "0,5"
+    assert fb.stations["L"].column("point") == ["1"] and fb.stations["R"].column("point") == ["2"]
+    assert fb.stations["L"].get(0, "x") == "0,5"
 
 
 @pytest.mark.parametrize("text, msg", [
@@ -82,7 +82,7 @@ def test_xlsx_numbers_in_cells(tmp_path):
     pd.DataFrame({"point": [1, 2, 3], "lambda_L": [10.5, 20.25, 15.0], "beta_L": [1, 2, -1],
                   "x_L": [0.5, 33.1, 16.0], "z_L": [3.0, 6.0, -3.0]}).to_excel(path, index=False)
     fb = io.load(path)
-    assert list(fb.stations["L"]["point"]) == ["1", "2", "3"]
+    assert fb.stations["L"].column("point") == ["1", "2", "3"]
     obs, problems = fb.observations()
     assert not problems and obs["L"].lam[1] == 20.25
 
@@ -96,12 +96,12 @@ def test_broken_xlsx(tmp_path):
 
 def test_project_round_trip_keeps_invalid_text(tmp_path):
     fb, _ = synthetic_pair(3, 5)
-    fb.stations["L"].loc[2, "lam"] = "12°6O'"  # a letter O typed for a zero
-    fb.stations["R"].loc[1, "use"] = False
+    fb.stations["L"].set(2, "lam", "12°6O'")  # a letter O typed for a zero
+    fb.stations["R"].set(1, "use", False)
     io.save_project(fb, tmp_path / "p.phototheo")
     back = io.load(tmp_path / "p.phototheo")
-    assert back.stations["L"].loc[2, "lam"] == "12°6O'"
-    assert not back.stations["R"].loc[1, "use"]
+    assert back.stations["L"].get(2, "lam") == "12°6O'"
+    assert not back.stations["R"].get(1, "use")
     assert back.settings == fb.settings and back.meta == fb.meta and back.focal == fb.focal
 
 
@@ -176,7 +176,7 @@ def test_project_words_for_yes_and_no_are_read_as_such(tmp_path):
     p = tmp_path / "w.phototheo"
     p.write_text(json.dumps(doc))
     back = io.load(p)
-    assert back.settings.weighted is False and not back.stations["L"].loc[1, "use"]
+    assert back.settings.weighted is False and not back.stations["L"].get(1, "use")
     assert back.settings.base_azimuth == 90.0
 
 

@@ -269,8 +269,8 @@ def test_cli_round_trip_gsi_csv_field_book(tmp_path, capsys, unit):
     assert list(fb.stations) == ["L"] and fb.settings.base_azimuth == 90.0
     t = fb.stations["L"]
     expected = _expected(unit)
-    assert list(t["point"]) == list(expected)
-    for p, lam, beta in zip(t["point"], t["lam"], t["beta"], strict=True):
+    assert t.column("point") == list(expected)
+    for p, lam, beta in zip(t.cells("point"), t.cells("lam"), t.cells("beta"), strict=True):
         assert _close(parse_cell("lam", lam, fb.settings), expected[p][0])
         assert abs(parse_cell("beta", beta, fb.settings) - expected[p][1]) < TOL
     # without -o the same table goes to stdout

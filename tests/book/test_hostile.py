@@ -111,7 +111,7 @@ def test_unicode_line_separators_inside_a_cell_never_split_a_row(tmp_path, char)
     text = TEXT.replace("\n3,", f"\n3{char}A,", 1)
     fb = io.read_csv_text(text, "s.csv")
     left = fb.stations["L"]
-    assert len(left) == 12 and left.iat[2, 0] == f"3{char}A"
+    assert len(left) == 12 and left.get(2, "point") == f"3{char}A"
     assert fb.source_lines["L"][3] == 19  # the rows below keep their lines
     problems = fb.observations()[1]
     assert [p.point for p in problems] == [f"3{char}A"] * 2

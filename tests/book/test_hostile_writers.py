@@ -20,10 +20,10 @@ FORMULAS = ["=cmd|' /C calc'!A0", "+SUM(1,1)", "@A1", "-2+3", "'=already quoted"
 def _named(names):
     fb, _ = objects_pair(1)
     for t in fb.stations.values():
-        points = t["point"].tolist()
+        points = t.column("point")
         for i, name in enumerate(names):
             points[i] = name
-        t["point"] = points
+        t.set_column("point", points)
     return fb
 
 

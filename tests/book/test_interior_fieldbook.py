@@ -111,11 +111,11 @@ def test_plates_survive_csv_and_project_files(tmp_path):
     back = io.load(tmp_path / "out.csv")
     assert back.plates == fb.plates
     for c in ("x", "z", "u", "v"):
-        assert list(back.stations["L"][c]) == list(fb.stations["L"][c])
+        assert back.stations["L"].column(c) == fb.stations["L"].column(c)
     io.save_project(fb, tmp_path / "p.phototheo")
     proj = io.load(tmp_path / "p.phototheo")
     assert proj.plates == fb.plates
-    assert list(proj.stations["L"]["u"]) == list(fb.stations["L"]["u"])
+    assert proj.stations["L"].column("u") == fb.stations["L"].column("u")
     assert json.loads((tmp_path / "p.phototheo").read_text())["version"] == io.PROJECT_VERSION
 
 
@@ -140,7 +140,7 @@ def test_version_1_project_files_still_open(tmp_path):
            "stations": {"L": [{"point": "1", "lam": "10", "beta": "1", "x": "1", "z": "2",
                                "use": True}]}}
     fb = io.project_from_json(json.dumps(doc))
-    assert fb.plates == {} and fb.stations["L"].loc[0, "u"] == ""
+    assert fb.plates == {} and fb.stations["L"].get(0, "u") == ""
     with pytest.raises(FieldBookError, match="version 3"):
         io.project_from_json(json.dumps(dict(doc, version=3)))
 

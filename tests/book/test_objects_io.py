@@ -29,7 +29,7 @@ def test_csv_keeps_stations_and_coordinates(pair):
     path, fb, _ = pair
     back = io.read_csv(path)
     assert back.objects.keys == fb.objects.keys
-    assert back.objects.table.to_dict("records") == fb.objects.table.to_dict("records")
+    assert back.objects.table == fb.objects.table
     assert back.objects.lines  # messages can name the file's line
 
 
@@ -38,7 +38,7 @@ def test_project_keeps_stations_and_coordinates(pair, tmp_path):
     io.save_project(fb, tmp_path / "p.phototheo")
     back = io.read_project(tmp_path / "p.phototheo")
     assert back.objects.keys == fb.objects.keys
-    assert back.objects.table.to_dict("records") == fb.objects.table.to_dict("records")
+    assert back.objects.table == fb.objects.table
     assert solve_fieldbook(back).objects.points.equals(solve_fieldbook(fb).objects.points)
 
 
@@ -47,8 +47,8 @@ def test_computed_directions_are_used_to_orient_and_typed_cells_stay_blank(pair)
     obs, problems = fb.observations()
     assert problems == []
     assert "K1" in list(obs["L"].point) and "P1" not in list(obs["L"].point)
-    row = list(fb.stations["L"]["point"]).index("K1")
-    assert fb.stations["L"]["lam"].iat[row] == ""  # nothing typed is changed
+    row = fb.stations["L"].column("point").index("K1")
+    assert fb.stations["L"].get(row, "lam") == ""  # nothing typed is changed
 
 
 def test_json_has_stations_and_object_points(pair, capsys):
@@ -185,7 +185,7 @@ def test_base_length_without_azimuth_is_named(tmp_path, capsys):
 
 def test_half_coordinates_name_the_point_and_column(tmp_path, capsys):
     rows, fb = _rows()
-    rows = rows.replace(fb.objects.table["H"].iat[0], "", 1)
+    rows = rows.replace(fb.objects.table.get(0, "H"), "", 1)
     st = fb.objects.keys
     header = GOOD + f"# station_L: {st['station_L']}\n# station_R: {st['station_R']}\n"
     path = _book(tmp_path, header, rows)
@@ -253,7 +253,7 @@ def test_xlsx_book_with_stations_and_coordinates(pair, tmp_path):
             xw, sheet_name="project", index=False, header=False)
     back = io.read_xlsx(out)
     assert back.objects.keys == fb.objects.keys
-    assert list(back.objects.table["point"]) == list(fb.objects.table["point"])
+    assert back.objects.table.column("point") == fb.objects.table.column("point")
     sol = solve_fieldbook(back)
     assert sol.objects is not None and len(sol.objects.points) == 16
 
@@ -261,10 +261,11 @@ def test_xlsx_book_with_stations_and_coordinates(pair, tmp_path):
 def test_a_new_point_without_stations_is_named_not_dropped():
     fb, _ = objects_pair(2, n_new=1)
     fb.objects.keys = {}
-    fb.objects.table = fb.objects.table.iloc[:0]
+    fb.objects.table = fb.objects.table.take([])
     for st in ("L", "R"):  # the coordinate points go: without stations they cannot orient
         t = fb.stations[st]
-        fb.stations[st] = t.take([i for i, p in enumerate(t["point"]) if not p.startswith("K")])
+        fb.stations[st] = t.take([i for i, p in enumerate(t.cells("point"))
+                                  if not p.startswith("K")])
     obs, problems = fb.observations()
     assert [p.point for p in problems] == ["P1", "P1"]
     assert "stations" in problems[0].message
@@ -274,8 +275,9 @@ def test_a_new_point_without_stations_is_named_not_dropped():
 def test_a_coordinate_point_seen_on_one_image_orients_that_image_only():
     fb, _ = objects_pair(3)
     t = fb.stations["R"]
-    row = list(t["point"]).index("K1")
-    t.loc[row, "x"], t.loc[row, "z"] = "", ""  # not measured on the right plate (§9)
+    row = t.column("point").index("K1")
+    t.set(row, "x", "")  # not measured on the right plate (§9)
+    t.set(row, "z", "")
     sol = solve_fieldbook(fb)
     assert sol.success and not sol.skipped
     assert "K1" in list(sol.images["L"].points["point"])

@@ -60,7 +60,7 @@ def _table(rows, columns=("point", "lam", "beta", "x", "z")):
     t = empty_table(len(rows))
     for i, r in enumerate(rows):
         for c, v in zip(columns, r, strict=True):
-            t.loc[i, c] = v
+            t.set(i, c, v)
     return t
 
 

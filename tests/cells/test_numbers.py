@@ -31,7 +31,7 @@ def _fast(column, text):
 def _switched(text):
     """Whether switching the angle unit to gon converts the cell (a bare number) or keeps it."""
     table = empty_table(1)
-    table["lam"] = [text]
+    table.set(0, "lam", text)
     return bool(angle_unit_changes(FieldBook({"L": table}), "deg", "gon"))
 
 

@@ -1,4 +1,4 @@
-"""core.base.table.Table keeps the meaning of the DataFrame operations the program uses: each is
+"""core.base.table.Table keeps the meaning of the DataFrame operations the results use: each is
 checked against pandas doing the same on the same cells (pandas is the oracle here)."""
 
 import numpy as np
@@ -6,8 +6,6 @@ import pandas as pd
 import pytest
 
 from core.base.table import Column, Table, concat
-from core.book.fieldbook import FieldBook, empty_table
-from tests.synthetic.synth import synthetic_pair
 
 
 def _cells():
@@ -67,9 +65,9 @@ def test_a_mask_selects_rows_and_a_wrong_one_is_refused():
 
 def test_concat_without_and_insert_as_pandas():
     t, f = Table(_cells()), pd.DataFrame(_cells())
-    both = concat([t.iloc[:1], empty_table(2).select(["point", "x", "use"]), t.iloc[1:]])
-    want = pd.concat([f.iloc[:1], empty_table(2).to_frame()[["point", "x", "use"]], f.iloc[1:]],
-                     ignore_index=True)
+    blank = {"point": ["", ""], "x": ["", ""], "use": [True, True]}
+    both = concat([t.iloc[:1], Table(blank), t.iloc[1:]])
+    want = pd.concat([f.iloc[:1], pd.DataFrame(blank), f.iloc[1:]], ignore_index=True)
     _same(both, want)
     _same(t.without(range(1, 3)), f.drop(index=range(1, 3)).reset_index(drop=True))
     t.insert(0, "station", "L")
@@ -125,19 +123,6 @@ def test_text_columns_stay_as_typed():
     t.at[0, "point"] = 3.5
     assert t["point"].tolist() == [3.5, 2, None]
     assert Column(["a"], "c").astype(str).tolist() == ["a"]
-
-
-def test_a_field_book_takes_dataframes_as_tables():
-    fb, _ = synthetic_pair(1, 5)
-    frame = fb.stations["L"].to_frame()
-    other = FieldBook({"L": frame})
-    assert isinstance(other.stations["L"], Table) and other.stations["L"].equals(fb.stations["L"])
-    other.stations["R"] = fb.stations["R"].to_frame()
-    other.stations.update({"L": frame})
-    assert all(isinstance(v, Table) for v in other.stations.values())
-    other.objects.table = pd.DataFrame({"point": ["K"], "E": ["1"], "N": ["2"], "H": ["3"]})
-    assert isinstance(other.objects.table, Table) and other.objects.table.at[0, "E"] == "1"
-    assert isinstance(fb.copy().stations, type(fb.stations))
 
 
 def test_a_comparison_is_one_per_cell_as_a_series():

@@ -89,7 +89,7 @@ def _one_line_error(out, *needles):
 
 def test_bad_cell_names_file_point_and_column(tmp_path):
     fb, _ = synthetic_pair(1, 6)
-    fb.stations["R"].loc[3, "beta"] = "1°75'"
+    fb.stations["R"].set(3, "beta", "1°75'")
     path = tmp_path / "book.csv"
     io.write_csv(fb, path)
     line = next(i for i, t in enumerate(path.read_text().splitlines(), 1) if t.startswith("4,"))

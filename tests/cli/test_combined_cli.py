@@ -35,8 +35,8 @@ def _run(capsys, fb, tmp_path, *extra):
 
 def _drop(fb, st, name):
     t = fb.stations[st]
-    i = t["point"].tolist().index(name)
-    fb.stations[st] = t.without(range(i, i + 1))
+    i = t.column("point").index(name)
+    t.remove(i, 1)
 
 
 def test_json_has_the_keys_of_section_14(capsys, tmp_path):
@@ -137,12 +137,13 @@ def test_singular_geometry_is_named(capsys, tmp_path):
     m = {s: rotation(*np.radians([ang[s]["alpha_deg"], ang[s]["omega_deg"],
                                   ang[s]["kappa_deg"]])) for s in "LR"}
     t = fb.stations["L"]
-    i = t["point"].tolist().index("P4")
-    ray = np.array([float(t["x"].iat[i]), 190.0, float(t["z"].iat[i])]) @ m["L"]
+    i = t.column("point").index("P4")
+    ray = np.array([float(t.get(i, "x")), 190.0, float(t.get(i, "z"))]) @ m["L"]
     q = m["R"] @ ray
     r = fb.stations["R"]
-    j = r["point"].tolist().index("P4")
-    r.at[j, "x"], r.at[j, "z"] = f"{190.0 * q[0] / q[1]:.4f}", f"{190.0 * q[2] / q[1]:.4f}"
+    j = r.column("point").index("P4")
+    r.set(j, "x", f"{190.0 * q[0] / q[1]:.4f}")
+    r.set(j, "z", f"{190.0 * q[2] / q[1]:.4f}")
     code, out, err = _run(capsys, fb, tmp_path)
     assert code == 2 and err.count("\n") == 1
     assert "P4" in err and "Traceback" not in err

@@ -105,7 +105,7 @@ def test_stale_queued_solves_are_dropped(window, qtbot, monkeypatch):
     real, books = sr.solve_fieldbook, []
 
     def slow(fb):
-        books.append(fb.stations["L"].loc[0, "x"])
+        books.append(fb.stations["L"].get(0, "x"))
         threading.Event().wait(0.3)
         return real(fb)
 

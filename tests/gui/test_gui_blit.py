@@ -39,7 +39,7 @@ def test_a_blitted_update_paints_what_a_full_draw_paints(make_window, qtbot):
     _settled(window, qtbot)
     page = window.plots.pages["vectors"]
     before = page.blitter.blits
-    x = float(window.document.fieldbook.stations["L"].loc[3, "x"])
+    x = float(window.document.fieldbook.stations["L"].get(3, "x"))
     _edit(window, 3, f"{x + 0.002:.4f}")  # 2 µm: the frame stays, the vectors move
     assert page.blitter.blits == before + 1
     blitted = _picture(page)
@@ -62,7 +62,7 @@ def test_a_changed_frame_gets_a_full_draw_with_the_data(make_window, qtbot):
         page.canvas.draw()
         empty_frame = _picture(page)
     before = page.blitter.blits
-    x = float(window.document.fieldbook.stations["L"].loc[3, "x"])
+    x = float(window.document.fieldbook.stations["L"].get(3, "x"))
     _edit(window, 3, f"{x + 0.9:.4f}")  # a blunder: the exaggeration, so the title, changes
     assert page.blitter.blits == before
     qtbot.waitUntil(lambda: not page.canvas._draw_pending, timeout=20_000)
@@ -130,7 +130,7 @@ def test_results_written_in_tick_labels_are_never_left_stale(make_window, qtbot,
     window.plots.setCurrentIndex(list(window.plots.pages).index(tab))
     _settled(window, qtbot)
     page = window.plots.pages[tab]
-    lam = window.document.fieldbook.stations["R"].loc[2, "lam"]
+    lam = window.document.fieldbook.stations["R"].get(2, "lam")
     right, left = window.table_models["R"], window.table_models["L"]
     right.setData(right.index(2, 1), format_dms(parse_angle(lam) - 0.003, 2))  # α_R: 0.4″
     for model in (left, right):  # a point's name, under the axis of the per-point plots

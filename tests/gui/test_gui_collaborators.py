@@ -41,7 +41,7 @@ def test_table_edits_reach_the_undo_stack_by_a_signal(window, qtbot):
     assert isinstance(command, SetCells) and command.changes[0][3] == "P-signal"
     assert window.undo_stack.count() == before + 1
     window.undo_stack.undo()
-    assert model.table.iat[0, 0] != "P-signal"
+    assert model.table.get(0, "point") != "P-signal"
     assert not hasattr(window.coordinates_model, "editor")
 
 
@@ -49,4 +49,4 @@ def test_a_model_nobody_listens_to_applies_its_edits_at_once(tmp_path):
     doc = Document(example_fieldbook(), None, recovery_dir=tmp_path / "rec")
     model = FieldBookTableModel(doc, "R")
     assert model.setData(model.index(1, 0), "alone")
-    assert doc.fieldbook.stations["R"].iat[1, 0] == "alone"
+    assert doc.fieldbook.stations["R"].get(1, "point") == "alone"

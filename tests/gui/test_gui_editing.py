@@ -27,7 +27,7 @@ def test_typing_a_dms_value_changes_the_solution(window, qtbot):
     qtbot.keyClick(editor, Qt.Key.Key_Return)
     # the delegate commits through a queued call
     qtbot.waitUntil(lambda: view.state() == view.State.NoState, timeout=2000)
-    assert model.table.iat[0, 1] == "331°01'00\""
+    assert model.table.get(0, "lam") == "331°01'00\""
     assert view.currentIndex().row() == 1  # Enter moves down, as in a spreadsheet
     with qtbot.waitSignal(window.runner.solved, timeout=5000):
         pass  # the debounced solve, off the GUI thread
@@ -45,14 +45,14 @@ def test_paste_a_block_with_decimal_commas_is_one_undo_step(window):
     assert len(model.table) == n + 1
     assert list(model.table.row(n - 1).values())[:5] == ["A1", "350°10'00\"", "1 30 00", "12,5",
                                                      "-3,25"]
-    assert model.table.iat[n, 0] == "A2" and model.table.iat[n, 3] == "-20,125"
+    assert model.table.get(n, "point") == "A2" and model.table.get(n, "x") == "-20,125"
     solution = window.solve_now()
     assert not solution.skipped  # commas and DMS all parse
     assert "A2" in set(solution.images["R"].points["point"])
     window.undo_stack.undo()
-    assert model.table.equals(rows_before)
+    assert model.table == rows_before
     window.undo_stack.redo()
-    assert model.table.iat[n, 0] == "A2"
+    assert model.table.get(n, "point") == "A2"
 
 
 def test_view_paste_from_clipboard(window):
@@ -60,7 +60,7 @@ def test_view_paste_from_clipboard(window):
     QApplication.clipboard().setText("7,125\t-1,5\n8,25\t2,75")
     view.setCurrentIndex(model.index(0, 3))
     view.paste_clipboard()
-    assert [[model.table.iat[r, c] for c in (3, 4)] for r in (0, 1)] == [["7,125", "-1,5"],
+    assert [[model.table.get(r, c) for c in ("x", "z")] for r in (0, 1)] == [["7,125", "-1,5"],
                                                                         ["8,25", "2,75"]]
     view.selectionModel().clearSelection()
     view.setCurrentIndex(model.index(0, 3))
@@ -71,17 +71,17 @@ def test_view_paste_from_clipboard(window):
 
 def test_undo_redo_of_a_typed_cell(window):
     model = window.table_models["L"]
-    old = model.table.iat[1, 3]
+    old = model.table.get(1, "x")
     before = alpha(window)
     model.setData(model.index(1, 3), "0,5")
     window.solve_now()
     changed = alpha(window)
     assert changed != before
     window.undo_stack.undo()
-    assert model.table.iat[1, 3] == old
+    assert model.table.get(1, "x") == old
     assert math.isclose(window.solve_now().images["L"].alpha_deg, before, abs_tol=1e-12)
     window.undo_stack.redo()
-    assert model.table.iat[1, 3] == "0,5"
+    assert model.table.get(1, "x") == "0,5"
     assert math.isclose(window.solve_now().images["L"].alpha_deg, changed, abs_tol=1e-12)
 
 
@@ -90,7 +90,7 @@ def test_toggling_use_changes_the_solution(window):
     before = window.solution.images["L"]
     model.setData(model.index(0, 5), Qt.CheckState.Unchecked.value,
                   Qt.ItemDataRole.CheckStateRole)
-    assert not model.table.iat[0, 5]
+    assert not model.table.get(0, "use")
     after = window.solve_now().images["L"]
     assert after.dof == before.dof - 2
     assert after.alpha_deg != before.alpha_deg
@@ -100,18 +100,18 @@ def test_toggling_use_changes_the_solution(window):
 def test_insert_and_delete_rows_with_undo(window):
     view, model = window.table_views["L"], window.table_models["L"]
     n = len(model.table)
-    first = model.table.iat[0, 0]
+    first = model.table.get(0, "point")
     view.setFocus()
     view.setCurrentIndex(model.index(0, 0))
     window.gestures.insert_row()
-    assert len(model.table) == n + 1 and model.table.iat[0, 0] == ""
+    assert len(model.table) == n + 1 and model.table.get(0, "point") == ""
     assert window.solve_now().images["L"].success  # a blank row is not a mistake
     view.selectRow(1)
     window.gestures.delete_rows()
-    assert len(model.table) == n and model.table.iat[1, 0] != first
+    assert len(model.table) == n and model.table.get(1, "point") != first
     window.undo_stack.undo()
     window.undo_stack.undo()
-    assert len(model.table) == n and model.table.iat[0, 0] == first
+    assert len(model.table) == n and model.table.get(0, "point") == first
 
 
 def test_project_settings_are_undoable_and_resolve(window):
@@ -127,7 +127,7 @@ def test_project_settings_are_undoable_and_resolve(window):
 
 
 def test_clicking_a_plot_point_selects_its_row(window):
-    window.select_point("R", window.table_models["R"].table.iat[3, 0])
+    window.select_point("R", window.table_models["R"].table.get(3, "point"))
     assert window.table_views["R"].currentIndex().row() == 3
     assert window.results.points_view.selectionModel().selectedRows()
     assert window.selected[0] == "R"
@@ -136,7 +136,7 @@ def test_clicking_a_plot_point_selects_its_row(window):
 def test_selecting_a_row_highlights_the_point(window, qtbot):
     model = window.table_models["L"]
     window.table_views["L"].setCurrentIndex(model.index(4, 1))
-    assert window.plots.selected == ("L", model.table.iat[4, 0])
+    assert window.plots.selected == ("L", model.table.get(4, "point"))
 
 
 def test_a_click_on_a_plot_point_selects_its_row(window, qtbot):
@@ -188,7 +188,7 @@ def test_changing_the_angle_unit_re_reads_the_angles(window):
     box = window.project_panel.widgets["settings.angle_unit"]
     box.setCurrentIndex(box.findData("gon"))
     assert window.document.fieldbook.settings.angle_unit == "gon"
-    assert model.table.iat[0, 1] == "50" and model.table.iat[1, 1] == "12°30'00\""
+    assert model.table.get(0, "lam") == "50" and model.table.get(1, "lam") == "12°30'00\""
     for st, m in window.table_models.items():
         cells = {(r, c) for r in range(m.rowCount()) for c in (lam, beta)}
         assert cells <= repainted[st], st

@@ -29,7 +29,7 @@ def test_save_and_open_round_trip(window, tmp_path, make_window):
     other = make_window()
     assert other.files.open_file(str(saved))
     table = other.document.fieldbook.stations["L"]
-    assert table.iat[0, 1] == "12,5" and table.iat[1, 3] == "not a number"
+    assert table.get(0, "lam") == "12,5" and table.get(1, "x") == "not a number"
     assert other.document.path == str(saved) and not other.document.modified
     assert str(saved.resolve()) in other.files.recent_files()
 
@@ -86,10 +86,10 @@ def test_new_asks_and_gives_an_empty_book(window):
     model.setData(model.index(0, 0), "P1")
     window.files.ask_save = lambda: "cancel"
     window.files.new_file()
-    assert model.table.iat[0, 0] == "P1"
+    assert model.table.get(0, "point") == "P1"
     window.files.ask_save = lambda: "discard"
     window.files.new_file()
-    assert all(p == "" for p in model.table["point"]) and not window.document.modified
+    assert all(p == "" for p in model.table.cells("point")) and not window.document.modified
 
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -98,7 +98,7 @@ import os, sys
 from pathlib import Path
 from app.model import Document, example_fieldbook
 doc = Document(example_fieldbook(), sys.argv[2] or None, recovery_dir=Path(sys.argv[1]))
-doc.fieldbook.stations["R"].iat[0, 0] = sys.argv[3]
+doc.fieldbook.stations["R"].set(0, "point", sys.argv[3])
 doc.modified = True
 doc.write_recovery()
 if sys.argv[4] == "crash":
@@ -135,7 +135,7 @@ def test_recovery_after_a_real_crash_names_the_file_and_the_time(make_window, tm
     stamp = QLocale().toString(QDateTime.fromSecsSinceEpoch(int(before)),
                                QLocale.FormatType.ShortFormat)
     assert stamp.split()[0] in asked[0]  # the date of the copy
-    assert window.document.fieldbook.stations["R"].iat[0, 0] == "crash-point"
+    assert window.document.fieldbook.stations["R"].get(0, "point") == "crash-point"
     assert window.document.modified and window.document.path == source
     # The orphan became this window's own copy: nothing is offered twice.
     assert window.document.recovery_path.is_file()

@@ -28,17 +28,17 @@ def _pick(window, key, data):
 def test_switching_to_gon_keeps_what_bare_numbers_mean(make_window):
     window = make_window(_decimal_book())
     before = window.solution.images["L"]
-    lam0 = window.document.fieldbook.stations["L"].loc[0, "lam"]
+    lam0 = window.document.fieldbook.stations["L"].get(0, "lam")
     _pick(window, "settings.angle_unit", "gon")
     after = window.solve_now().images["L"]
     assert after.success and after.outliers == before.outliers == []
     assert after.alpha_deg == pytest.approx(before.alpha_deg, abs=1e-7)
-    lam = window.document.fieldbook.stations["L"].loc[0, "lam"]
+    lam = window.document.fieldbook.stations["L"].get(0, "lam")
     assert float(lam) == pytest.approx(float(lam0) / 0.9, abs=1e-8)  # shown in gon
     summary = window.results.summary["L"].text()
     assert "gon" in summary and "cc" in summary and "″" not in summary
     window.undo_stack.undo()  # the switch and the conversion are one step
-    assert window.document.fieldbook.stations["L"].loc[0, "lam"] == lam0
+    assert window.document.fieldbook.stations["L"].get(0, "lam") == lam0
     assert window.document.fieldbook.settings.angle_unit == "deg"
 
 
@@ -108,7 +108,7 @@ def test_an_image_that_did_not_converge_shows_nothing_of_its_failed_state(window
 
 def test_only_the_flagged_component_is_tinted(window):
     model = window.table_models["L"]
-    x = float(window.document.fieldbook.stations["L"].loc[6, "x"])
+    x = float(window.document.fieldbook.stations["L"].get(6, "x"))
     model.setData(model.index(6, 3), f"{x + 0.2:.4f}")
     sol = window.solve_now()
     flagged = sol.images["L"].points.set_index("point").loc["7"]
@@ -139,7 +139,7 @@ def test_a_station_skipped_for_its_focal_length_says_so_on_the_field(window):
 
 def test_the_results_tint_only_the_flagged_component(window):
     model = window.table_models["L"]
-    x = float(window.document.fieldbook.stations["L"].loc[6, "x"])
+    x = float(window.document.fieldbook.stations["L"].get(6, "x"))
     model.setData(model.index(6, 3), f"{x + 0.2:.4f}")
     window.solve_now()
     res = window.results.points_model

@@ -20,9 +20,9 @@ AZIMUTH_R = 73.5  # the example's base azimuth: the direction angle of R from L
 def _gsi_of(table, path):
     """The left table's directions as a theodolite records them: exact in 0.1″, no c and i."""
     s = Settings()
-    names = [str(p) for p in table["point"]]
-    lam = [parse_cell("lam", t, s) for t in table["lam"]]
-    beta = [parse_cell("beta", t, s) for t in table["beta"]]
+    names = [str(p) for p in table.cells("point")]
+    lam = [parse_cell("lam", t, s) for t in table.cells("lam")]
+    beta = [parse_cell("beta", t, s) for t in table.cells("beta")]
     sights = synthetic_readings(names, lam, beta, "L", AZIMUTH_R, 17.25, c_arcsec=0.0,
                                 i_arcsec=0.0)
     path.write_text(write_gsi(sights, "dms", True), encoding="ascii")
@@ -118,17 +118,17 @@ def test_import_is_one_undo_step_and_overwrite_asks(qtbot, make_window, book_and
     assert len(asked) == 1 and "2 β: -9°50'21.0\"" in asked[0] and "1 typed value" in asked[0]
     t = window.document.fieldbook.stations["L"]
     original = example_fieldbook().stations["L"].to_frame().set_index("point")
-    assert list(t["point"]) == [str(i) for i in range(1, 13)]
+    assert t.column("point") == [str(i) for i in range(1, 13)]
     s = window.document.fieldbook.settings
-    for p, lam, beta in zip(t["point"], t["lam"], t["beta"], strict=True):
+    for p, lam, beta in zip(t.cells("point"), t.cells("lam"), t.cells("beta"), strict=True):
         assert abs(parse_cell("lam", lam, s) - parse_cell("lam", original.loc[p, "lam"], s)) \
             < 0.006 / 3600
         assert abs(parse_cell("beta", beta, s) - parse_cell("beta", original.loc[p, "beta"], s)) \
             < 0.006 / 3600
-    assert list(t["x"][-2:]) == ["", ""] and window.table_models["L"].rowCount() == 12
+    assert t.column("x")[-2:] == ["", ""] and window.table_models["L"].rowCount() == 12
     assert window.undo_stack.count() == steps + 1
     window.undo_stack.undo()
-    assert window.document.fieldbook.stations["L"].equals(before)
+    assert window.document.fieldbook.stations["L"] == before
     assert window.table_models["L"].rowCount() == 10
     window.undo_stack.redo()
     assert len(window.document.fieldbook.stations["L"]) == 12
@@ -143,19 +143,19 @@ def test_keep_typed_or_cancel(qtbot, make_window, book_and_file, monkeypatch, an
     dialog = _dialog(qtbot, window, path)
     done = merge_into(window, "L", dialog.directions)
     t = window.document.fieldbook.stations["L"]
-    assert t.loc[1, "beta"] == "-9°50'21.0\""  # typed value kept either way
+    assert t.get(1, "beta") == "-9°50'21.0\""  # typed value kept either way
     if answer == "Cancel":
-        assert not done and len(t) == 10 and t.loc[0, "lam"] == ""
+        assert not done and len(t) == 10 and t.get(0, "lam") == ""
         assert window.undo_stack.count() == steps
     else:
-        assert done and len(t) == 12 and t.loc[0, "lam"] != ""
+        assert done and len(t) == 12 and t.get(0, "lam") != ""
 
 
 def test_the_file_menu_action_opens_the_import(qtbot, window, monkeypatch, tmp_path):
     action = window.menu_actions["import_gsi"]
     assert action in window.menus["file"].actions() and action.text() == "Import &directions…"
     path = _gsi_of(window.document.fieldbook.stations["L"], tmp_path / "l.gsi")
-    window.document.fieldbook.stations["R"] = window.document.fieldbook.stations["R"].iloc[:0]
+    window.document.fieldbook.stations["R"] = window.document.fieldbook.stations["R"].take([])
     window.table_models["R"].reset()
     seen = []
 
@@ -178,11 +178,11 @@ def test_cells_are_written_in_the_projects_unit():
     assert cell_text(1.5, "beta", Settings(vertical="zenith", angle_unit="deg")) == "88.5000000"
     fb = example_fieldbook()
     fb.settings.vertical = "zenith"
-    fb.stations["L"].loc[0, "beta"] = "90"  # zenith 90°: β = 0 — typed as the book reads it
+    fb.stations["L"].set(0, "beta", "90")  # zenith 90°: β = 0 — typed as the book reads it
     from core.book.gsi import Direction, StationDirection
     d = Direction("1", 0.0, 90.0, 1, 1, None, None, 0.0, 0.0, (1,))
     plan = plan_merge(fb, "L", [StationDirection("1", parse_cell(
-        "lam", fb.stations["L"].loc[0, "lam"], fb.settings), 0.0, d)])
+        "lam", fb.stations["L"].get(0, "lam"), fb.settings), 0.0, d)])
     assert plan.unchanged == ["1"] and not plan.conflicts and not plan.fills
 
 
@@ -211,10 +211,10 @@ def test_a_typed_value_agrees_within_half_its_last_digit():
     assert typed_step_arcsec("123.4567", Settings(angle_unit="gon")) == pytest.approx(0.324)
     fb = example_fieldbook()
     t = fb.stations["L"]
-    typed = parse_cell("lam", t.loc[0, "lam"], fb.settings)  # typed with 0.1″
+    typed = parse_cell("lam", t.get(0, "lam"), fb.settings)  # typed with 0.1″
     from core.book.gsi import Direction, StationDirection
     d = Direction("1", 0.0, 90.0, 1, 1, None, None, 0.0, 0.0, (1,))
-    beta = parse_cell("beta", t.loc[0, "beta"], fb.settings)
+    beta = parse_cell("beta", t.get(0, "beta"), fb.settings)
     near = plan_merge(fb, "L", [StationDirection("1", typed + 0.04 / 3600, beta, d)])
     far = plan_merge(fb, "L", [StationDirection("1", typed + 0.06 / 3600, beta, d)])
     assert near.unchanged == ["1"] and [c.column for c in far.conflicts] == ["lam"]
@@ -239,5 +239,5 @@ def test_imported_points_go_above_a_new_books_blank_rows():
     plan = plan_merge(fb, "L", [StationDirection("1", 10.0, 1.0, d),
                                 StationDirection("2", 20.0, 2.0, d)])
     assert plan.insert_at == 0
-    fb.stations["L"].at[3, "point"] = "9"  # a name typed in the fourth row: below it
+    fb.stations["L"].set(3, "point", "9")  # a name typed in the fourth row: below it
     assert plan_merge(fb, "L", [StationDirection("1", 10.0, 1.0, d)]).insert_at == 4

@@ -45,11 +45,11 @@ def _select(win, st, name):
 
 def _uv(win, st, name):
     t = win.document.fieldbook.stations[st]
-    names = [str(p).strip() for p in t["point"]]
+    names = [str(p).strip() for p in t.cells("point")]
     if name not in names:
         return None
     i = names.index(name)
-    return float(t["u"].iat[i]), float(t["v"].iat[i])
+    return float(t.get(i, "u")), float(t.get(i, "v"))
 
 
 def _kinds(win, st):

@@ -22,7 +22,7 @@ def test_results_models_pass_modeltester(qtmodeltester, window):
 
 def test_cells_are_shown_as_typed(window):
     model = window.table_models["L"]
-    typed = model.table.iat[0, 1]
+    typed = model.table.get(0, "lam")
     assert model.data(model.index(0, 1)) == typed
     assert model.data(model.index(0, 5), Qt.ItemDataRole.CheckStateRole) == Qt.CheckState.Checked
     assert model.data(model.index(0, 1), Qt.ItemDataRole.BackgroundRole) is None
@@ -45,7 +45,7 @@ def test_invalid_cell_is_tinted_with_a_tooltip(window):
 
 def test_duplicate_point_name_is_tinted(window):
     model = window.table_models["R"]
-    first = model.table.iat[0, 0]
+    first = model.table.get(0, "point")
     model.setData(model.index(1, 0), first)
     window.solve_now()
     assert model.data(model.index(1, 0), Qt.ItemDataRole.BackgroundRole) == INVALID

@@ -31,7 +31,7 @@ def test_ctrl_shift_n_adds_a_new_point_to_both_tables_in_one_step(window, qtbot)
     window.show()
     fb = window.document.fieldbook
     n = {st: len(fb.stations[st]) for st in "LR"}
-    names = set(fb.stations["L"]["point"]) | set(fb.stations["R"]["point"])
+    names = set(fb.stations["L"].cells("point")) | set(fb.stations["R"].cells("point"))
     steps = window.undo_stack.count()
     view = window.table_views["R"]
     view.setFocus()
@@ -41,8 +41,8 @@ def test_ctrl_shift_n_adds_a_new_point_to_both_tables_in_one_step(window, qtbot)
     assert action in window.menus["edit"].actions()
     action.trigger()
     assert window.undo_stack.count() == steps + 1
-    name = fb.stations["L"]["point"].iat[-1]
-    assert name and name not in names and fb.stations["R"]["point"].iat[-1] == name
+    name = fb.stations["L"].column("point")[-1]
+    assert name and name not in names and fb.stations["R"].column("point")[-1] == name
     assert {st: len(fb.stations[st]) for st in "LR"} == {st: n[st] + 1 for st in "LR"}
     assert view.currentIndex().row() == n["R"] and view.currentIndex().column() == X
     window.undo_stack.undo()
@@ -88,4 +88,4 @@ def test_add_new_point_in_the_survey_sample_proposes_p7(make_window):
     sample = Path(__file__).resolve().parents[2] / "resources" / "samples" / "survey_pair.csv"
     window = make_window(normalised(io.load(sample)))
     window.add_new_point()
-    assert window.document.fieldbook.stations["L"]["point"][-1] == "P7"
+    assert window.document.fieldbook.stations["L"].column("point")[-1] == "P7"

@@ -54,7 +54,7 @@ def test_a_catalogue_row_selects_the_point_in_the_field_book(make_window, qtbot)
     st, point = window.selected
     assert point == "C4"
     view = window.table_views[st]
-    assert window.table_models[st].table.iat[view.currentIndex().row(), 0] == "C4"
+    assert window.table_models[st].table.get(view.currentIndex().row(), "point") == "C4"
 
 
 def test_plan_pick_selects_the_point(make_window, qtbot):
@@ -177,7 +177,7 @@ def test_directions_computed_from_coordinates_are_shown_read_only(make_window):
     model = window.table_models["L"]
     row = model.row_of_point("K1")
     lam = model.index(row, 1)
-    assert model.table.iat[row, 1] == ""  # nothing typed
+    assert model.table.get(row, "lam") == ""  # nothing typed
     assert "°" in model.data(lam)  # shown in the book's unit
     assert model.data(lam, Qt.ItemDataRole.ForegroundRole) == COMPUTED
     assert "coordinates" in model.data(lam, Qt.ItemDataRole.ToolTipRole)

@@ -31,9 +31,9 @@ def test_a_scanned_book_shows_u_v_and_the_derived_x_z(scanned):
     assert not view.isColumnHidden(U) and not view.isColumnHidden(V)
     assert model.headerData(U, Qt.Orientation.Horizontal) == "u (px)"
     table = w.document.fieldbook.stations["L"]
-    row = next(i for i in range(len(table)) if str(table.at[i, "u"]).strip())
-    assert str(table.at[row, "x"]) == ""  # the book keeps u, v only
-    assert model.data(model.index(row, U)) == table.at[row, "u"]
+    row = next(i for i in range(len(table)) if str(table.get(i, "u")).strip())
+    assert str(table.get(row, "x")) == ""  # the book keeps u, v only
+    assert model.data(model.index(row, U)) == table.get(row, "u")
     x = model.data(model.index(row, X))
     assert x and model.data(model.index(row, X), Qt.ItemDataRole.ForegroundRole) == DERIVED
     assert model.data(model.index(row, Z), Qt.ItemDataRole.ToolTipRole) == \
@@ -44,7 +44,7 @@ def test_a_scanned_book_shows_u_v_and_the_derived_x_z(scanned):
     # (the marks carry 0.3 px noise, the pixels 0.01 px)
     w.solve_now()
     obs = w.solution.images["L"].columns
-    i = list(obs["point"]).index(str(table.at[row, "point"]))
+    i = list(obs["point"]).index(str(table.get(row, "point")))
     assert abs(float(x) - float(obs["x"][i])) < 1e-3
 
 
@@ -52,16 +52,16 @@ def test_u_v_are_edited_in_one_undo_step_and_a_bad_one_is_tinted(scanned, qtbot)
     w, _ = scanned
     model = w.table_models["L"]
     table = w.document.fieldbook.stations["L"]
-    row = next(i for i in range(len(table)) if str(table.at[i, "u"]).strip())
-    old = table.at[row, "u"]
+    row = next(i for i in range(len(table)) if str(table.get(i, "u")).strip())
+    old = table.get(row, "u")
     steps = w.undo_stack.count()
     assert model.setData(model.index(row, U), "12a")
-    assert table.at[row, "u"] == "12a" and w.undo_stack.count() == steps + 1
+    assert table.get(row, "u") == "12a" and w.undo_stack.count() == steps + 1
     assert model.data(model.index(row, U), Qt.ItemDataRole.BackgroundRole) == INVALID
     assert model.data(model.index(row, X)) == ""  # nothing derived from a bad u
     assert model.flags(model.index(row, X)) & Qt.ItemFlag.ItemIsEditable
     w.undo_stack.undo()
-    assert table.at[row, "u"] == old
+    assert table.get(row, "u") == old
     assert model.data(model.index(row, X), Qt.ItemDataRole.ForegroundRole) == DERIVED
 
 
@@ -71,10 +71,10 @@ def test_typing_u_v_in_a_book_without_a_plate_shows_the_columns(window):
     table = window.document.fieldbook.stations["R"]
     from app.model import SetCells
 
-    window.push(SetCells("R", [(0, "u", table.at[0, "u"], "100"), (0, "v", "", "200")]))
+    window.push(SetCells("R", [(0, "u", table.get(0, "u"), "100"), (0, "v", "", "200")]))
     assert not view.isColumnHidden(U)
     # without an interior orientation nothing is derived; x, z stay as typed
-    assert model.data(model.index(0, X)) == str(table.at[0, "x"])
+    assert model.data(model.index(0, X)) == str(table.get(0, "x"))
     window.undo_stack.undo()
     assert view.isColumnHidden(U)
 

@@ -55,12 +55,12 @@ def test_a_click_measures_the_selected_row_in_one_undo_step(scanned, qtbot):
     count = scanned.undo_stack.count()
     _click(view, p.u, p.v)
     table = scanned.document.fieldbook.stations["L"]
-    assert float(table.at[row, "u"]) == pytest.approx(p.u, abs=0.2)
-    assert float(table.at[row, "v"]) == pytest.approx(p.v, abs=0.2)
+    assert float(table.get(row, "u")) == pytest.approx(p.u, abs=0.2)
+    assert float(table.get(row, "v")) == pytest.approx(p.v, abs=0.2)
     assert scanned.undo_stack.count() == count + 1
     qtbot.waitUntil(lambda: ("point", p.name) in view.markers)
     scanned.undo_stack.undo()
-    assert str(table.at[row, "u"]).strip() == ""
+    assert str(table.get(row, "u")).strip() == ""
     qtbot.waitUntil(lambda: ("point", p.name) not in view.markers)
 
 
@@ -70,7 +70,7 @@ def test_dragging_a_marker_moves_its_point(scanned, qtbot):
     row = scanned.table_models["L"].row_of_point(name)
     view.moved.emit(name, item.pos().x() + 3.0, item.pos().y() - 2.0)
     table = scanned.document.fieldbook.stations["L"]
-    assert float(table.at[row, "u"]) == pytest.approx(item.pos().x() + 3.0, abs=0.01)
+    assert float(table.get(row, "u")) == pytest.approx(item.pos().x() + 3.0, abs=0.01)
 
 
 def test_a_fiducial_is_measured_by_a_click(scanned, qtbot):

@@ -48,10 +48,10 @@ def test_pasting_one_value_into_a_selection_fills_it_in_one_step(window):
     steps = window.undo_stack.count()
     view.paste_clipboard()
     table = window.document.fieldbook.stations["L"]
-    assert table["z"].tolist()[0:3] == ["1,5"] * 3
+    assert table.column("z")[0:3] == ["1,5"] * 3
     assert window.undo_stack.count() == steps + 1
     window.undo_stack.undo()
-    assert "1,5" not in table["z"].tolist()[0:3]
+    assert "1,5" not in table.column("z")[0:3]
 
 
 def test_every_table_has_a_right_click_menu(window):
@@ -61,7 +61,7 @@ def test_every_table_has_a_right_click_menu(window):
     menu = _actions(view.context_menu())
     assert {"Copy", "Paste", "Insert row", "Delete rows", "Use", "Do not use"} <= set(menu)
     menu["Do not use"].trigger()
-    assert not window.document.fieldbook.stations["R"].loc[3, "use"]
+    assert not window.document.fieldbook.stations["R"].get(3, "use")
     view.selectRow(3)
     _actions(view.context_menu())["Delete rows"].trigger()
     assert model.rowCount() == n - 1 and "right table" in window.menu_actions["undo"].text()
@@ -74,5 +74,5 @@ def test_every_table_has_a_right_click_menu(window):
     point = str(window.results.points_model.frame.iloc[0]["point"])
     menu["Do not use"].trigger()
     row = window.table_models["L"].row_of_point(point)
-    assert not window.document.fieldbook.stations["L"].loc[row, "use"]
+    assert not window.document.fieldbook.stations["L"].get(row, "use")
     assert "Copy" in _actions(window.results.parallax_view.context_menu())

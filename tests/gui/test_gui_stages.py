@@ -76,7 +76,7 @@ def test_a_selected_point_stays_selected_in_every_stage(make_window, qtbot):
     window.resize(1440, 900)
     window.show()
     view, model = window.table_views["L"], window.table_models["L"]
-    row = next(i for i in range(model.rowCount()) if model.table.iat[i, 0] == "C4")
+    row = next(i for i in range(model.rowCount()) if model.table.get(i, "point") == "C4")
     view.setCurrentIndex(model.index(row, 0))
     assert window.selected == ("L", "C4")
     for stage in STAGES:

@@ -22,7 +22,7 @@ def _type_without_enter(window, qtbot, row, col, text):
     editor = view.indexWidget(index)
     editor.selectAll()
     QTest.keyClicks(editor, text)
-    assert window.document.fieldbook.stations["L"].loc[row, "x"] != text  # not committed yet
+    assert window.document.fieldbook.stations["L"].get(row, "x") != text  # not committed yet
     return view
 
 
@@ -30,7 +30,7 @@ def test_save_commits_the_cell_being_typed(window, qtbot, tmp_path):
     path = tmp_path / "p.phototheo"
     _type_without_enter(window, qtbot, 0, 3, "-56.9999")
     assert window.files.save_as(str(path))
-    assert io.load(path).stations["L"].loc[0, "x"] == "-56.9999"
+    assert io.load(path).stations["L"].get(0, "x") == "-56.9999"
 
 
 def test_closing_asks_about_the_cell_being_typed(window, qtbot):
@@ -38,7 +38,7 @@ def test_closing_asks_about_the_cell_being_typed(window, qtbot):
     window.files.ask_save = lambda: asked.append(1) or "cancel"
     _type_without_enter(window, qtbot, 0, 3, "-56.9999")
     assert not window.close()
-    assert asked and window.document.fieldbook.stations["L"].loc[0, "x"] == "-56.9999"
+    assert asked and window.document.fieldbook.stations["L"].get(0, "x") == "-56.9999"
 
 
 def test_f5_solves_with_the_cell_being_typed(window, qtbot):

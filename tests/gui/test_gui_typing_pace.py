@@ -10,7 +10,8 @@ from app.gui.fieldbook_columns import MODEL_COLUMNS
 
 
 def _row_of(model, point):
-    return next(i for i in range(model.rowCount()) if str(model.table.iat[i, 0]).strip() == point)
+    return next(i for i in range(model.rowCount())
+                if str(model.table.get(i, "point")).strip() == point)
 
 
 def _keys(qtbot, widget, text, pause_ms=30):
@@ -47,8 +48,8 @@ def test_a_solve_landing_while_z_is_typed_keeps_every_key(window, qtbot):
     QTest.keyClick(z_editor, Qt.Key.Key_Return)
     qtbot.waitUntil(lambda: not _editing(view), timeout=2000)  # Enter commits queued
     table = window.document.fieldbook.stations["L"]
-    assert table.at[row, "x"] == "44.0658"
-    assert table.at[row, "z"] == "17.7218"
+    assert table.get(row, "x") == "44.0658"
+    assert table.get(row, "z") == "17.7218"
 
 
 def test_results_tell_the_view_only_the_cells_that_changed(window, qtbot):
@@ -129,7 +130,7 @@ def test_clicking_the_current_cell_and_typing_at_once_keeps_the_first_key(window
     _keys(qtbot, view.indexWidget(index) or editor, "2.5")
     QTest.keyClick(view.indexWidget(index), Qt.Key.Key_Return)
     qtbot.waitUntil(lambda: not _editing(view), timeout=2000)
-    assert window.document.fieldbook.stations["L"].at[0, "x"] == "42.5"
+    assert window.document.fieldbook.stations["L"].get(0, "x") == "42.5"
 
 
 def test_the_first_keys_in_an_empty_cell_survive_a_solve_landing(window, qtbot):
@@ -148,4 +149,4 @@ def test_the_first_keys_in_an_empty_cell_survive_a_solve_landing(window, qtbot):
     assert editor.text() == "-56,8300"
     QTest.keyClick(editor, Qt.Key.Key_Return)
     qtbot.waitUntil(lambda: not _editing(view), timeout=2000)
-    assert window.document.fieldbook.stations["L"].at[index.row(), "x"] == "-56,8300"
+    assert window.document.fieldbook.stations["L"].get(index.row(), "x") == "-56,8300"

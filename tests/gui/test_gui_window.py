@@ -122,6 +122,6 @@ def test_large_book_solves_off_the_gui_thread(make_window, qtbot, monkeypatch):
     assert threads[-1] != main  # the re-solve ran on a worker thread
     assert window.solution.images["L"].success
     assert len(window.solution.images["L"].points) == 10_000
-    assert window.document.fieldbook.stations["L"].loc[0, "x"] == "1,5"
+    assert window.document.fieldbook.stations["L"].get(0, "x") == "1,5"
     gaps = [b - a for a, b in zip(ticks, ticks[1:], strict=False)]
     assert len(ticks) >= 3 and max(gaps) < 2.0  # the event loop kept running while solving

@@ -18,10 +18,10 @@ def test_a_third_of_the_book_outliers_draws_a_bounded_sample_and_says_so():
     fb, _ = synthetic_pair(5, 3000)
     t = fb.stations["L"]
     rng = np.random.default_rng(1)
-    xs = t["x"].tolist()
+    xs = t.column("x")
     for i in rng.choice(3000, 1000, replace=False):
         xs[i] = f"{float(xs[i]) + rng.choice([-1, 1]) * 0.3:.4f}"
-    t["x"] = xs
+    t.set_column("x", xs)
     sol = solve_fieldbook(fb)
     outliers = int(np.sum(sol.images["L"].columns["outlier"]))
     assert outliers > 900

@@ -52,15 +52,16 @@ def _named(fb):
     """Odd point names on both stations (the same names, so their parallaxes are written)."""
     for table in fb.stations.values():
         for i, name in enumerate(NAMES):
-            table.loc[i, "point"] = name
+            table.set(i, "point", name)
     return fb
 
 
 def _holes(fb):
     left, right = fb.stations["L"], fb.stations["R"]
-    left.loc[3, "x"] = str(float(left.loc[3, "x"]) + 0.2)  # an outlier
-    right.at[5, "x"] = right.at[5, "z"] = ""  # not on the right image
-    left.loc[7, "use"] = False
+    left.set(3, "x", str(float(left.get(3, "x")) + 0.2))  # an outlier
+    right.set(5, "x", "")  # not on the right image
+    right.set(5, "z", "")
+    left.set(7, "use", False)
     return fb
 
 
@@ -93,7 +94,8 @@ def test_an_image_that_failed_before_a_solution():
     fb, _ = synthetic_pair(5, 12)
     right = fb.stations["R"]
     for i in range(1, len(right)):  # one point: too few for the right image
-        right.at[i, "x"] = right.at[i, "z"] = ""
+        right.set(i, "x", "")
+        right.set(i, "z", "")
     sol = solve_fieldbook(fb)
     assert sol.images["R"].status != sol.images["L"].status
     doc = _same(sol)
@@ -235,8 +237,8 @@ def test_a_lone_surrogate_is_refused_not_written():
 def test_the_parallaxes_joined_on_the_columns_are_the_solutions(seed):
     fb = _holes(_named(synthetic_pair(seed, 40)[0]))
     right = fb.stations["R"]
-    fb.stations["R"] = right.iloc[::-1]  # another order on the right
-    fb.stations["R"].loc[0, "point"] = "only on R"
+    fb.stations["R"] = right.take(range(len(right) - 1, -1, -1))  # another order on the right
+    fb.stations["R"].set(0, "point", "only on R")
     sol = solve_fieldbook(fb)
     assert not any("points" in vars(r) for r in sol.images.values())
     doc = solution_to_dict(sol)  # joined on the columns: no DataFrame was built yet

@@ -23,10 +23,10 @@ EXCLUDED = ("R", "5")
 def _book(n=12, seed=1, model="general"):
     fb, _ = synthetic_pair(seed, n=n, model=model)
     table = fb.stations[OUTLIER[0]]
-    row = table["point"].tolist().index(OUTLIER[1])
-    table.at[row, "x"] = f"{float(table.at[row, 'x']) + 0.08:.4f}"  # an 80 µm blunder
+    row = table.column("point").index(OUTLIER[1])
+    table.set(row, "x", f"{float(table.get(row, 'x')) + 0.08:.4f}")  # an 80 µm blunder
     table = fb.stations[EXCLUDED[0]]
-    table.at[table["point"].tolist().index(EXCLUDED[1]), "use"] = False
+    table.set(table.column("point").index(EXCLUDED[1]), "use", False)
     return fb
 
 
@@ -168,7 +168,7 @@ def test_selected_point_gets_a_ring(solution):
 def test_failed_image_shows_its_message():
     fb = _book()
     table = fb.stations["R"]
-    fb.stations["R"] = table.iloc[:1].copy()  # one point: too few for the general model
+    fb.stations["R"] = table.take([0])  # one point: too few for the general model
     sol = solve_fieldbook(fb)
     assert not sol.images["R"].success
     msg = sol.images["R"].message
@@ -214,8 +214,8 @@ def test_empty_solution_draws_a_message():
 
 def test_point_labels_all_for_a_small_book_only_the_telling_ones_for_a_large_one():
     fb, _ = synthetic_pair(4, 45)
-    fb.stations["L"].loc[3, "x"] = str(float(fb.stations["L"].loc[3, "x"]) + 0.2)
-    fb.stations["L"].loc[5, "use"] = False
+    fb.stations["L"].set(3, "x", str(float(fb.stations["L"].get(3, "x")) + 0.2))
+    fb.stations["L"].set(5, "use", False)
     sol = solve_fieldbook(fb)
     fig = Figure()
     axes = plots.draw_residual_vectors(fig, sol, selected=("L", "20"))
@@ -232,7 +232,7 @@ def test_redrawing_on_the_same_figure_looks_like_drawing_afresh(draw):
     first, _ = synthetic_pair(21, 12)
     second, _ = synthetic_pair(22, 15)
     broken = first.copy()
-    broken.stations["L"] = broken.stations["L"].iloc[:1]  # too few points: a failed image
+    broken.stations["L"] = broken.stations["L"].take([0])  # too few points: a failed image
     pictures = []
     reused = Figure(figsize=(6, 4), dpi=60)
     for sol in (solve_fieldbook(first), solve_fieldbook(broken), solve_fieldbook(second)):
@@ -253,7 +253,7 @@ def test_a_failed_image_keeps_no_labels_of_the_solution_before():
     fig = Figure()
     plots.draw_residual_vectors(fig, solve_fieldbook(fb), lang="en")
     broken = fb.copy()
-    broken.stations["L"]["use"] = False
+    broken.stations["L"].set_column("use", [False] * len(broken.stations["L"]))
     axes = plots.draw_residual_vectors(fig, solve_fieldbook(broken), lang="ru")
     assert axes[0].get_xlabel() == "" and axes[0].get_ylabel() == ""
     assert "мм" in axes[1].get_xlabel()

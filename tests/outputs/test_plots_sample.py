@@ -37,7 +37,7 @@ def test_the_sample_spreads_over_the_whole_book_and_says_so():
 def test_an_outlier_in_x_colours_only_v_x():
     fb, _ = synthetic_pair(1, 12)
     t = fb.stations["L"]
-    t.loc[6, "x"] = f"{float(t.loc[6, 'x']) + 0.2:.4f}"
+    t.set(6, "x", f"{float(t.get(6, 'x')) + 0.2:.4f}")
     sol = solve_fieldbook(fb)
     row = sol.images["L"].points.set_index("point").loc["7"]
     assert abs(row["w_x"]) > 3.29 > abs(row["w_z"])

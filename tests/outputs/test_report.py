@@ -29,7 +29,7 @@ def _book(n=12, seed=3, model="general", names=None):
     fb, _ = synthetic_pair(seed, n=n, model=model)
     names = names or {}
     for table in fb.stations.values():
-        table["point"] = [names.get(p, f"T{int(p):03d}") for p in table["point"]]
+        table.set_column("point", [names.get(p, f"T{int(p):03d}") for p in table.cells("point")])
     fb.meta["name"] = "Quarry face, Кировск"
     return fb
 
@@ -61,7 +61,7 @@ def test_pdf_holds_every_point_and_the_angles_in_dms(qapp, solved, tmp_path):
     export(out, fb, sol)
     text = "\n".join(_pdf_pages(out))
     for table in fb.stations.values():
-        for name in table["point"]:
+        for name in table.cells("point"):
             assert name in text
     for r in sol.images.values():
         for value in (r.alpha_deg, r.omega_deg, r.kappa_deg):
@@ -199,7 +199,7 @@ def test_unwritable_path_is_a_photo_theo_error(solved, tmp_path):
 
 def test_failed_and_convergent_solutions_still_report(qapp, tmp_path):
     fb = _book()
-    fb.stations["R"] = fb.stations["R"].iloc[:1].copy()
+    fb.stations["R"] = fb.stations["R"].take([0])
     sol = solve_fieldbook(fb)
     assert not sol.images["R"].success
     export(tmp_path / "f.pdf", fb, sol)

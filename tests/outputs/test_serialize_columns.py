@@ -71,9 +71,10 @@ def _same_as_oracle(sol):
 def _blunder_and_holes(fb):
     """An outlier, a point not on the right image, an unused row: NaN, False and None cells."""
     left, right = fb.stations["L"], fb.stations["R"]
-    left.at[3, "x"] = str(float(left.at[3, "x"]) + 0.2)
-    right.at[5, "x"] = right.at[5, "z"] = ""
-    left.at[7, "use"] = False
+    left.set(3, "x", str(float(left.get(3, "x")) + 0.2))
+    right.set(5, "x", "")
+    right.set(5, "z", "")
+    left.set(7, "use", False)
     return fb
 
 

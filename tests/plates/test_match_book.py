@@ -94,8 +94,8 @@ def test_a_line_beyond_the_scan_is_outside(scene):
 def test_the_same_place_for_two_points_is_ambiguous(scene):
     fb, _ = _book(scene)
     t = fb.stations["L"]
-    i = list(t["point"]).index("P3")
-    fb.stations["L"].append({"point": "Q3", "u": t["u"].iat[i], "v": t["v"].iat[i],
+    i = t.column("point").index("P3")
+    fb.stations["L"].append({"point": "Q3", "u": t.get(i, "u"), "v": t.get(i, "v"),
                              "use": True})
     got = {m.point: m for m in match_book(fb, scene.images)}
     assert got["P3"].status == got["Q3"].status == "ambiguous"
@@ -112,9 +112,10 @@ def test_the_same_point_twice_is_the_books_error(scene):
 def test_a_control_point_is_searched_in_its_predicted_ellipse(scene):
     fb, _ = _book(scene)
     t = fb.stations["R"]
-    i = list(t["point"]).index("C4")
-    true_u, true_v = float(t["u"].iat[i]), float(t["v"].iat[i])  # clicked, 0.1 px noise
-    t.at[i, "u"], t.at[i, "v"] = "", ""
+    i = t.column("point").index("C4")
+    true_u, true_v = float(t.get(i, "u")), float(t.get(i, "v"))  # clicked, 0.1 px noise
+    t.set(i, "u", "")
+    t.set(i, "v", "")
     got = {m.point: m for m in match_book(fb, scene.images, to="R")}
     c4 = got["C4"]
     assert c4.search == "ellipse" and c4.status == MATCHED
@@ -134,7 +135,7 @@ def test_a_plate_without_a_scan_or_an_orientation_is_named(scene):
     with pytest.raises(MatchError, match="plate R has no scan"):
         match_book(fb, {"L": scene.images["L"]})
     t = fb.stations["R"]
-    keep = [i for i, p in enumerate(t["point"]) if p in ("C1",)]
+    keep = [i for i, p in enumerate(t.cells("point")) if p in ("C1",)]
     fb.stations["R"] = t.take(keep)  # one point: too few to orient R
     with pytest.raises(MatchError, match="image R is not oriented"):
         match_book(fb, scene.images)
@@ -145,15 +146,15 @@ def test_fill_writes_empty_cells_only(result):
     out, n = fill(fb, matches)
     assert n == sum(m.status == MATCHED for m in matches)
     r = out.stations["R"]
-    names = list(r["point"])
+    names = r.column("point")
     for m in matches:
         if m.status == MATCHED:
             i = names.index(m.point)
-            assert float(r["u"].iat[i]) == pytest.approx(m.u, abs=1e-3)
+            assert float(r.get(i, "u")) == pytest.approx(m.u, abs=1e-3)
     old = fb.stations["R"]
     for i in range(len(old)):
         for c in old.columns:
-            assert r[c].iat[i] == old[c].iat[i]
+            assert r.get(i, c) == old.get(i, c)
     assert fb.stations["R"] is not r and len(fb.stations["R"]) == len(old)
     again, n2 = fill(out, matches)  # nothing left to fill: nothing changes
     assert n2 == 0 and len(again.stations["R"]) == len(r)
@@ -162,7 +163,7 @@ def test_fill_writes_empty_cells_only(result):
 def test_nothing_to_match_is_an_empty_list(scene):
     fb, _ = _book(scene)
     t = fb.stations["L"]
-    fb.stations["L"] = t.take([i for i, p in enumerate(t["point"]) if p.startswith("C")])
+    fb.stations["L"] = t.take([i for i, p in enumerate(t.cells("point")) if p.startswith("C")])
     assert match_book(fb, scene.images) == []
 
 
@@ -179,8 +180,8 @@ def test_the_epipolar_line_for_the_window_passes_through_the_truth(scene):
 
     fb, truth = _book(scene)
     t = fb.stations["L"]
-    i = list(t["point"]).index("P1")
-    verts = epipolar_of(fb, solve_fieldbook(fb), "L", float(t["u"].iat[i]), float(t["v"].iat[i]))
+    i = t.column("point").index("P1")
+    verts = epipolar_of(fb, solve_fieldbook(fb), "L", float(t.get(i, "u")), float(t.get(i, "v")))
     tu, tv = truth["points"]["P1"]
     assert np.hypot(verts[:, 0] - tu, verts[:, 1] - tv).min() < 0.5
     fb.objects.keys = {}

@@ -101,7 +101,7 @@ def test_a_finer_scan_matched_at_its_pyramid_level_gives_the_same_dem(hill, monk
         t = fine.stations[st]
         for i in range(len(t)):
             for c in ("u", "v"):
-                t.at[i, c] = f"{(float(t[c].iat[i]) + 0.5) * k - 0.5:.3f}"
+                t.set(i, c, f"{(float(t.get(i, c)) + 0.5) * k - 0.5:.3f}")
     images = {st: np.clip(cv2.resize(img.astype(np.float32), None, fx=k, fy=k,
                                      interpolation=cv2.INTER_CUBIC) * 256, 0, 65535
                           ).astype(np.uint16) for st, img in sc.images.items()}

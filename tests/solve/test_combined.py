@@ -27,7 +27,7 @@ def _book(seed=5, n_dir=6, n_coord=2, n_new=10, curvature=True, sigma_enh=0.01, 
     fb.settings.sigma_xz_um = 5.0
     fb.settings.sigma_enh_m = sigma_enh
     if ray:  # C1 seen from L only: its true λ, β at L are the unknowns (a ray)
-        fb.stations["R"] = fb.stations["R"].without(range(0, 1))
+        fb.stations["R"].remove(0, 1)
     return fb, truth
 
 
@@ -177,8 +177,8 @@ def test_combined_equals_separate_when_no_point_is_observed_more_than_needed():
     images together, and with near-exact directions each image is the paper's [vv] = min."""
     fb, truth = objects_pair(seed=8, n_dir=10, n_coord=0, n_new=0, sigma_xz_um=5.0,
                              sigma_dir_arcsec=3.0)
-    fb.stations["L"] = fb.stations["L"].without(range(5, 10))
-    fb.stations["R"] = fb.stations["R"].without(range(0, 5))
+    fb.stations["L"].remove(5, 5)
+    fb.stations["R"].remove(0, 5)
     fb.settings.sigma_dir_arcsec = 1e-4
     fb.settings.sigma_xz_um = 5.0
     sep = solve_fieldbook(fb)

@@ -86,7 +86,7 @@ def test_general_pair_at_1_to_3_km_against_an_independent_implementation():
     xz = {s: {} for s in ("L", "R")}
     for s in ("L", "R"):
         t = fb.stations[s]
-        for name, x, z in zip(t["point"], t["x"], t["z"], strict=True):
+        for name, x, z in zip(t.cells("point"), t.cells("x"), t.cells("z"), strict=True):
             xz[s][name] = np.array([float(x), float(z)])
     checked = 0
     for name in truth["points"]:

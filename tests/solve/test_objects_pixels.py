@@ -4,7 +4,6 @@ measured in x, z: its u, v go through the plate's interior orientation first."""
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
 
 from core.book.plate import PlateSetup
 from core.run.pipeline import solve_fieldbook
@@ -20,13 +19,13 @@ def _scanned(fb):
     for st, table in out.stations.items():
         out.plates[st] = PlateSetup(interior="pitch", pixel_mm=PITCH, principal_px=CENTRE)
         interior = out.plates[st].fit()
-        for c in ("u", "v"):  # the pixel columns, empty, as a scanned book has them
-            table[c] = pd.Series([""] * len(table), index=table.index, dtype=object)
-        new = [i for i, p in enumerate(table["point"]) if str(p).startswith("P")]
+        new = [i for i, p in enumerate(table.cells("point")) if str(p).startswith("P")]
         for i in new:
-            u, v = interior.to_px(float(table.at[i, "x"]), float(table.at[i, "z"]))
-            table.at[i, "u"], table.at[i, "v"] = repr(float(u)), repr(float(v))
-            table.at[i, "x"] = table.at[i, "z"] = ""
+            u, v = interior.to_px(float(table.get(i, "x")), float(table.get(i, "z")))
+            table.set(i, "u", repr(float(u)))
+            table.set(i, "v", repr(float(v)))
+            table.set(i, "x", "")
+            table.set(i, "z", "")
     return out
 
 

@@ -58,8 +58,9 @@ def test_command_line_json_and_text(tmp_path, capsys):
 def test_with_lambda_beta_it_orients_its_image_as_before():
     fb, _ = objects_pair(4, n_new=1)
     t = fb.stations["L"]
-    row = list(t["point"]).index("C1")
-    t.loc[row, "x"], t.loc[row, "z"] = "", ""  # C1 now on R only, with its λ, β
+    row = t.column("point").index("C1")
+    t.set(row, "x", "")  # C1 now on R only, with its λ, β
+    t.set(row, "z", "")
     sol = solve_fieldbook(fb)
     pts = sol.images["R"].points.set_index("point")
     assert pts.loc["C1", "used"] and not pts.loc["C1", "one_image"]

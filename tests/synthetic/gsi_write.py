@@ -13,11 +13,11 @@ from dataclasses import dataclass
 
 from core.base.angles import wrap360
 from core.base.messages import msg
-from core.base.table import Table
 from core.base.vocab import AngleUnit, Station
 from core.book.cells import parse_cell
 from core.book.fieldbook import Settings
 from core.book.gsi import ANGLE_UNITS, OTHER_STATION, WI_HZ, WI_V
+from core.book.rows import BookRows
 
 _DIGIT = {name: digit for digit, (name, _, _) in ANGLE_UNITS.items()}
 
@@ -108,13 +108,13 @@ def synthetic_readings(points: Iterable[object], lam: Iterable[float | str],
     return face1 + face2[::-1]
 
 
-def sample_text(table: Table, station: str, base_azimuth: float, unit: str, gsi16: bool,
+def sample_text(table: BookRows, station: str, base_azimuth: float, unit: str, gsi16: bool,
                 orientation: float) -> str:
     """A GSI file of one station of a field book (its typed λ, β): the bundled samples."""
     settings = Settings()
-    names = [str(p) for p in table["point"]]
-    lam = [parse_cell("lam", t, settings) for t in table["lam"]]
-    beta = [parse_cell("beta", t, settings) for t in table["beta"]]
+    names = [str(p) for p in table.cells("point")]
+    lam = [parse_cell("lam", t, settings) for t in table.cells("lam")]
+    beta = [parse_cell("beta", t, settings) for t in table.cells("beta")]
     ref_azimuth = base_azimuth if station == Station.L else base_azimuth + 180.0
     sights = synthetic_readings(names, lam, beta, station, ref_azimuth, orientation,
                                 one_face=(names[2],), twice=(names[4],))

@@ -21,10 +21,10 @@ import numpy as np
 from scipy import ndimage
 
 from core.base.hints import StrPath
-from core.base.table import Table
 from core.base.vocab import DEFAULT_FOCAL, other
 from core.book.fieldbook import FieldBook, Settings
 from core.book.plate import PlateSetup
+from core.book.rows import BookRows
 from core.book.stations import ObjectBook, Stations
 from core.photo.geometry import rotation
 
@@ -239,7 +239,7 @@ def scene_book(scene: Scene, n_control: int = 10, n_match: int = 20, seed: int =
     tables = {}
     for s in ("L", "R"):
         n = len(rows[s]["point"])
-        tables[s] = Table({"point": rows[s]["point"], "lam": rows[s]["lam"],
+        tables[s] = BookRows({"point": rows[s]["point"], "lam": rows[s]["lam"],
                            "beta": rows[s]["beta"], "x": [""] * n, "z": [""] * n,
                            "use": [True] * n, "u": rows[s]["u"], "v": rows[s]["v"]})
     plates = {s: PlateSetup(None, "pitch", scene.pitch_mm, (scene.u0, scene.v0))

@@ -15,9 +15,9 @@ from typing import Any
 import numpy as np
 
 from core.base.angles import wrap360
-from core.base.table import Table
 from core.base.vocab import DEFAULT_FOCAL, PLATE_MM, RHO, STATIONS, Model
 from core.book.fieldbook import FieldBook, Settings
+from core.book.rows import BookRows
 from core.book.stations import ObjectBook, Stations, directions_from
 from core.photo import geometry as g
 from tests.synthetic.synth import points_on_both
@@ -92,13 +92,13 @@ def objects_pair(seed: int = 0, n_dir: int = 8, n_coord: int = 3, n_new: int = 5
         z = z + rng.normal(0, sigma_xz_um / 1000.0, n)
         lam_t = [f"{v:.7f}" if i < n_dir else "" for i, v in enumerate(lam)]
         beta_t = [f"{v:.7f}" if i < n_dir else "" for i, v in enumerate(beta)]
-        tables[s] = Table({
+        tables[s] = BookRows({
             "point": list(names), "lam": lam_t, "beta": beta_t,
             "x": [f"{v:.4f}" for v in x], "z": [f"{v:.4f}" for v in z], "use": [True] * n})
     # With the base by length and azimuth, L stands at 0, 0, 0: so do the coordinates.
     coord = pts[n_dir:n_dir + n_coord] - (st.L if by_base else 0.0)
     ob = ObjectBook()
-    ob.table = Table({"point": list(names[n_dir:n_dir + n_coord]),
+    ob.table = BookRows({"point": list(names[n_dir:n_dir + n_coord]),
                       **{c: [f"{v:.4f}" for v in coord[:, j]] for j, c in enumerate("ENH")}})
     theta_b = st.base_azimuth
     if by_base:

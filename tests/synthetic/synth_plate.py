@@ -93,22 +93,25 @@ def scanned_pair(seed: int = 11, n: int = 12, *, mm_points: Sequence[str] = ("1"
         fids = [Fiducial(k, float(x), float(z), round(float(u), 2), round(float(v), 2))
                 for k, x, z, u, v in zip(names, fx, fz, mu, mv, strict=True)]
         fb.plates[st] = PlateSetup(f"scanned_pair_{st}.png", "affine", PITCH_MM, None, fids)
-        x = table["x"].to_numpy(float)
-        z = table["z"].to_numpy(float)
+        x = np.array(table.column("x"), dtype=float)
+        z = np.array(table.column("z"), dtype=float)
         u, v = _to_px(m, x, z)
-        for i, name in enumerate(table["point"]):
+        for i, name in enumerate(table.column("point")):
             if name in skip.get(st, ()):
-                table.at[i, "x"] = table.at[i, "z"] = ""
+                table.set(i, "x", "")
+                table.set(i, "z", "")
             elif name not in mm_points:
-                table.at[i, "x"] = table.at[i, "z"] = ""
-                table.at[i, "u"], table.at[i, "v"] = f"{u[i]:.2f}", f"{v[i]:.2f}"
+                table.set(i, "x", "")
+                table.set(i, "z", "")
+                table.set(i, "u", f"{u[i]:.2f}")
+                table.set(i, "v", f"{v[i]:.2f}")
         tu, tv = _to_px(m, *exact[st])
         truth["plates"][st] = {
             "interior_matrix": m.tolist(), "distortion": list(DISTORTION[st][:4]),
             "fiducials_px": {k: [float(a), float(b)] for k, a, b in zip(names, fu, fv,
                                                                          strict=True)},
             "points_px": {str(p): [float(a), float(b)]
-                          for p, a, b in zip(table["point"], tu, tv, strict=True)},
+                          for p, a, b in zip(table.cells("point"), tu, tv, strict=True)},
             "unmeasured": list(skip.get(st, ())), "scan_px": list(scan_size())}
     truth["pitch_mm"] = PITCH_MM
     return fb, truth
