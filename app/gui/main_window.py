@@ -47,7 +47,8 @@ from .coordinates_table import CoordinatesModel, CoordinatesView
 from .drop import DropOpen
 from .errors import unexpected_error
 from .export import ReportExport
-from .fieldbook_table import FieldBookTableModel, FieldBookView
+from .fieldbook_table import FieldBookTableModel
+from .fieldbook_view import FieldBookView
 from .files import FileActions
 from .matching import install as install_matching
 from .objects_view import ObjectsView

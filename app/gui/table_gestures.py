@@ -20,7 +20,8 @@ from core.base.vocab import STATIONS
 
 from . import table_edits
 from .commands import table_name
-from .fieldbook_table import FieldBookTableModel, FieldBookView
+from .fieldbook_table import FieldBookTableModel
+from .fieldbook_view import FieldBookView
 
 translate = QCoreApplication.translate
 
