@@ -1,7 +1,8 @@
 """The document the window edits: a field book, where it lives, whether it is saved.
 
-Pure Python (no Qt), so the undo commands and the recovery logic can be tested without a window;
-the Qt side only wraps these objects (MNELAB / Orange3 style).
+Pure Python (no Qt), so the undo commands and the recovery logic can be tested without a window.
+The document says what changed through its events (``Document.events``, napari style): each
+view subscribes to what it shows, and nothing has to know every view to keep them in step.
 """
 
 from __future__ import annotations
@@ -10,18 +11,18 @@ import math
 import os
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from core.base.angles import GON
-from core.base.numbers import is_plain, typed
-from core.base.vocab import PROJECT_SUFFIX, AngleUnit  # the window imports it from here too
+from app.events import EmitterGroup
+from core.base.vocab import PROJECT_SUFFIX  # the window imports it from here too
 from core.book.fieldbook import BOOK_COLUMNS, STATIONS, FieldBook, empty_table
 from core.book.rows import BookRows
 
 if TYPE_CHECKING:
     from app.recovery import Recovery
+    from core.solve.solver import Solution
 
 #: The one place for defaults of what the window remembers (QSettings keys).
 DEFAULTS = {
@@ -180,20 +181,57 @@ def default_recovery_dir() -> Path:
     return Path(os.environ.get("PHOTOTHEO_RECOVERY_DIR", Path.home() / ".local/share/PhotoTheo"))
 
 
-@dataclass
+#: What a document tells its views (``Document.events``), each with its keywords:
+#: ``book`` (station, rows: the rows changed, None for all, columns: those changed, None for
+#: all) after cells or rows of a station's book changed; ``book_changing`` (station, row,
+#: count, inserting) just before rows go in or out (a Qt model must say so first);
+#: ``coordinates`` (command), ``project`` (key), ``plates`` (command) after those changed;
+#: ``edited`` (command) after any edit done or undone; ``replaced`` after a new field book
+#: (New, Open, a recovery); ``solution`` (solution, seconds); ``path`` (path); ``dirty``
+#: (modified).
+EVENTS = ("book", "book_changing", "coordinates", "project", "plates", "edited", "replaced",
+          "solution", "path", "dirty")
+
+
 class Document:
-    """A field book being edited. ``recovery_dir`` is injectable so tests never touch $HOME."""
+    """A field book being edited, which says what changes in it through ``events`` (EVENTS):
+    the views subscribe instead of being refreshed one by one. ``recovery_dir`` is injectable
+    so tests never touch $HOME."""
 
-    fieldbook: FieldBook = field(default_factory=lambda: normalised(FieldBook()))
-    path: str | None = None
-    modified: bool = False
-    recovery_dir: Path = field(default_factory=default_recovery_dir)
-    #: the file the field book came from, a CSV or XLSX too: its scans are named relative to it
-    source: str | None = None
+    def __init__(self, fieldbook: FieldBook | None = None, path: str | None = None,
+                 modified: bool = False, recovery_dir: Path | str | None = None,
+                 source: str | None = None) -> None:
+        self.events = EmitterGroup(self, *EVENTS)
+        self.fieldbook = normalised(fieldbook if fieldbook is not None else FieldBook())
+        self._path, self._modified = path, modified
+        self.recovery_dir = Path(recovery_dir if recovery_dir is not None
+                                 else default_recovery_dir())
+        #: the file the field book came from, a CSV or XLSX too: its scans are named relative
+        #: to it
+        self.source = source
+        #: the last solution of the book and the seconds it took (None before the first)
+        self.solution: Solution | None = None
+        self.solve_seconds = 0.0
 
-    def __post_init__(self):
-        self.fieldbook = normalised(self.fieldbook)
-        self.recovery_dir = Path(self.recovery_dir)
+    @property
+    def path(self) -> str | None:
+        return self._path
+
+    @path.setter
+    def path(self, path: str | None) -> None:
+        if path != self._path:
+            self._path = path
+            self.events.path(path=path)
+
+    @property
+    def modified(self) -> bool:
+        return self._modified
+
+    @modified.setter
+    def modified(self, modified: bool) -> None:
+        if modified != self._modified:
+            self._modified = modified
+            self.events.dirty(modified=modified)
 
     @property
     def title(self) -> str:
@@ -206,10 +244,36 @@ class Document:
         self.path = path
         self.source = source or path
         self.modified = False
+        self.events.replaced()
+
+    def show_afresh(self) -> None:
+        """Every view shows the book anew, as after Open (a window just built on it)."""
+        self.events.replaced()
 
     def apply(self, command, undo: bool = False) -> None:
+        """Do (or undo) ``command`` and tell the views what it changed."""
+        rows = isinstance(command, (InsertRows, RemoveRows))
+        if rows:
+            self.events.book_changing(station=command.station, row=command.row,
+                                      count=command.count,
+                                      inserting=isinstance(command, InsertRows) != undo)
         (command.undo if undo else command.do)(self.fieldbook)
         self.modified = True
+        if rows:
+            self.events.book(station=command.station, rows=None, columns=None)
+        elif isinstance(command, SetCells):
+            self.events.book(station=command.station,
+                             rows=tuple(sorted({c[0] for c in command.changes})),
+                             columns=tuple(sorted({c[1] for c in command.changes})))
+        elif isinstance(command, SetProject):
+            self.events.project(key=command.key)
+        else:  # the coordinates' commands say so; the others change a plate (its marks)
+            getattr(self.events, getattr(command, "changes", "plates"))(command=command)
+        self.events.edited(command=command)
+
+    def set_solution(self, solution: Solution, seconds: float) -> None:
+        self.solution, self.solve_seconds = solution, seconds
+        self.events.solution(solution=solution, seconds=seconds)
 
     # -- files: the text is made here, the atomic write is the caller's (QSaveFile) ------------
 
@@ -278,55 +342,8 @@ class Document:
         self.path = copy.source
         self.source = copy.origin  # a book read from a CSV finds its scans beside it again
         self.modified = True
+        self.events.replaced()
 
     def discard_recovery(self) -> None:
         """Only this window's own copy: another window's is never touched."""
         self.recovery.discard()
-
-
-# -- the angle unit: a unit of display and entry, not a new meaning for numbers already typed ---
-
-
-
-def _bare_number(value) -> bool:
-    if isinstance(value, bool):
-        return False
-    if isinstance(value, (int, float)):
-        return math.isfinite(value)
-    return isinstance(value, str) and is_plain(typed(value))
-
-
-def _number_text(value: float) -> str:
-    text = f"{round(value, 10):.10f}".rstrip("0").rstrip(".")
-    return "0" if text in ("", "-0") else text
-
-
-def angle_unit_changes(fb: FieldBook, old: str, new: str) -> list[SetCells]:
-    """The cells to rewrite so that switching the angle unit from ``old`` to ``new`` keeps what
-    every typed angle means: a bare number is read in the unit (degrees for deg and dms, gon for
-    gon), so between gon and the others each bare number is converted (12.6 gon ↔ 11.34). DMS
-    text and numbers with a ``g`` suffix say their unit and stay as typed; so do invalid cells."""
-    from core.base.angles import parse_angle
-
-    if (old == AngleUnit.GON) == (new == AngleUnit.GON):
-        return []  # deg and dms read a bare number alike
-    commands = []
-    for st, table in fb.stations.items():
-        changes = []
-        for col in ("lam", "beta"):
-            if col not in table:
-                continue
-            for row, value in enumerate(table.cells(col)):
-                if not _bare_number(value):
-                    continue
-                try:
-                    degrees = parse_angle(value, old)
-                except ValueError:
-                    continue
-                shown = degrees / GON if new == AngleUnit.GON else degrees
-                changes.append((row, col, value, _number_text(shown)))
-        if changes:
-            commands.append(SetCells(st, changes))
-    return commands
-
-

@@ -7,6 +7,7 @@ converted. ``undo_text`` is what the Undo menu says (the window sets it, transla
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 from core.book.rows import BookRows
 from core.book.stations import COORDINATE_COLUMNS, empty_coordinates
@@ -23,6 +24,7 @@ class SetCoordinate:
     old: str
     new: str
     undo_text: str = field(default="", compare=False)
+    changes: ClassVar[str] = "coordinates"  # the document's event after it
 
     def do(self, fb) -> None:
         fb.objects.table.set(self.row, self.column, self.new)
@@ -36,6 +38,7 @@ class InsertCoordinateRows:
     row: int
     count: int = 1
     undo_text: str = field(default="", compare=False)
+    changes: ClassVar[str] = "coordinates"
 
     def do(self, fb) -> None:
         fb.objects.table.insert(self.row, empty_coordinates(self.count))
@@ -51,6 +54,7 @@ class RemoveCoordinateRows:
     count: int = 1
     removed: BookRows | None = None
     undo_text: str = field(default="", compare=False)
+    changes: ClassVar[str] = "coordinates"
 
     def do(self, fb) -> None:
         self.removed = fb.objects.table.remove(self.row, self.count)

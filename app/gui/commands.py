@@ -75,8 +75,7 @@ def describe(command) -> str:
 
 
 class DocumentCommand(QUndoCommand):
-    """Runs ``command`` through the table model of its station (for the view signals), or on the
-    document for project values; ``changed`` is called after every do and undo."""
+    """Runs ``command`` on the window's document, which tells its views what changed."""
 
     def __init__(self, command, window, parent=None):
         super().__init__(describe(command), parent)
@@ -91,14 +90,8 @@ class DocumentCommand(QUndoCommand):
 
 
 def run_command(window, command, undo: bool) -> None:
-    """Through the table model of its station (for the view signals), or on the document for
-    project values; the window's ``document_changed`` after every do and undo."""
-    station = getattr(command, "station", None)
-    if station is not None:
-        window.table_models[station].run(command, undo)
-    else:
-        window.document.apply(command, undo)
-    window.document_changed(command)
+    """On the document, which tells its views what changed."""
+    window.document.apply(command, undo)
 
 
 class GroupCommand(QUndoCommand):

@@ -16,6 +16,7 @@ from core.base.messages import render
 from core.book.stations import parse_coordinates
 
 from .fieldbook_table import INVALID
+from .subscribe import subscribe
 from .typed_delegate import TypedDelegate
 
 ROOT = QModelIndex()
@@ -23,7 +24,8 @@ ROOT = QModelIndex()
 
 class CoordinatesModel(QAbstractTableModel):
     """Edits are emitted as commands (``edit_requested``: the window pushes them on its undo
-    stack); with nothing connected, they apply at once."""
+    stack); with nothing connected, they apply at once. It follows the document's events: its
+    own rows changed, a field book's names changed (observed or not), a new book."""
 
     edit_requested = Signal(object)
 
@@ -33,6 +35,10 @@ class CoordinatesModel(QAbstractTableModel):
         self.language = "en"
         self.problems: dict[tuple[int, str], str] = {}
         self._check()
+        events = document.events
+        subscribe(self, events.coordinates, lambda e: self.refresh(e.command))
+        subscribe(self, events.book, lambda _e: self.recheck())
+        subscribe(self, events.replaced, lambda _e: self.refresh())
 
     @property
     def table(self):
@@ -117,7 +123,6 @@ class CoordinatesModel(QAbstractTableModel):
             self.edit_requested.emit(cmd)
         else:
             self.document.apply(cmd)
-            self.refresh(cmd)
 
     def refresh(self, command=None) -> None:
         """After a change of the table (a command done or undone, a new document). A typed cell

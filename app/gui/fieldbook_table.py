@@ -1,5 +1,6 @@
 """One station's field book as a spreadsheet: the model over the typed rows (its view is
-``fieldbook_view``)."""
+``fieldbook_view``). The model follows the document's events: whatever changed the book, an
+undo step or a new file, the cells it shows are said to change."""
 
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tes
     SKIPPED,
     ExtraColumns,
 )
+from .subscribe import subscribe
 
 ROOT = QModelIndex()  # the parent of every cell of a flat table
 INVALID = QColor(255, 205, 205)
@@ -59,6 +61,8 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         self.headers: dict[str, str] = {}
         self.retranslate(emit=False)
         self.refresh_pixels(notify=False)
+        self._rows_moving: bool | None = None  # rows going in (True) or out between two events
+        self._watch(document.events)
 
     columns_changed = Signal()  # u, v or the kind may be shown (or hidden) now
 
@@ -203,29 +207,62 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         if self.receivers(SIGNAL("edit_requested(PyObject)")):
             self.edit_requested.emit(command)
         else:  # no undo stack listens (a model on its own, in tests): applied at once
-            self.run(command)
+            self.document.apply(command)
 
-    def run(self, command, undo: bool = False) -> None:
-        """Apply a command to the document with the signals views need."""
-        from app.model import InsertRows, RemoveRows
+    # -- what the document says changed -----------------------------------------------------
 
-        inserting = isinstance(command, InsertRows) != undo
-        if isinstance(command, (InsertRows, RemoveRows)):
-            if inserting:
-                self.beginInsertRows(QModelIndex(), command.row, command.row + command.count - 1)
-            else:
-                self.beginRemoveRows(QModelIndex(), command.row, command.row + command.count - 1)
-            self.document.apply(command, undo)
-            (self.endInsertRows if inserting else self.endRemoveRows)()
+    def _watch(self, events) -> None:
+        subscribe(self, events.book_changing, self._rows_changing)
+        subscribe(self, events.book, self._book_changed)
+        subscribe(self, events.plates, lambda _e: self.refresh_pixels())
+        subscribe(self, events.coordinates, lambda _e: self.refresh_pixels())  # the kinds
+        subscribe(self, events.project, self._project_changed)
+        subscribe(self, events.replaced, lambda _e: self.reset())
+        subscribe(self, events.solution, self._solution_changed)
+
+    def _rows_changing(self, event) -> None:
+        if event.station != self.station:
+            return
+        last = event.row + event.count - 1
+        if event.inserting:
+            self.beginInsertRows(ROOT, event.row, last)
+        else:
+            self.beginRemoveRows(ROOT, event.row, last)
+        self._rows_moving = event.inserting
+
+    def _book_changed(self, event) -> None:
+        if event.station != self.station:
+            return
+        if self._rows_moving is not None:
+            (self.endInsertRows if self._rows_moving else self.endRemoveRows)()
+            self._rows_moving = None
             self.refresh_pixels()
             return
-        self.document.apply(command, undo)
-        rows = [c[0] for c in command.changes]
+        rows = event.rows
         if rows:
-            self.refresh_pixels(sorted(set(rows)))
+            self.refresh_pixels(list(rows))
             # the whole rows: u, v change the x, z derived from them
-            self.dataChanged.emit(self.index(min(rows), 0),
-                                  self.index(max(rows), len(MODEL_COLUMNS) - 1))
+            self.dataChanged.emit(self.index(rows[0], 0),
+                                  self.index(rows[-1], len(MODEL_COLUMNS) - 1))
+
+    def _project_changed(self, event) -> None:
+        if event.key in ("settings.angle_unit", "settings.vertical"):
+            self.refresh_all()  # the validity of every angle changed
+        else:
+            self.refresh_pixels()
+
+    def _solution_changed(self, event) -> None:
+        from core.solve.objects import ObjectResult
+
+        from .solution_text import cell_problems
+        from .solve_runner import outlier_flags
+
+        solution = event.solution
+        objects = solution.objects if isinstance(solution.objects, ObjectResult) else None
+        self.set_computed(objects.computed.get(self.station, {}) if objects else {},
+                          objects.new_rows.get(self.station, ()) if objects else ())
+        self.set_findings(cell_problems(solution, self.station),
+                          outlier_flags(solution.images.get(self.station)))
 
     def reset(self) -> None:
         self.beginResetModel()

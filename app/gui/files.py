@@ -30,6 +30,7 @@ from .autosave import BackgroundAutosave
 from .background import Cancelled, read_long
 from .errors import known_error
 from .saving import save_in_background
+from .subscribe import subscribe
 
 if TYPE_CHECKING:
     from app.recovery import Copy as RecoveryCopy
@@ -77,9 +78,10 @@ class FileActions(QObject):
         self.autosave_timer.timeout.connect(self.autosaver.start)
         self.autosave_timer.start()
         self.update_recent_menu()
+        subscribe(self, document.events.edited, lambda _e: self.note_edit())
 
     def note_edit(self) -> None:
-        """The window calls this after every do and undo of an edit."""
+        """After every do and undo of an edit (the document's ``edited``)."""
         self.edits += 1
 
     # -- questions (replaceable in tests) ---------------------------------------------------

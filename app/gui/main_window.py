@@ -1,6 +1,8 @@
 """The main window: field-book tables, project panel, results and plots, kept in step.
 
-Files (New, Open, Save…) are ``self.files`` (FileActions) and the report is ``self.reports``
+Its parts are built by ``window_parts`` and follow the document's events themselves (a changed
+cell, a new solution, a new book): the window does not refresh them one by one. Files (New,
+Open, Save…) are ``self.files`` (FileActions) and the report is ``self.reports``
 (ReportExport): collaborators given what they need, speaking back by signals. Every edit arrives
 as a command by a signal (``edit_requested`` of the table models, ``changed`` of the panels)
 and goes on the undo stack.
@@ -10,59 +12,34 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from importlib.resources import files
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from PySide6.QtCore import QEvent, QSettings, QSignalBlocker, Qt, QTimer
+from PySide6.QtCore import QEvent, QSettings, QSignalBlocker, QTimer
 from PySide6.QtGui import QAction, QCloseEvent, QIcon, QUndoStack
-from PySide6.QtWidgets import (
-    QApplication,
-    QGroupBox,
-    QLabel,
-    QLineEdit,
-    QMenu,
-    QScrollArea,
-    QSplitter,
-    QToolBar,
-    QVBoxLayout,
-    QWidget,
-)
+from PySide6.QtWidgets import QApplication, QLineEdit, QMenu, QSplitter, QToolBar
 
 from app import i18n
-from app.model import (
-    DEFAULTS,
-    Document,
-    SetProject,
-    angle_unit_changes,
-)
-from app.objects_model import COMMANDS as COORDINATE_COMMANDS
+from app.angle_unit import angle_unit_changes
+from app.model import DEFAULTS, Document, SetProject
 from core.base.messages import render
-from core.book.fieldbook import STATIONS
-from core.solve.objects import ObjectResult
-from core.solve.solver import Solution
 
 from .actions import build_actions, retranslate_actions, update_undo_texts
 from .background import settle_big_book, share_the_interpreter
 from .commands import DocumentCommand, GroupCommand, describe, retext_stack
-from .coordinates_table import CoordinatesModel, CoordinatesView
 from .drop import DropOpen
 from .errors import unexpected_error
 from .export import ReportExport
-from .fieldbook_table import FieldBookTableModel
-from .fieldbook_view import FieldBookView
 from .files import FileActions
 from .matching import install as install_matching
-from .objects_view import ObjectsView
 from .plates import install as install_plates
-from .plots_view import PlotsView
-from .project_panel import ProjectPanel
-from .report_stage import ReportPage
-from .results_view import ResultsView
-from .solution_text import cell_problems, focal_problems, solved_status
-from .solve_runner import SolveRunner, outlier_flags
-from .stages import BookPage, Stages
-from .stations_panel import StationsPanel
-from .surface_stage import SurfacePage
+from .solution_text import solved_status
+from .solve_runner import SolveRunner
+from .subscribe import subscribe
 from .table_gestures import TableGestures
+from .window_parts import build_central, build_docks, build_tables
+
+if TYPE_CHECKING:
+    from core.solve.solver import Solution
 
 
 class MainWindow(DropOpen):
@@ -82,13 +59,20 @@ class MainWindow(DropOpen):
         self.settings = settings or QSettings("PhotoTheo", "PhotoTheo")
         # First start: the system's language (if we have it); afterwards the one chosen.
         self.language = str(self.settings.value("language", "") or i18n.system_language())
-        self.solution: Solution | None = None
-        self.solve_seconds = 0.0
         self.selected: tuple[str, str] | None = None
         self.undo_stack = QUndoStack(self)
-        tables = self._build_tables()
-        self._build_docks()
-        self._build_central(tables)
+        tables = build_tables(self.document, self)
+        self.table_models, self.table_views = tables.models, tables.views
+        self.table_boxes, self.tables_split = tables.boxes, tables.split
+        docks = build_docks(self.document, self, lambda: self.language)
+        self.project_panel, self.stations_panel = docks.project_panel, docks.stations_panel
+        self.project_scroll, self.objects_view = docks.scroll, docks.objects_view
+        self.coordinates_model = docks.coordinates_model
+        c = build_central(self, tables.split, docks)
+        self.plots, self.results, self.stages, self.book = c.plots, c.results, c.stages, c.book
+        self.plates_split, self.orientation_split = c.plates_split, c.orientation_split
+        self.report_page, self.surface_page = c.report_page, c.surface_page
+        self.status, self.notices = c.status, c.notices
         self._build_solver()
         self._build_collaborators()
         self.plates = install_plates(self)  # the scans: tabs "Plate L", "Plate R" by the plots
@@ -100,77 +84,10 @@ class MainWindow(DropOpen):
         self._connect()
         self.setup_drop()
         self.retranslate()
-        self.load_document()
+        self.document.show_afresh()  # every part shows the book, as after Open
         self.restore_window()
 
     # -- building ---------------------------------------------------------------------------
-
-    def _build_tables(self) -> QSplitter:
-        """The two field-book tables side by side, each in its titled box, at full height."""
-        self.table_models: dict[str, FieldBookTableModel] = {}
-        self.table_views: dict[str, FieldBookView] = {}
-        self.table_boxes: dict[str, QGroupBox] = {}
-        tables = self.tables_split = QSplitter(Qt.Orientation.Horizontal)
-        for st in STATIONS:
-            model = FieldBookTableModel(self.document, st, self)
-            view = FieldBookView()
-            view.setModel(model)
-            view.set_column_widths()
-            box = QGroupBox()
-            lay = QVBoxLayout(box)
-            lay.setContentsMargins(2, 2, 2, 2)
-            lay.addWidget(view)
-            tables.addWidget(box)
-            self.table_models[st], self.table_views[st], self.table_boxes[st] = model, view, box
-        return tables
-
-    def _build_docks(self) -> None:
-        """The project's and stations' fields, and the object points (catalogue, plan)."""
-        self.project_panel = ProjectPanel()
-        self.stations_panel = StationsPanel()  # §10: under the project's own fields
-        panels = QWidget()
-        panels_lay = QVBoxLayout(panels)
-        panels_lay.setContentsMargins(0, 0, 0, 0)
-        panels_lay.addWidget(self.project_panel)
-        panels_lay.addWidget(self.stations_panel)
-        panels_lay.addStretch(1)
-        self.project_scroll = QScrollArea()
-        self.project_scroll.setWidget(panels)
-        self.project_scroll.setWidgetResizable(True)
-        self.objects_view = ObjectsView()  # catalogue and plan of the object points, §10
-        self.coordinates_model = CoordinatesModel(self.document, self)
-        self.objects_view.add_coordinates(CoordinatesView(self.coordinates_model))
-
-    def _build_central(self, tables: QSplitter) -> None:
-        """The stages (Book, Plates, Orientation, Object points) and the status line."""
-        self.plots = PlotsView()
-        self.results = ResultsView()
-        self.stages = Stages(self.settings, self)
-        self.book = BookPage(self.project_scroll, tables)
-        self.stages.add("book", self.book)
-        self.plates_split = QSplitter(Qt.Orientation.Horizontal)  # install_plates fills it
-        self.stages.add("plates", self.plates_split)
-        orientation = self.orientation_split = QSplitter(Qt.Orientation.Vertical)
-        orientation.addWidget(self.results)
-        orientation.addWidget(self.plots)
-        orientation.setSizes([330, 420])
-        self.stages.add("orientation", orientation)
-        self.stages.add("objects", self.objects_view)
-        self.report_page = ReportPage(self)
-        self.stages.add("report", self.report_page)
-        self.surface_page = SurfacePage(self)
-        self.stages.add("surface", self.surface_page)
-        self.stages.set_stage_visible("objects", bool(self.document.fieldbook.objects))
-        for action in self.stages.actions_by_stage.values():
-            self.addAction(action)
-        self.setCentralWidget(self.stages)
-        self.status = QLabel()
-        self.statusBar().addWidget(self.status, 1)
-        # what reading the file ignored (an unknown header key): tinted, there until fixed
-        self.notices = QLabel()
-        self.notices.setStyleSheet("QLabel { background: #ffe9a0; padding: 0 6px; }")
-        self.notices.hide()
-        self.statusBar().addPermanentWidget(self.notices)
 
     def _build_solver(self) -> None:
         debounce = int(str(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])))
@@ -187,9 +104,16 @@ class MainWindow(DropOpen):
                                       self.push_group, self.focusWidget)
 
     def _connect(self) -> None:
-        """Edits to the undo stack; selection between tables, results and plots; the solver."""
+        """Edits to the undo stack; selection between tables, results and plots; the solver;
+        the document's events the window itself answers."""
+        events = self.document.events
+        subscribe(self, events.replaced, lambda _e: self.load_document())
+        subscribe(self, events.edited, lambda _e: self._edited())
+        subscribe(self, events.solution, lambda e: self._solved(e.solution, e.seconds))
+        for event in (events.dirty, events.path):
+            subscribe(self, event, lambda _e: self.update_title())
         self.undo_stack.cleanChanged.connect(self._clean_changed)
-        for st in STATIONS:
+        for st in self.table_models:
             self._connect_table(st)
         self.coordinates_model.edit_requested.connect(self.push)
         self.project_panel.changed.connect(self.project_changed)
@@ -199,10 +123,9 @@ class MainWindow(DropOpen):
         self.results.point_selected.connect(self.select_point)
         self.results.points_view.use_requested.connect(self.gestures.use_points)
         self.objects_view.point_picked.connect(self.select_point)
-        self.runner.solved.connect(self.show_solution)
+        self.runner.solved.connect(self.document.set_solution)
         self.runner.failed.connect(lambda text: unexpected_error(self, text))
         self.runner.busy.connect(self._busy)
-        self.files.replaced.connect(self.load_document)
         self.files.saved.connect(self._saved)
         self.files.message.connect(self.status.setText)
         self.reports.message.connect(self.status.setText)
@@ -262,8 +185,8 @@ class MainWindow(DropOpen):
         self.settings.setValue("language", self.language)
         self.retranslate()  # also when Qt sends no LanguageChange (English -> English)
         self.show_notices()
-        if self.solution is not None:
-            self.show_solution(self.solution, self.solve_seconds)  # the status bar too
+        if self.solution is not None:  # the status bar too
+            self.document.set_solution(self.solution, self.document.solve_seconds)
 
     def changeEvent(self, event: QEvent) -> None:
         if event.type() == QEvent.Type.LanguageChange:
@@ -293,7 +216,6 @@ class MainWindow(DropOpen):
     def _clean_changed(self, clean: bool) -> None:
         # Undoing back to the saved state makes the document unmodified again.
         self.document.modified = not clean
-        self.update_title()
 
     def update_title(self) -> None:
         star = " *" if self.document.modified else ""
@@ -301,16 +223,16 @@ class MainWindow(DropOpen):
 
     # -- the document -----------------------------------------------------------------------
 
+    @property
+    def solution(self) -> Solution | None:
+        return self.document.solution
+
     def load_document(self) -> None:
-        """Show the document's field book afresh (after New, Open, recovery)."""
+        """After a new field book (New, Open, recovery; the parts reset themselves): a fresh
+        undo stack, what reading it ignored, the title, a solve."""
         modified = self.document.modified
         self.undo_stack.clear()
         self.document.modified = modified
-        for model in self.table_models.values():
-            model.reset()
-        self.project_panel.load(self.document.fieldbook)
-        self.stations_panel.load(self.document.fieldbook)
-        self.coordinates_model.refresh()
         settle_big_book(sum(len(t) for t in self.document.fieldbook.stations.values()))
         self.show_notices()
         self.update_title()
@@ -347,25 +269,9 @@ class MainWindow(DropOpen):
         cells = angle_unit_changes(self.document.fieldbook, str(old), str(new))
         self.push_group(lambda: describe(command), [command, *cells])
 
-    def document_changed(self, command: Any) -> None:
-        """After every do/undo: show project values again, re-tint, re-solve (debounced)."""
-        self.document.modified = True
-        self.files.note_edit()  # a save under way then leaves the document modified
-        if isinstance(command, COORDINATE_COMMANDS):
-            self.coordinates_model.refresh(command)
-        elif getattr(command, "station", None) is not None:
-            self.coordinates_model.recheck()  # a renamed point may now be observed, or not
-        if getattr(command, "station", None) is None:
-            # a plate's marks or setup: the x, z derived from u, v and whether u, v show
-            for model in self.table_models.values():
-                model.refresh_pixels()
-        if isinstance(command, SetProject):
-            self.project_panel.load(self.document.fieldbook)
-            self.stations_panel.load(self.document.fieldbook)
-            if command.key in ("settings.angle_unit", "settings.vertical"):
-                for model in self.table_models.values():  # validity of every angle changed
-                    model.refresh_all()
-        self.update_title()
+    def _edited(self) -> None:
+        """After every do/undo (the parts follow the document's events): re-solve, debounced."""
+        self.update_title()  # the project's name may be the title
         self.runner.schedule()
 
     def add_new_point(self) -> None:
@@ -404,7 +310,11 @@ class MainWindow(DropOpen):
             self.status.setText(self.tr("Solving…"))
 
     def show_solution(self, solution: Solution, seconds: float) -> None:
-        self.solution, self.solve_seconds = solution, seconds
+        """A solution for every part to show (the solver's, or one given)."""
+        self.document.set_solution(solution, seconds)
+
+    def _solved(self, solution: Solution, seconds: float) -> None:
+        """The parts that are not the document's own views: results, plots, object points."""
         settings = self.document.fieldbook.settings
         self.results.set_solution(solution, settings.angle_unit)
         self.plots.set_solution(solution, self.language, settings.angle_unit, settings.plate)
@@ -412,12 +322,6 @@ class MainWindow(DropOpen):
         # Shown while the book says anything of stations or coordinates: an orientation-only
         # book keeps the window as it was.
         self.stages.set_stage_visible("objects", bool(self.document.fieldbook.objects))
-        objects = solution.objects if isinstance(solution.objects, ObjectResult) else None
-        for st, model in self.table_models.items():
-            model.set_computed(objects.computed.get(st, {}) if objects else {},
-                               objects.new_rows.get(st, ()) if objects else ())
-            model.set_findings(cell_problems(solution, st), outlier_flags(solution.images.get(st)))
-        self.project_panel.show_problems(focal_problems(solution, self.language))
         self.status.setText(solved_status(solution, seconds, self.language))
         self.report_page.invalidate()
 

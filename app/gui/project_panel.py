@@ -206,6 +206,18 @@ class ProjectPanel(QWidget):
             form_label(self.form, self.widgets[key]).setText(catalogue_text(code, lang))
             self.widgets[key].setToolTip(catalogue_text(f"{code}.tip", lang))
 
+    def watch(self, document, language) -> None:
+        """Follow ``document``: its values after a change or a new book, the focal lengths a
+        solution found wrong (said in ``language()``)."""
+        from .solution_text import focal_problems
+        from .subscribe import subscribe
+
+        events = document.events
+        for event in (events.project, events.replaced):
+            subscribe(self, event, lambda _e: self.load(document.fieldbook))
+        subscribe(self, events.solution, lambda e: self.show_problems(
+            focal_problems(e.solution, language())))
+
     def load(self, fb) -> None:
         self.fieldbook = fb
         self._loading = True

@@ -56,6 +56,13 @@ class StationsPanel(QGroupBox):
             "With a base length (and the base azimuth of the project) station L stands at "
             "0, 0, 0 and station R follows from them"))
 
+    def watch(self, document) -> None:
+        """Follow ``document``: its station keys after a change or a new book."""
+        from .subscribe import subscribe
+
+        for event in (document.events.project, document.events.replaced):
+            subscribe(self, event, lambda _e: self.load(document.fieldbook))
+
     def load(self, fieldbook) -> None:
         self.fieldbook = fieldbook
         self._loading = True

@@ -2,7 +2,7 @@
 
 import pytest
 
-from app.model import angle_unit_changes
+from app.angle_unit import angle_unit_changes
 from core.base.angles import parse_angle
 from core.base.errors import AngleError, CellError
 from core.base.numbers import is_plain, typed

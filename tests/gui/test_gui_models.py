@@ -50,3 +50,21 @@ def test_duplicate_point_name_is_tinted(window):
     window.solve_now()
     assert model.data(model.index(1, 0), Qt.ItemDataRole.BackgroundRole) == INVALID
     assert "already" in model.data(model.index(1, 0), Qt.ItemDataRole.ToolTipRole)
+
+
+def test_a_change_made_on_the_document_reaches_every_view(window, qtbot):
+    """The table models and the coordinates follow the document's events: an edit applied to
+    the document itself, not through the window, is shown the same."""
+    from app.model import InsertRows, SetCells
+
+    model, doc = window.table_models["L"], window.document
+    changed = []
+    model.dataChanged.connect(lambda tl, br, roles=(): changed.append((tl.row(), br.row())))
+    doc.apply(SetCells("L", [(2, "x", doc.fieldbook.stations["L"].get(2, "x"), "abc")]))
+    assert changed and changed[0] == (2, 2)
+    assert model.data(model.index(2, 3), Qt.ItemDataRole.BackgroundRole) == INVALID
+    n = model.rowCount()
+    with qtbot.waitSignal(model.rowsInserted):
+        doc.apply(InsertRows("L", 0, 2))
+    assert model.rowCount() == n + 2 and model.data(model.index(0, 0)) == ""
+    assert "*" in window.windowTitle()  # the title follows the document's dirty flag
