@@ -17,11 +17,12 @@ from PySide6.QtGui import QColor, QImage, QPainter, QPen
 from PySide6.QtWidgets import QGraphicsScene, QGraphicsView
 
 from app.scan.centring import refine_mark
-from app.scan.overlay import Mark, Prediction, Residual
+from app.scan.overlay import Prediction
 from app.scan.pyramid import TILE, Pyramid
 from app.scan.reader import ScanError, ScanInfo
 
-from .plate_items import MarkerItem, PredictionItem, ResidualItem
+from .plate_items import MarkerItem, ResidualItem
+from .plate_overlays import PlateOverlays
 
 MAX_SCALE = 64.0  # screen px per scan px
 SETTLE_MS = 150
@@ -46,7 +47,7 @@ def _pixel_centre(pos) -> QPointF:
     return pos
 
 
-class PlateView(QGraphicsView):
+class PlateView(PlateOverlays, QGraphicsView):
     clicked = Signal(float, float)  # u, v px (refined when ``refine`` is on)
     moved = Signal(str, float, float)  # a measured point dragged to u, v
     fiducial_moved = Signal(str, float, float)
@@ -300,58 +301,6 @@ class PlateView(QGraphicsView):
         painter.setPen(QPen(QColor(255, 60, 60), 1))
         painter.drawLine(QPointF(cx, box.top()), QPointF(cx, box.bottom()))
         painter.drawLine(QPointF(box.left(), cy), QPointF(box.right(), cy))
-
-    # -- overlays -----------------------------------------------------------------------------
-
-    def set_marks(self, marks: list[Mark], movable: bool = True) -> None:
-        """Markers for ``marks``; those already shown are moved, not made anew (a marker may be
-        the one under the mouse)."""
-        wanted = {(m.kind, m.name): m for m in marks}
-        for key in [k for k in self.markers if k not in wanted]:
-            self.scene().removeItem(self.markers.pop(key))
-        for key, m in wanted.items():
-            item = self.markers.get(key)
-            if item is None:
-                item = MarkerItem(m.name, m.kind, movable, self._item_moved)
-                self.scene().addItem(item)
-                self.markers[key] = item
-            item.setFlag(item.GraphicsItemFlag.ItemIsMovable, movable)
-            item.setPos(m.u, m.v)
-
-    def set_predictions(self, predictions: list[Prediction]) -> None:
-        self.predictions = list(predictions)
-        self._replace_overlay(PredictionItem, [PredictionItem(p) for p in predictions])
-
-    def set_residuals(self, residuals: list[Residual], exaggeration: float) -> None:
-        self.exaggeration = exaggeration
-        self._replace_overlay(ResidualItem, [ResidualItem(r, exaggeration) for r in residuals])
-
-    def _replace_overlay(self, kind, items) -> None:
-        for item in [i for i in self._overlay_items if isinstance(i, kind)]:
-            self.scene().removeItem(item)
-            self._overlay_items.remove(item)
-        for item in items:
-            self.scene().addItem(item)
-            self._overlay_items.append(item)
-        self.viewport().update()
-
-    def select(self, name: str | None) -> None:
-        for (_kind, n), item in self.markers.items():
-            item.selected = n == name
-            item.update()
-
-    def next_unmeasured(self, after: str | None = None) -> str | None:
-        """Centre on the prediction after ``after`` (in the order given), wrapping; its name."""
-        if not self.predictions:
-            return None
-        names = [p.name for p in self.predictions]
-        i = (names.index(after) + 1) % len(names) if after in names else 0
-        p = self.predictions[i]
-        self.centre_on(p.u, p.v, max(self.scale_factor(), 1.0))
-        return p.name
-
-    def _item_moved(self, name: str, kind: str, u: float, v: float) -> None:
-        (self.fiducial_moved if kind == "fiducial" else self.moved).emit(name, u, v)
 
     # -- mouse --------------------------------------------------------------------------------
 
