@@ -21,7 +21,7 @@ def objects_summary(result) -> list[str]:
         lines.append(f"  {result.message}")
     lines.append(f"  {'point':>8} {'kind':>7} {'E':>11} {'N':>11} {'H':>11} {'σE':>7} {'σN':>7} "
                  f"{'σH':>7} {'γ°':>6} {'theod. d':>9}")
-    for r in result.table.to_dict("records"):
+    for r in result.points.records():
         if r["status"] != POINT_OK:
             lines.append(f"  {str(r['point']):>8} {r['kind']:>7}  {r['message']}")
             continue

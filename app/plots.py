@@ -56,9 +56,9 @@ def _sample_note(r, lang) -> str:
         return ""
     hidden = getattr(r, "outliers_hidden", 0)
     if hidden:
-        return "\n" + text("plot.sample_outliers", lang, shown=len(r.columns["point"]),
+        return "\n" + text("plot.sample_outliers", lang, shown=len(r.points),
                            total=total, hidden=hidden)
-    return "\n" + text("plot.sample", lang, shown=len(r.columns["point"]), total=total)
+    return "\n" + text("plot.sample", lang, shown=len(r.points), total=total)
 
 
 def _fit(fig, text: str, fontsize: float, share: float = 1.0) -> str:
@@ -138,12 +138,12 @@ def _message(fig, text: str):
 def _kinds(points, component: str | None = None) -> np.ndarray:
     """'used', 'outlier' or 'excluded' per row of a points table; with ``component`` ("x" or
     "z") a point is an outlier only where that component's |w| is flagged."""
-    used = points["used"].to_numpy(bool)
-    out = points["outlier"].to_numpy(bool)
-    if component is not None and f"w_{component}" in points:
+    used = points.used.astype(bool)
+    out = points.outlier.astype(bool)
+    if component is not None:
         from core.photo.stats import OUTLIER_W
 
-        w = np.nan_to_num(np.abs(points[f"w_{component}"].to_numpy(float)), nan=0.0)
+        w = np.nan_to_num(np.abs(getattr(points, f"w_{component}").astype(float)), nan=0.0)
         out = out & (w > OUTLIER_W)
     return np.where(~used, "excluded", np.where(out, "outlier", "used"))
 
@@ -185,10 +185,10 @@ def auto_exaggeration(solution, half_x: float = PLATE_X) -> float:
     """Scale so that the largest residual vector of used points is ~10% of the plate width."""
     longest = 0.0
     for r in solution.images.values():
-        if not r.success or not len(r.table):
+        if not r.success or not len(r.points):
             continue
-        p = r.table[r.table["used"].to_numpy(bool)]
-        length = np.hypot(p["v_x"].to_numpy(float), p["v_z"].to_numpy(float))
+        p = r.points
+        length = np.hypot(p.v_x, p.v_z)[p.used]
         length = length[np.isfinite(length)]
         if length.size:
             longest = max(longest, float(length.max()))
@@ -237,10 +237,10 @@ def draw_residual_vectors(fig: Figure, solution, selected=None, lang="en", exagg
         if not r.success:
             _failed(ax, r, lang)
             continue
-        p = r.table
-        x, z = p["x"].to_numpy(float), p["z"].to_numpy(float)
-        vx, vz = p["v_x"].to_numpy(float), p["v_z"].to_numpy(float)
-        names = p["point"].astype(str).tolist()
+        p = r.points
+        x, z = p.x.astype(float), p.z.astype(float)
+        vx, vz = p.v_x.astype(float), p.v_z.astype(float)
+        names = p.point.astype(str).tolist()
         kinds = _kinds(p)
         # The plate, or the points' extent if they fall outside it (a wrong plate or a typo).
         finite = np.isfinite(x) & np.isfinite(z)
@@ -305,14 +305,14 @@ def draw_residuals_per_point(fig: Figure, solution, selected=None, lang="en"):
         if not r.success:
             _failed(ax, r, lang)
             continue
-        p = r.table
-        names = p["point"].astype(str).tolist()
+        p = r.points
+        names = p.point.astype(str).tolist()
         idx = np.arange(len(names), dtype=float)
         band = 3 * r.sigma0_mm * MU
         if math.isfinite(band):
             ax.axhspan(-band, band, color="#2ca02c", alpha=0.12, label=text("plot.band", lang))
         ax.axhline(0, color="#888888", linewidth=0.7)
-        vx, vz = p["v_x"].to_numpy(float) * MU, p["v_z"].to_numpy(float) * MU
+        vx, vz = p.v_x.astype(float) * MU, p.v_z.astype(float) * MU
         # Only finite stems: a point not measured (§9) has no residual, and a NaN stem
         # becomes an SVG path without data, which QtSvg refuses.
         fx, fz = np.isfinite(vx), np.isfinite(vz)
@@ -412,7 +412,7 @@ def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
     """v_p = p° − p per point on both images (µm); points not used on both are hollow."""
     ax = _axes(fig, "parallax", 1, 1)[0]
     ax.set_title(_fit(fig, text("plot.parallax", lang), 9, 1.25), fontsize=9, y=TITLE_Y)
-    par = solution.parallax_table
+    par = solution.parallax
     if par is None or not len(par):
         ax.text(0.5, 0.5, text("plot.no_parallax", lang), ha="center", va="center",
                 transform=ax.transAxes, color="#555555")
@@ -423,9 +423,9 @@ def draw_parallax(fig: Figure, solution, selected=None, lang="en"):
     if failed:
         _failed(ax, failed[0], lang)
         return [ax]
-    names = par["point"].astype(str).tolist()
-    vp = par["v_p"].to_numpy(float) * MU
-    used = par["used"].to_numpy(bool)
+    names = par.point.astype(str).tolist()
+    vp = par.v_p.astype(float) * MU
+    used = par.used.astype(bool)
     flagged = set()  # a point that is an outlier on either image is suspect in its parallax too
     for r in solution.images.values():
         flagged.update(r.outliers)

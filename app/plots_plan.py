@@ -28,7 +28,7 @@ COLOR_RAY = "#b8b8b8"
 
 def auto_exaggeration(points, extent: float) -> float:
     """A round factor that makes the largest ellipse about 4% of the drawing's extent."""
-    a = points["ellipse_a"].to_numpy(float)
+    a = np.asarray(points.ellipse_a, dtype=float)
     a = a[np.isfinite(a) & (a > 0)]
     if not a.size or not extent > 0:
         return 1.0
@@ -42,20 +42,20 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
         return _message(fig, text("plan.none", lang))
     (ax,) = _axes(fig, "plan", 1, 1)
     st = result.stations
-    pts = result.table
-    names = pts["point"].astype(str).to_numpy(dtype=object)
-    e, n = pts["E"].to_numpy(float), pts["N"].to_numpy(float)
+    pts = result.points
+    names = pts.point.astype(str).astype(object)
+    e, n = pts.E.astype(float), pts.N.astype(float)
     ok = np.isfinite(e) & np.isfinite(n)
     xs = np.concatenate([[st.L[0], st.R[0]], e[ok]])
     ys = np.concatenate([[st.L[1], st.R[1]], n[ok]])
     extent = max(float(xs.max() - xs.min()), float(ys.max() - ys.min()), st.base)
-    factor = exaggeration or auto_exaggeration(pts[ok], extent)
+    factor = exaggeration or auto_exaggeration(pts.take(ok), extent)
     ax.set_title(f"{text('plan.title', lang)}\n{text('plan.ellipses', lang, factor=f'{factor:g}')}",
                  fontsize=9, y=TITLE_Y)
     # Rays from each station along its λ, as far as the point (or the drawing) reaches.
     reach = extent * 1.05
     for s in STATIONS:
-        lam = pts[f"lam_{s}"].to_numpy(float)
+        lam = getattr(pts, f"lam_{s}").astype(float)
         has = np.isfinite(lam)
         if not has.any():
             continue
@@ -73,9 +73,9 @@ def draw_plan(fig: Figure, solution, selected=None, lang="en", exaggeration=None
     if not ok.any():
         ax.text(0.5, 0.9, render(result.message, lang) or text("plan.nothing", lang), ha="center",
                 transform=ax.transAxes, color=COLOR_NEW, fontsize=9)
-    a, b = pts["ellipse_a"].to_numpy(float), pts["ellipse_b"].to_numpy(float)
-    az = pts["ellipse_azimuth_deg"].to_numpy(float)
-    kinds = pts["kind"].to_numpy(dtype=object)
+    a, b = pts.ellipse_a.astype(float), pts.ellipse_b.astype(float)
+    az = pts.ellipse_azimuth_deg.astype(float)
+    kinds = pts.kind.astype(object)
     drawn = ok & np.isfinite(a) & np.isfinite(b)
     if drawn.any():  # one collection: thousands of ellipse patches would take seconds
         colours = np.where(kinds[drawn] == "control", COLOR_CONTROL, COLOR_NEW)

@@ -17,17 +17,16 @@ def plot_sample(solution, limit: int = PLOT_LIMIT, keep=None):
     of ``limit`` of them (largest standardized residual first), the same names on both images
     so parallaxes still pair up. Each sampled image carries ``sample_of`` (its number of points)
     and ``outliers_hidden`` (its outliers not drawn), so the plots say what they leave out."""
-    if all(len(r.columns.get("point", ())) <= limit for r in solution.images.values()):
+    if all(len(r.points) <= limit for r in solution.images.values()):
         return solution
     images = {}
     for st, (point, even) in _sampled(solution, limit).items():
         r = solution.images[st]
         take = even | (point == str(keep[1])) if keep else even
-        columns = {k: np.asarray(v)[take] for k, v in r.columns.items()}
-        images[st] = replace(r, columns=columns)
+        images[st] = replace(r, points=r.points.take(take))
         if take.sum() < len(point):
             images[st].sample_of = len(point)
-            outlier = np.asarray(r.columns["outlier"], dtype=bool)
+            outlier = r.points.outlier
             images[st].outliers_hidden = int(np.count_nonzero(outlier & ~take))
     return replace(solution, images=images)
 
@@ -45,23 +44,22 @@ def _sampled(solution, limit: int) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     share = max(1, limit // max(1, len(solution.images)))
     points = {}
     for st, r in solution.images.items():
-        point = points[st] = np.asarray(r.columns["point"]).astype(str)
+        point = points[st] = r.points.point.astype(str)
         even = np.unique(np.linspace(0, len(point) - 1, min(share, len(point))).round().astype(int))
         names |= set(point[even])
-        names |= set(point[_worst_outliers(r.columns, max(1, limit // 3))])
+        names |= set(point[_worst_outliers(r.points, max(1, limit // 3))])
     out = {st: (point, np.isin(point, list(names))) for st, point in points.items()}
     _LAST[:] = [solution, limit, out]
     return out
 
 
-def _worst_outliers(columns, n: int) -> np.ndarray:
-    """Indices of at most ``n`` outliers, the largest |w| first (ties: book order)."""
-    outlier = np.flatnonzero(np.asarray(columns["outlier"], dtype=bool))
+def _worst_outliers(points, n: int) -> np.ndarray:
+    """Indices of at most ``n`` outliers of an image's ``ImagePoints``, the largest |w| first
+    (ties: book order)."""
+    outlier = np.flatnonzero(points.outlier)
     if len(outlier) <= n:
         return outlier
     w = np.zeros(len(outlier))
-    for key in ("w_x", "w_z"):
-        if key in columns:
-            a = np.abs(np.asarray(columns[key], dtype=float)[outlier])
-            w = np.fmax(w, np.nan_to_num(a, nan=0.0))
+    for a in (points.w_x, points.w_z):
+        w = np.fmax(w, np.nan_to_num(np.abs(a[outlier]), nan=0.0))
     return outlier[np.argsort(-w, kind="stable")[:n]]

@@ -52,13 +52,13 @@ def _sigma(v) -> str:
 
 def _worst(r):
     """The used point with the largest |w|: the one to look at first when there are outliers."""
-    p = r.table
-    w = np.fmax(np.abs(p["w_x"].to_numpy(float)), np.abs(p["w_z"].to_numpy(float)))
+    p = r.points
+    w = np.fmax(np.abs(p.w_x), np.abs(p.w_z))
     if not np.isfinite(w).any():
         return None
     i = int(np.nanargmax(w))
-    col = "w_x" if abs(p["w_x"].iloc[i]) >= abs(np.nan_to_num(p["w_z"].iloc[i])) else "w_z"
-    return str(p["point"].iloc[i]), col, float(p[col].iloc[i])
+    col = "w_x" if abs(p.w_x[i]) >= abs(np.nan_to_num(p.w_z[i])) else "w_z"
+    return str(p.point[i]), col, float(getattr(p, col)[i])
 
 
 def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str]:
@@ -84,17 +84,15 @@ def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str
             lines.append(f"  {s:>11} " + "  ".join(f"{v:6.3f}" for v in r.corr[i]))
     lines.append(f"  {'point':>8} {'x mm':>10} {'z mm':>10} {'x° mm':>10} {'z° mm':>10} "
                  f"{'v_x µm':>9} {'v_z µm':>9} {'w_x':>7} {'w_z':>7}")
-    p = r.table
-    measured = p["measured"].tolist() if "measured" in p else [True] * len(p)
-    lone = p["one_image"].tolist() if "one_image" in p else [False] * len(p)
+    p = r.points
     flags = ["  (not measured: predicted)" if not m else "  (on one image only)" if one else
              "  OUTLIER" if o else ("" if u else "  (not used)")
-             for o, u, m, one in zip(p["outlier"].tolist(), p["used"].tolist(), measured, lone,
-                                     strict=True)]
-    lines += _table([str(v) for v in p["point"].tolist()],
-                    [*((p[c], _mm, 1.0, "%10.4f") for c in ("x", "z", "x0", "z0")),
-                     *((p[c], _um, 1000.0, "%9.1f") for c in ("v_x", "v_z")),
-                     *((p[c], _w, 1.0, "%7.2f") for c in ("w_x", "w_z"))], flags)
+             for o, u, m, one in zip(p.outlier.tolist(), p.used.tolist(), p.measured.tolist(),
+                                     p.one_image.tolist(), strict=True)]
+    lines += _table([str(v) for v in p.point.tolist()],
+                    [*((c, _mm, 1.0, "%10.4f") for c in (p.x, p.z, p.x0, p.z0)),
+                     *((c, _um, 1000.0, "%9.1f") for c in (p.v_x, p.v_z)),
+                     *((c, _w, 1.0, "%7.2f") for c in (p.w_x, p.w_z))], flags)
     lines += direction_summary(r)
     out = r.outliers
     lines.append(f"  outliers (|w| > 3.29): {', '.join(out) if out else 'none'}")
@@ -108,19 +106,20 @@ def image_summary(r, unit: str = "dms", apriori_stated: bool = True) -> list[str
 
 def direction_summary(r) -> list[str]:
     """§14: the residuals of the directions λ, β at the image's station (combined only)."""
-    p = r.table
-    if "v_lambda_arcsec" not in p:
+    p = r.points
+    if p.v_lambda_arcsec is None or p.v_beta_arcsec is None or p.w_lambda is None \
+            or p.w_beta is None or p.outlier_direction is None:
         return []
-    has = np.isfinite(p["v_lambda_arcsec"].to_numpy(float))
+    has = np.isfinite(p.v_lambda_arcsec)
     if not has.any():
         return []
     lines = [f"  directions at {r.station} (combined adjustment):",
              f"  {'point':>8} {'v_λ ″':>7} {'v_β ″':>7} {'w_λ':>7} {'w_β':>7}"]
-    names = [str(v) for v, h in zip(p["point"].tolist(), has, strict=True) if h]
+    names = [str(v) for v, h in zip(p.point.tolist(), has, strict=True) if h]
     flags = ["  OUTLIER" if o else "" for o, h in
-             zip(p["outlier_direction"].tolist(), has, strict=True) if h]
-    cols = [(p[c].to_numpy(float)[has], _w, 1.0, "%7.2f") for c in
-            ("v_lambda_arcsec", "v_beta_arcsec", "w_lambda", "w_beta")]
+             zip(p.outlier_direction.tolist(), has, strict=True) if h]
+    cols = [(c[has], _w, 1.0, "%7.2f") for c in
+            (p.v_lambda_arcsec, p.v_beta_arcsec, p.w_lambda, p.w_beta)]
     lines += _table(names, cols, flags)
     return lines
 
@@ -165,15 +164,15 @@ def interior_summary(ior) -> list[str]:
 def plate_summary(r) -> list[str]:
     """The plate's interior orientation and the predicted positions of unmeasured points."""
     lines = interior_summary(r.interior) if r.interior is not None else []
-    p = r.table
-    if "measured" not in p or p["measured"].all():
+    p = r.points
+    if p.measured.all():
         return lines
-    px = r.interior is not None and "u0" in p
+    px = r.interior is not None and p.u0 is not None
     head = f"  {'point':>8} {'x° mm':>10} {'z° mm':>10} {'σx° µm':>8} {'σz° µm':>8}"
     if px:
         head += f" {'u° px':>9} {'v° px':>9} {'1σ ellipse a, b px, angle':>26}"
     lines += ["  predicted positions of the points not measured (1σ from the orientation):", head]
-    for row in p[~p["measured"]].to_dict("records"):
+    for row in p.take(~p.measured).records():
         line = (f"  {str(row['point']):>8} {_mm(row['x0'])} {_mm(row['z0'])} "
                 f"{_um(row['sigma_x0'], 8)} {_um(row['sigma_z0'], 8)}")
         if px:
@@ -205,14 +204,14 @@ def summary(fb, sol, source: str = "") -> str:
     for r in sol.images.values():
         lines.append("")
         lines.extend(image_summary(r, unit, stated))
-    if len(sol.parallax_table):
+    t = sol.parallax
+    if len(t):
         lines += ["", "Longitudinal parallaxes p = x_L − x_R, v_p = p° − p",
                   f"  {'point':>8} {'p mm':>10} {'p° mm':>10} {'v_p µm':>9}"]
-        t = sol.parallax_table
-        flags = ["" if u else "  (not used on both images)" for u in t["used"].tolist()]
-        lines += _table([str(v) for v in t["point"].tolist()],
-                        [(t["p"], _mm, 1.0, "%10.4f"), (t["p0"], _mm, 1.0, "%10.4f"),
-                         (t["v_p"], _um, 1000.0, "%9.1f")], flags)
+        flags = ["" if u else "  (not used on both images)" for u in t.used.tolist()]
+        lines += _table([str(v) for v in t.point.tolist()],
+                        [(t.p, _mm, 1.0, "%10.4f"), (t.p0, _mm, 1.0, "%10.4f"),
+                         (t.v_p, _um, 1000.0, "%9.1f")], flags)
     if getattr(sol, "objects", None) is not None:
         from app.objects_summary import objects_summary
 

@@ -95,8 +95,10 @@ def main() -> int:
         obs, check = _cpu(book.checked_observations)
         sol, solved = _cpu(lambda: solve(obs, book.settings))
         _, text = _cpu(lambda: summary(book, sol, "big.csv"))
-        numbers = [r.points[list(TABLE)].to_numpy(float) for r in sol.images.values()]
-        numbers.append(sol.parallax[["p", "p0", "v_p"]].to_numpy(float))  # its table too
+        numbers = [np.column_stack([getattr(r.points, c) for c in TABLE])
+                   for r in sol.images.values()]
+        par = sol.parallax  # its table too
+        numbers.append(np.column_stack([par.p, par.p0, par.v_p]))
         _, peer_text = _cpu(lambda: [np.savetxt(stdio.StringIO(), a, fmt="%10.4f")
                                      for a in numbers])
         # The JSON as --json makes it: a fresh solution (the summary built its DataFrames).

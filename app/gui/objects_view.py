@@ -108,7 +108,7 @@ class ObjectsView(QTabWidget):
                                           "intersect the points seen on both images."))
             self.model.set_frame(Table(columns=[c[0] for c in CATALOGUE_COLUMNS]))
         else:
-            frame = result.table.copy()
+            frame = Table(result.points.arrays())
             frame["kind_text"] = [self._kind(k) for k in frame["kind"]]
             frame["message"] = [render(m, self.lang) for m in frame["message"]]
             frame["used"] = frame["status"].to_numpy() == POINT_OK  # failed rows greyed

@@ -89,11 +89,11 @@ def fiducial_marks(setup) -> list[Mark]:
 def solution_overlays(result) -> tuple[list[Prediction], list[Residual]]:
     """Predictions for the unmeasured points and residual vectors (px) for the measured ones,
     from a solved image whose plate has an interior orientation (else nothing)."""
-    if result is None or not result.columns or "u0" not in result.columns:
+    if result is None or result.points.u0 is None:
         return [], []
-    c = {k: np.asarray(v) for k, v in result.columns.items()}
+    c = result.points.arrays()
     n = len(c["point"])
-    measured = c.get("measured", np.ones(n, bool)).astype(bool)
+    measured = c["measured"]
     predictions, residuals = [], []
     for i in range(n):
         name, u0, v0 = str(c["point"][i]), float(c["u0"][i]), float(c["v0"][i])

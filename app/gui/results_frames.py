@@ -43,11 +43,11 @@ def _points_frame(solution) -> Table:
     parts = []
     for st in STATIONS:
         r = solution.images.get(st)
-        if r is None or not len(r.columns.get("point", ())):
+        if r is None or not len(r.points):
             continue
-        n = len(r.columns["point"])
+        n = len(r.points)
         part = {"station": np.full(n, st, dtype=object)}
-        part.update((k, np.asarray(v)) for k, v in r.columns.items())
+        part.update(r.points.arrays())
         if not r.success:  # a failed state's numbers are no residuals of anything
             part.update((k, np.full(n, np.nan)) for k in FAILED_KEYS)
             part["outlier"] = np.zeros(n, bool)

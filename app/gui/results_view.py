@@ -259,7 +259,7 @@ class ResultsView(QWidget):
         if same:
             return  # a change of language: the tables' numbers are what they were
         self.points_model.set_frame(points_frame(solution))
-        par = solution.parallax_table.copy()
+        par = Table(solution.parallax.arrays())
         if not solution.success:
             par["p0"], par["v_p"] = np.full(len(par), np.nan), np.full(len(par), np.nan)
         par["v_p_um"] = par["v_p"].to_numpy(float) * 1000

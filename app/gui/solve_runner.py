@@ -19,16 +19,15 @@ def solve_fieldbook(fb):
 def outlier_flags(result) -> dict[str, dict[str, float]]:
     """Per outlier point its flagged components and their w: {"7": {"x": 4.1}}. An image that
     did not converge flags nothing: its residuals belong to no solution."""
-    if result is None or not result.success or not len(result.columns.get("point", ())):
+    if result is None or not result.success or not len(result.points):
         return {}
     from core.photo.stats import OUTLIER_W
 
-    c = result.columns
+    p = result.points
     flags: dict[str, dict[str, float]] = {}
-    for comp in ("x", "z"):
-        w = np.asarray(c[f"w_{comp}"], dtype=float)
+    for comp, w in (("x", p.w_x), ("z", p.w_z)):
         for i in np.flatnonzero(np.nan_to_num(np.abs(w), nan=0.0) > OUTLIER_W):
-            flags.setdefault(str(c["point"][i]), {})[comp] = float(w[i])
+            flags.setdefault(str(p.point[i]), {})[comp] = float(w[i])
     return flags
 
 
@@ -52,7 +51,7 @@ class _Job(QRunnable):
         try:
             with collector_paused():
                 solution = solve_fieldbook(self.fieldbook)
-                solution.parallax_table  # noqa: B018 - made here, not on the GUI thread
+                solution.parallax  # noqa: B018 - made here, not on the GUI thread
                 if self.prepare is not None:
                     self.prepare(solution)
         except Exception:  # noqa: BLE001 - reported to the window, which keeps working

@@ -48,14 +48,14 @@ def _directions(st: str, r, lang: str) -> Table:
                    ("report.combined.c_vb", "num", num(2)), ("report.combined.c_wl", "num",
                                                               num(2)),
                    ("report.combined.c_wb", "num", num(2)))
-    t = r.table
+    t = r.points
     rows, marks = [], []
-    for i, name in enumerate(t["point"].tolist()):
-        vl = float(t["v_lambda_arcsec"][i])
+    for i, name in enumerate(t.point.tolist()):
+        vl = float(t.v_lambda_arcsec[i])
         if not math.isfinite(vl):
             continue
-        rows.append([str(name), vl, float(t["v_beta_arcsec"][i]), float(t["w_lambda"][i]),
-                     float(t["w_beta"][i])])
-        marks.append("outlier" if bool(t["outlier_direction"][i]) else "")
+        rows.append([str(name), vl, float(t.v_beta_arcsec[i]), float(t.w_lambda[i]),
+                     float(t.w_beta[i])])
+        marks.append("outlier" if bool(t.outlier_direction[i]) else "")
     return Table(text("report.combined.directions", lang, station=st), cols, rows,
                  sheet=text("report.combined.sheet_directions", lang, st=st), marks=marks)

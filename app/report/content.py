@@ -128,12 +128,13 @@ def _points(obs, r, st_name, lang, unit) -> Table:
                    ("report.c_used", "bool", yes_no(lang)))
     rows, marks = [], []
     p = r.points
-    for rec in p.itertuples(index=False):
-        name = str(rec.point)
-        rows.append([name, lam.get(name, math.nan), beta.get(name, math.nan), rec.x, rec.z,
-                     rec.x0, rec.z0, rec.v_x * 1000, rec.v_z * 1000, rec.w_x, rec.w_z,
-                     bool(rec.outlier), bool(rec.used)])
-        marks.append("excluded" if not rec.used else "outlier" if rec.outlier else "")
+    for name, x, z, x0, z0, vx, vz, wx, wz, outlier, used in zip(*(a.tolist() for a in (
+            p.point, p.x, p.z, p.x0, p.z0, p.v_x, p.v_z, p.w_x, p.w_z, p.outlier, p.used)),
+            strict=True):
+        name = str(name)
+        rows.append([name, lam.get(name, math.nan), beta.get(name, math.nan), x, z, x0, z0,
+                     vx * 1000, vz * 1000, wx, wz, bool(outlier), bool(used)])
+        marks.append("excluded" if not used else "outlier" if outlier else "")
     return Table(text("report.points", lang, image=st_name), cols, rows,
                  sheet=text("report.sheet_points", lang, st=r.station), marks=marks)
 
@@ -143,9 +144,11 @@ def _parallax(solution, lang) -> Table:
                    ("report.c_p0", "num", num(4)), ("report.c_vp", "num", num(1)),
                    ("report.c_used", "bool", yes_no(lang)))
     rows, marks = [], []
-    for rec in solution.parallax.itertuples(index=False):
-        rows.append([str(rec.point), rec.p, rec.p0, rec.v_p * 1000, bool(rec.used)])
-        marks.append("" if rec.used else "excluded")
+    t = solution.parallax
+    for name, p, p0, v_p, used in zip(*(a.tolist() for a in (t.point, t.p, t.p0, t.v_p,
+                                                               t.used)), strict=True):
+        rows.append([str(name), p, p0, v_p * 1000, bool(used)])
+        marks.append("" if used else "excluded")
     return Table(text("report.parallax", lang), cols, rows,
                  sheet=text("report.sheet_parallax", lang), marks=marks)
 
@@ -186,9 +189,9 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
         rep.blocks += _orientation(r, unit, lang, image)
         rep.blocks += plate_blocks(r, image, lang)  # a scanned plate: interior, predictions
     for st, r in solution.images.items():
-        if not r.points.empty:
+        if len(r.points):
             rep.blocks.append(_points(obs, r, text(f"report.image.{st}", lang), lang, unit))
-    if not solution.parallax.empty:
+    if len(solution.parallax):
         rep.blocks.append(_parallax(solution, lang))
     from .objects import blocks as object_blocks  # §10, when the book gives both stations
 
@@ -209,7 +212,7 @@ def build(fieldbook, solution, lang: str = "en", figures: bool = True) -> Report
                               figure_svg(plots.draw_residuals_per_point, shown, lang)),
                        Figure(text("report.fig_angles", lang),
                               figure_svg(plots.draw_angles, shown, lang, unit=unit))]
-        if not solution.parallax.empty:
+        if len(solution.parallax):
             rep.blocks.append(Figure(text("report.fig_parallax", lang),
                                      figure_svg(plots.draw_parallax, shown, lang)))
     rep.blocks.append(Heading(text("report.method", lang)))

@@ -75,7 +75,7 @@ def blocks(solution, lang: str = "en", figures: bool = True) -> list:
                     ("report.objects.c_siH", "num", m3), ("report.objects.c_a", "num", m3),
                     ("report.objects.c_b", "num", m3), ("report.objects.c_az", "num", m1))
     cat, prec, marks, theo = [], [], [], []
-    for r in result.table.to_dict("records"):
+    for r in result.points.records():
         name = str(r["point"])
         cat.append([name, named("report.objects.kind", r["kind"], lang)]
                    + [float(r[c]) for c in ("E", "N", "H", "sigma_E", "sigma_N", "sigma_H",

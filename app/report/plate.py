@@ -41,17 +41,17 @@ def plate_blocks(r, st_name: str, lang: str) -> list:
             blocks.append(Table(text("report.io_title", lang, image=st_name), cols, marks,
                                 sheet=text("report.sheet_io", lang, st=r.station)))
     p = r.points
-    if "measured" in p and not p["measured"].all():
+    if not p.measured.all():
         cols = columns(lang, ("report.c_point", "text"), ("report.c_x0", "num", num(4)),
                        ("report.c_z0", "num", num(4)), ("report.c_sx0", "num", num(1)),
                        ("report.c_sz0", "num", num(1)))
-        px = ior is not None and "u0" in p
+        px = ior is not None and p.u0 is not None
         if px:
             cols += columns(lang, ("report.c_u0", "num", num(1)), ("report.c_v0", "num", num(1)),
                             ("report.c_ell", "num", num(2)), ("report.c_ell_b", "num", num(2)),
                             ("report.c_ell_angle", "num", num(1)))
         rows = []
-        for rec in p[~p["measured"]].to_dict("records"):
+        for rec in p.take(~p.measured).records():
             row = [str(rec["point"]), rec["x0"], rec["z0"], rec["sigma_x0"] * 1000,
                    rec["sigma_z0"] * 1000]
             if px:

@@ -68,7 +68,7 @@ class Adjustment(StrEnum):
     COMBINED = "combined"
 
 
-#: An object point's status (``ObjectResult.table``) when it was intersected.
+#: An object point's status when it was intersected (``core.solve.object_points.PointStatus.OK``).
 POINT_OK = "ok"
 
 

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -125,26 +125,39 @@ def predict_image(result: ImageResult, lam_deg: ArrayLike, beta_deg: ArrayLike, 
                    result.f, result.cov, interior)
 
 
-COLUMNS = ("measured", "u", "v", "sigma_x0", "sigma_z0", "cov_x0z0")
 PX_COLUMNS = ("u0", "v0", "sigma_u0", "sigma_v0", "ellipse_a_px", "ellipse_b_px",
               "ellipse_angle_deg")
 
 
 def annotate(result: ImageResult, lam: np.ndarray, beta: np.ndarray,
-             obs: Observations) -> None:
-    """Add the prediction columns to a solved ``ImageResult`` (the solver's last step): every
-    row of ``obs`` in the result's order; ``lam``, ``beta`` (n,) radians in the solution's
-    frame."""
-    cols = result.columns
+             obs: Observations) -> ImageResult:
+    """The solved ``result`` with its points' prediction fields (the solver's last step).
+
+    Parameters
+    ----------
+    result : ImageResult
+        An image as the adjustment left it, its points in the order of ``obs``.
+    lam, beta : ndarray, shape (n,)
+        The points' directions, radians, in the solution's frame.
+    obs : Observations
+        The image's rows: ``measured``, ``u``, ``v`` and the plate's interior orientation.
+
+    Returns
+    -------
+    ImageResult
+        A copy with ``interior`` and the points' ``measured``, ``u``, ``v``, ``sigma_x0``,
+        ``sigma_z0`` (mm), ``cov_x0z0`` (mm²) and, with an interior orientation, the pixel fields
+        ``u0`` … ``ellipse_angle_deg``; NaN without a solution.
+    """
     n = len(obs)
-    cols["measured"] = np.asarray(obs.measured, dtype=bool).copy()
-    cols["u"], cols["v"] = obs.u.copy(), obs.v.copy()
-    result.interior = obs.interior
     nan = np.full(n, np.nan)
+    cols: dict[str, Any] = {"measured": np.asarray(obs.measured, dtype=bool).copy(),
+                                   "u": obs.u.copy(), "v": obs.v.copy()}
     if not np.isfinite(result.alpha_deg) or result.cov is None:
-        for c in COLUMNS[3:] + (PX_COLUMNS if obs.interior is not None else ()):
-            cols[c] = nan.copy()
-        return
+        cols.update((c, nan.copy()) for c in ("sigma_x0", "sigma_z0", "cov_x0z0"))
+        if obs.interior is not None:
+            cols.update((c, nan.copy()) for c in PX_COLUMNS)
+        return replace(result, interior=obs.interior, points=replace(result.points, **cols))
     angles = (math.radians(result.alpha_deg), math.radians(result.omega_deg),
               math.radians(result.kappa_deg))
     p = predict(angles, lam, beta, result.f, result.cov, obs.interior)
@@ -152,7 +165,8 @@ def annotate(result: ImageResult, lam: np.ndarray, beta: np.ndarray,
     cols["cov_x0z0"] = p.cov[:, 0, 1]
     if obs.interior is not None:
         # u°, v° of the solution's own x°, z° (the model's formulas), so that they agree exactly.
-        u0, v0 = obs.interior.to_px(cols["x0"], cols["z0"])
+        u0, v0 = obs.interior.to_px(result.points.x0, result.points.z0)
         for c, value in zip(PX_COLUMNS, (u0, v0, p.sigma_u0, p.sigma_v0, p.ellipse_a,
                                          p.ellipse_b, p.ellipse_angle_deg), strict=True):
             cols[c] = value
+    return replace(result, interior=obs.interior, points=replace(result.points, **cols))

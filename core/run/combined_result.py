@@ -19,13 +19,13 @@ import numpy as np
 from core.base.angles import wrap180, wrap360
 from core.base.errors import FieldBookError
 from core.base.messages import Msg, msg
-from core.base.table import Table
 from core.base.vocab import RHO, STATIONS, Frame, SolveStatus
 from core.photo import geometry as g
 from core.photo import intersect as ix
 from core.photo import predict, stats
 from core.run.combined_book import Book, network
 from core.solve import combined as c
+from core.solve.object_points import ObjectPoints, PointKind, PointStatus
 
 if TYPE_CHECKING:
     from core.book.fieldbook import FieldBook, Observations
@@ -101,7 +101,7 @@ def _image(sep: ImageResult, i: int, info: CombinedInfo, obs: Observations,
     offset = (solution.base_azimuth - 90.0) if solution.frame == Frame.BASE else 0.0
     alpha = math.degrees(theta[0]) - offset
     alpha = float(wrap360(alpha) if solution.frame == Frame.AZIMUTH else wrap180(alpha))
-    cols = {k: np.array(v, copy=True) for k, v in sep.columns.items()}
+    cols = {k: v.copy() for k, v in sep.points.arrays().items()}
     n = len(obs)
     nan = np.full(n, np.nan)
     for key in ("x0", "z0", "r_x", "r_z", "w_x", "w_z", *_DIR_COLUMNS):
@@ -122,7 +122,7 @@ def _image(sep: ImageResult, i: int, info: CombinedInfo, obs: Observations,
                                        ("v_beta_arcsec", "r_beta", "w_beta"), RHO)):
         _put(cols, info, st, obs, group, where, keys, scale)
     cols["v_x"], cols["v_z"] = cols["x0"] - obs.x, cols["z0"] - obs.z
-    cols["used"] &= np.asarray(sep.columns["used"], bool) | ~obs.measured
+    cols["used"] &= sep.points.used | ~obs.measured
     w_dir = np.fmax(np.abs(cols["w_lambda"]), np.abs(cols["w_beta"]))
     cols["outlier_direction"] = np.nan_to_num(w_dir, nan=0.0) > stats.OUTLIER_W
     w_xz = np.fmax(np.abs(cols["w_x"]), np.abs(cols["w_z"]))
@@ -135,13 +135,11 @@ def _image(sep: ImageResult, i: int, info: CombinedInfo, obs: Observations,
         omega_deg=float(wrap180(math.degrees(theta[1]))),
         kappa_deg=float(wrap180(math.degrees(theta[2]))), sigma_arcsec=sig, corr=corr,
         sigma0_mm=fit.sigma0 * sep.sigma_apriori_mm, dof=fit.dof, iterations=fit.iterations,
-        cond=fit.cond, chi2=stats.chi_square_test(vtpv, fit.dof), columns=cols, cov=cov.copy())
-    for key in ("table", "points"):
-        res.__dict__.pop(key, None)  # cached views of the separate columns
+        cond=fit.cond, chi2=stats.chi_square_test(vtpv, fit.dof),
+        points=dataclasses.replace(sep.points, **cols), cov=cov.copy())
     lam_f = obs.lam if solution.frame == Frame.AZIMUTH else g.to_base_frame(obs.lam,
                                                                        solution.base_azimuth)
-    predict.annotate(res, np.radians(lam_f), np.radians(obs.beta), obs)
-    return res
+    return predict.annotate(res, np.radians(lam_f), np.radians(obs.beta), obs)
 
 
 def _put(cols: dict[str, np.ndarray], info: CombinedInfo, st: str, obs: Observations,
@@ -169,17 +167,14 @@ def _put(cols: dict[str, np.ndarray], info: CombinedInfo, st: str, obs: Observat
 def _objects(obj: ObjectResult, info: CombinedInfo) -> ObjectResult:
     """The catalogue with the adjusted coordinates and their σ from the combined covariance."""
     fit, net, st_ = info.fit, info.book.net, obj.stations
-    t = obj.table
-    names = [str(v) for v in t["point"].tolist()]
+    names = [str(v) for v in obj.points.point.tolist()]
     at = {nm: i for i, nm in enumerate(names)}
     xyz = np.flatnonzero(net.kind == c.XYZ)
     extra = [j for j in xyz if str(net.names[j]) not in at]
     cols: dict[str, np.ndarray] = {}
-    for col in t.columns:
-        text = col in ("point", "kind", "status", "message")
-        v = np.asarray(t[col].tolist(), dtype=object if text else float)
-        fill = {"kind": "control", "status": "ok"}.get(col, "")
-        pad = np.array([fill] * len(extra), dtype=object) if text \
+    for col, v in obj.points.arrays().items():
+        fill = {"kind": PointKind.CONTROL, "status": PointStatus.OK}.get(col, "")
+        pad = np.array([fill] * len(extra), dtype=object) if v.dtype == object \
             else np.full(len(extra), np.nan)
         cols[col] = np.concatenate([v, pad])
     for j in extra:
@@ -195,7 +190,7 @@ def _objects(obj: ObjectResult, info: CombinedInfo) -> ObjectResult:
     for jj, name in enumerate("ENH"):
         cols[name][rows] = fit.p[xyz, jj]
         cols[f"sigma_{name}"][rows] = np.sqrt(cov[:, jj, jj])
-    cols["status"][rows], cols["message"][rows] = "ok", ""
+    cols["status"][rows], cols["message"][rows] = PointStatus.OK, ""
     a, b, az = ix.ellipse(cov)
     cols["ellipse_a"][rows], cols["ellipse_b"][rows], cols["ellipse_azimuth_deg"][rows] = a, b, az
     cols["adjustment"][rows] = np.where(net.fixed[xyz], "fixed", "adjusted")
@@ -224,7 +219,7 @@ def _objects(obj: ObjectResult, info: CombinedInfo) -> ObjectResult:
         if given is not None and math.isfinite(cols["E"][ri]):
             cols["known_d_m"][ri] = float(np.linalg.norm(
                 np.asarray(given) - [cols["E"][ri], cols["N"][ri], cols["H"][ri]]))
-    return dataclasses.replace(obj, table=Table(cols), stations=st_)
+    return dataclasses.replace(obj, points=ObjectPoints(**cols), stations=st_)
 
 
 def json_additions(sol: Solution, doc: dict) -> None:
@@ -243,10 +238,10 @@ def json_additions(sol: Solution, doc: dict) -> None:
     # the full covariance: of the angles (α, ω, κ of L, then R) and of each point's E, N, H
     doc["covariance_angles_arcsec2"] = [[_num(v) for v in row]
                                         for row in fit.cov_theta * RHO ** 2]
-    t = sol.objects.table if sol.objects is not None else None
-    if t is None or "object_points" not in doc:
+    t = sol.objects.points if sol.objects is not None else None
+    if t is None or "object_points" not in doc or t.outlier is None or t.adjustment is None:
         return
-    by_name = {str(p): i for i, p in enumerate(t["point"].tolist())}
+    by_name = {str(p): i for i, p in enumerate(t.point.tolist())}
     net = info.book.net
     index = {str(n): j for j, n in enumerate(net.names)}
     for p in doc["object_points"]:
@@ -254,9 +249,9 @@ def json_additions(sol: Solution, doc: dict) -> None:
         if i is None:
             continue
         for k in COORD_COLUMNS:
-            p[k] = _num(t[k][i])
-        p["outlier"] = bool(t["outlier"][i])
-        p["adjustment"] = str(t["adjustment"][i]) or None
+            p[k] = _num(getattr(t, k)[i])
+        p["outlier"] = bool(t.outlier[i])
+        p["adjustment"] = str(t.adjustment[i]) or None
         j = index.get(p["point"])
         p["covariance_m2"] = None if j is None or net.kind[j] != c.XYZ else \
             [[_num(v) for v in row] for row in fit.cov_p[j]]

@@ -19,7 +19,7 @@ import numpy as np
 
 from core.base.errors import PhotoTheoError
 from core.base.messages import Msg, msg
-from core.base.vocab import POINT_OK, STATIONS, other
+from core.base.vocab import STATIONS, other
 from core.base.vocab import is_blank as _blank
 from core.book.fieldbook import FieldBook, Observations
 from core.book.plate import fit_or_problem
@@ -245,8 +245,8 @@ def _depths(prep: Prepared, objects: ObjectResult | None, src: View
         return None
     known = [np.asarray(p, float) for p in prep.coords.values()]
     if objects is not None:
-        ok = [r for r in objects.table.to_dict("records") if r["status"] == POINT_OK]
-        known += [np.array([r["E"], r["N"], r["H"]], float) for r in ok]
+        p = objects.points
+        known += list(np.column_stack([p.E, p.N, p.H])[p.ok].astype(float))
     dist = [math.hypot(*(p - src.station)[:2]) for p in known]
     return depth_range(np.array(dist), prep.stations.base)
 

@@ -53,7 +53,7 @@ def catalogue_csv(result: ObjectResult) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(CSV_COLUMNS)
-    for r in result.table.to_dict("records"):
+    for r in result.points.records():
         w.writerow([csv_name(str(r["point"])), r["kind"],
                     *(_fmt(r[c], 4) for c in CSV_COLUMNS[2:])])
     return buf.getvalue()
@@ -99,7 +99,7 @@ def catalogue_dxf(result: ObjectResult) -> Drawing:
         msp.add_point((e, n, h), dxfattribs={"layer": "base"})
         msp.add_text(s, height=height, dxfattribs={"layer": "base", "insert": (e, n, h)})
     msp.add_line(tuple(map(float, st.L)), tuple(map(float, st.R)), dxfattribs={"layer": "base"})
-    for r in result.table.to_dict("records"):
+    for r in result.points.records():
         if not all(math.isfinite(float(r[c])) for c in "ENH"):
             continue  # no coordinates (rays nearly parallel …): nothing to draw
         layer = "control" if r["kind"] == "control" else "new"

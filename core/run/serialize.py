@@ -3,17 +3,15 @@
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Any, SupportsFloat, Union
+from typing import TYPE_CHECKING, Any, SupportsFloat
 
 import numpy as np
 
 from core.base.vocab import Frame, Interior
 
 if TYPE_CHECKING:
-    import pandas as pd
-
-    from core.base.table import Table
     from core.photo.interior import InteriorResult
+    from core.solve.points import ImagePoints
     from core.solve.solver import ImageResult, Solution
 
 
@@ -24,20 +22,9 @@ def _num(v: SupportsFloat | None) -> float | None:
     return v if math.isfinite(v) else None
 
 
-Points = Union["pd.DataFrame", "Table"]  # an image's points: its DataFrame or its Table
-
-
-def _floats(table: Points, name: str, required: bool = True) -> np.ndarray:
-    """A column as a float array (None becomes NaN here, JSON's ``null`` in ``_column``)."""
-    if not required and name not in table:
-        return np.full(len(table), np.nan)
-    return np.asarray(table[name], dtype=float)
-
-
-def _bools(table: Points, name: str, default: bool | None = None) -> np.ndarray:
-    if default is not None and name not in table:
-        return np.full(len(table), default)
-    return np.asarray(table[name], dtype=bool)
+def _floats(values: np.ndarray | None, n: int) -> np.ndarray:
+    """A column as a float array, NaN where the result lacks it (``_column`` writes ``null``)."""
+    return np.full(n, np.nan) if values is None else np.asarray(values, dtype=float)
 
 
 def _column(c: np.ndarray | list) -> list:
@@ -62,62 +49,58 @@ def _rows(keys: tuple[str, ...], cols: list, present: dict[str, np.ndarray] | No
     return rows
 
 
-def _names(table: Points) -> list[str]:
-    return [str(v) for v in table["point"].tolist()]
+def _names(point: np.ndarray) -> list[str]:
+    return [str(v) for v in point.tolist()]
 
 
-_POINT_KEYS = ("point", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
+_POINT_KEYS = ("x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
+_DIRECTION_KEYS = ("v_lambda_arcsec", "v_beta_arcsec", "r_lambda", "r_beta", "w_lambda",
+                   "w_beta")
+_PX_KEYS = ("u0", "v0", "sigma_u0", "sigma_v0")
 
 
-def _table(r: ImageResult) -> Points:
-    """The image's per point columns: its DataFrame if one was built (and maybe changed since),
-    else its ``Table`` over the solver's arrays (building the DataFrame cost more than the rest)."""
-    return r.points if "points" in vars(r) else r.table
-
-
-def _points(p: Points, oriented: bool) -> list[dict]:
+def _points(p: ImagePoints, oriented: bool) -> list[dict]:
     """The §9 points of one image, each key in the order ``plate_point`` gives it; u, v only in
     the rows that have both."""
-    keys: tuple[str, ...] = (*_POINT_KEYS, "outlier", "used", "measured")
-    cols: list = [_names(p), *(_floats(p, c) for c in _POINT_KEYS[1:]),
-                  _bools(p, "outlier"), _bools(p, "used"), _bools(p, "measured", True)]
+    n = len(p.point)
+    keys: tuple[str, ...] = ("point", *_POINT_KEYS, "outlier", "used", "measured")
+    cols: list = [_names(p.point), *(_floats(getattr(p, c), n) for c in _POINT_KEYS),
+                  p.outlier.astype(bool), p.used.astype(bool), p.measured.astype(bool)]
     present = {}
-    lone = _bools(p, "one_image", False)
+    lone = p.one_image.astype(bool)
     if lone.any():  # only in the rows of a new point on this image only: the others unchanged
         keys += ("one_image",)
         cols.append(lone)
         present["one_image"] = lone
-    u, v = _floats(p, "u", False), _floats(p, "v", False)
+    u, v = _floats(p.u, n), _floats(p.v, n)
     both = np.isfinite(u) & np.isfinite(v)
     if both.any():
         keys += ("u", "v")
         cols += [u, v]
         if not both.all():
             present.update({"u": both, "v": both})
-    if "v_lambda_arcsec" in p:  # §14: the combined adjustment's directions
-        directions = ("v_lambda_arcsec", "v_beta_arcsec", "r_lambda", "r_beta", "w_lambda",
-                      "w_beta")
-        keys += (*directions, "outlier_direction", "adjusted")
-        cols += [*(_floats(p, c) for c in directions), _bools(p, "outlier_direction"),
-                 _bools(p, "adjusted")]
+    if p.v_lambda_arcsec is not None:  # §14: the combined adjustment's directions
+        keys += (*_DIRECTION_KEYS, "outlier_direction", "adjusted")
+        cols += [*(_floats(getattr(p, c), n) for c in _DIRECTION_KEYS),
+                 np.asarray(p.outlier_direction, dtype=bool), np.asarray(p.adjusted, dtype=bool)]
     keys += ("sigma_x0_mm", "sigma_z0_mm")
-    cols += [_floats(p, "sigma_x0", False), _floats(p, "sigma_z0", False)]
+    cols += [_floats(p.sigma_x0, n), _floats(p.sigma_z0, n)]
     if oriented:
         ellipse = _rows(("a", "b", "angle_deg"), [
-            _floats(p, c, False) for c in ("ellipse_a_px", "ellipse_b_px", "ellipse_angle_deg")])
+            _floats(p.ellipse_a_px, n), _floats(p.ellipse_b_px, n),
+            _floats(p.ellipse_angle_deg, n)])
         keys += ("u0", "v0", "sigma_u0_px", "sigma_v0_px", "ellipse_px")
-        cols += [*(_floats(p, c, False) for c in ("u0", "v0", "sigma_u0", "sigma_v0")), ellipse]
+        cols += [*(_floats(getattr(p, c), n) for c in _PX_KEYS), ellipse]
     return _rows(keys, cols, present)
 
 
-_PARALLAX_KEYS = ("point", "p", "p0", "v_p", "used")
-
-
 def _parallax(sol: Solution) -> list[dict]:
-    """§8's parallaxes: the DataFrame if one was built, else ``Solution.parallax_table``."""
-    t = sol.parallax if "parallax" in vars(sol) else sol.parallax_table
-    return _rows(_PARALLAX_KEYS, [_names(t), *(_floats(t, c) for c in ("p", "p0", "v_p")),
-                                  _bools(t, "used")])
+    """§8's parallaxes."""
+    t = sol.parallax
+    n = len(t.point)
+    return _rows(("point", "p", "p0", "v_p", "used"),
+                 [_names(t.point), _floats(t.p, n), _floats(t.p0, n), _floats(t.v_p, n),
+                  t.used.astype(bool)])
 
 
 def interior_to_dict(ior: InteriorResult) -> dict:
@@ -137,7 +120,7 @@ def interior_to_dict(ior: InteriorResult) -> dict:
 
 
 def image_to_dict(r: ImageResult) -> dict:
-    pts = _points(_table(r), r.interior is not None)
+    pts = _points(r.points, r.interior is not None)
     chi2 = None
     if r.chi2 is not None:
         chi2 = {"statistic": r.chi2.statistic, "dof": r.chi2.dof, "lower": r.chi2.lower,

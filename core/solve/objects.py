@@ -10,55 +10,41 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
-from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from core.base.messages import msg
-from core.base.table import Table
-from core.base.vocab import POINT_OK, RHO, STATIONS, Frame, Model
+from core.base.vocab import RHO, STATIONS, Frame, Model
 from core.book.book_points import Prepared, new_point_xz, prepare
 from core.book.stations import Stations
 from core.photo import intersect as ix
 from core.photo.geometry import rotation
 from core.photo.interior import InteriorError
+from core.solve.object_points import NUMBERS, ObjectPoints, PointKind, PointStatus
 
 if TYPE_CHECKING:
-    import pandas as pd
-
     from core.book.fieldbook import FieldBook, Observations
     from core.solve.solver import ImageResult, Solution
 
 #: point → (x, z, λ, β) on one image (mm, degrees; λ, β NaN for a new point)
 Seen = dict[str, tuple[float, float, float, float]]
 
-STATUS_TEXT = {ix.OK: POINT_OK, ix.NOT_CONVERGED: "not converged", ix.BEHIND: "behind",
-               ix.PARALLEL: "parallel", ix.NOT_FINITE: "not finite"}
-POINT_COLUMNS = ("point", "kind", "status", "message", "E", "N", "H", "sigma_E", "sigma_N",
-                 "sigma_H", "sigma_image_E", "sigma_image_N", "sigma_image_H", "ellipse_a",
-                 "ellipse_b", "ellipse_azimuth_deg", "v_xL_um", "v_zL_um", "v_xR_um", "v_zR_um",
-                 "gamma_deg", "theo_E", "theo_N", "theo_H", "theo_d_m", "known_d_m",
-                 "lam_L", "lam_R")
+STATUS = {ix.OK: PointStatus.OK, ix.NOT_CONVERGED: PointStatus.NOT_CONVERGED,
+          ix.BEHIND: PointStatus.BEHIND, ix.PARALLEL: PointStatus.PARALLEL,
+          ix.NOT_FINITE: PointStatus.NOT_FINITE}
 
 
 @dataclass
 class ObjectResult:
-    """The stations and one row per point seen on both images (``table``, POINT_COLUMNS)."""
+    """The stations and one row per point seen on both images (``points``, an
+    ``ObjectPoints``; ``points.to_frame()`` is its DataFrame)."""
 
     stations: Stations
-    table: Table
+    points: ObjectPoints
     message: str = ""
     computed: dict = field(default_factory=dict)  # Prepared.computed: λ, β from coordinates
     new_rows: dict = field(default_factory=dict)  # Prepared.new_rows: x, z only, intersected
-
-    def __post_init__(self) -> None:
-        if not isinstance(self.table, Table):  # a DataFrame (a library user)
-            self.table = Table(self.table)
-
-    @cached_property
-    def points(self) -> pd.DataFrame:  # ``table`` for library users: pandas loads here
-        return self.table.to_frame()
 
 
 def _angles(result: ImageResult, frame: str, base_azimuth: float) -> np.ndarray:
@@ -81,9 +67,9 @@ def _theta_cov(result: ImageResult) -> np.ndarray:
     return cov
 
 
-def _image_points(table: Table, obs: Observations | None,
-                  new_rows: Iterable[int]) -> Seen:
-    """point → (x, z, λ, β) on one image: the valid rows of the solution and the new points."""
+def _image_points(table: Any, obs: Observations | None, new_rows: Iterable[int]) -> Seen:
+    """point → (x, z, λ, β) on one image: the valid rows of the solution and the new points
+    (rows ``new_rows`` of the station's ``table``, None when the book has none)."""
     out = {}
     if obs is not None:
         measured = getattr(obs, "measured", None)  # §9: unmeasured rows have no x, z
@@ -94,7 +80,7 @@ def _image_points(table: Table, obs: Observations | None,
             if m:
                 out[str(name)] = (x, z, lam, beta)
     interior = getattr(obs, "interior", None)
-    for i in sorted(new_rows):
+    for i in sorted(new_rows) if table is not None else ():
         try:
             x, z = new_point_xz(table, i, interior)
         except (ValueError, InteriorError):
@@ -119,19 +105,17 @@ def object_points(fb: FieldBook, solution: Solution,
         return None
     if observations is None:
         observations, _ = fb.observations()
-    seen = {st: _image_points(prep.tables.get(st, Table()), observations.get(st),
+    seen = {st: _image_points(prep.tables.get(st), observations.get(st),
                               prep.new_rows.get(st, ())) for st in STATIONS}
     names = [p for p in seen["L"] if p in seen["R"]]
     n = len(names)
-    cols = {c: np.full(n, np.nan) for c in POINT_COLUMNS}
-    cols["point"] = np.array(names, dtype=object)
+    cols = {c: np.full(n, np.nan) for c in NUMBERS}
     has_dir = {st: np.array([math.isfinite(seen[st][p][2]) for p in names], bool)
                for st in STATIONS}
-    cols["kind"] = np.array(["control" if (has_dir["L"][i] or has_dir["R"][i]
-                                           or names[i] in prep.coords) else "new"
-                             for i in range(n)], dtype=object)
-    cols["status"] = np.full(n, "", dtype=object)
-    cols["message"] = np.full(n, "", dtype=object)
+    kind = np.array([PointKind.CONTROL if (has_dir["L"][i] or has_dir["R"][i]
+                                           or names[i] in prep.coords) else PointKind.NEW
+                     for i in range(n)], dtype=object)
+    status, message = np.full(n, "", dtype=object), np.full(n, "", dtype=object)
     for st in STATIONS:  # the control directions, object frame (degrees), for the plan view
         cols[f"lam_{st}"] = np.array([seen[st][p][2] for p in names], dtype=float)
     bad = [st for st in STATIONS if st not in solution.images
@@ -139,8 +123,10 @@ def object_points(fb: FieldBook, solution: Solution,
     st_ = prep.stations
     if bad:
         said = msg("objects.not_oriented", station=bad[0])
-        cols["status"][:], cols["message"][:] = "not oriented", said
-        return ObjectResult(st_, Table(cols), said, prep.computed, prep.new_rows)
+        status[:], message[:] = PointStatus.NOT_ORIENTED, said
+        points = ObjectPoints(point=np.array(names, dtype=object), kind=kind, status=status,
+                              message=message, **cols)
+        return ObjectResult(st_, points, said, prep.computed, prep.new_rows)
     img = solution.images
     theta = {st: _angles(img[st], solution.frame, solution.base_azimuth) for st in STATIONS}
     m = {st: rotation(*theta[st]) for st in STATIONS}
@@ -172,14 +158,16 @@ def object_points(fb: FieldBook, solution: Solution,
         cols[c][ok] = res.resid[ok, j] * 1000.0
     cols["gamma_deg"] = res.gamma_deg
     for i in range(n):
-        cols["status"][i] = STATUS_TEXT[int(res.status[i])]
-        cols["message"][i] = _message(names[i], int(res.status[i]), res.gamma_deg[i])
+        status[i] = STATUS[int(res.status[i])]
+        message[i] = _message(names[i], int(res.status[i]), res.gamma_deg[i])
     _theodolite(cols, names, seen, has_dir, st_)
     for i, name in enumerate(names):
         if name in prep.coords and ok[i]:
             cols["known_d_m"][i] = float(np.linalg.norm(prep.coords[name] - [
                 cols["E"][i], cols["N"][i], cols["H"][i]]))
-    return ObjectResult(st_, Table(cols), computed=prep.computed, new_rows=prep.new_rows)
+    points = ObjectPoints(point=np.array(names, dtype=object), kind=kind, status=status,
+                          message=message, **cols)
+    return ObjectResult(st_, points, computed=prep.computed, new_rows=prep.new_rows)
 
 
 def _message(name: str, status: int, gamma: float) -> str:
@@ -228,14 +216,14 @@ def to_dict(result: ObjectResult) -> dict:
     out: dict[str, Any] = {"stations": {
         s: {"E": float(st[s][0]), "N": float(st[s][1]), "H": float(st[s][2])} for s in STATIONS}}
     pts = []
-    for r in result.table.to_dict("records"):
-        ok = r["status"] == POINT_OK
+    for r in result.points.records():
+        ok = r["status"] == PointStatus.OK
         theo = None
         if _num(r["theo_E"]) is not None:
             theo = {"E": _num(r["theo_E"]), "N": _num(r["theo_N"]), "H": _num(r["theo_H"]),
                     "d_m": _num(r["theo_d_m"])}
         pts.append({
-            "point": str(r["point"]), "kind": r["kind"],
+            "point": str(r["point"]), "kind": str(r["kind"]),
             "E": _num(r["E"]), "N": _num(r["N"]), "H": _num(r["H"]),
             "sigma_E": _num(r["sigma_E"]), "sigma_N": _num(r["sigma_N"]),
             "sigma_H": _num(r["sigma_H"]),
@@ -248,7 +236,7 @@ def to_dict(result: ObjectResult) -> dict:
             "theodolite": theo,
             "intersection_angle_deg": _num(r["gamma_deg"]),
             "known_d_m": _num(r["known_d_m"]),
-            "status": r["status"], "message": r["message"],
+            "status": str(r["status"]), "message": r["message"],
         })
     out["object_points"] = pts
     return out

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import TYPE_CHECKING
 
@@ -21,8 +21,7 @@ from numpy.typing import ArrayLike
 from core.base.angles import wrap180, wrap360
 from core.base.errors import Problem
 from core.base.messages import msg
-from core.base.table import Table
-from core.base.vocab import MODELS, RHO, STATIONS, Frame, Model, coerce
+from core.base.vocab import MODELS, RHO, STATIONS, Frame, Model, SolveStatus, coerce
 from core.book.fieldbook import Observations, Settings
 from core.photo import adjust as k
 from core.photo import geometry as g
@@ -38,10 +37,9 @@ from core.photo.adjust import (  # noqa: F401 — the status codes are part of t
     TOO_FEW,
 )
 from core.photo.interior import InteriorResult
+from core.solve.points import ImagePoints, Parallax
 
 if TYPE_CHECKING:
-    import pandas as pd
-
     from core.run.combined_result import CombinedInfo
     from core.solve.objects import ObjectResult
 
@@ -53,9 +51,10 @@ class ImageResult:
     station: str
     model: str
     frame: str
-    status: int
+    status: SolveStatus
     message: str
     f: float
+    points: ImagePoints  # per point, in the book's order
     alpha_deg: float = math.nan
     omega_deg: float = math.nan
     kappa_deg: float = math.nan
@@ -68,7 +67,6 @@ class ImageResult:
     cond: float = math.nan
     chi2: stats.ChiSquareTest | None = None
     bad_point: str = ""  # the point a failure is about, if any
-    columns: dict = field(default_factory=dict, repr=False)  # per point arrays, see ``points``
     #: covariance σ0²Q of (α, ω, κ) in rad², zeros for the angles the model fixes (§9)
     cov: np.ndarray | None = field(default=None, repr=False)
     interior: InteriorResult | None = None  # the plate's, when defined
@@ -81,27 +79,11 @@ class ImageResult:
     def converged(self) -> bool:
         return self.status == CONVERGED
 
-    @cached_property
-    def table(self) -> Table:
-        """Per point: point, used, x, z, x0, z0, v_x, v_z, r_x, r_z, w_x, w_z, outlier
-        (+ dalpha_x_arcsec, dalpha_z_arcsec, the quick corrections (6), in simplified models;
-        + measured, u, v, sigma_x0, sigma_z0, cov_x0z0 and with an interior orientation u0, v0,
-        sigma_u0, sigma_v0, ellipse_a_px, ellipse_b_px, ellipse_angle_deg:
-        ``core.photo.predict``)."""
-        return Table(self.columns)
-
-    @cached_property
-    def points(self) -> pd.DataFrame:  # ``table`` for library users: pandas loads here
-        import pandas as pd
-
-        return pd.DataFrame(self.columns)
-
     @property
     def outliers(self) -> list[str]:
-        c = self.columns
-        if not len(c.get("point", ())):
-            return []
-        return [str(p) for p in np.asarray(c["point"])[np.asarray(c["outlier"], dtype=bool)]]
+        """The names of the points flagged as outliers, in the book's order."""
+        p = self.points
+        return [str(name) for name in p.point[p.outlier]]
 
 
 @dataclass
@@ -129,33 +111,21 @@ class Solution:
         """(station, point) of the new points measured on one image only: not intersected."""
         out = []
         for st, r in self.images.items():
-            lone = r.columns.get("one_image")
-            if lone is not None:
-                out += [(st, str(p)) for p, x in zip(r.columns["point"], lone, strict=True) if x]
+            p = r.points
+            out += [(st, str(name)) for name in p.point[p.one_image]]
         return out
 
     @cached_property
-    def parallax_table(self) -> Table:
-        """p = x_L − x_R, p° = x°_L − x°_R, v_p = p° − p for the points on both images."""
+    def parallax(self) -> Parallax:
+        """p = x_L − x_R, p° = x°_L − x°_R, v_p = p° − p for the points on both images (mm);
+        ``parallax.to_frame()`` is its DataFrame."""
         if not all(s in self.images for s in STATIONS):
-            return Table({"point": np.array([], dtype=object),
-                          **{c: np.array([]) for c in ("p", "p0", "v_p")},
-                          "used": np.array([], dtype=bool)})
-        left, right = self.images["L"].columns, self.images["R"].columns
-        li, ri = _pairs(np.asarray(left["point"]).astype(str),
-                        np.asarray(right["point"]).astype(str))
-
-        def both(c: str) -> tuple[np.ndarray, np.ndarray]:
-            return np.asarray(left[c])[li], np.asarray(right[c])[ri]
-
-        (xl, xr), (x0l, x0r), (ul, ur) = both("x"), both("x0"), both("used")
-        p, p0 = xl.astype(float) - xr, x0l.astype(float) - x0r
-        return Table({"point": np.asarray(left["point"], dtype=object)[li], "p": p, "p0": p0,
-                      "v_p": p0 - p, "used": ul.astype(bool) & ur.astype(bool)})
-
-    @cached_property
-    def parallax(self) -> pd.DataFrame:  # ``parallax_table`` for library users
-        return self.parallax_table.to_frame()
+            return Parallax.empty()
+        left, right = self.images["L"].points, self.images["R"].points
+        li, ri = _pairs(left.point.astype(str), right.point.astype(str))
+        p, p0 = left.x[li] - right.x[ri], left.x0[li] - right.x0[ri]
+        return Parallax(point=left.point.astype(object)[li], p=p, p0=p0, v_p=p0 - p,
+                        used=left.used[li] & right.used[ri])
 
 
 def _pairs(left: np.ndarray, right: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -178,9 +148,11 @@ def _block(obs: Observations, frame: str, base_azimuth: float) -> k.Block:
                    obs.use & obs.measured, obs.f)
 
 
-def _columns(b: k.Block, model: str, angles: Sequence[float] | None = None,
+def _points(b: k.Block, model: str, angles: Sequence[float] | None = None,
              x0u: np.ndarray | None = None, z0u: np.ndarray | None = None,
-             red: np.ndarray | None = None, w: np.ndarray | None = None) -> dict[str, np.ndarray]:
+             red: np.ndarray | None = None, w: np.ndarray | None = None) -> ImagePoints:
+    """The per point results of the adjustment; the predictions (``core.photo.predict``) and
+    ``one_image`` are NaN and False until ``solve`` sets them."""
     n, u = len(b.point), b.use
     nan = np.full(n, np.nan)
     cols = {"point": b.point.astype(str), "used": u.copy(), "x": b.x, "z": b.z,
@@ -201,19 +173,24 @@ def _columns(b: k.Block, model: str, angles: Sequence[float] | None = None,
     cols["v_x"], cols["v_z"] = cols["x0"] - b.x, cols["z0"] - b.z
     worst = np.fmax(np.abs(cols["w_x"]), np.abs(cols["w_z"]))
     cols["outlier"] = np.nan_to_num(worst, nan=0.0) > stats.OUTLIER_W
+    dx_arcsec = dz_arcsec = None
     if model != Model.GENERAL:
         a = angles[0] if angles is not None else math.nan
         dx, dz = g.quick_dalpha(a, b.lam, b.f, b.x, b.z, cols["x0"], cols["z0"])
-        cols["dalpha_x_arcsec"], cols["dalpha_z_arcsec"] = dx * RHO, dz * RHO
-    return cols
+        dx_arcsec, dz_arcsec = dx * RHO, dz * RHO
+    return ImagePoints(**cols, dalpha_x_arcsec=dx_arcsec, dalpha_z_arcsec=dz_arcsec,
+                       measured=np.ones(n, bool), u=nan.copy(), v=nan.copy(),
+                       sigma_x0=nan.copy(), sigma_z0=nan.copy(), cov_x0z0=nan.copy(),
+                       one_image=np.zeros(n, bool))
 
 
 def _results(blocks: list[k.Block], model: str, frame: str, fit: k.Fit,
              sigma_xz: float) -> dict[str, ImageResult]:
     if fit.theta is None:  # failed before a solution existed
-        return {b.station: ImageResult(b.station, model, frame, fit.status, fit.message, b.f,
+        return {b.station: ImageResult(b.station, model, frame, SolveStatus(fit.status),
+                                       fit.message, b.f, _points(b, model),
                                        sigma_apriori_mm=sigma_xz, iterations=fit.iterations,
-                                       bad_point=fit.bad_point, columns=_columns(b, model))
+                                       bad_point=fit.bad_point)
                 for b in blocks}
     a, r = fit.design, fit.resid
     assert a is not None and r is not None  # a fit with angles has its design and residuals
@@ -236,15 +213,15 @@ def _results(blocks: list[k.Block], model: str, frame: str, fit: k.Fit,
     out, offset = {}, 0
     for b, (x0u, z0u) in zip(blocks, fit.computed, strict=True):
         m2 = 2 * len(b.x_u)
-        cols = _columns(b, model, angles, x0u, z0u, red[offset:offset + m2],
-                        w_all[offset:offset + m2])
+        points = _points(b, model, angles, x0u, z0u, red[offset:offset + m2],
+                         w_all[offset:offset + m2])
         offset += m2
         out[b.station] = ImageResult(
-            b.station, model, frame, fit.status, fit.message, b.f,
+            b.station, model, frame, SolveStatus(fit.status), fit.message, b.f, points,
             alpha_deg=alpha, omega_deg=float(wrap180(math.degrees(angles[1]))),
             kappa_deg=float(wrap180(math.degrees(angles[2]))), sigma_arcsec=dict(sig),
             corr=corr, sigma0_mm=sigma0, sigma_apriori_mm=sigma_xz, dof=dof,
-            iterations=fit.iterations, cond=fit.cond, chi2=test, columns=cols, cov=cov.copy())
+            iterations=fit.iterations, cond=fit.cond, chi2=test, cov=cov.copy())
     return out
 
 
@@ -293,8 +270,9 @@ def solve(observations: dict[str, Observations], settings: Settings | None = Non
         fit = k.adjust(group, settings.model, sigma_xz, sigma_dir, max_iter)
         results.update(_results(group, settings.model, settings.frame, fit, sigma_xz))
     for b in blocks:
-        predict.annotate(results[b.station], b.lam, b.beta, observations[b.station])
-        results[b.station].columns["one_image"] = observations[b.station].lone.copy()
+        obs = observations[b.station]
+        r = predict.annotate(results[b.station], b.lam, b.beta, obs)
+        results[b.station] = replace(r, points=replace(r.points, one_image=obs.lone.copy()))
     return Solution(settings.model, settings.frame, settings.base_azimuth, results, list(skipped))
 
 
@@ -319,7 +297,7 @@ def solve_image(lam: ArrayLike, beta: ArrayLike, x: ArrayLike, z: ArrayLike, f: 
     use : array_like of bool, shape (n,), optional
         False leaves a point out of the adjustment (its residual is still computed).
     points : array_like of str, shape (n,), optional
-        The points' names, for the messages and ``ImageResult.table``.
+        The points' names, for the messages and ``ImageResult.points``.
     sigma_xz_um : float, optional
         A-priori σ of x and z, µm (10); the unit weight of the χ² test.
     sigma_dir_arcsec : float or None, optional
@@ -334,9 +312,10 @@ def solve_image(lam: ArrayLike, beta: ArrayLike, x: ArrayLike, z: ArrayLike, f: 
     -------
     ImageResult
         α, ω, κ in degrees, their σ in arc-seconds and correlations, σ0 in mm, the
-        redundancy and χ² test, and per point (``table``) the residuals v, redundancy numbers
-        r and standardized residuals w. ``status`` is a ``SolveStatus`` (1 converged, 0 the
-        iteration limit, negative: no solution) and ``message`` says it in words.
+        redundancy and χ² test, and per point (``points``, an ``ImagePoints``) the residuals
+        v, redundancy numbers r and standardized residuals w. ``status`` is a ``SolveStatus``
+        (1 converged, 0 the iteration limit, negative: no solution) and ``message`` says it in
+        words.
 
     Raises
     ------

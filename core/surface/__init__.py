@@ -202,9 +202,9 @@ def _setup(fb: FieldBook, images: dict[str, np.ndarray], source: str
     objects = object_points(fb, sol, obs, prep)
     control = {}
     if objects is not None:
-        for r in objects.table.to_dict("records"):
-            if r["status"] == "ok" and r["kind"] == "control":
-                control[str(r["point"])] = (float(r["E"]), float(r["N"]), float(r["H"]))
+        for row in objects.points.records():
+            if row["status"] == "ok" and row["kind"] == "control":
+                control[str(row["point"])] = (float(row["E"]), float(row["N"]), float(row["H"]))
     depths = _depths(prep, objects, views[0])
     assert depths is not None  # the stations are known
     return views, prep.stations, depths, control

@@ -58,7 +58,7 @@ def test_a_book_of_coordinates_without_directions_solves(tmp_path):
         assert math.remainder(r.alpha_deg - alpha, 360) == pytest.approx(0, abs=2e-5)
         assert r.omega_deg == pytest.approx(omega, abs=2e-5)
         assert r.kappa_deg == pytest.approx(kappa, abs=2e-5)  # x, z rounded to 10 nm
-    assert list(sol.objects.points["kind"]) == ["control"] * 8
+    assert list(sol.objects.points.kind) == ["control"] * 8
 
 
 def test_coordinates_only_agrees_with_scipy_on_the_computed_directions(tmp_path):

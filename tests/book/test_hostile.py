@@ -189,7 +189,7 @@ def test_a_100000_character_name_is_refused_and_a_long_one_elided_on_plots(tmp_p
     lines[row] = "M" * 100 + lines[row][100_000:]
     fb = io.read_csv(_book(tmp_path, "ok.csv", "\n".join(lines)))
     sol = solve_fieldbook(fb)
-    assert "M" * 100 in list(sol.images["L"].columns["point"])  # the tables keep it whole
+    assert "M" * 100 in list(sol.images["L"].points.point)  # the tables keep it whole
     for draw in (plots.draw_residual_vectors, plots.draw_residuals_per_point):
         fig = Figure(figsize=(8, 5))
         draw(fig, sol)

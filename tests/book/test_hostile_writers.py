@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 
+import numpy as np
 import pytest
 
 from app.cli import main
@@ -41,7 +42,7 @@ def test_every_csv_written_quotes_a_formula_name_and_reads_it_back(tmp_path, cap
                                   .splitlines() if not line.startswith("#"))]
     assert all(not r[0].startswith(("=", "+", "-", "@")) for r in rows)
     back = io.read_csv(book)
-    assert set(FORMULAS) <= set(solve_fieldbook(back).objects.table["point"])
+    assert set(FORMULAS) <= set(solve_fieldbook(back).objects.points.point)
     points = tmp_path / "points.csv"
     assert main(["solve", str(book), "--points", str(points)]) in (0, 1)
     rows = list(csv.reader(points.read_text(encoding="utf-8").splitlines()))
@@ -71,9 +72,9 @@ def test_dxf_labels_show_percent_codes_as_typed_and_fit_autocads_limit(tmp_path)
 
     fb = _named(["%%c%%d%%p%%u", "50%", "Ж" * 100])
     result = solve_fieldbook(fb).objects
-    points = result.table["point"].tolist()
+    points = result.points.point.tolist()
     points[3] = "Щ" * 5000  # beyond any name read: built by a caller, still written
-    result.table["point"] = points
+    result.points.point = np.array(points, dtype=object)
     path = tmp_path / "p.dxf"
     write_points(result, path)
     texts = [e for e in ezdxf.readfile(path).modelspace() if e.dxftype() == "TEXT"]

@@ -96,7 +96,7 @@ def test_a_bad_fiducial_line_names_its_line(tmp_path):
 def test_unmeasured_points_are_predicted_not_used(tmp_path):
     fb = _book(tmp_path, ROWS + ["5,18,1,7,4,,", "6,13,-1,,,3000,4200"])
     sol = solve_fieldbook(fb)
-    p = sol.images["L"].points.set_index("point")
+    p = sol.images["L"].points.to_frame().set_index("point")
     assert not p.loc["3", "used"] and not p.loc["3", "measured"]
     assert np.isfinite(p.loc["3", "x0"]) and np.isnan(p.loc["3", "v_x"])
     assert p.loc["1", "used"] and p.loc["1", "measured"]

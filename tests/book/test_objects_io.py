@@ -39,7 +39,8 @@ def test_project_keeps_stations_and_coordinates(pair, tmp_path):
     back = io.read_project(tmp_path / "p.phototheo")
     assert back.objects.keys == fb.objects.keys
     assert back.objects.table.to_dict("records") == fb.objects.table.to_dict("records")
-    assert solve_fieldbook(back).objects.points.equals(solve_fieldbook(fb).objects.points)
+    assert solve_fieldbook(back).objects.points.to_frame().equals(
+        solve_fieldbook(fb).objects.points.to_frame())
 
 
 def test_computed_directions_are_used_to_orient_and_typed_cells_stay_blank(pair):
@@ -88,7 +89,7 @@ def test_points_csv_round_trip(pair, tmp_path, capsys):
     assert main(["solve", str(path), "--points", str(out)]) == 0
     rows = list(csv.DictReader(out.open(encoding="utf-8")))
     assert list(rows[0]) == ["point", "kind", "E", "N", "H", "sigma_E", "sigma_N", "sigma_H"]
-    sol = solve_fieldbook(fb).objects.points.set_index("point")
+    sol = solve_fieldbook(fb).objects.points.to_frame().set_index("point")
     assert len(rows) == len(sol)
     for r in rows:
         for c in ("E", "N", "H", "sigma_E", "sigma_N", "sigma_H"):
@@ -109,7 +110,7 @@ def test_points_dxf_round_trip(pair, tmp_path):
     for e in msp.query("POINT"):
         points.setdefault(e.dxf.layer, []).append(tuple(e.dxf.location))
     assert len(points["control"]) == 11 and len(points["new"]) == 5 and len(points["base"]) == 2
-    table = result.points.set_index("point")
+    table = result.points.to_frame().set_index("point")
     for name, layer in labels.items():
         if name in ("L", "R"):
             assert layer == "base"
@@ -206,7 +207,7 @@ def test_nearly_parallel_rays_keep_their_row_without_coordinates(capsys):
     for st, x, z in (("L", 10.0, 1.0), ("R", 190 * v[0] / v[1] + 0.05, 190 * v[2] / v[1])):
         fb.stations[st].append({"point": "FAR", "x": f"{x:.4f}", "z": f"{z:.4f}", "use": True})
     sol = solve_fieldbook(fb)
-    row = sol.objects.points.set_index("point").loc["FAR"]  # the DataFrame, for a library user
+    row = sol.objects.points.to_frame().set_index("point").loc["FAR"]  # as a library user
     assert row["status"] == "parallel" and "FAR" in row["message"]
     assert np.isnan(row["E"]) and np.isnan(row["sigma_E"])
     from core.run.serialize import solution_to_dict
@@ -230,7 +231,7 @@ def test_a_point_behind_a_camera_is_named(capsys):
     fb, _ = objects_pair(2, n_new=1)
     for st, x in (("L", "-5.0"), ("R", "40.0")):  # rays that diverge: they meet behind
         fb.stations[st].append({"point": "BACK", "x": x, "z": "0.0", "use": True})
-    row = solve_fieldbook(fb).objects.points.set_index("point").loc["BACK"]
+    row = solve_fieldbook(fb).objects.points.to_frame().set_index("point").loc["BACK"]
     assert row["status"] == "behind" and "behind a camera" in row["message"]
 
 
@@ -278,6 +279,6 @@ def test_a_coordinate_point_seen_on_one_image_orients_that_image_only():
     t.loc[row, "x"], t.loc[row, "z"] = "", ""  # not measured on the right plate (§9)
     sol = solve_fieldbook(fb)
     assert sol.success and not sol.skipped
-    assert "K1" in list(sol.images["L"].points["point"])
-    assert "K1" not in list(sol.objects.points["point"])  # not on both images: no intersection
-    assert sol.objects.points["status"].eq("ok").all()
+    assert "K1" in list(sol.images["L"].points.point)
+    assert "K1" not in list(sol.objects.points.point)  # not on both images: no intersection
+    assert sol.objects.points.ok.all()

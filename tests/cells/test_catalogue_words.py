@@ -101,7 +101,7 @@ def test_the_objects_kinds_are_a_family():
     from tests.synthetic.synth_objects import objects_pair
 
     fb, _ = objects_pair(1)
-    kinds = set(solve_fieldbook(fb).objects.points["kind"])
+    kinds = set(solve_fieldbook(fb).objects.points.kind)
     assert kinds == set(FAMILIES["plan.kind"]) == set(FAMILIES["report.objects.kind"])
 
 

@@ -19,6 +19,7 @@ from core.run import io
 from core.run.objects_io import ExportError, write_points
 from core.run.project_file import project_from_json
 from core.solve import objects
+from core.solve.object_points import ObjectPoints
 from resources.messages import ENGLISH
 from tests.synthetic.gsi_write import point_word
 
@@ -161,8 +162,7 @@ def test_a_catalogue_that_cannot_be_written_is_coded(tmp_path):
         write_points(None, tmp_path / "points.txt")
     coded(message_of(info.value), "write.catalogue_suffix")
     (tmp_path / "points.csv").mkdir()
-    result = objects.ObjectResult(None, pd.DataFrame(columns=["point", "kind", "E", "N", "H",
-                                                              "sigma_E", "sigma_N", "sigma_H"]))
+    result = objects.ObjectResult(None, ObjectPoints.blank([]))
     with pytest.raises(ExportError) as info:
         write_points(result, tmp_path / "points.csv")
     coded(message_of(info.value), "write.failed")
@@ -257,7 +257,7 @@ def test_an_unoriented_image_fills_the_message_column_with_msg():
     result = objects.object_points(fb, Unsolved())
     coded(result.message, "objects.not_oriented")
     assert all(isinstance(m, Msg) and m.code == "objects.not_oriented"
-               for m in result.points["message"])
+               for m in result.points.message)
     assert objects.to_dict(result)["object_points"][0]["message"] == \
         "image L is not oriented: no object points"
 

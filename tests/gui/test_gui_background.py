@@ -119,7 +119,7 @@ def test_stale_queued_solves_are_dropped(window, qtbot, monkeypatch):
         runner.start()
     qtbot.waitUntil(lambda: not runner.running and not runner.queued, timeout=10_000)
     assert runner.launched == 2 and books[-1] == "-56.4"  # the first, then the newest only
-    assert len(got) == 1 and got[0].images["L"].points.iloc[0]["x"] == pytest.approx(-56.4)
+    assert len(got) == 1 and got[0].images["L"].points.x[0] == pytest.approx(-56.4)
 
 
 def test_opening_a_file_reads_it_off_the_gui_thread(window, tmp_path, monkeypatch):

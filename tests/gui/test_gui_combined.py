@@ -51,5 +51,5 @@ def test_sigma_of_control_coordinates_and_variance_components_are_settings(make_
     assert settings.variance_components is True and settings.sigma_enh_m == 0.0
     solution = window.solve_now()
     assert solution.combined.variance_components
-    kinds = set(solution.objects.table["adjustment"].tolist())
+    kinds = set(solution.objects.points.adjustment.tolist())
     assert "fixed" in kinds  # the coordinates of K1..K3 held

@@ -48,7 +48,7 @@ def test_paste_a_block_with_decimal_commas_is_one_undo_step(window):
     assert model.table.iat[n, 0] == "A2" and model.table.iat[n, 3] == "-20,125"
     solution = window.solve_now()
     assert not solution.skipped  # commas and DMS all parse
-    assert "A2" in set(solution.images["R"].points["point"])
+    assert "A2" in set(solution.images["R"].points.point)
     window.undo_stack.undo()
     assert model.table.equals(rows_before)
     window.undo_stack.redo()
@@ -94,7 +94,7 @@ def test_toggling_use_changes_the_solution(window):
     after = window.solve_now().images["L"]
     assert after.dof == before.dof - 2
     assert after.alpha_deg != before.alpha_deg
-    assert not bool(after.points["used"].iloc[0])
+    assert not bool(after.points.used[0])
 
 
 def test_insert_and_delete_rows_with_undo(window):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 from matplotlib.patches import Rectangle
 from PySide6.QtCore import Qt
@@ -18,6 +20,13 @@ def _decimal_book():
     fb, _truth = synthetic_pair(3, 12, dms=False)  # λ, β as bare numbers in degrees
     fb.settings.angle_unit = "deg"
     return fb
+
+
+def _shown(model):
+    """Every row of a results table as it reads, by column key."""
+    keys = [c[0] for c in model.columns]
+    return [{k: model.data(model.index(r, c)) for c, k in enumerate(keys)}
+            for r in range(model.rowCount())]
 
 
 def _pick(window, key, data):
@@ -91,19 +100,18 @@ def test_an_unknown_plate_is_refused(window):
 def test_an_image_that_did_not_converge_shows_nothing_of_its_failed_state(window):
     good = window.solution
     r = good.images["L"]
-    flagged = dict(r.columns, outlier=r.columns["outlier"] | True,
-                   w_x=r.columns["w_x"] * 0 + 9.0)
+    flagged = replace(r.points, outlier=r.points.outlier | True, w_x=r.points.w_x * 0 + 9.0)
     failed = ImageResult("L", r.model, r.frame, NOT_CONVERGED, "did not converge", r.f,
-                         alpha_deg=r.alpha_deg, columns=flagged)
+                         flagged, alpha_deg=r.alpha_deg)
     window.show_solution(Solution(good.model, good.frame, good.base_azimuth,
                                   {"L": failed, "R": good.images["R"]}), 0.01)
     model = window.table_models["L"]
     assert all(model.data(model.index(i, c), BG) != OUTLIER
                for i in range(model.rowCount()) for c in range(5))
-    frame = window.results.points_model.frame.to_frame()
-    left = frame[frame["station"] == "L"]
-    assert left["v_x"].isna().all() and not left["outlier"].any()
-    assert window.results.parallax_model.frame.to_frame()["v_p"].isna().all()
+    shown = _shown(window.results.points_model)
+    left = [row for row in shown if row["station"] == "L"]
+    assert left and all(row["v_x_um"] == "—" and row["outlier"] == "" for row in left)
+    assert all(row["v_p_um"] == "—" for row in _shown(window.results.parallax_model))
 
 
 def test_only_the_flagged_component_is_tinted(window):
@@ -111,7 +119,7 @@ def test_only_the_flagged_component_is_tinted(window):
     x = float(window.document.fieldbook.stations["L"].loc[6, "x"])
     model.setData(model.index(6, 3), f"{x + 0.2:.4f}")
     sol = window.solve_now()
-    flagged = sol.images["L"].points.set_index("point").loc["7"]
+    flagged = sol.images["L"].points.to_frame().set_index("point").loc["7"]
     assert flagged["outlier"] and abs(flagged["w_x"]) > 3.29 and abs(flagged["w_z"]) < 3.29
     assert model.data(model.index(6, 3), BG) == OUTLIER
     assert model.data(model.index(6, 4), BG) != OUTLIER
@@ -143,8 +151,7 @@ def test_the_results_tint_only_the_flagged_component(window):
     model.setData(model.index(6, 3), f"{x + 0.2:.4f}")
     window.solve_now()
     res = window.results.points_model
-    frame = res.frame.to_frame()
-    row = int(frame.index[(frame["station"] == "L") & (frame["point"] == "7")][0])
+    row = next(i for i, r in enumerate(_shown(res)) if r["station"] == "L" and r["point"] == "7")
     cols = [c[0] for c in res.columns]
     tint = {k: res.data(res.index(row, cols.index(k)), BG) for k in ("point", "v_x_um", "w_x",
                                                                       "v_z_um", "w_z")}

@@ -102,11 +102,11 @@ def test_stations_edit_is_undoable_and_resolves_live(make_window, qtbot):
 
 def test_curvature_off_changes_the_heights(make_window):
     window, _ = _survey_window(make_window)
-    h_on = window.solution.objects.points.set_index("point")["H"]
+    h_on = window.solution.objects.points.to_frame().set_index("point")["H"]
     window.stations_panel.curvature.setChecked(False)
     assert window.document.fieldbook.objects.keys["curvature"] == "off"
     sol = window.solve_now()
-    h_off = sol.objects.points.set_index("point")["H"]
+    h_off = sol.objects.points.to_frame().set_index("point")["H"]
     assert ((h_on - h_off).abs() > 0.01).all()  # c(D) at 1–3 km is 7–60 cm
 
 
@@ -158,10 +158,10 @@ def test_a_control_point_added_by_coordinates_orients_and_is_intersected(make_wi
         model.setData(model.index(3, col), text)
     sol = window.solve_now()
     assert sol.success and not sol.skipped
-    pts = sol.objects.points.set_index("point")
+    pts = sol.objects.points.to_frame().set_index("point")
     assert pts.loc["P2", "kind"] == "control"
     assert pts.loc["P2", "known_d_m"] < 5 * pts.loc["P2", "sigma_N"]
-    assert "P2" in list(sol.images["L"].points["point"])  # its computed λ, β orient the image
+    assert "P2" in list(sol.images["L"].points.point)  # its computed λ, β orient the image
     window.undo_stack.undo()  # H
     window.undo_stack.undo()  # N
     window.undo_stack.undo()  # E

@@ -43,9 +43,9 @@ def test_a_scanned_book_shows_u_v_and_the_derived_x_z(scanned):
     # the derived x, z are those of the point on the plate, to well under 0.01 mm
     # (the marks carry 0.3 px noise, the pixels 0.01 px)
     w.solve_now()
-    obs = w.solution.images["L"].columns
-    i = list(obs["point"]).index(str(table.at[row, "point"]))
-    assert abs(float(x) - float(obs["x"][i])) < 1e-3
+    pts = w.solution.images["L"].points
+    i = list(pts.point).index(str(table.at[row, "point"]))
+    assert abs(float(x) - float(pts.x[i])) < 1e-3
 
 
 def test_u_v_are_edited_in_one_undo_step_and_a_bad_one_is_tinted(scanned, qtbot):

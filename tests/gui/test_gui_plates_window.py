@@ -78,8 +78,8 @@ def test_exaggeration_is_a_round_number_that_fits():
 
 def test_solution_overlays_without_pixel_predictions_is_empty(window):
     result = window.solution.images["L"]
-    if "u0" not in result.columns:
-        assert solution_overlays(result) == ([], [])
+    assert result.points.u0 is None  # the example's plates have no interior orientation
+    assert solution_overlays(result) == ([], [])
     assert solution_overlays(None) == ([], [])
 
 

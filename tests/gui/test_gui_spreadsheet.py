@@ -35,8 +35,8 @@ def test_ctrl_c_copies_whole_rows_of_the_results(window, qtbot):
     assert len(lines) == 2
     cols = lines[0].split("\t")
     assert len(cols) == view.model().columnCount() and cols[0] == "L"
-    point = window.results.points_model.frame.iloc[0]
-    assert cols[1] == str(point["point"]) and cols[3] == f"{point['x0']:.4f}"
+    left = window.solution.images["L"].points
+    assert cols[1] == str(left.point[0]) and cols[3] == f"{left.x0[0]:.4f}"
 
 
 def test_pasting_one_value_into_a_selection_fills_it_in_one_step(window):
@@ -71,7 +71,7 @@ def test_every_table_has_a_right_click_menu(window):
     results.selectRow(0)
     menu = _actions(results.context_menu())
     assert {"Copy", "Use", "Do not use"} <= set(menu)
-    point = str(window.results.points_model.frame.iloc[0]["point"])
+    point = str(window.solution.images["L"].points.point[0])
     menu["Do not use"].trigger()
     row = window.table_models["L"].row_of_point(point)
     assert not window.document.fieldbook.stations["L"].loc[row, "use"]

@@ -261,6 +261,6 @@ def test_the_report_preview_shows_the_first_rows_of_a_long_table_and_says_how_ma
     assert window.stages.show_stage("report")
     assert window.report_page.wait_ready()
     text = "\n".join(window.report_page.preview.texts)
-    n = len(window.solution.parallax_table)
+    n = len(window.solution.parallax)
     assert f"… and {n - 3} more rows, in the exported report" in text
     assert window.report_page.tiles.height() > 0

@@ -73,7 +73,7 @@ def test_a_failed_image_is_a_message_not_a_crash(window):
     for row in range(2, len(model.table)):
         model.setData(model.index(row, 5), 0, 10)  # CheckStateRole: leave 2 points only
     solution = window.solve_now()
-    assert solution.images["L"].success and solution.images["L"].points["used"].sum() == 2
+    assert solution.images["L"].success and solution.images["L"].points.used.sum() == 2
     model.setData(model.index(1, 5), 0, 10)  # and now 1
     solution = window.solve_now()
     failed = solution.images["L"]

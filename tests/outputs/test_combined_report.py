@@ -26,9 +26,9 @@ def test_html_names_the_adjustment_and_shows_the_directions(survey, tmp_path):
     html = out.read_text(encoding="utf-8")
     assert "combined (both images" in html and "Combined adjustment" in html
     assert "Residuals of the directions at station L" in html and "v_λ, ″" in html
-    c1 = sol.images["R"].table
-    i = c1["point"].tolist().index("C1")
-    assert f"{float(c1['v_lambda_arcsec'][i]):.2f}" in html
+    c1 = sol.images["R"].points
+    i = c1.point.tolist().index("C1")
+    assert f"{float(c1.v_lambda_arcsec[i]):.2f}" in html
     assert f"{sol.combined.fit.sigma0:.3f}" in html
 
 

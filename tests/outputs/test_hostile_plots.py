@@ -23,17 +23,17 @@ def test_a_third_of_the_book_outliers_draws_a_bounded_sample_and_says_so():
         xs[i] = f"{float(xs[i]) + rng.choice([-1, 1]) * 0.3:.4f}"
     t["x"] = xs
     sol = solve_fieldbook(fb)
-    outliers = int(np.sum(sol.images["L"].columns["outlier"]))
+    outliers = int(np.sum(sol.images["L"].points.outlier))
     assert outliers > 900
     shown = plots.plot_sample(sol)
     r = shown.images["L"]
-    drawn = int(np.sum(r.columns["outlier"]))
+    drawn = int(np.sum(r.points.outlier))
     # the worst third of the limit, and those the even sample meets (a third of it here)
-    assert len(r.columns["point"]) <= plots.PLOT_LIMIT and drawn <= plots.PLOT_LIMIT // 2 + 10
+    assert len(r.points.point) <= plots.PLOT_LIMIT and drawn <= plots.PLOT_LIMIT // 2 + 10
     assert r.outliers_hidden == outliers - drawn
-    w = np.fmax(np.abs(sol.images["L"].columns["w_x"]), np.abs(sol.images["L"].columns["w_z"]))
-    worst = set(np.asarray(sol.images["L"].columns["point"])[np.argsort(-w)[:20]].astype(str))
-    assert worst <= set(np.asarray(r.columns["point"]).astype(str))  # the worst are drawn
+    w = np.fmax(np.abs(sol.images["L"].points.w_x), np.abs(sol.images["L"].points.w_z))
+    worst = set(np.asarray(sol.images["L"].points.point)[np.argsort(-w)[:20]].astype(str))
+    assert worst <= set(np.asarray(r.points.point).astype(str))  # the worst are drawn
     fig = Figure(figsize=(8, 5))
     FigureCanvasAgg(fig)
     start = time.perf_counter()

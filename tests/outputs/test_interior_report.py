@@ -35,7 +35,7 @@ def test_report_holds_the_marks_and_the_predictions(solved, lang, title):
     predicted = [t for t in tables if t.sheet.startswith(("Predicted", "Предвычисленные"))]
     assert [[r[0] for r in t.rows] for t in predicted] == [["11", "12"], ["12"]]
     row = predicted[1].rows[0]
-    p = sol.images["R"].points.set_index("point").loc["12"]
+    p = sol.images["R"].points.to_frame().set_index("point").loc["12"]
     assert row[5] == pytest.approx(p["u0"]) and row[3] == pytest.approx(p["sigma_x0"] * 1000)
 
 

@@ -29,7 +29,7 @@ KEYS = ("point", "x", "z", "x0", "z0", "v_x", "v_z", "r_x", "r_z", "w_x", "w_z")
 def _expected_points(r):
     """The image's points as the DataFrame has them: the §9 keys, None where not finite."""
     rows = []
-    for row in r.points.to_dict("records"):
+    for row in r.points.to_frame().to_dict("records"):
         out = {k: (str(row[k]) if k == "point" else _num(row[k])) for k in KEYS}
         out.update(outlier=bool(row["outlier"]), used=bool(row["used"]))
         rows.append(out)
@@ -138,24 +138,24 @@ def test_the_samples(name):
     _same(solve_fieldbook(io.load(SAMPLES / name)), str(SAMPLES / name))
 
 
-def test_a_table_changed_after_it_was_built_is_written_as_changed():
+def test_points_changed_after_the_solve_are_written_as_changed():
     sol = solve_fieldbook(synthetic_pair(7, 12)[0])
     assert len(sol.parallax)
-    r = sol.images["L"]
-    r.points["x"] = r.points["x"].astype(object)
-    r.points.loc[0, "x"] = None
-    r.points.loc[1, "v_x"] = np.inf
-    r.points.loc[2, ["u", "v"]] = [10.5, 20.25]
+    p = sol.images["L"].points
+    p.x = p.x.astype(object)
+    p.x[0] = None
+    p.v_x[1] = np.inf
+    p.u[2], p.v[2] = 10.5, 20.25
     pts = _same(sol)["images"]["L"]["points"]
     assert pts[0]["x"] is None and pts[1]["v_x"] is None and pts[2]["u"] == 10.5
 
 
-def test_the_columns_alone_give_what_the_dataframe_gives():
+def test_a_dataframe_made_for_a_user_changes_nothing_written():
     fb = synthetic_pair(8, 50)[0]
     a, b = solve_fieldbook(fb), solve_fieldbook(fb)
     for r in b.images.values():
-        assert len(r.points)  # b's DataFrames are built before it is written
-    assert not any("points" in vars(r) for r in a.images.values())
+        assert len(r.points.to_frame()) == len(r.points)  # b's DataFrames made before writing
+    assert b.parallax.to_frame().shape == (len(b.parallax), 5)
     assert jsonout.dumps(solution_to_dict(a)) == jsonout.dumps(solution_to_dict(b))
 
 
@@ -238,11 +238,10 @@ def test_the_parallaxes_joined_on_the_columns_are_the_solutions(seed):
     fb.stations["R"] = right.iloc[::-1]  # another order on the right
     fb.stations["R"].loc[0, "point"] = "only on R"
     sol = solve_fieldbook(fb)
-    assert not any("points" in vars(r) for r in sol.images.values())
-    doc = solution_to_dict(sol)  # joined on the columns: no DataFrame was built yet
+    doc = solution_to_dict(sol)
     # the oracle: the join by name of the images' DataFrames, as pandas does it
-    left = sol.images["L"].points.set_index("point")
-    right = sol.images["R"].points.set_index("point")
+    left = sol.images["L"].points.to_frame().set_index("point")
+    right = sol.images["R"].points.to_frame().set_index("point")
     common = [p for p in left.index if p in right.index]
     lt, rt = left.loc[common], right.loc[common]
     expected = [{"point": str(n), "p": _num(xl - xr), "p0": _num(x0l - x0r),
@@ -252,4 +251,4 @@ def test_the_parallaxes_joined_on_the_columns_are_the_solutions(seed):
                     strict=True)]
     assert json.dumps(doc["parallax"]) == json.dumps(expected)
     assert len(expected) == 39 and not all(e["used"] for e in expected)
-    assert solution_to_dict(sol)["parallax"] == doc["parallax"]  # now from sol.parallax
+    assert solution_to_dict(sol)["parallax"] == doc["parallax"]  # the same, kept

@@ -58,7 +58,7 @@ def _names_by_station(fig):
 
 
 def _solution_names(sol, st):
-    return sorted(sol.images[st].points["point"].astype(str))
+    return sorted(sol.images[st].points.point.astype(str))
 
 
 def test_residual_vectors_one_axes_per_image_with_every_point(solution, tmp_path):
@@ -80,7 +80,7 @@ def test_residual_vectors_one_axes_per_image_with_every_point(solution, tmp_path
 
 def test_auto_exaggeration_puts_the_longest_vector_near_a_tenth_of_the_plate(solution):
     factor = plots.auto_exaggeration(solution)
-    longest = max(float(np.hypot(r.points["v_x"], r.points["v_z"])[r.points["used"]].max())
+    longest = max(float(np.hypot(r.points.v_x, r.points.v_z)[r.points.used].max())
                   for r in solution.images.values())
     assert 0.04 * 180 <= longest * factor <= 0.1 * 180 + 1e-9
 
@@ -149,7 +149,7 @@ def test_parallax_points_are_those_on_both_images(solution):
     axes = plots.draw_parallax(fig, solution, selected=("L", "2"))
     assert len(axes) == 1
     (names,) = _names_by_station(fig).values()
-    assert sorted(names) == sorted(solution.parallax["point"].astype(str))
+    assert sorted(names) == sorted(solution.parallax.point.astype(str))
     assert all(a.station is None for a in _pickables(fig))
 
 
@@ -161,7 +161,7 @@ def test_selected_point_gets_a_ring(solution):
     ring = [c for c in fig.axes[0].collections if not hasattr(c, "point_names")
             and c.get_sizes().size and c.get_sizes()[0] >= 200]
     assert len(fig.axes[0].collections) == before + 1 and len(ring) == 1
-    x, z = solution.images["L"].points.set_index("point").loc["2", ["x", "z"]]
+    x, z = solution.images["L"].points.to_frame().set_index("point").loc["2", ["x", "z"]]
     assert tuple(ring[0].get_offsets()[0]) == pytest.approx((x, z))
 
 

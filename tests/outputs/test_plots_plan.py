@@ -38,13 +38,13 @@ def test_plan_draws_every_intersected_point_pickable_with_an_ellipse(solution):
     fig.canvas.draw()
     pick = [c for c in ax.collections if hasattr(c, "point_names")]
     names = sorted(n for c in pick for n in c.point_names)
-    assert names == sorted(solution.objects.points["point"])
+    assert names == sorted(solution.objects.points.point)
     assert all(c.get_picker() == 5 and c.station is None for c in pick)
     (ell,) = [c for c in ax.collections if isinstance(c, EllipseCollection)]
     assert sorted(ell.point_names_drawn) == names
     factor = ax.plan_exaggeration
     assert f"×{factor:g}" in ax.get_title()
-    pts = solution.objects.points.set_index("point")
+    pts = solution.objects.points.to_frame().set_index("point")
     # ellipse sizes are the semi-axes times the stated factor, turned to their azimuth
     i = ell.point_names_drawn.index("P2")
     assert ell._widths[i] == pytest.approx(pts.loc["P2", "ellipse_a"] * factor)  # half-widths
@@ -83,7 +83,7 @@ def test_plan_redraw_reuses_the_axes_and_a_click_names_the_point(solution):
     picked = []
     fig.canvas.mpl_connect("pick_event", lambda ev: picked.append(
         ev.artist.point_names[ev.ind[0]]))
-    pts = solution.objects.points.set_index("point")
+    pts = solution.objects.points.to_frame().set_index("point")
     x, y = ax2.transData.transform((pts.loc["C3", "E"], pts.loc["C3", "N"]))
     from matplotlib.backend_bases import MouseEvent
 

@@ -21,7 +21,7 @@ def _big(n=1000):
 def test_the_sample_spreads_over_the_whole_book_and_says_so():
     _fb, sol = _big()
     shown = plots.plot_sample(sol)
-    names = np.asarray(shown.images["L"].columns["point"]).astype(int)
+    names = np.asarray(shown.images["L"].points.point).astype(int)
     assert len(names) <= plots.PLOT_LIMIT
     assert names.max() > 900 and names.min() < 100  # not only the first half of the book
     assert np.diff(np.sort(names)).max() < 10
@@ -39,13 +39,13 @@ def test_an_outlier_in_x_colours_only_v_x():
     t = fb.stations["L"]
     t.loc[6, "x"] = f"{float(t.loc[6, 'x']) + 0.2:.4f}"
     sol = solve_fieldbook(fb)
-    row = sol.images["L"].points.set_index("point").loc["7"]
+    row = sol.images["L"].points.to_frame().set_index("point").loc["7"]
     assert abs(row["w_x"]) > 3.29 > abs(row["w_z"])
     fig = Figure(figsize=(8, 5))
     ax = plots.draw_residuals_per_point(fig, sol)[0]
     red = {sc.get_label(): sc.point_names for sc in ax.collections
            if getattr(sc, "point_names", None) and "outlier" in sc.get_label()}
-    p = sol.images["L"].points.set_index("point")
+    p = sol.images["L"].points.to_frame().set_index("point")
     assert "7" in red["v_x (outlier)"] and "7" not in red.get("v_z (outlier)", [])
     for comp in ("x", "z"):
         flagged = set(p.index[p[f"w_{comp}"].abs() > 3.29])

@@ -27,7 +27,7 @@ def test_html_has_catalogue_theodolite_check_and_plan(survey, tmp_path):
     export(out, fb, sol)
     html = out.read_text(encoding="utf-8")
     assert "Coordinate catalogue" in html and "Theodolite check" in html and "Plan view" in html
-    pts = sol.objects.points.set_index("point")
+    pts = sol.objects.points.to_frame().set_index("point")
     for name in pts.index:
         assert f">{name}<" in html
     assert f"{pts.loc['P3', 'E']:.3f}" in html and f"{pts.loc['C2', 'sigma_N']:.3f}" in html
@@ -44,7 +44,7 @@ def test_xlsx_catalogue_keeps_numbers(survey, tmp_path):
     header = [c.value for c in ws[1]]
     assert header[:5] == ["Точка", "Тип", "E, м", "N, м", "H, м"]
     rows = {r[0]: r for r in ws.iter_rows(min_row=2, values_only=True)}
-    pts = sol.objects.points.set_index("point")
+    pts = sol.objects.points.to_frame().set_index("point")
     assert rows["P1"][1] == "новая" and rows["C1"][1] == "опорная"
     assert rows["P1"][2] == pytest.approx(pts.loc["P1", "E"], abs=1e-9)
 

@@ -48,13 +48,13 @@ def _oracle_points(r):
              "w_x": _num(row["w_x"]), "w_z": _num(row["w_z"]),
              "outlier": bool(row["outlier"]), "used": bool(row["used"]),
              **_plate_point(row, r.interior is not None)}
-            for row in r.points.to_dict("records")]
+            for row in r.points.to_frame().to_dict("records")]
 
 
 def _oracle_parallax(sol):
     return [{"point": str(row["point"]), "p": _num(row["p"]), "p0": _num(row["p0"]),
              "v_p": _num(row["v_p"]), "used": bool(row["used"])}
-            for row in sol.parallax.to_dict("records")]
+            for row in sol.parallax.to_frame().to_dict("records")]
 
 
 def _same_as_oracle(sol):
@@ -101,13 +101,13 @@ def test_a_missing_or_none_cell_becomes_null_as_before():
     fb, _ = synthetic_pair(0, 12)
     sol = solve_fieldbook(fb)
     assert len(sol.parallax)  # computed (and kept) before the cells below are spoiled
-    r = sol.images["L"]
-    r.points["x"] = r.points["x"].astype(object)
-    r.points.loc[0, "x"] = None
-    r.points.loc[1, "v_x"] = np.inf
-    r.points["u"] = np.nan
-    r.points.loc[2, ["u", "v"]] = [10.5, 20.25]
-    r.points.loc[3, "u"] = 1.0  # u without v: neither is written
+    p = sol.images["L"].points
+    p.x = p.x.astype(object)
+    p.x[0] = None
+    p.v_x[1] = np.inf
+    p.u, p.v = np.full(len(p), np.nan), np.full(len(p), np.nan)
+    p.u[2], p.v[2] = 10.5, 20.25
+    p.u[3] = 1.0  # u without v: neither is written
     doc = _same_as_oracle(sol)
     pts = doc["images"]["L"]["points"]
     assert pts[0]["x"] is None and pts[1]["v_x"] is None

@@ -195,7 +195,7 @@ def test_combined_equals_separate_when_no_point_is_observed_more_than_needed():
             # the same cofactors: σ / σ0 agree
             assert b.sigma_arcsec[k] / b.sigma0_mm == pytest.approx(
                 a.sigma_arcsec[k] / a.sigma0_mm, rel=1e-5)
-        np.testing.assert_allclose(np.asarray(b.columns["v_x"]), np.asarray(a.columns["v_x"]),
+        np.testing.assert_allclose(np.asarray(b.points.v_x), np.asarray(a.points.v_x),
                                    atol=1e-7)
 
 

@@ -123,7 +123,8 @@ def test_convergent_model_round_trip_and_scipy():
 
     ref = least_squares(fun, [np.radians(alpha)], method="lm", xtol=1e-15, ftol=1e-15).x
     assert _dang(r.alpha_deg, math.degrees(ref[0])) < 1e-8
-    assert {"dalpha_x_arcsec", "dalpha_z_arcsec"} <= set(r.points.columns)
+    assert r.points.dalpha_x_arcsec is not None and r.points.dalpha_z_arcsec is not None
+    assert {"dalpha_x_arcsec", "dalpha_z_arcsec"} <= set(r.points.to_frame().columns)
 
 
 def test_uniform_model_is_one_alpha_from_both_images():
@@ -157,9 +158,9 @@ def test_general_pair_round_trip_and_parallax():
             assert _dang(getattr(r, f"{k}_deg"), t[f"{k}_deg"]) * 3600 < 4 * r.sigma_arcsec[k]
     par = sol.parallax
     assert len(par) == 12
-    left = sol.images["L"].points.set_index("point")
-    right = sol.images["R"].points.set_index("point")
-    p1 = par.iloc[0]
+    left = sol.images["L"].points.to_frame().set_index("point")
+    right = sol.images["R"].points.to_frame().set_index("point")
+    p1 = par.to_frame().iloc[0]
     assert p1.p == pytest.approx(left.loc[p1.point, "x"] - right.loc[p1.point, "x"])
     assert p1.v_p == pytest.approx(left.loc[p1.point, "v_x"] - right.loc[p1.point, "v_x"])
 
@@ -174,20 +175,20 @@ def test_base_frame_shifts_alpha_only():
         assert _dang(b.alpha_deg, a.alpha_deg - 40.0) < 1e-9
         assert b.omega_deg == pytest.approx(a.omega_deg, abs=1e-9)
         assert b.kappa_deg == pytest.approx(a.kappa_deg, abs=1e-9)
-        assert np.allclose(b.points["v_x"], a.points["v_x"], atol=1e-9)
+        assert np.allclose(b.points.v_x, a.points.v_x, atol=1e-9)
 
 
 def test_residuals_are_computed_minus_measured():
     (lam, beta, x, z), _ = synthetic_image(1, 8)
     r = solve_image(lam, beta, x, z, 190.0)
     p = r.points
-    assert np.allclose(p["v_x"], p["x0"] - p["x"]) and np.allclose(p["v_z"], p["z0"] - p["z"])
+    assert np.allclose(p.v_x, p.x0 - p.x) and np.allclose(p.v_z, p.z0 - p.z)
 
 
 def test_redundancy_numbers_sum_to_dof_and_chi2_test():
     (lam, beta, x, z), _ = synthetic_image(2, 12, sigma_xz_um=10.0, sigma_dir_arcsec=0.0)
     r = solve_image(lam, beta, x, z, 190.0, sigma_xz_um=10.0)
-    assert r.points["r_x"].sum() + r.points["r_z"].sum() == pytest.approx(r.dof)
+    assert r.points.r_x.sum() + r.points.r_z.sum() == pytest.approx(r.dof)
     assert r.chi2.statistic == pytest.approx(r.sigma0_mm ** 2 * r.dof / 0.01 ** 2)
     assert r.chi2.passed
     too_small = solve_image(lam, beta, x, z, 190.0, sigma_xz_um=100.0)
@@ -201,15 +202,15 @@ def test_a_blunder_is_flagged_and_excluding_it_helps():
     x = x.copy()
     x[4] += 0.08  # an 80 µm blunder on point 5
     r = solve_image(lam, beta, x, z, 190.0, sigma_xz_um=5.0)
-    w = np.fmax(abs(r.points["w_x"]), abs(r.points["w_z"]))
-    assert "5" in r.outliers and r.points["point"][int(np.argmax(w))] == "5"
+    w = np.fmax(abs(r.points.w_x), abs(r.points.w_z))
+    assert "5" in r.outliers and r.points.point[int(np.argmax(w))] == "5"
     use = np.ones(12, bool)
     use[4] = False
     clean = solve_image(lam, beta, x, z, 190.0, use=use, sigma_xz_um=5.0)
     assert clean.outliers == [] and clean.dof == r.dof - 2
     assert clean.sigma0_mm < r.sigma0_mm / 3
-    row = clean.points.iloc[4]
-    assert not row.used and row.v_x == pytest.approx(-0.08, abs=0.01) and math.isnan(row.w_x)
+    p = clean.points
+    assert not p.used[4] and p.v_x[4] == pytest.approx(-0.08, abs=0.01) and math.isnan(p.w_x[4])
 
 
 def test_too_few_points():

@@ -71,7 +71,7 @@ def test_general_pair_at_1_to_3_km_against_an_independent_implementation():
     obs, _ = fb.observations()
     sol = solve_fieldbook(fb)
     assert sol.success
-    res = sol.objects.points.set_index("point")
+    res = sol.objects.points.to_frame().set_index("point")
     st = sol.objects.stations
     k = 0.13
     sigma = fb.settings.sigma_xz_um / 1000.0
@@ -241,7 +241,7 @@ def test_object_points_of_a_pair_with_the_base_by_length_and_azimuth():
     st = sol.objects.stations
     assert st.L == pytest.approx([0, 0, 0])
     shift = np.array(truth["stations"]["L"])
-    for r in sol.objects.points.to_dict("records"):
+    for r in sol.objects.points.to_frame().to_dict("records"):
         p = np.array(truth["points"][r["point"]]) - shift
         assert abs(r["N"] - p[1]) < 5 * r["sigma_N"] + 0.05
 
@@ -257,11 +257,11 @@ def test_object_points_of_a_book_without_stations_is_none():
 
 def test_base_frame_gives_the_same_object_points_as_the_azimuth_frame():
     fb, _ = objects_pair(6)
-    az = solve_fieldbook(fb).objects.points.set_index("point")
+    az = solve_fieldbook(fb).objects.points.to_frame().set_index("point")
     fb.settings.frame = "base"
     base = solve_fieldbook(fb)
     assert base.success and base.frame == "base"
-    pts = base.objects.points.set_index("point")
+    pts = base.objects.points.to_frame().set_index("point")
     for c in ("E", "N", "H", "sigma_E", "sigma_N", "sigma_H"):
         assert np.allclose(pts[c], az[c], rtol=1e-9, atol=1e-7), c
 
@@ -274,7 +274,7 @@ def test_convergent_and_uniform_models_carry_their_one_angle_into_sigma():
         fb.settings.model = model
         sol = solve_fieldbook(fb)
         assert sol.success, model
-        pts = sol.objects.points.set_index("point")
+        pts = sol.objects.points.to_frame().set_index("point")
         assert (pts["sigma_N"] >= pts["sigma_image_N"]).all()
         assert (pts["sigma_N"] > pts["sigma_image_N"] * 1.0001).any()
         for name, p in truth["points"].items():

@@ -32,10 +32,10 @@ def _scanned(fb):
 
 def test_new_points_in_pixels_are_intersected_as_in_millimetres():
     fb, truth = objects_pair(seed=4, n_new=4)
-    plain = solve_fieldbook(fb).objects.points.set_index("point")
+    plain = solve_fieldbook(fb).objects.points.to_frame().set_index("point")
     solution = solve_fieldbook(_scanned(fb))
     assert not [str(p) for p in solution.skipped if str(p.point).startswith("P")]
-    pix = solution.objects.points.set_index("point")
+    pix = solution.objects.points.to_frame().set_index("point")
     for name in ("P1", "P2", "P3", "P4"):
         assert pix.loc[name, "kind"] == "new" and pix.loc[name, "status"] == plain.loc[name,
                                                                                         "status"]

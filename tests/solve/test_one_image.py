@@ -22,13 +22,13 @@ def test_the_solution_lists_it_on_its_image_and_does_not_intersect_it():
     sol = solve_fieldbook(fb)
     assert sol.success and not sol.skipped
     assert sol.one_image == [("R", "LONE")]
-    pts = sol.images["R"].points.set_index("point")
+    pts = sol.images["R"].points.to_frame().set_index("point")
     assert pts.loc["LONE", "measured"] and not pts.loc["LONE", "used"]
     assert pts.loc["LONE", "one_image"] and pts.loc["LONE", "x"] == -4.5
-    assert "LONE" not in list(sol.images["L"].points["point"])
-    assert "LONE" not in list(sol.objects.points["point"])
-    assert "LONE" not in list(sol.parallax["point"])
-    assert sol.objects.points["status"].eq("ok").all()
+    assert "LONE" not in list(sol.images["L"].points.point)
+    assert "LONE" not in list(sol.objects.points.point)
+    assert "LONE" not in list(sol.parallax.point)
+    assert sol.objects.points.ok.all()
 
 
 def test_its_orientation_is_the_one_without_it():
@@ -61,7 +61,7 @@ def test_with_lambda_beta_it_orients_its_image_as_before():
     row = list(t["point"]).index("C1")
     t.loc[row, "x"], t.loc[row, "z"] = "", ""  # C1 now on R only, with its λ, β
     sol = solve_fieldbook(fb)
-    pts = sol.images["R"].points.set_index("point")
+    pts = sol.images["R"].points.to_frame().set_index("point")
     assert pts.loc["C1", "used"] and not pts.loc["C1", "one_image"]
     assert sol.one_image == []
 
@@ -72,7 +72,7 @@ def test_on_a_scan_by_u_v_it_keeps_its_pixels():
     fb, _ = scanned_pair(11, 12)
     fb.stations["L"].append({"point": "LONE", "u": "812.5", "v": "640.25", "use": True})
     sol = solve_fieldbook(fb)
-    pts = sol.images["L"].points.set_index("point")
+    pts = sol.images["L"].points.to_frame().set_index("point")
     assert pts.loc["LONE", "one_image"] and pts.loc["LONE", "u"] == 812.5
     x, z = sol.images["L"].interior.to_mm(812.5, 640.25)
     assert np.isclose(pts.loc["LONE", "x"], float(x)) and np.isclose(pts.loc["LONE", "z"],

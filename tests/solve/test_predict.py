@@ -38,8 +38,8 @@ def test_predictions_are_formula_1_at_the_solution():
     x0, z0, _ = g.project(angles, np.radians(lam), np.radians(beta), F)
     np.testing.assert_allclose(p.x0, x0, atol=1e-12)
     np.testing.assert_allclose(p.z0, z0, atol=1e-12)
-    np.testing.assert_allclose(p.x0, r.points["x0"], atol=1e-9)  # used and excluded alike
-    np.testing.assert_allclose(p.sigma_x0, r.points["sigma_x0"], rtol=1e-9)
+    np.testing.assert_allclose(p.x0, r.points.x0, atol=1e-9)  # used and excluded alike
+    np.testing.assert_allclose(p.sigma_x0, r.points.sigma_x0, rtol=1e-9)
     # the excluded points land where the truth puts them, within a few σ
     assert np.all(np.abs(p.x0[8:] - x[8:]) < 1e-6)
 

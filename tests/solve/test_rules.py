@@ -25,7 +25,7 @@ def _w_of_blunder(lam, beta, x, z, delta):
     xb = x.copy()
     xb[4] += delta
     r = solve_image(lam, beta, xb, z, 190.0, sigma_xz_um=SIGMA_UM)
-    return r, float(r.points["w_x"][4])
+    return r, float(r.points.w_x[4])
 
 
 def _blunder_giving(w_target):
@@ -46,8 +46,8 @@ def _blunder_giving(w_target):
                                         (3.30, True), (-3.30, True), (-3.28, False)])
 def test_outlier_rule_is_w_beyond_3_29(w, flagged):
     r = _blunder_giving(w)
-    assert float(r.points["w_x"][4]) == pytest.approx(w, abs=1e-5)
-    assert bool(r.points["outlier"][4]) is flagged
+    assert float(r.points.w_x[4]) == pytest.approx(w, abs=1e-5)
+    assert bool(r.points.outlier[4]) is flagged
     assert ("5" in r.outliers) is flagged
 
 
