@@ -1,8 +1,9 @@
 """Object points in the window (§10): the coordinate catalogue and the plan view, in tabs.
 
-Thin adapters: the catalogue is a ``FrameTableModel`` over the solution's object points (sorted
-through a proxy), the plan is ``app.plots_plan.draw_plan`` on its own canvas. Both come with every
-solution from the worker, so they follow every edit with the orientation.
+Thin adapters: the catalogue is a ``ColumnsModel`` over the solution's object points (their
+``ObjectPoints`` arrays, sorted in the model), the plan is ``app.plots_plan.draw_plan`` on its
+own canvas. Both come with every solution from the worker, so they follow every edit with the
+orientation.
 """
 
 from __future__ import annotations
@@ -15,11 +16,10 @@ from PySide6.QtWidgets import QLabel, QTabWidget, QVBoxLayout, QWidget
 
 from app import plots_plan
 from core.base.messages import render
-from core.base.table import Table
-from core.base.vocab import POINT_OK
 from core.book.stations import KEYS
 
-from .results_view import FrameTableModel, _sorted_view
+from .columns_model import ColumnsModel, Rows
+from .results_view import results_table
 
 CATALOGUE_COLUMNS = [
     ("point", "Point", None), ("kind_text", "Kind", None), ("E", "E, m", 3), ("N", "N, m", 3),
@@ -40,8 +40,8 @@ class ObjectsView(QTabWidget):
         self.solution = None
         self.lang = "en"
         self.selected = None
-        self.model = FrameTableModel(CATALOGUE_COLUMNS, self)
-        self.table, self.proxy = _sorted_view(self.model)
+        self.model = ColumnsModel(CATALOGUE_COLUMNS, self, self._texts())
+        self.table = results_table(self.model)
         self.table.clicked.connect(self._row_clicked)
         self.note = QLabel()
         self.note.setWordWrap(True)
@@ -90,6 +90,10 @@ class ObjectsView(QTabWidget):
     def _kind(self, kind: str) -> str:
         return self.tr("control") if kind == "control" else self.tr("new")
 
+    def _texts(self) -> dict:
+        """How the text columns read in the language of the moment (each painted cell)."""
+        return {"kind_text": self._kind, "message": lambda m: render(m, self.lang)}
+
     def set_solution(self, solution, lang: str = "en") -> None:
         self.solution, self.lang = solution, lang
         self._show()
@@ -106,17 +110,20 @@ class ObjectsView(QTabWidget):
                 self.note.setText(self.tr("No object points: give the stations (station_L and "
                                           "station_R, or base_length and base_azimuth) to "
                                           "intersect the points seen on both images."))
-            self.model.set_frame(Table(columns=[c[0] for c in CATALOGUE_COLUMNS]))
+            self.model.set_texts(self._texts())
+            self.model.set_rows(Rows.empty([c[0] for c in CATALOGUE_COLUMNS]))
         else:
-            frame = Table(result.points.arrays())
-            frame["kind_text"] = [self._kind(k) for k in frame["kind"]]
-            frame["message"] = [render(m, self.lang) for m in frame["message"]]
-            frame["used"] = frame["status"].to_numpy() == POINT_OK  # failed rows greyed
-            self.model.set_frame(frame)
-            n_ok = int(np.count_nonzero(frame["used"]))
+            pts = result.points
+            ok = pts.ok
+            columns = {k: getattr(pts, k) for k, _h, _d in CATALOGUE_COLUMNS if k != "kind_text"}
+            self.model.set_texts(self._texts())
+            outlier = pts.outlier if pts.outlier is not None else np.zeros(len(ok), bool)
+            self.model.set_rows(Rows({**columns, "kind_text": pts.kind}, outlier,
+                                     ~ok))  # failed rows greyed
+            n_ok = int(np.count_nonzero(ok))
             st = result.stations
             text = self.tr("%1 of %2 points intersected; base %3 m").replace(
-                "%1", str(n_ok)).replace("%2", str(len(frame))).replace("%3", f"{st.base:.3f}")
+                "%1", str(n_ok)).replace("%2", str(len(ok))).replace("%3", f"{st.base:.3f}")
             if result.message:
                 text += "; " + render(result.message, self.lang)
             self.note.setText(text)
@@ -136,8 +143,8 @@ class ObjectsView(QTabWidget):
 
     def select_point(self, point: str) -> None:
         self.selected = point
-        for row in range(self.proxy.rowCount()):
-            if self.proxy.index(row, 0).data() == point:
+        for row in range(self.model.rowCount()):
+            if self.model.index(row, 0).data() == point:
                 self.table.selectRow(row)
                 break
         if self.solution is not None and self.currentIndex() == 1:
@@ -146,7 +153,7 @@ class ObjectsView(QTabWidget):
             self.plan_stale = True
 
     def _row_clicked(self, index) -> None:
-        point = self.proxy.index(index.row(), 0).data()
+        point = self.model.index(index.row(), 0).data()
         if point:
             self.point_picked.emit(None, str(point))
 

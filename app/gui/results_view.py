@@ -6,14 +6,7 @@ import html
 import math
 
 import numpy as np
-from PySide6.QtCore import (
-    QAbstractTableModel,
-    QModelIndex,
-    QSignalBlocker,
-    QSortFilterProxyModel,
-    Qt,
-    Signal,
-)
+from PySide6.QtCore import QSignalBlocker, Qt, Signal
 from PySide6.QtGui import QKeySequence
 from PySide6.QtWidgets import (
     QAbstractItemView,
@@ -30,15 +23,18 @@ from PySide6.QtWidgets import (
 from app.i18n import current_language
 from core.base.angles import format_angle
 from core.base.messages import msg, render
-from core.base.table import Table
 from core.base.vocab import STATIONS, AngleUnit, Frame, Station
-from core.photo.stats import OUTLIER_W
 
-from .fieldbook_table import OUTLIER, SKIPPED
+from .columns_model import ROOT, ColumnsModel
 from .headers import keep_headers_fitted
-from .results_frames import POINT_COLUMNS, fit_columns, points_frame
+from .results_frames import (
+    PARALLAX_COLUMNS,
+    POINT_COLUMNS,
+    fit_columns,
+    parallax_rows,
+    points_rows,
+)
 
-SORT_ROLE = Qt.ItemDataRole.UserRole
 OUTLIERS_LISTED = 20  # names of outliers in an image's summary; the table lists them all
 CC_ARCSEC = 0.324  # one centesimal second (1 gon = 10 000 cc) in arc-seconds
 
@@ -50,91 +46,6 @@ def sigma_text(arcsec: float, unit: str) -> str:
     if unit == AngleUnit.GON:
         return f"± {arcsec / CC_ARCSEC:.1f} cc"
     return f"± {arcsec:.1f}″"
-ROOT = QModelIndex()
-
-
-class FrameTableModel(QAbstractTableModel):
-    """A read-only ``Table``; ``columns`` are (key, header, decimals or None for text)."""
-
-    def __init__(self, columns, parent=None):
-        super().__init__(parent)
-        self.columns = list(columns)
-        self.set_frame(Table(columns=[c[0] for c in self.columns]))
-
-    def set_frame(self, frame: Table) -> None:
-        self.beginResetModel()
-        self.frame = frame if isinstance(frame, Table) else Table(frame)
-        # Column arrays once per solution: data() is called per visible cell and must be cheap
-        # (a pandas row lookup per cell made 10 000 points take seconds).
-        self.values = {k: self.frame[k].to_numpy() if k in self.frame else
-                       np.full(len(self.frame), "", dtype=object) for k, _h, _d in self.columns}
-        n = len(self.frame)
-        self.outlier = (self.frame["outlier"].to_numpy(bool) if "outlier" in self.frame
-                        else np.zeros(n, bool))
-        self.unused = (~self.frame["used"].to_numpy(bool) if "used" in self.frame
-                       else np.zeros(n, bool))
-        # Per component: an outlier in x tints v_x and w_x, not the z cells of the same row.
-        self.flagged = {}
-        for comp in ("x", "z"):
-            if f"w_{comp}" in self.frame:
-                w = np.nan_to_num(np.abs(self.frame[f"w_{comp}"].to_numpy(float)), nan=0.0)
-                self.flagged[comp] = self.outlier & (w > OUTLIER_W)
-        self.endResetModel()
-
-    def set_headers(self, headers: dict) -> None:
-        self.columns = [(k, headers.get(k, h), d) for k, h, d in self.columns]
-        self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, len(self.columns) - 1)
-
-    def rowCount(self, parent=ROOT):
-        return 0 if parent.isValid() else len(self.frame)
-
-    def columnCount(self, parent=ROOT):
-        return 0 if parent.isValid() else len(self.columns)
-
-    def headerData(self, section, orientation, role=Qt.ItemDataRole.DisplayRole):
-        if role != Qt.ItemDataRole.DisplayRole:
-            return None
-        if orientation == Qt.Orientation.Horizontal:
-            return self.columns[section][1] if 0 <= section < len(self.columns) else None
-        return str(section + 1)
-
-    def data(self, index, role=Qt.ItemDataRole.DisplayRole):
-        if not index.isValid() or not (0 <= index.row() < len(self.frame)):
-            return None
-        key, _h, decimals = self.columns[index.column()]
-        row = index.row()
-        value = self.values[key][row]
-        if isinstance(value, np.generic):
-            value = value.item()
-        if role == SORT_ROLE:
-            if isinstance(value, (bool, int, float)):
-                return -math.inf if isinstance(value, float) and math.isnan(value) \
-                    else float(value)
-            return str(value)
-        if role == Qt.ItemDataRole.DisplayRole:
-            if isinstance(value, bool):
-                return "✔" if value else ""
-            if decimals is None or not isinstance(value, (int, float)):
-                return str(value)
-            return "—" if math.isnan(value) else f"{value:.{decimals}f}"
-        if role == Qt.ItemDataRole.TextAlignmentRole and decimals is not None:
-            return int(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-        if role == Qt.ItemDataRole.BackgroundRole:
-            comp = {"v_x_um": "x", "w_x": "x", "v_z_um": "z", "w_z": "z"}.get(key)
-            if comp in self.flagged:
-                if self.flagged[comp][row]:
-                    return OUTLIER
-            elif self.outlier[row] and key in ("station", "point", "outlier"):
-                return OUTLIER
-            if self.unused[row]:
-                return SKIPPED
-        return None
-
-
-PARALLAX_COLUMNS = [("point", "Point", None), ("p", "p", 4), ("p0", "p°", 4),
-                    ("v_p_um", "v_p µm", 1), ("used", "Used", None)]
-
-
 class ResultsTable(QTableView):
     """A read-only results table: Ctrl+C and the right-click menu copy the selected rows whole,
     as tab-separated text in the order shown; the points table can also (un)use a point."""
@@ -153,10 +64,10 @@ class ResultsTable(QTableView):
     def context_menu(self) -> QMenu:
         menu = QMenu(self)
         menu.addAction(self.tr("Copy"), self.copy_rows).setEnabled(bool(self.selected_rows()))
-        source = self._proxy().sourceModel()
+        model = self.model()
         # the points table: the rows name their image
-        if isinstance(source, FrameTableModel) and "station" in source.frame:
-            points = [(str(source.frame.at[r, "station"]), str(source.frame.at[r, "point"]))
+        if isinstance(model, ColumnsModel) and "station" in model.rows.columns:
+            points = [(str(model.value(r, "station")), str(model.value(r, "point")))
                       for r in self.selected_source_rows()]
             menu.addSeparator()
             menu.addAction(self.tr("Use"), lambda: self.use_requested.emit(points, True))
@@ -166,16 +77,11 @@ class ResultsTable(QTableView):
     def selected_rows(self) -> list[int]:
         return sorted({i.row() for i in self.selectionModel().selectedIndexes()})
 
-    def _proxy(self) -> QSortFilterProxyModel:
-        """The sorting proxy this table shows (over a ``FrameTableModel``)."""
-        proxy = self.model()
-        if not isinstance(proxy, QSortFilterProxyModel):
-            raise TypeError(f"a results table shows a sorting proxy, not {type(proxy).__name__}")
-        return proxy
-
     def selected_source_rows(self) -> list[int]:
-        proxy = self._proxy()
-        return [proxy.mapToSource(proxy.index(r, 0)).row() for r in self.selected_rows()]
+        """The selected rows as rows of the model's ``Rows`` (the table may be sorted)."""
+        model = self.model()
+        assert isinstance(model, ColumnsModel)  # a results table shows one
+        return [model.source_row(r) for r in self.selected_rows()]
 
     def copy_rows(self) -> None:
         model = self.model()
@@ -186,12 +92,10 @@ class ResultsTable(QTableView):
             QApplication.clipboard().setText("\n".join(lines))
 
 
-def _sorted_view(model) -> tuple[ResultsTable, QSortFilterProxyModel]:
-    proxy = QSortFilterProxyModel()
-    proxy.setSourceModel(model)
-    proxy.setSortRole(SORT_ROLE)
+def results_table(model: ColumnsModel) -> ResultsTable:
+    """A read-only table of ``model``, sorted by a click on a header (``ColumnsModel.sort``)."""
     view = ResultsTable()
-    view.setModel(proxy)
+    view.setModel(model)
     keep_headers_fitted(view)
     view.horizontalHeader().setSortIndicator(-1, Qt.SortOrder.AscendingOrder)
     view.setSortingEnabled(True)
@@ -202,7 +106,7 @@ def _sorted_view(model) -> tuple[ResultsTable, QSortFilterProxyModel]:
     view.verticalHeader().setDefaultSectionSize(20)
     view.horizontalHeader().setStretchLastSection(True)
     view.horizontalHeader().setResizeContentsPrecision(200)  # sample rows, not all 20 000
-    return view, proxy
+    return view
 
 
 class ResultsView(QWidget):
@@ -226,10 +130,10 @@ class ResultsView(QWidget):
         self.skipped = QLabel()
         self.skipped.setWordWrap(True)
         self.skipped.setStyleSheet("color: #a00000")
-        self.points_model = FrameTableModel(POINT_COLUMNS, self)
-        self.points_view, self.points_proxy = _sorted_view(self.points_model)
-        self.parallax_model = FrameTableModel(PARALLAX_COLUMNS, self)
-        self.parallax_view, self.parallax_proxy = _sorted_view(self.parallax_model)
+        self.points_model = ColumnsModel(POINT_COLUMNS, self)
+        self.points_view = results_table(self.points_model)
+        self.parallax_model = ColumnsModel(PARALLAX_COLUMNS, self)
+        self.parallax_view = results_table(self.parallax_model)
         split = QSplitter(Qt.Orientation.Horizontal)
         split.addWidget(self.points_view)
         split.addWidget(self.parallax_view)
@@ -258,16 +162,12 @@ class ResultsView(QWidget):
         self._texts()
         if same:
             return  # a change of language: the tables' numbers are what they were
-        self.points_model.set_frame(points_frame(solution))
-        par = Table(solution.parallax.arrays())
-        if not solution.success:
-            par["p0"], par["v_p"] = np.full(len(par), np.nan), np.full(len(par), np.nan)
-        par["v_p_um"] = par["v_p"].to_numpy(float) * 1000
-        self.parallax_model.set_frame(par)
+        self.points_model.set_rows(points_rows(solution))
+        self.parallax_model.set_rows(parallax_rows(solution))
         if not self._sized:  # once: measuring every cell on each edit cost ~100 ms
             for view in (self.points_view, self.parallax_view):
                 fit_columns(view)
-            self._sized = len(self.points_model.frame) > 0
+            self._sized = self.points_model.rowCount() > 0
 
     def _texts(self) -> None:
         """The summaries and the skipped rows, in the language of the moment."""
@@ -324,7 +224,8 @@ class ResultsView(QWidget):
 
     def select_point(self, station, point) -> None:
         """Highlight the row of (station, point) without echoing a selection signal back."""
-        values = self.points_model.values
+        model = self.points_model
+        values = model.rows.columns
         if not len(values["point"]):
             return
         # compared in numpy: a Python loop over 1 000 000 rows at every row selected
@@ -334,8 +235,7 @@ class ResultsView(QWidget):
         first = np.flatnonzero(hit)
         if not len(first):
             return
-        src = self.points_model.index(int(first[0]), 0)
-        idx = self.points_proxy.mapFromSource(src)
+        idx = model.index(model.view_row(int(first[0])), 0)
         if self.points_view.selectionModel().isRowSelected(idx.row(), ROOT):
             return  # already among the selected rows: keep a multi-row selection as it is
         with QSignalBlocker(self.points_view), \
@@ -347,6 +247,6 @@ class ResultsView(QWidget):
         rows = self.points_view.selectionModel().selectedRows()
         if not rows:
             return
-        src = self.points_proxy.mapToSource(rows[0])
-        row = self.points_model.frame.row(src.row())
-        self.point_selected.emit(row["station"], str(row["point"]))
+        model = self.points_model
+        src = model.source_row(rows[0].row())
+        self.point_selected.emit(model.value(src, "station"), str(model.value(src, "point")))

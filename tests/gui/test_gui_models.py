@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt
+import numpy as np
+from PySide6.QtCore import QPersistentModelIndex, Qt
 
+from app.gui.columns_model import ColumnsModel, Rows
 from app.gui.fieldbook_table import INVALID, FieldBookTableModel
-from app.gui.results_view import POINT_COLUMNS, FrameTableModel
+from app.gui.results_frames import POINT_COLUMNS
 from app.model import Document, example_fieldbook
 
 
@@ -17,7 +19,7 @@ def test_fieldbook_model_passes_modeltester(qtmodeltester, tmp_path):
 def test_results_models_pass_modeltester(qtmodeltester, window):
     qtmodeltester.check(window.results.points_model, force_py=True)
     qtmodeltester.check(window.results.parallax_model, force_py=True)
-    qtmodeltester.check(FrameTableModel(POINT_COLUMNS), force_py=True)
+    qtmodeltester.check(ColumnsModel(POINT_COLUMNS), force_py=True)
 
 
 def test_cells_are_shown_as_typed(window):
@@ -50,3 +52,47 @@ def test_duplicate_point_name_is_tinted(window):
     window.solve_now()
     assert model.data(model.index(1, 0), Qt.ItemDataRole.BackgroundRole) == INVALID
     assert "already" in model.data(model.index(1, 0), Qt.ItemDataRole.ToolTipRole)
+
+
+def _rows(values, names=None):
+    n = len(values)
+    names = names if names is not None else [f"p{i}" for i in range(n)]
+    return Rows({"point": np.array(names, dtype=object), "v": np.array(values, dtype=float)},
+                np.zeros(n, bool), np.zeros(n, bool))
+
+
+def _column(model, c):
+    return [model.data(model.index(r, c)) for r in range(model.rowCount())]
+
+
+def test_the_results_model_sorts_stably_both_ways_nan_first(qapp):
+    model = ColumnsModel([("point", "Point", None), ("v", "v", 1)])
+    model.set_rows(_rows([2.0, np.nan, 1.0, 2.0, 1.0]))
+    model.sort(1, Qt.SortOrder.AscendingOrder)
+    assert _column(model, 0) == ["p1", "p2", "p4", "p0", "p3"]  # equal values keep their order
+    model.sort(1, Qt.SortOrder.DescendingOrder)
+    assert _column(model, 0) == ["p0", "p3", "p2", "p4", "p1"]
+    model.sort(-1)
+    assert _column(model, 0) == [f"p{i}" for i in range(5)]
+
+
+def test_the_results_model_keeps_the_selection_on_its_row_when_sorted(qapp):
+    model = ColumnsModel([("point", "Point", None), ("v", "v", 1)])
+    model.set_rows(_rows([3.0, 1.0, 2.0]))
+    kept = QPersistentModelIndex(model.index(0, 0))  # p0, as a view's selection keeps it
+    model.sort(1, Qt.SortOrder.AscendingOrder)
+    assert kept.row() == 2 and model.data(model.index(kept.row(), 0)) == "p0"
+
+
+def test_a_solution_of_as_many_rows_changes_the_cells_without_a_reset(qapp):
+    model = ColumnsModel([("point", "Point", None), ("v", "v", 1)],
+                         texts={"point": str.upper})
+    model.set_rows(_rows([1.0, 2.0]))
+    resets, changes = [], []
+    model.modelReset.connect(lambda: resets.append(1))
+    model.dataChanged.connect(lambda *a: changes.append(1))
+    model.set_rows(_rows([5.0, 6.0], ["a", "b"]))
+    assert not resets and changes and _column(model, 0) == ["A", "B"]
+    assert _column(model, 1) == ["5.0", "6.0"]
+    model.set_rows(_rows([1.0]))
+    assert resets == [1] and model.rowCount() == 1

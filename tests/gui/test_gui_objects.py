@@ -40,17 +40,20 @@ def test_the_plan_is_drawn_when_its_tab_is_shown_not_at_each_solve(make_window):
 
 def test_catalogue_sorts_by_a_column(make_window):
     window, _ = _survey_window(make_window)
-    view, proxy = window.objects_view.table, window.objects_view.proxy
+    view, model = window.objects_view.table, window.objects_view.model
     view.sortByColumn(3, Qt.SortOrder.AscendingOrder)  # N
-    values = [float(proxy.index(r, 3).data()) for r in range(proxy.rowCount())]
+    values = [float(model.index(r, 3).data()) for r in range(model.rowCount())]
     assert values == sorted(values)
+    view.sortByColumn(3, Qt.SortOrder.DescendingOrder)
+    values = [float(model.index(r, 3).data()) for r in range(model.rowCount())]
+    assert values == sorted(values, reverse=True)
 
 
 def test_a_catalogue_row_selects_the_point_in_the_field_book(make_window, qtbot):
     window, _ = _survey_window(make_window)
     ov = window.objects_view
-    row = next(r for r in range(ov.proxy.rowCount()) if ov.proxy.index(r, 0).data() == "C4")
-    ov._row_clicked(ov.proxy.index(row, 2))
+    row = next(r for r in range(ov.model.rowCount()) if ov.model.index(r, 0).data() == "C4")
+    ov._row_clicked(ov.model.index(row, 2))
     st, point = window.selected
     assert point == "C4"
     view = window.table_views[st]
