@@ -3,8 +3,8 @@
 A fresh interpreter builds the window on the bundled example offscreen, solves and draws, as
 benchmarks/bench_gui.py does, then lists sys.modules: the libraries for reports, workbooks, DXF,
 scans and statistics load when they are first used, never at start; nor does pandas: the
-field book is a ``core.base.table.Table`` and the results are dataclasses of numpy arrays (pandas
-was a seventh of a cold start)."""
+field book is rows of typed cells (``core.book.rows``) and the results are dataclasses of numpy
+arrays (pandas was a seventh of a cold start)."""
 
 import importlib.util
 import json
