@@ -16,7 +16,7 @@ from matplotlib.collections import EllipseCollection, LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from app.plots import COLOR_SELECTED, LABEL_ALL, LABEL_CHARS, TITLE_Y, _axes, _message, _nice
+from app.plots_style import COLOR_SELECTED, LABEL_ALL, LABEL_CHARS, TITLE_Y, _axes, _message, _nice
 from core.base.errors import elide
 from core.base.messages import render, text
 from core.base.vocab import STATIONS
