@@ -187,8 +187,9 @@ class ReportPage(QWidget):
         self.generation += 1
         self.note.setText(translate("Stages", "Making the preview…"))
         width = self._width()
-        task = _Task(build_preview, (window.document.fieldbook.copy(), window.solution,
-                                  window.language, width))
+        # the book the solution was solved from: the pair agrees, and it is not copied again
+        book = window.runner.solved_book or window.document.fieldbook.copy()
+        task = _Task(build_preview, (book, window.solution, window.language, width))
         # bound methods of this widget: Qt drops the connection when the page is gone (a
         # window closed while its preview is being made)
         task.signals.done.connect(self._done)

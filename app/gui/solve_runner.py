@@ -32,7 +32,7 @@ def outlier_flags(result) -> dict[str, dict[str, float]]:
 
 
 class _Signals(QObject):
-    done = Signal(int, object, float)  # generation, Solution, seconds
+    done = Signal(int, object, float)  # generation, (Solution, the book it solved), seconds
     failed = Signal(int, str)  # generation, traceback
 
 
@@ -57,7 +57,8 @@ class _Job(QRunnable):
         except Exception:  # noqa: BLE001 - reported to the window, which keeps working
             self.signals.failed.emit(self.generation, traceback.format_exc())
             return
-        self.signals.done.emit(self.generation, solution, time.perf_counter() - t0)
+        self.signals.done.emit(self.generation, (solution, self.fieldbook),
+                               time.perf_counter() - t0)
 
 
 class SolveRunner(QObject):
@@ -80,6 +81,10 @@ class SolveRunner(QObject):
         self.running = 0
         self.queued = False
         self.launched = 0  # solves started on the worker (tests count them)
+        #: the copy of the book that the last published solution was solved from, while no
+        #: other thread has it (the report's preview takes it instead of copying the book
+        #: again: 0.13-0.21 s of the GUI thread at 1 000 000 rows); None after ``solve_now``
+        self.solved_book = None
         self.pool = QThreadPool(self)
         self.pool.setMaxThreadCount(1)
         self.signals = _Signals()
@@ -118,6 +123,7 @@ class SolveRunner(QObject):
         self.generation += 1
         t0 = time.perf_counter()
         solution = solve_fieldbook(self.get_fieldbook())
+        self.solved_book = None  # solved from the document's own book, which edits change
         self.solved.emit(solution, time.perf_counter() - t0)
         return solution
 
@@ -134,8 +140,10 @@ class SolveRunner(QObject):
             self.busy.emit(False)
         return generation == self.generation
 
-    def _done(self, generation, solution, seconds):
+    def _done(self, generation, solved, seconds):
+        solution, book = solved
         if self._finish(generation):
+            self.solved_book = book
             self.solved.emit(solution, seconds)
 
     def _failed(self, generation, text):
