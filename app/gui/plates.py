@@ -76,6 +76,10 @@ _NONE = np.array(None, dtype=object)  # compared with each cell, as numpy does w
 
 def typed_cells(cells: list) -> np.ndarray:
     """Which cells of a text column hold anything but "" or None (compared in numpy)."""
+    if cells.count("") == len(cells):
+        # a book measured on no scan: its empty cells are all the one empty string, which a
+        # list counts by identity in 5 ms where numpy compared 500 000 of them in 40 ms
+        return np.zeros(len(cells), bool)
     a = np.empty(len(cells), dtype=object)
     a[:] = cells
     return (a != "") & (a != _NONE)
