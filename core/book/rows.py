@@ -5,6 +5,10 @@ only what the readers, the parsers and the window's undo commands do with a book
 or written, whole columns read, rows inserted or removed, a copy — and gives a DataFrame only at
 the spreadsheet and library boundary (``to_frame``, ``of`` takes one), so pandas loads there
 and nowhere else. Rows are numbered 0 … n − 1; a column always has a cell in every row.
+
+``copy()`` shares the columns' lists until either of the two writes to one, which is copied
+then: the window copies the book for every solve and autosave, and copying a 1 000 000-row
+book's lists held its thread 0.1-0.6 s each time.
 """
 
 from __future__ import annotations
@@ -26,11 +30,12 @@ def blank_cell(column: str) -> Cell:
 class BookRows:
     """Named columns of typed cells, all of one length; see the module's docstring."""
 
-    __slots__ = ("_cols", "_n")
+    __slots__ = ("_cols", "_n", "_shared")
 
     def __init__(self, columns: Mapping[str, Iterable[Cell]] | None = None) -> None:
         self._cols: dict[str, list[Cell]] = {}
         self._n = 0
+        self._shared: set[str] = set()  # columns whose list another copy may hold too
         for i, (name, cells) in enumerate((columns or {}).items()):
             values = list(cells)
             if i == 0:
@@ -103,7 +108,7 @@ class BookRows:
     def set(self, row: int, column: str, value: Cell) -> None:
         if column not in self._cols:
             raise KeyError(f"no column {column!r} among {', '.join(self._cols)}")
-        self._cols[column][self._at(row)] = value
+        self._own(column)[self._at(row)] = value
 
     def set_column(self, name: str, cells: Iterable[Cell]) -> None:
         """Every cell of column ``name`` (a new column at the end)."""
@@ -112,15 +117,16 @@ class BookRows:
             raise ValueError(f"column {name!r} has {len(values)} cells, the rows are {self._n}")
         self._n = len(values)
         self._cols[name] = values
+        self._shared.discard(name)
 
     def insert(self, row: int, rows: BookRows) -> None:
         """The rows of ``rows`` before row ``row`` (``len(self)``: at the end); a column they
         lack is empty in them."""
         if not 0 <= row <= self._n:
             raise IndexError(f"row {row} of {self._n}")
-        for c, values in self._cols.items():
+        for c in self._cols:
             given = rows._cols.get(c)
-            values[row:row] = given if given is not None else [blank_cell(c)] * len(rows)
+            self._own(c)[row:row] = given if given is not None else [blank_cell(c)] * len(rows)
         self._n += len(rows)
 
     def remove(self, row: int, count: int) -> BookRows:
@@ -128,8 +134,8 @@ class BookRows:
         if count < 0 or not 0 <= row <= row + count <= self._n:
             raise IndexError(f"rows {row}…{row + count - 1} of {self._n}")
         out = BookRows({c: v[row:row + count] for c, v in self._cols.items()})
-        for values in self._cols.values():
-            del values[row:row + count]
+        for c in self._cols:
+            del self._own(c)[row:row + count]
         self._n -= count
         return out
 
@@ -139,8 +145,8 @@ class BookRows:
         if unknown:
             raise KeyError(f"no column {', '.join(map(repr, sorted(unknown)))} "
                            f"among {', '.join(self._cols)}")
-        for c, values in self._cols.items():
-            values.append(cells[c] if c in cells else blank_cell(c))
+        for c in self._cols:
+            self._own(c).append(cells[c] if c in cells else blank_cell(c))
         self._n += 1
 
     def take(self, rows: Iterable[int]) -> BookRows:
@@ -151,10 +157,20 @@ class BookRows:
         return out
 
     def copy(self) -> BookRows:
+        """The same rows; the columns' lists are shared until either copy writes to one."""
         out = BookRows()
-        out._cols = {c: list(v) for c, v in self._cols.items()}
+        out._cols = dict(self._cols)
         out._n = self._n
+        out._shared = set(self._cols)
+        self._shared |= out._shared
         return out
+
+    def _own(self, column: str) -> list[Cell]:
+        """``column``'s list, copied first if another copy shares it (before every write)."""
+        if column in self._shared:
+            self._cols[column] = list(self._cols[column])
+            self._shared.discard(column)
+        return self._cols[column]
 
     # -- the boundary -----------------------------------------------------------------------
 
