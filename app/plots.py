@@ -6,7 +6,7 @@ global state, safe in a worker thread and headless): each one clears the figure 
 Scatters that stand for points are pickable (``picker=5``) and carry ``point_names`` (list[str])
 and ``station`` ("L", "R" or None) as attributes: a ``pick_event`` handler reads
 ``event.artist.point_names[event.ind[0]]``, and the window's worker hands their positions to the
-GUI thread to pick from (``app.gui.plot_render``). The pieces every plot shares are in
+GUI thread to pick from (``app.gui.plots.plot_render``). The pieces every plot shares are in
 ``app.plots_style``. ``selected`` is a
 ``(station, point)`` tuple to ring. Images that failed show their message instead of data.
 """

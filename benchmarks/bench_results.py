@@ -69,8 +69,8 @@ def main() -> None:
     from PySide6.QtCore import Qt
     from PySide6.QtWidgets import QApplication
 
-    from app.gui.results_frames import prepare
-    from app.gui.results_view import ResultsView
+    from app.gui.orientation.results_frames import prepare
+    from app.gui.orientation.results_view import ResultsView
 
     app = QApplication.instance() or QApplication([])
     t0 = time.perf_counter()

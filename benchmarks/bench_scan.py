@@ -174,7 +174,7 @@ def main() -> int:
     kind = "lzw" if args.lzw else args.kind
     from PySide6.QtWidgets import QApplication
 
-    from app.gui.plate_view import PlateView
+    from app.gui.plates.plate_view import PlateView
     from app.scan import pyramid as pyr
     from app.scan.reader import open_scan
 

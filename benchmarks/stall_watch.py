@@ -173,7 +173,7 @@ def drive_big_book(window, path: str, watch: StallWatch) -> None:
     for stage in (*STAGES, STAGES[0]):
         settle(f"stage {stage}", lambda s=stage: window.stages.show_stage(s))
     window.stages.show_stage("orientation")
-    from app.gui.plots_view import PLOTS
+    from app.gui.plots.plots_view import PLOTS
 
     for i in range(len(PLOTS)):
         settle(f"plot {window.plots.tabText(i)}", lambda i=i: window.plots.setCurrentIndex(i))

@@ -3,7 +3,7 @@
 
 from __future__ import annotations
 
-from .stage_names import STAGES
+from app.gui.stage_names import STAGES
 
 SCREENSHOT_SIZE = (1440, 900)
 __all__ = ["SCREENSHOT_SIZE", "STAGES", "run"]
@@ -38,10 +38,9 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     from PySide6.QtWidgets import QApplication
 
     from app import i18n
+    from app.gui.errors import ExceptHook, set_interactive
+    from app.gui.main_window import MainWindow
     from app.model import Document, example_fieldbook
-
-    from .errors import ExceptHook, set_interactive
-    from .main_window import MainWindow
 
     existing = QApplication.instance()
     app = existing if isinstance(existing, QApplication) else QApplication(sys.argv[:1])
@@ -70,7 +69,7 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
                 return 2
             return save_screenshot(window, screenshot, view, size)
         finally:
-            from .plate_panel import stop_loaders
+            from app.gui.plates.plate_panel import stop_loaders
 
             stop_loaders()  # a loader still reading a scan at exit aborts the process
             set_interactive(True)  # the next window in this process has a person again
@@ -78,7 +77,7 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
         window.files.open_file(file)
     hook.install()
     window.show()
-    from .about_dialog import show_home_note
+    from app.gui.about_dialog import show_home_note
 
     show_home_note(window)
     window.files.offer_recovery()
@@ -108,7 +107,7 @@ def save_screenshot(window, path: str, view: str | None = None,
         QApplication.processEvents()
         window.plots.redraw_all_now()
         if view == "plates":  # the scans read and fitted, not the loaders' progress
-            from .plates import scan_path
+            from app.gui.plates.stage import scan_path
 
             for st in ("L", "R"):
                 if scan_path(window.document, st):

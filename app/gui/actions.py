@@ -12,7 +12,7 @@ from PySide6.QtWidgets import QStyle
 from resources.messages import LANGUAGES
 
 if TYPE_CHECKING:
-    from .main_window import MainWindow
+    from app.gui.main_window import MainWindow
 
 SP = QStyle.StandardPixmap
 
@@ -94,7 +94,7 @@ def build_actions(window: MainWindow) -> dict[str, QAction]:
 
 
 def _import_gsi(window: MainWindow) -> None:
-    from .gsi_import import import_directions  # the dialog loads only when asked for
+    from app.gui.book.gsi_import import import_directions  # the dialog loads only when asked for
 
     import_directions(window)
 
@@ -146,6 +146,6 @@ def retranslate_actions(window: MainWindow) -> None:
 
 
 def about(window: MainWindow) -> None:
-    from .about_dialog import show_about
+    from app.gui.about_dialog import show_about
 
     show_about(window)

@@ -17,11 +17,10 @@ from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QCoreApplication
 
+from app.gui.background import _Task, pool
 from app.i18n import current_language
 from core.base.messages import message_of, render
 from core.book.fieldbook import FieldBook
-
-from .background import _Task, pool
 
 if TYPE_CHECKING:
     from app.model import Document

@@ -16,7 +16,7 @@ from PySide6.QtGui import QDragEnterEvent, QDragMoveEvent, QDropEvent
 from PySide6.QtWidgets import QMainWindow
 
 if TYPE_CHECKING:
-    from .files import FileActions
+    from app.gui.files import FileActions
 
 
 def dropped_files(mime: QMimeData | None) -> list[str]:

@@ -18,6 +18,11 @@ from typing import TYPE_CHECKING
 from PySide6.QtCore import QCoreApplication, QObject, QSettings, QTimer, Signal
 from PySide6.QtWidgets import QFileDialog, QMenu, QMessageBox, QWidget
 
+from app.gui.autosave import BackgroundAutosave
+from app.gui.background import Cancelled, read_long
+from app.gui.errors import known_error
+from app.gui.saving import save_in_background
+from app.gui.subscribe import subscribe
 from app.i18n import current_language
 from app.model import DEFAULTS, Document, normalised
 from core.base import atomic
@@ -25,12 +30,6 @@ from core.base.errors import PhotoTheoError
 from core.base.messages import message_of, render
 from core.base.vocab import DEFAULT_FOCAL, PROJECT_SUFFIX, STATIONS, AngleUnit
 from core.book.fieldbook import FieldBook, Settings, empty_table
-
-from .autosave import BackgroundAutosave
-from .background import Cancelled, read_long
-from .errors import known_error
-from .saving import save_in_background
-from .subscribe import subscribe
 
 if TYPE_CHECKING:
     from app.recovery import Copy as RecoveryCopy

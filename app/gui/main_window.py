@@ -20,23 +20,22 @@ from PySide6.QtWidgets import QApplication, QLineEdit, QMenu, QSplitter, QToolBa
 
 from app import i18n
 from app.angle_unit import angle_unit_changes
+from app.gui.actions import build_actions, retranslate_actions, update_undo_texts
+from app.gui.background import settle_big_book, share_the_interpreter
+from app.gui.book.commands import DocumentCommand, GroupCommand, describe, retext_stack
+from app.gui.book.solution_text import solved_status
+from app.gui.book.table_gestures import TableGestures
+from app.gui.drop import DropOpen
+from app.gui.errors import unexpected_error
+from app.gui.files import FileActions
+from app.gui.plates.matching import install as install_matching
+from app.gui.plates.stage import install as install_plates
+from app.gui.report.export import ReportExport
+from app.gui.solve_runner import SolveRunner
+from app.gui.subscribe import subscribe
+from app.gui.window_parts import build_central, build_docks, build_tables
 from app.model import DEFAULTS, Document, SetProject
 from core.base.messages import render
-
-from .actions import build_actions, retranslate_actions, update_undo_texts
-from .background import settle_big_book, share_the_interpreter
-from .commands import DocumentCommand, GroupCommand, describe, retext_stack
-from .drop import DropOpen
-from .errors import unexpected_error
-from .export import ReportExport
-from .files import FileActions
-from .matching import install as install_matching
-from .plates import install as install_plates
-from .solution_text import solved_status
-from .solve_runner import SolveRunner
-from .subscribe import subscribe
-from .table_gestures import TableGestures
-from .window_parts import build_central, build_docks, build_tables
 
 if TYPE_CHECKING:
     from core.solve.solver import Solution
@@ -91,7 +90,7 @@ class MainWindow(DropOpen):
 
     def _build_solver(self) -> None:
         debounce = int(str(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])))
-        from .results_frames import prepare
+        from app.gui.orientation.results_frames import prepare
 
         self.runner = SolveRunner(lambda: self.document.fieldbook, debounce, self, prepare)
 
@@ -278,7 +277,7 @@ class MainWindow(DropOpen):
         """Edit → Add new point: a row with a fresh name at the end of both station tables, one
         undo step; the cursor goes to its x in the table last used, to type the image
         coordinates (§10: a new point is intersected from them)."""
-        from .new_point import add_new_point
+        from app.gui.book.new_point import add_new_point
 
         add_new_point(self)
 

@@ -20,11 +20,10 @@ from pathlib import Path
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QWidget
 
+from app.gui.background import Cancelled, run_long
 from core.base import atomic
 from core.book.fieldbook import FieldBook
 from core.run import io as core_io
-
-from .background import Cancelled, run_long
 
 _WRITING = threading.Lock()  # one project write at a time, in the order the saves were asked
 

@@ -45,7 +45,7 @@ class _Job(QRunnable):
         self.prepare = prepare
 
     def run(self):
-        from .background import collector_paused
+        from app.gui.background import collector_paused
 
         t0 = time.perf_counter()
         try:

@@ -12,7 +12,7 @@ from PySide6.QtCore import QCoreApplication, QSettings, QSignalBlocker, Qt
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QSplitter, QTabWidget, QToolButton, QVBoxLayout, QWidget
 
-from .stage_names import STAGES
+from app.gui.stage_names import STAGES
 
 
 def stage_title(name: str) -> str:

@@ -11,19 +11,18 @@ from dataclasses import dataclass
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QGroupBox, QLabel, QScrollArea, QSplitter, QVBoxLayout, QWidget
 
+from app.gui.book.coordinates_table import CoordinatesModel, CoordinatesView
+from app.gui.book.fieldbook_table import FieldBookTableModel
+from app.gui.book.fieldbook_view import FieldBookView
+from app.gui.book.project_panel import ProjectPanel
+from app.gui.book.stations_panel import StationsPanel
+from app.gui.objects.objects_view import ObjectsView
+from app.gui.orientation.results_view import ResultsView
+from app.gui.plots.plots_view import PlotsView
+from app.gui.report.stage import ReportPage
+from app.gui.stages import BookPage, Stages
+from app.gui.surface.stage import SurfacePage
 from core.base.vocab import STATIONS
-
-from .coordinates_table import CoordinatesModel, CoordinatesView
-from .fieldbook_table import FieldBookTableModel
-from .fieldbook_view import FieldBookView
-from .objects_view import ObjectsView
-from .plots_view import PlotsView
-from .project_panel import ProjectPanel
-from .report_stage import ReportPage
-from .results_view import ResultsView
-from .stages import BookPage, Stages
-from .stations_panel import StationsPanel
-from .surface_stage import SurfacePage
 
 
 @dataclass

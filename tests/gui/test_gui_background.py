@@ -62,7 +62,7 @@ def test_cancelling_the_export_leaves_no_file_and_the_old_one_intact(window, tmp
 
 
 def test_export_suggests_the_documents_folder_and_a_short_name(window):
-    from app.gui.export import documents_folder
+    from app.gui.report.export import documents_folder
 
     window.document.fieldbook.meta["name"] = "Survey of the north façade (2026), block 7 " * 3
     suggested = Path(window.reports.suggested_report_path())

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.gui.blit import data_artists
+from app.gui.plots.blit import data_artists
 from core.run.pipeline import solve_fieldbook
 from tests.synthetic.synth import synthetic_pair
 

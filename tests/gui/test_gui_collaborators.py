@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from PySide6.QtWidgets import QWidget
 
-from app.gui.fieldbook_table import FieldBookTableModel
+from app.gui.book.fieldbook_table import FieldBookTableModel
 from app.gui.files import FileActions
 from app.model import Document, SetCells, example_fieldbook
 

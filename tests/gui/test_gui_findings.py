@@ -8,7 +8,7 @@ import pytest
 from matplotlib.patches import Rectangle
 from PySide6.QtCore import Qt
 
-from app.gui.fieldbook_table import INVALID, OUTLIER
+from app.gui.book.fieldbook_table import INVALID, OUTLIER
 from core.solve.solver import NOT_CONVERGED, ImageResult, Solution
 from tests.synthetic.synth import synthetic_pair
 

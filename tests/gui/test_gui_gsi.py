@@ -7,8 +7,8 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QDialog, QDialogButtonBox, QMessageBox
 
 from app.gsi_merge import cell_text, plan_merge
-from app.gui import gsi_import
-from app.gui.gsi_import import GsiImportDialog, merge_into
+from app.gui.book import gsi_import
+from app.gui.book.gsi_import import GsiImportDialog, merge_into
 from app.model import example_fieldbook
 from core.book.cells import parse_cell
 from core.book.fieldbook import Settings

@@ -57,7 +57,7 @@ def test_a_grey_alpha_scan_opens_and_an_unforeseen_error_is_said(qtbot, tmp_path
     import numpy as np
     import tifffile
 
-    from app.gui.plate_panel import PlatePanel
+    from app.gui.plates.plate_panel import PlatePanel
     from app.scan import pyramid as pyr
 
     ga = np.random.default_rng(2).integers(0, 256, (600, 800, 2)).astype(np.uint8)
@@ -100,7 +100,7 @@ def test_a_lone_surrogate_in_a_name_is_named_not_an_abort(tmp_path):
 
 
 def test_the_gsi_dialog_lists_the_first_problems_and_refuses_a_fifo(qtbot, window, tmp_path):
-    from app.gui.gsi_import import GsiImportDialog
+    from app.gui.book.gsi_import import GsiImportDialog
     from core.book.gsi import MAX_PROBLEMS
 
     path = tmp_path / "bad.gsi"
@@ -117,7 +117,7 @@ def test_the_gsi_dialog_lists_the_first_problems_and_refuses_a_fifo(qtbot, windo
 
 def test_the_gsi_dialog_names_a_spread_reference_and_shows_a_good_ones_spread(qtbot, window,
                                                                              tmp_path):
-    from app.gui.gsi_import import GsiImportDialog
+    from app.gui.book.gsi_import import GsiImportDialog
 
     gsi = (ROOT / "resources" / "samples" / "general_pair_L.gsi").read_text(encoding="ascii")
     path = tmp_path / "good.gsi"
@@ -137,7 +137,7 @@ def test_a_big_book_is_normalised_off_the_gui_thread_and_empty_pixels_not_parsed
     import threading
 
     import app.gui.files as files
-    from app.gui import plates
+    from app.gui.plates import stage as plates
     from core.run import io
     from tests.synthetic.synth import synthetic_pair
 
@@ -165,7 +165,7 @@ def test_a_cached_level_cut_short_while_shown_is_let_go_with_a_message(qtbot, tm
     import numpy as np
     import tifffile
 
-    from app.gui.plate_panel import PlatePanel
+    from app.gui.plates.plate_panel import PlatePanel
     from app.scan import pyramid as pyr
 
     a = np.random.default_rng(5).integers(0, 256, (1800, 2400)).astype(np.uint8)

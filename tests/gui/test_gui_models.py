@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 from PySide6.QtCore import QPersistentModelIndex, Qt
 
+from app.gui.book.fieldbook_table import INVALID, FieldBookTableModel
 from app.gui.columns_model import ColumnsModel, Rows
-from app.gui.fieldbook_table import INVALID, FieldBookTableModel
-from app.gui.results_frames import POINT_COLUMNS
+from app.gui.orientation.results_frames import POINT_COLUMNS
 from app.model import Document, example_fieldbook
 
 

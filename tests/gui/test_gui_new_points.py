@@ -7,8 +7,8 @@ from pathlib import Path
 
 from PySide6.QtCore import Qt
 
-from app.gui.fieldbook_table import MODEL_COLUMNS
-from app.gui.new_point import fresh_name
+from app.gui.book.fieldbook_table import MODEL_COLUMNS
+from app.gui.book.new_point import fresh_name
 from app.model import SetCells
 from app.objects_model import SetCoordinate
 

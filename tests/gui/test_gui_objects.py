@@ -130,7 +130,7 @@ def test_russian_labels(make_window):
 
 
 def test_coordinates_are_edited_as_typed_undoable_and_tinted(make_window, qtmodeltester):
-    from app.gui.fieldbook_table import INVALID
+    from app.gui.book.fieldbook_table import INVALID
 
     window, truth = _survey_window(make_window)
     model = window.coordinates_model
@@ -174,7 +174,7 @@ def test_a_control_point_added_by_coordinates_orients_and_is_intersected(make_wi
 
 
 def test_directions_computed_from_coordinates_are_shown_read_only(make_window):
-    from app.gui.fieldbook_table import COMPUTED
+    from app.gui.book.fieldbook_table import COMPUTED
 
     window, _ = _survey_window(make_window)
     model = window.table_models["L"]
@@ -192,7 +192,7 @@ def test_directions_computed_from_coordinates_are_shown_read_only(make_window):
 
 
 def test_new_points_blank_directions_are_not_tinted(make_window):
-    from app.gui.fieldbook_table import INVALID
+    from app.gui.book.fieldbook_table import INVALID
 
     window, _ = _survey_window(make_window)
     model = window.table_models["R"]

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 from PySide6.QtCore import Qt
 
-from app.gui.fieldbook_table import DERIVED, INVALID, MODEL_COLUMNS
+from app.gui.book.fieldbook_table import DERIVED, INVALID, MODEL_COLUMNS
 from tests.synthetic.synth_plate import scanned_pair
 
 U, V, X, Z = (MODEL_COLUMNS.index(c) for c in ("u", "v", "x", "z"))

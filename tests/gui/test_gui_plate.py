@@ -14,7 +14,7 @@ from PySide6.QtGui import QMouseEvent, QWheelEvent
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QApplication
 
-from app.gui.plate_panel import PlatePanel
+from app.gui.plates.plate_panel import PlatePanel
 from app.scan import pyramid as pyr
 from app.scan.overlay import Mark, Prediction, Residual
 
@@ -343,7 +343,7 @@ def test_the_cursor_read_out_is_the_point_a_click_there_measures(panel, qtbot):
 def test_names_of_marks_at_the_scan_s_edges_stay_in_view(panel):
     """A fitted scan fills the view's width: a name drawn right of a mark near the right edge
     ran out of the view; there it is drawn on the mark's left."""
-    from app.gui.plate_items import MarkerItem, label_rect
+    from app.gui.plates.plate_items import MarkerItem, label_rect
 
     view = panel.view
     view.fit()

@@ -12,8 +12,8 @@ from PySide6.QtTest import QTest
 
 from app.cli import main
 from app.gui import run
-from app.gui.plate_commands import SetFiducial
-from app.gui.plates import exaggeration_for, solution_overlays
+from app.gui.plates.plate_commands import SetFiducial
+from app.gui.plates.stage import exaggeration_for, solution_overlays
 from app.scan.overlay import Residual
 
 
@@ -144,7 +144,8 @@ def test_a_screenshot_of_the_plates_stage_shows_both_scans_read(make_window, tmp
     """--view plates waits for the scans, as --view plate-L does: never the loaders' bars."""
     import time
 
-    from app.gui import plate_panel, save_screenshot
+    from app.gui import save_screenshot
+    from app.gui.plates import plate_panel
 
     real = plate_panel.pyr.build
 

@@ -45,7 +45,7 @@ def test_the_project_fields_are_never_squeezed_by_long_labels(window, lang):
     ("anov" for I. I. Ivanov); a row that cannot fit both now puts its label above."""
     from PySide6.QtWidgets import QComboBox, QLineEdit
 
-    from app.gui.project_panel import FIELD_MIN_WIDTH
+    from app.gui.book.project_panel import FIELD_MIN_WIDTH
 
     window.set_language(lang)
     window.resize(1440, 900)

@@ -252,7 +252,7 @@ def test_the_layout_of_each_stage_is_kept_for_the_next_start(make_window, qtbot)
 
 def test_the_report_preview_shows_the_first_rows_of_a_long_table_and_says_how_many_more(
         make_window, qtbot, monkeypatch):
-    from app.gui import report_stage
+    from app.gui.report import stage as report_stage
 
     monkeypatch.setattr(report_stage, "PREVIEW_ROWS", 3)  # a big book's tables, in small
     window = _survey(make_window)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.gui.plates import table_marks, typed_cells
+from app.gui.plates.stage import table_marks, typed_cells
 from core.book.rows import BookRows
 
 

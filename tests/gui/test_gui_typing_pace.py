@@ -6,7 +6,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtTest import QTest
 from PySide6.QtWidgets import QAbstractItemView
 
-from app.gui.fieldbook_columns import MODEL_COLUMNS
+from app.gui.book.fieldbook_columns import MODEL_COLUMNS
 
 
 def _row_of(model, point):
@@ -101,7 +101,7 @@ def test_coordinates_typed_with_tab_keep_the_cursor_and_the_names(make_window, q
 
 
 def test_a_coordinate_row_no_station_observes_is_flagged_on_its_name(make_window):
-    from app.gui.fieldbook_table import INVALID
+    from app.gui.book.fieldbook_table import INVALID
 
     window = _survey(make_window)
     model = window.coordinates_model

@@ -49,7 +49,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "report.combined.c_vb": "v_β, ″",
     "report.combined.c_wl": "w_λ",
     "report.combined.c_wb": "w_β",
-    # the window (app/gui/project_panel.py, commands.py)
+    # the window (app/gui/book/project_panel.py, commands.py)
     "gui.adjustment": "Adjustment",
     "gui.adjustment.separate": "separate (each image alone)",
     "gui.adjustment.combined": "combined (both images together)",

@@ -140,7 +140,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
 
     # --- end of section B ---
 
-    # --- the GSI import dialog (app/gui/gsi_import.py): the file's problems in its words ---
+    # --- the GSI import dialog (app/gui/book/gsi_import.py): the file's problems in its words ---
     "gsi.dialog.bad_word": ("“{word}” is not a {format} word (word index, 4 information characters,"
         " sign, data)"),
     "gsi.dialog.twice": "“{word}”: the word index is twice in one block",

@@ -37,7 +37,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
     "marks.none_found": "no marks found: {why}",
     "marks.too_few_fit": "too few for the {model}",
     # shapes
-    # the window (app/gui/find_marks.py)
+    # the window (app/gui/plates/find_marks.py)
     "marks.find_button": "Find marks",
     "marks.find_tip": "Find every fiducial mark of the plate on the scan (no click)",
     "marks.finding": "Finding the fiducial marks of plate {station}…",

@@ -142,7 +142,7 @@ MESSAGES: dict[str, str | tuple[str, ...]] = {
 
     # --- end of section B ---
 
-    # --- the GSI import dialog (app/gui/gsi_import.py): the file's problems in its words ---
+    # --- the GSI import dialog (app/gui/book/gsi_import.py): the file's problems in its words ---
     "gsi.dialog.bad_word": ("«{word}» — не слово {format} (индекс слова, 4 знака информации, знак, "
         "данные)"),
     "gsi.dialog.twice": "«{word}»: индекс слова дважды в одном блоке",

@@ -13,15 +13,14 @@ from typing import Any
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QWidget
 
+from app.gui.book import table_edits
+from app.gui.book.commands import table_name
+from app.gui.book.fieldbook_table import FieldBookTableModel
+from app.gui.book.fieldbook_view import FieldBookView
 from app.i18n import current_language
 from app.model import InsertRows, RemoveRows, SetCells
 from core.base.messages import text as words
 from core.base.vocab import STATIONS
-
-from . import table_edits
-from .commands import table_name
-from .fieldbook_table import FieldBookTableModel
-from .fieldbook_view import FieldBookView
 
 translate = QCoreApplication.translate
 

@@ -8,13 +8,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.cli_fiducials import plate_pitch
+from app.gui.background import Cancelled, run_long
+from app.gui.plates.plate_commands import SetFiducial, plate_of
 from app.i18n import current_language
 from core.base.messages import message_of, msg, render, text
 from core.book.marks import find_plate_marks
 from core.photo.marks.find import MarksError, PlateMarks
-
-from .background import Cancelled, run_long
-from .plate_commands import SetFiducial, plate_of
 
 
 def find_on_plate(tabs, st: str) -> PlateMarks | None:

@@ -15,6 +15,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.gui.book.spinbox import NumberBox
 from app.i18n import current_language
 from app.model import project_value
 from app.plots import is_plate
@@ -36,8 +37,6 @@ from core.base.vocab import (
     plain,
 )
 from core.book.fieldbook import ADJUSTMENTS, SIGMA_ENH_M
-
-from .spinbox import NumberBox
 
 _W = TypeVar("_W", bound=QWidget)
 
@@ -209,8 +208,8 @@ class ProjectPanel(QWidget):
     def watch(self, document, language) -> None:
         """Follow ``document``: its values after a change or a new book, the focal lengths a
         solution found wrong (said in ``language()``)."""
-        from .solution_text import focal_problems
-        from .subscribe import subscribe
+        from app.gui.book.solution_text import focal_problems
+        from app.gui.subscribe import subscribe
 
         events = document.events
         for event in (events.project, events.replaced):

@@ -7,10 +7,9 @@ from __future__ import annotations
 import numpy as np
 from PySide6.QtWidgets import QTableView
 
+from app.gui.columns_model import Rows
 from core.base.vocab import STATIONS
 from core.photo.stats import OUTLIER_W
-
-from .columns_model import Rows
 
 #: the columns of the points' table (key, header, decimals or None for text)
 POINT_COLUMNS = [("station", "Image", None), ("point", "Point", None), ("used", "Used", None),

@@ -9,9 +9,8 @@ from __future__ import annotations
 from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QCheckBox, QFormLayout, QGroupBox, QLineEdit
 
+from app.gui.book.project_panel import FIELD_MIN_WIDTH, form_label
 from app.model import project_value
-
-from .project_panel import FIELD_MIN_WIDTH, form_label
 
 FIELDS = ("station_L", "station_R", "base_length", "base_dh", "refraction_k")
 
@@ -58,7 +57,7 @@ class StationsPanel(QGroupBox):
 
     def watch(self, document) -> None:
         """Follow ``document``: its station keys after a change or a new book."""
-        from .subscribe import subscribe
+        from app.gui.subscribe import subscribe
 
         for event in (document.events.project, document.events.replaced):
             subscribe(self, event, lambda _e: self.load(document.fieldbook))

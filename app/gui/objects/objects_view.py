@@ -15,11 +15,10 @@ from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QLabel, QTabWidget, QVBoxLayout, QWidget
 
 from app import plots_plan
+from app.gui.columns_model import ColumnsModel, Rows
+from app.gui.orientation.results_view import results_table
 from core.base.messages import render
 from core.book.stations import KEYS
-
-from .columns_model import ColumnsModel, Rows
-from .results_view import results_table
 
 CATALOGUE_COLUMNS = [
     ("point", "Point", None), ("kind_text", "Kind", None), ("E", "E, m", 3), ("N", "N, m", 3),

@@ -19,13 +19,12 @@ from PySide6.QtCore import QCoreApplication, QThread, Signal
 from PySide6.QtGui import QAction, QPainterPath, QPen
 from PySide6.QtWidgets import QGraphicsPathItem, QMessageBox, QProgressDialog
 
+from app.gui.plates.plate_items import COLOURS
+from app.gui.plates.stage import px, scan_path
 from app.model import InsertRows, SetCells
 from core.base.messages import render
 from core.base.vocab import is_blank, other
 from core.book.fieldbook import empty_table
-
-from .plate_items import COLOURS
-from .plates import px, scan_path
 
 if TYPE_CHECKING:
     from core.run.match_book import Epipolar

@@ -16,13 +16,12 @@ from PySide6.QtCore import QPointF, QRect, QRectF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QImage, QPainter, QPen
 from PySide6.QtWidgets import QGraphicsScene, QGraphicsView
 
+from app.gui.plates.plate_items import MarkerItem, ResidualItem
+from app.gui.plates.plate_overlays import PlateOverlays
 from app.scan.centring import refine_mark
 from app.scan.overlay import Prediction
 from app.scan.pyramid import TILE, Pyramid
 from app.scan.reader import ScanError, ScanInfo
-
-from .plate_items import MarkerItem, ResidualItem
-from .plate_overlays import PlateOverlays
 
 MAX_SCALE = 64.0  # screen px per scan px
 SETTLE_MS = 150

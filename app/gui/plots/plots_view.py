@@ -12,7 +12,7 @@ from PySide6.QtCore import Signal
 from PySide6.QtWidgets import QTabWidget, QVBoxLayout, QWidget
 
 from app import plots
-from app.gui.blit import Blitter
+from app.gui.plots.blit import Blitter
 from core.base.vocab import DEFAULT_PLATE
 
 # (key, drawing function, takes ``selected``)

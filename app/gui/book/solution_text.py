@@ -5,11 +5,10 @@ from __future__ import annotations
 
 from PySide6.QtCore import QCoreApplication
 
+from app.gui.book.fieldbook_columns import MODEL_COLUMNS
 from core.base.messages import render
 from core.base.messages import text as words
 from core.solve.solver import Solution
-
-from .fieldbook_columns import MODEL_COLUMNS
 
 translate = QCoreApplication.translate
 

@@ -19,12 +19,11 @@ from typing import TYPE_CHECKING
 from PySide6.QtCore import QCoreApplication, QObject, QSettings, QStandardPaths, Signal
 from PySide6.QtWidgets import QFileDialog, QWidget
 
+from app.gui.background import Cancelled, run_long
+from app.gui.errors import known_error
 from core.base import atomic
 from core.base.errors import PhotoTheoError
 from core.base.vocab import PROJECT_SUFFIX
-
-from .background import Cancelled, run_long
-from .errors import known_error
 
 if TYPE_CHECKING:
     from app.model import Document

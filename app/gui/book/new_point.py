@@ -7,10 +7,9 @@ import re
 
 from PySide6.QtCore import QCoreApplication
 
+from app.gui.book.fieldbook_columns import MODEL_COLUMNS
 from app.model import InsertRows, SetCells
 from core.book.fieldbook import STATIONS
-
-from .fieldbook_columns import MODEL_COLUMNS
 
 
 def fresh_name(names, also_taken=()) -> str:

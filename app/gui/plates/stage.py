@@ -20,13 +20,12 @@ import numpy as np
 from PySide6.QtCore import QCoreApplication, QTimer
 from PySide6.QtWidgets import QGroupBox, QVBoxLayout
 
+from app.gui.plates.plate_commands import SetFiducial, plate_of
+from app.gui.plates.plate_panel import PlatePanel
 from app.model import SetCells
 from app.scan.overlay import Mark, Prediction, Residual
 from core.book.cells import parse_number
 from core.book.fieldbook import STATIONS
-
-from .plate_commands import SetFiducial, plate_of
-from .plate_panel import PlatePanel
 
 translate = QCoreApplication.translate
 
@@ -256,7 +255,7 @@ class PlateTabs:
         self.panels[st].next_fiducial()
 
     def find_marks(self, st: str):
-        from .find_marks import find_on_plate
+        from app.gui.plates.find_marks import find_on_plate
 
         return find_on_plate(self, st)
 

@@ -111,7 +111,7 @@ class ExtraColumns(_Model):
             self._interior = fit_or_problem(plates.get(self.station))[0]
             self.pixel_rows, self.derived = set(), {}
             if "u" in table and "v" in table and len(table):
-                from .plates import typed_cells
+                from app.gui.plates.stage import typed_cells
 
                 us, vs = table.column("u"), table.column("v")
                 # candidates found in numpy (a Python loop over 1 000 000 rows took 0.8 s at

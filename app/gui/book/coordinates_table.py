@@ -6,6 +6,9 @@ from __future__ import annotations
 from PySide6.QtCore import SIGNAL, QAbstractTableModel, QModelIndex, Qt, Signal
 from PySide6.QtWidgets import QHBoxLayout, QPushButton, QTableView, QVBoxLayout, QWidget
 
+from app.gui.book.fieldbook_table import INVALID
+from app.gui.book.typed_delegate import TypedDelegate
+from app.gui.subscribe import subscribe
 from app.objects_model import (
     COORD_COLUMNS,
     InsertCoordinateRows,
@@ -14,10 +17,6 @@ from app.objects_model import (
 )
 from core.base.messages import render
 from core.book.stations import parse_coordinates
-
-from .fieldbook_table import INVALID
-from .subscribe import subscribe
-from .typed_delegate import TypedDelegate
 
 ROOT = QModelIndex()
 

@@ -24,12 +24,11 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.gui.plates.plate_view import PlateView
 from app.i18n import current_language
 from app.scan import pyramid as pyr
 from app.scan.reader import Cancelled, ScanError, open_scan
 from core.base.messages import message_of, render, text
-
-from .plate_view import PlateView
 
 
 def default_cache_root() -> Path:
@@ -124,7 +123,7 @@ class PlatePanel(QWidget):
         self.target.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToContents)
         self.next_button = QPushButton()
         self.next_button.clicked.connect(self.go_to_next)
-        self.find_button = QPushButton()  # app/gui/find_marks.py: every fiducial, no click
+        self.find_button = QPushButton()  # app/gui/plates/find_marks.py: every fiducial, no click
         self.contrast_label = QLabel()
         self.contrast = QSlider(Qt.Orientation.Horizontal)
         self.contrast.setRange(0, 100)  # tenths of a percent clipped at each end

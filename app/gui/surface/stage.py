@@ -25,7 +25,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from .background import _Task, pool
+from app.gui.background import _Task, pool
 
 translate = QCoreApplication.translate
 PICTURE_DPI = 100
@@ -119,7 +119,7 @@ class SurfacePage(QWidget):
                                         "stations known: match them densely into a DEM"))
 
     def compute(self) -> None:
-        from .plates import scan_path
+        from app.gui.plates.stage import scan_path
 
         if self.task is not None:
             return

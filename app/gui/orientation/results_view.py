@@ -20,20 +20,19 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from app.i18n import current_language
-from core.base.angles import format_angle
-from core.base.messages import msg, render
-from core.base.vocab import STATIONS, AngleUnit, Frame, Station
-
-from .columns_model import ROOT, ColumnsModel
-from .headers import keep_headers_fitted
-from .results_frames import (
+from app.gui.columns_model import ROOT, ColumnsModel
+from app.gui.headers import keep_headers_fitted
+from app.gui.orientation.results_frames import (
     PARALLAX_COLUMNS,
     POINT_COLUMNS,
     fit_columns,
     parallax_rows,
     points_rows,
 )
+from app.i18n import current_language
+from core.base.angles import format_angle
+from core.base.messages import msg, render
+from core.base.vocab import STATIONS, AngleUnit, Frame, Station
 
 OUTLIERS_LISTED = 20  # names of outliers in an image's summary; the table lists them all
 CC_ARCSEC = 0.324  # one centesimal second (1 gon = 10 000 cc) in arc-seconds

@@ -7,6 +7,15 @@ from __future__ import annotations
 from PySide6.QtCore import SIGNAL, QAbstractTableModel, QModelIndex, Qt, Signal
 from PySide6.QtGui import QColor
 
+from app.gui.book.fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tests read them
+    BOOK_COLUMNS,
+    DERIVED,
+    KIND,
+    MODEL_COLUMNS,
+    SKIPPED,
+    ExtraColumns,
+)
+from app.gui.subscribe import subscribe
 from app.i18n import current_language
 from app.model import SetCells
 from core.base.errors import AngleError
@@ -15,16 +24,6 @@ from core.base.vocab import Vertical
 from core.base.vocab import is_blank as _blank
 from core.book.cells import parse_cell, parse_use
 from core.book.fieldbook import PIXEL_COLUMNS, TEXT_COLUMNS
-
-from .fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tests read them
-    BOOK_COLUMNS,
-    DERIVED,
-    KIND,
-    MODEL_COLUMNS,
-    SKIPPED,
-    ExtraColumns,
-)
-from .subscribe import subscribe
 
 ROOT = QModelIndex()  # the parent of every cell of a flat table
 INVALID = QColor(255, 205, 205)
@@ -252,10 +251,9 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
             self.refresh_pixels()
 
     def _solution_changed(self, event) -> None:
+        from app.gui.book.solution_text import cell_problems
+        from app.gui.solve_runner import outlier_flags
         from core.solve.objects import ObjectResult
-
-        from .solution_text import cell_problems
-        from .solve_runner import outlier_flags
 
         solution = event.solution
         objects = solution.objects if isinstance(solution.objects, ObjectResult) else None

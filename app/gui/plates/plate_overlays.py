@@ -6,9 +6,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from app.gui.plates.plate_items import MarkerItem, PredictionItem, ResidualItem
 from app.scan.overlay import Mark, Prediction, Residual
-
-from .plate_items import MarkerItem, PredictionItem, ResidualItem
 
 if TYPE_CHECKING:
     from PySide6.QtCore import SignalInstance

@@ -7,12 +7,11 @@ from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QKeySequence
 from PySide6.QtWidgets import QAbstractItemView, QApplication, QHeaderView, QMenu, QTableView
 
+from app.gui.book.fieldbook_columns import MODEL_COLUMNS
+from app.gui.book.fieldbook_table import FieldBookTableModel
+from app.gui.book.typed_delegate import TypedDelegate
+from app.gui.headers import keep_headers_fitted
 from core.book.fieldbook import PIXEL_COLUMNS
-
-from .fieldbook_columns import MODEL_COLUMNS
-from .fieldbook_table import FieldBookTableModel
-from .headers import keep_headers_fitted
-from .typed_delegate import TypedDelegate
 
 
 class FieldBookView(QTableView):

@@ -18,7 +18,7 @@ from PySide6.QtGui import QImage, QPainter, QPaintEvent, QResizeEvent, QTextDocu
 from PySide6.QtSvg import QSvgRenderer
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QScrollArea, QVBoxLayout, QWidget
 
-from .background import _Task, pool
+from app.gui.background import _Task, pool
 
 translate = QCoreApplication.translate
 _SVG = re.compile(r"<svg[\s>].*?</svg>", re.S)

@@ -1,0 +1,1 @@
+"""The Object points stage: the catalogue of intersected points and the plan view."""

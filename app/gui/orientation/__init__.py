@@ -1,0 +1,1 @@
+"""The Orientation stage: the results' tables of each image and of the parallaxes."""
