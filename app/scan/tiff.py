@@ -211,24 +211,19 @@ class TiffSource(ScanSource):
         with tifffile.TiffFile(self.path) as tif:
             page = tif.pages.first
             row = w * page.samplesperpixel * self.info.dtype.itemsize
-            big = self.contig and not self.tiled and int(page.compression) in (8, 32946) \
-                and int(page.predictor) in (1, 2) and page.fillorder == 1 \
-                and self.seg_h * row > self._budget()
-            lzw = self.contig and not self.tiled and int(page.compression) == 5 \
-                and int(page.predictor) in (1, 2) and page.fillorder == 1 \
-                and self.seg_h * row > self._budget() and self._as_stored(page, out)
-            if lzw:  # an LZW strip larger than a band: decoded straight into level 0
+            big = self.contig and not self.tiled and int(page.predictor) in (1, 2) \
+                and page.fillorder == 1 and self.seg_h * row > self._budget()
+            compression = int(page.compression)
+            # a strip larger than a band: deflate inflated a few rows at a time, LZW decoded
+            # straight into level 0 (it cannot be decoded by parts)
+            strip = self._stream_strip if big and compression in (8, 32946) else \
+                self._lzw_strip if big and compression == 5 and self._as_stored(page, out) \
+                else None
+            if strip is not None:
                 for i in range(self.segments):
                     if cancelled is not None and cancelled():
                         raise Cancelled
-                    self._lzw_strip(page, i, out)
-                    if progress is not None:
-                        progress((i + 1) / self.segments)
-            elif big:  # a deflate strip larger than a band: inflated a few rows at a time
-                for i in range(self.segments):
-                    if cancelled is not None and cancelled():
-                        raise Cancelled
-                    self._stream_strip(page, i, out)
+                    strip(page, i, out)
                     if progress is not None:
                         progress((i + 1) / self.segments)
             else:
