@@ -1,8 +1,8 @@
 # The two commands of the README. Both create .venv on first use, with the versions of
-# requirements/lock.txt (refreshed on purpose by `make lock`, never by an install).
+# constraints.txt (refreshed on purpose by `make lock`, never by an install).
 PY ?= python3
 PIP_VERSION := 26.3.1
-LOCK := requirements/lock.txt
+LOCK := constraints.txt
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP_RUN := $(VENV)/.installed-run

@@ -24,5 +24,5 @@ def test_ci_runs_the_suite_then_the_bundle_and_the_extra_installs_pyinstaller():
     # what `make bundle` would run on a fresh machine (-n: said, not done; -B: as if new)
     plan = subprocess.run(["make", "-n", "-B", "bundle"], cwd=ROOT, capture_output=True,
                           text=True, check=True).stdout
-    assert '-e ".[bundle]"' in plan and "-c requirements/lock.txt" in plan
+    assert '-e ".[bundle]"' in plan and "-c constraints.txt" in plan
     assert re.search(r"-m PyInstaller .*\n?.*packaging/phototheo\.spec", plan)
