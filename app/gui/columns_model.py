@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt
 
-from app.gui.book.fieldbook_table import OUTLIER, SKIPPED
+from app.gui.tints import OUTLIER, SKIPPED
 
 ROOT = QModelIndex()
 #: (key, header, decimals or None for text): a column as the table shows it

@@ -6,9 +6,9 @@ from __future__ import annotations
 from PySide6.QtCore import SIGNAL, QAbstractTableModel, QModelIndex, Qt, Signal
 from PySide6.QtWidgets import QHBoxLayout, QPushButton, QTableView, QVBoxLayout, QWidget
 
-from app.gui.book.fieldbook_table import INVALID
 from app.gui.book.typed_delegate import TypedDelegate
 from app.gui.subscribe import subscribe
+from app.gui.tints import INVALID
 from app.objects_model import (
     COORD_COLUMNS,
     InsertCoordinateRows,

@@ -13,8 +13,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 from PySide6.QtCore import QAbstractTableModel, QCoreApplication, Qt
-from PySide6.QtGui import QColor
 
+from app.gui.tints import DERIVED, KIND, SKIPPED
 from core.base.errors import AngleError
 from core.base.vocab import is_blank as _blank
 from core.book.cells import parse_cell
@@ -31,9 +31,6 @@ if TYPE_CHECKING:
 else:
     _Model = object
 
-SKIPPED = QColor(235, 235, 235)
-DERIVED = QColor(20, 120, 60)  # text of x, z derived from a scan's u, v
-KIND = QColor(90, 90, 90)  # text of the point kind, which nobody types
 #: The model's columns: the book's own (``BOOK_COLUMNS``: ``COLUMNS``, then u, v of a scan
 #: (§9) after ``use``), then the point kind (control / new, §10), read off the rows.
 #: The view hides u, v while a station has no plate nor pixels, the kind while the book says

@@ -5,17 +5,17 @@ undo step or a new file, the cells it shows are said to change."""
 from __future__ import annotations
 
 from PySide6.QtCore import SIGNAL, QAbstractTableModel, QModelIndex, Qt, Signal
-from PySide6.QtGui import QColor
 
-from app.gui.book.fieldbook_columns import (  # noqa: F401 - DERIVED, KIND: the window's tests read them
-    BOOK_COLUMNS,
-    DERIVED,
-    KIND,
-    MODEL_COLUMNS,
-    SKIPPED,
-    ExtraColumns,
-)
+from app.gui.book.fieldbook_columns import BOOK_COLUMNS, MODEL_COLUMNS, ExtraColumns
 from app.gui.subscribe import subscribe
+from app.gui.tints import (  # noqa: F401 - DERIVED, KIND: the window's tests read them here
+    COMPUTED,
+    DERIVED,
+    INVALID,
+    KIND,
+    OUTLIER,
+    SKIPPED,
+)
 from app.i18n import current_language
 from app.model import SetCells
 from core.base.errors import AngleError
@@ -26,11 +26,6 @@ from core.book.cells import parse_cell, parse_use
 from core.book.fieldbook import PIXEL_COLUMNS, TEXT_COLUMNS
 
 ROOT = QModelIndex()  # the parent of every cell of a flat table
-INVALID = QColor(255, 205, 205)
-OUTLIER = QColor(255, 235, 160)
-COMPUTED = QColor(40, 90, 170)  # text of λ, β computed from coordinates
-
-
 
 
 class FieldBookTableModel(ExtraColumns, QAbstractTableModel):

@@ -27,7 +27,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.gsi_merge import plan_merge
-from app.gui.book.fieldbook_table import INVALID
+from app.gui.tints import INVALID
 from app.i18n import current_language
 from core.base.angles import format_angle, parse_angle
 from core.base.errors import AngleError, FieldBookError, printable
