@@ -129,19 +129,27 @@ def test_opening_a_scan_allocates_at_most_one_and_a_half_bands(tmp_path, kind):
     print(kind, f"{traced / band:.2f} {anon / band:.2f} bands")
 
 
+def _one_strip(tmp_path, monkeypatch, dtype, kw, compression, seed):
+    """A small TIFF of one strip of random samples, each strip larger than the (lowered) budget
+    of packed bytes: the image and its path."""
+    from app.scan import tiff
+
+    monkeypatch.setattr(tiff, "MIN_PACKED", 1024)  # a quarter of this small image's band
+    shape = (301, 413, 3) if kw.get("photometric") == "rgb" else (301, 413)
+    a = np.random.default_rng(seed).integers(0, 256, shape).astype(dtype) * (
+        257 if dtype == np.uint16 else 1)
+    path = tmp_path / "one-strip.tif"
+    tifffile.imwrite(path, a, compression=compression, rowsperstrip=301, **kw)
+    return a, path
+
+
 @pytest.mark.parametrize("dtype", [np.uint8, np.uint16])
 @pytest.mark.parametrize("kw", [{"predictor": True, "photometric": "rgb"},
                                 {"photometric": "miniswhite"}])
 def test_a_deflate_strip_larger_than_a_band_reads_as_written(tmp_path, monkeypatch, dtype, kw):
-    from app.scan import tiff
     from app.scan.reader import open_scan
 
-    monkeypatch.setattr(tiff, "MIN_PACKED", 1024)  # a quarter of this small image's band
-    shape = (301, 413, 3) if kw.get("photometric") == "rgb" else (301, 413)
-    a = np.random.default_rng(3).integers(0, 256, shape).astype(dtype) * (
-        257 if dtype == np.uint16 else 1)
-    path = tmp_path / "one-strip.tif"
-    tifffile.imwrite(path, a, compression="zlib", rowsperstrip=301, **kw)
+    a, path = _one_strip(tmp_path, monkeypatch, dtype, kw, "zlib", 3)
     source = open_scan(path)
     streamed = []
     real = source._stream_strip
@@ -199,15 +207,9 @@ def test_an_lzw_strip_larger_than_a_band_reads_as_written(tmp_path, monkeypatch,
     """Decoded into level 0's own rows when they hold the samples as stored, else as before;
     the pixels are the same either way, and a strip cut short is said to be truncated."""
     from app.scan import pyramid as pyr
-    from app.scan import tiff
     from app.scan.reader import open_scan
 
-    monkeypatch.setattr(tiff, "MIN_PACKED", 1024)  # a quarter of this small image's band
-    shape = (301, 413, 3) if kw.get("photometric") == "rgb" else (301, 413)
-    a = np.random.default_rng(4).integers(0, 256, shape).astype(dtype) * (
-        257 if dtype == np.uint16 else 1)
-    path = tmp_path / "one-strip.tif"
-    tifffile.imwrite(path, a, compression="lzw", rowsperstrip=301, **kw)
+    a, path = _one_strip(tmp_path, monkeypatch, dtype, kw, "lzw", 4)
     p = pyr.build(open_scan(path), tmp_path / "cache", preview=lambda _a: None)
     want = ~a if kw.get("photometric") == "miniswhite" else a
     assert np.array_equal(np.asarray(p.levels[0][:, :]), want)
