@@ -41,6 +41,17 @@ if TYPE_CHECKING:
     from core.solve.solver import Solution
 
 
+def prepare_solution(solution, fieldbook, context) -> None:
+    """On the solve's worker: what showing the solution takes long to make for a big book (the
+    results' tables, the plots' sample, the outliers' rows in the book; context: the names the
+    tables flag now)."""
+    from app.gui.book import outlier_rows
+    from app.gui.orientation import results_frames
+
+    results_frames.prepare(solution)
+    outlier_rows.prepare(solution, fieldbook, context)
+
+
 class MainWindow(DropOpen):
     """``MainWindow(document)``; ``settings`` (a QSettings) is injectable for tests."""
 
@@ -90,9 +101,9 @@ class MainWindow(DropOpen):
 
     def _build_solver(self) -> None:
         debounce = int(str(self.settings.value("debounce_ms", DEFAULTS["debounce_ms"])))
-        from app.gui.orientation.results_frames import prepare
-
-        self.runner = SolveRunner(lambda: self.document.fieldbook, debounce, self, prepare)
+        self.runner = SolveRunner(
+            lambda: self.document.fieldbook, debounce, self, prepare_solution,
+            context=lambda: {st: set(m.outliers) for st, m in self.table_models.items()})
 
     def _build_collaborators(self) -> None:
         """Files and the report: given what they need, they answer by signals."""

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 import traceback
+from functools import partial
 
 import numpy as np
 from PySide6.QtCore import QObject, QRunnable, QThreadPool, QTimer, Signal
@@ -53,7 +54,7 @@ class _Job(QRunnable):
                 solution = solve_fieldbook(self.fieldbook)
                 solution.parallax  # noqa: B018 - made here, not on the GUI thread
                 if self.prepare is not None:
-                    self.prepare(solution)
+                    self.prepare(solution, self.fieldbook)
         except Exception:  # noqa: BLE001 - reported to the window, which keeps working
             self.signals.failed.emit(self.generation, traceback.format_exc())
             return
@@ -72,11 +73,14 @@ class SolveRunner(QObject):
     failed = Signal(str)
     busy = Signal(bool)
 
-    def __init__(self, get_fieldbook, delay_ms: int = 150, parent=None, prepare=None):
+    def __init__(self, get_fieldbook, delay_ms: int = 150, parent=None, prepare=None,
+                 context=None):
         super().__init__(parent)
         self.get_fieldbook = get_fieldbook
-        #: called with each solution on the worker, before it is published
+        #: ``prepare(solution, fieldbook, context)`` on the worker, before the solution is
+        #: published; ``context()`` is called on this thread when the solve starts
         self.prepare = prepare
+        self.context = context
         self.generation = 0
         self.running = 0
         self.queued = False
@@ -114,8 +118,11 @@ class SolveRunner(QObject):
         self.queued = False
         self.running += 1
         self.launched += 1
+        prepare = self.prepare
+        if prepare is not None:
+            prepare = partial(prepare, context=self.context() if self.context else None)
         self.pool.start(_Job(self.generation, self.get_fieldbook().copy(), self.signals,
-                             self.prepare))
+                             prepare))
 
     def solve_now(self):
         """Solve on this thread (screenshots, tests, small books) and publish the result."""

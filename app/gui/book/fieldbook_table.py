@@ -246,6 +246,7 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
             self.refresh_pixels()
 
     def _solution_changed(self, event) -> None:
+        from app.gui.book.outlier_rows import rows_of
         from app.gui.book.solution_text import cell_problems
         from app.gui.solve_runner import outlier_flags
         from core.solve.objects import ObjectResult
@@ -255,7 +256,8 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         self.set_computed(objects.computed.get(self.station, {}) if objects else {},
                           objects.new_rows.get(self.station, ()) if objects else ())
         self.set_findings(cell_problems(solution, self.station),
-                          outlier_flags(solution.images.get(self.station)))
+                          outlier_flags(solution.images.get(self.station)),
+                          rows_of(solution, self.station))
 
     def reset(self) -> None:
         self.beginResetModel()
@@ -265,18 +267,26 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
         self.refresh_pixels(notify=False)
         self.endResetModel()
 
-    def set_findings(self, problems: dict, outliers: dict) -> None:
+    def set_findings(self, problems: dict, outliers: dict,
+                     rows: dict[str, list[int]] | None = None) -> None:
         """The last solution's problems and outliers; only the cells whose tint or tip changes
-        are said to change (an open editor and the rest of the table are left alone)."""
+        are said to change (an open editor and the rest of the table are left alone).
+        ``rows``: the rows of flagged names, found on the solve's worker (outlier_rows)."""
+        from app.gui.book.outlier_rows import find_rows
+
         cells = {k for k in self.problems.keys() | problems.keys()
                  if self.problems.get(k) != problems.get(k)}
         points = {p for p in self.outliers.keys() | outliers.keys()
                   if self.outliers.get(p) != outliers.get(p)}
         self.problems, self.outliers = problems, outliers
         if points:
-            for row, name in enumerate(self.table.cells("point")):
-                if str(name).strip() in points:
-                    cells.update((row, c) for c in ("point", "x", "z"))
+            names = self.table.cells("point")
+            if rows is None or not points <= rows.keys() or not all(
+                    r < len(names) and str(names[r]).strip() == p
+                    for p in points for r in rows[p]):
+                rows = find_rows(names, points)  # solved here, or the book is not that one
+            for p in points:
+                cells.update((r, c) for r in rows[p] for c in ("point", "x", "z"))
         self.emit_cells(cells, [Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ToolTipRole])
 
     def refresh_all(self) -> None:
