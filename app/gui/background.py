@@ -16,7 +16,11 @@ from typing import Any
 from PySide6.QtCore import QCoreApplication, QEventLoop, QObject, QRunnable, Qt, QThreadPool, Signal
 from PySide6.QtWidgets import QProgressDialog, QWidget
 
-_POOL: list[QThreadPool] = []
+_POOLS: dict[str, QThreadPool] = {}
+#: threads of each pool: what a person waits for (``work``: opening, saving, exporting, finding
+#: marks, and the autosave beside them); the report's preview, of which only the newest counts;
+#: the surface, minutes of matching on a big pair
+POOL_THREADS = {"work": 2, "preview": 1, "surface": 1}
 _LIVE: set[_Task] = set()  # tasks whose signals must outlive a cancelled wait
 
 
@@ -46,13 +50,16 @@ class _Task(QRunnable):
         self.signals.done.emit(result)
 
 
-def pool() -> QThreadPool:
-    """Our own pool (the solver has its own): a long export never waits behind solves."""
-    if not _POOL:
+def pool(name: str = "work") -> QThreadPool:
+    """Our own pools (the solver has its own), one per kind of work (``POOL_THREADS``): a long
+    export never waits behind solves, and opening a book never waits behind the previews or
+    the surface the window makes meanwhile (each on its own thread, so two previews never run
+    at once)."""
+    if name not in _POOLS:
         p = QThreadPool()
-        p.setMaxThreadCount(2)
-        _POOL.append(p)
-    return _POOL[0]
+        p.setMaxThreadCount(POOL_THREADS[name])
+        _POOLS[name] = p
+    return _POOLS[name]
 
 
 def run_long(parent: QWidget | None, fn: Callable[..., Any], *args: Any, label: str = "",

@@ -194,8 +194,12 @@ class ReportPage(QWidget):
         # window closed while its preview is being made)
         task.signals.done.connect(self._done)
         task.signals.failed.connect(self._failed)
+        previews = pool("preview")
+        for signals, (_generation, waiting) in list(self._tasks.items()):
+            if previews.tryTake(waiting):  # not begun: only the newest preview is made
+                del self._tasks[signals]
         self._tasks[task.signals] = (self.generation, task)
-        pool().start(task)
+        previews.start(task)
 
     def _width(self) -> int:
         """The preview's width: the scroll area's, less its vertical scroll bar."""

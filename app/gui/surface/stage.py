@@ -138,7 +138,7 @@ class SurfacePage(QWidget):
         self.cancel_button.setEnabled(True)
         self.bar.setRange(0, 0)
         self.note.setText(translate("Stages", "Matching the pair…"))
-        pool().start(task)
+        pool("surface").start(task)
 
     def cancel(self) -> None:
         self.stop.set()
