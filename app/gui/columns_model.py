@@ -194,10 +194,13 @@ def stable_order(key: np.ndarray, descending: bool = False) -> np.ndarray:
     if n < 2:
         return np.arange(n)
     # names are mostly in runs already, where numpy's merging sort is the quick one (and stable)
-    text = key.dtype.kind in "US"
-    first = np.argsort(key, kind="stable" if text else "quicksort")
-    if text and not descending:
-        return first
+    if key.dtype.kind in "US":
+        if not descending:
+            return np.argsort(key, kind="stable")
+        # the rows taken from the end, sorted stably and read backwards: keys descending, equal
+        # keys in their own order (the fix-up below took 0.1-0.35 s for 1 000 000 names)
+        return (n - 1 - np.argsort(key[::-1], kind="stable"))[::-1]
+    first = np.argsort(key, kind="quicksort")
     ranked = key[first]
     run = np.zeros(n, dtype=np.int64)  # the number of the run of equal keys, position by position
     np.cumsum(ranked[1:] != ranked[:-1], out=run[1:])

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from PySide6.QtCore import QPersistentModelIndex, Qt
 
 from app.gui.book.fieldbook_table import INVALID, FieldBookTableModel
@@ -114,3 +115,18 @@ def test_a_solution_of_as_many_rows_changes_the_cells_without_a_reset(qapp):
     assert _column(model, 1) == ["5.0", "6.0"]
     model.set_rows(_rows([1.0]))
     assert resets == [1] and model.rowCount() == 1
+
+
+@pytest.mark.parametrize("descending", [False, True])
+@pytest.mark.parametrize("kind", ["text", "numbers"])
+def test_stable_order_agrees_with_pythons_stable_sort(kind, descending):
+    """Qt sorts stably both ways: equal keys keep their rows' order (Python's ``sorted`` with
+    ``reverse=True`` does the same), for names with many ties and for numbers."""
+    from app.gui.columns_model import stable_order
+
+    rng = np.random.default_rng(7)
+    for n in (0, 1, 2, 7, 500):
+        numbers = rng.integers(0, max(1, n // 5), n).astype(float)
+        key = np.array([f"P{int(v)}" for v in numbers]) if kind == "text" else numbers
+        ref = sorted(range(n), key=lambda i: key[i], reverse=descending)
+        assert list(stable_order(key, descending)) == ref
