@@ -30,6 +30,7 @@ def w(make_window, terrain, tmp_path):
     for panel in win.plates.panels.values():
         panel.cache_root = tmp_path / "cache"
     win.show()
+    win.stages.show_stage("plates")  # where a person matches: the plates' marks are drawn
     win.solve_now()
     win.plates.refresh()
     for panel in win.plates.panels.values():

@@ -118,3 +118,30 @@ def test_a_missing_scan_of_the_field_book_is_named(make_window, tmp_path):
     panel = _plate_of_book(make_window, tmp_path, SAMPLE.read_text(encoding="utf-8"), "R")
     assert panel.view.pyramid is None
     assert panel.message.text() == f"{tmp_path / 'scanned_pair_R.png'}: the scan is not there"
+
+
+def test_the_marks_follow_an_edit_when_the_plates_are_shown_not_before(scanned, monkeypatch):
+    """An edit in the Book stage draws nothing on plates nobody sees (a big book spent
+    0.13-0.23 s on it at each edit and solve); the stage brought to the front is current."""
+    from PySide6.QtWidgets import QApplication
+
+    from app.gui.book.fieldbook_columns import MODEL_COLUMNS
+    from app.gui.plates import stage as plates_stage
+
+    w = scanned
+    assert w.stages.show_stage("book")
+    drawn = []
+    real = plates_stage.table_marks
+    monkeypatch.setattr(plates_stage, "table_marks", lambda t: drawn.append(1) or real(t))
+    t, model = w.document.fieldbook.stations["L"], w.table_models["L"]
+    row = next(i for i in range(len(t)) if str(t.get(i, "u")).strip())
+    name, u = str(t.get(row, "point")).strip(), float(t.get(row, "u")) + 5.0
+    model.setData(model.index(row, MODEL_COLUMNS.index("u")), f"{u:.2f}")
+    w.solve_now()
+    QApplication.processEvents()
+    assert drawn == []
+    assert w.stages.show_stage("plates")
+    QApplication.processEvents()
+    assert drawn
+    marker = next(m for (kind, n), m in w.plates.panels["L"].view.markers.items() if n == name)
+    assert marker.pos().x() == pytest.approx(u, abs=0.01)

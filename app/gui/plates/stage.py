@@ -17,7 +17,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, QTimer
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, QTimer
 from PySide6.QtWidgets import QGroupBox, QVBoxLayout
 
 from app.gui.plates.plate_commands import SetFiducial, plate_of
@@ -122,6 +122,20 @@ def exaggeration_for(residuals: list[Residual], width: int, height: int) -> floa
     return max(m * 10 ** k for m in (1, 2, 5) if m * 10 ** k <= want)
 
 
+class _OnShow(QObject):
+    """``shown()`` each time ``widget`` is shown (the Plates stage brought to the front)."""
+
+    def __init__(self, widget, shown):
+        super().__init__(widget)
+        self.shown = shown
+        widget.installEventFilter(self)
+
+    def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
+        if event.type() == QEvent.Type.Show:
+            self.shown()
+        return False
+
+
 class PlateTabs:
     """Owns the two panels and connects them to the window (``install`` makes it)."""
 
@@ -154,6 +168,10 @@ class PlateTabs:
         self._pending.setSingleShot(True)
         self._pending.setInterval(0)
         self._pending.timeout.connect(self.refresh)
+        # the marks are drawn while the stage is shown, else when it is next shown: a big
+        # book's 0.13-0.23 s at each edit and solve was spent on plates nobody saw
+        self._stale: set[str] = set()
+        self._on_show = _OnShow(window.plates_split, self._refresh_stale)
         window.runner.solved.connect(lambda *_a: self._pending.start())
         window.undo_stack.indexChanged.connect(lambda _i: self._pending.start())
         self.retranslate()
@@ -172,7 +190,13 @@ class PlateTabs:
             if path != old:
                 self.from_book[st] = path
                 if path is not None or panel.path == old:  # keep a scan opened by hand
-                    panel.open(path)
+                    panel.open(path)  # read at once, so that it is there when looked at
+            self._stale.add(st)
+        if self.window.plates_split.isVisible():
+            self._refresh_stale()
+
+    def _refresh_stale(self) -> None:
+        for st in sorted(self._stale):
             self.refresh_overlays(st)
 
     def _loaded(self, st: str) -> None:
@@ -188,6 +212,7 @@ class PlateTabs:
                        .replace("%1", path))
 
     def refresh_overlays(self, st: str) -> None:
+        self._stale.discard(st)
         panel, fb = self.panels[st], self.window.document.fieldbook
         table = fb.stations.get(st)
         setup = plate_of(fb, st)
