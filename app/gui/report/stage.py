@@ -2,9 +2,11 @@
 
 The preview is the report's own content (``app.report.content.build``, the one the PDF, HTML
 and workbook are made of), built off the GUI thread whenever the stage is shown after a new
-solution; its figures are the report's SVG drawn into images of the preview's width. The text
-is laid out and painted into images there too: QTextDocument lays out a table whole, and even
-a 50-row table took a quarter of a second of the GUI thread to lay out and paint.
+solution; its figures are the report's SVG drawn into images of the preview's width, there
+too. The text is laid out and painted on the GUI thread, a block per turn of its event loop
+(tables are cut to ``PREVIEW_ROWS``: a block of a 100 000-row book took at most 73 ms): a
+QTextDocument laid out on a worker deadlocked against the GUI thread destroying a widget
+(``build_preview``).
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication, QRect, QRectF, QSize, Qt, QUrl
+from PySide6.QtCore import QCoreApplication, QRect, QRectF, QSize, Qt, QTimer, QUrl
 from PySide6.QtGui import QImage, QPainter, QPaintEvent, QResizeEvent, QTextDocument
 from PySide6.QtSvg import QSvgRenderer
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QScrollArea, QVBoxLayout, QWidget
@@ -31,38 +33,46 @@ TILE = 1024  # px: the preview is painted in images of this height, each drawn w
 
 @dataclass
 class Preview:
-    """What the worker makes: the tiles to draw, and per block its plain text and the figures
-    (for the stage's tests and a person's copy of the words)."""
+    """What the GUI thread paints from the worker's blocks: the tiles to draw, and per block
+    its plain text and the figures (for the stage's tests and a person's copy of the words)."""
 
     tiles: list[QImage] = field(default_factory=list)
     texts: list[str] = field(default_factory=list)
     figures: list[QImage] = field(default_factory=list)
 
 
-def build_preview(fieldbook, solution, lang: str, width: int = FIGURE_WIDTH + 40) -> Preview:
-    """On a worker: the report, block by block, laid out ``width`` px wide and painted into
-    images (QImage, QSvgRenderer and QTextDocument are safe off the GUI thread). A block at a
-    time: Qt keeps Python's lock while it lays out, and a whole report's tables held the GUI
-    thread 0.1-0.4 s at a time."""
+def build_preview(fieldbook, solution, lang: str, width: int = FIGURE_WIDTH + 40
+                  ) -> list[tuple[str, QImage | None]]:
+    """On a worker: the report, block by block, as the HTML the preview lays out, a figure's
+    with its SVG drawn into an image. No QTextDocument here: one made on a worker lays itself out
+    holding Python's lock, and its ``documentLayout()`` connects its handlers, taking one of Qt's
+    signal-slot locks, while the GUI thread destroying a widget holds such a lock and asks for
+    Python's lock in it: both waited for ever (the CI run that hung in the stage tests). Drawing
+    a static SVG into a QImage connects nothing, and a big book's figure takes 0.2 s."""
     from dataclasses import replace
 
     from app.report import blocks, content, html
 
     rep = content.build(fieldbook, solution, lang, figures=True)
-    out = Preview()
+    parts = []
     for block in bounded(rep.blocks, lang):
-        document = QTextDocument()
         text = html.render(replace(rep, blocks=[block])).replace(_PAGE_MARGIN, "margin: 0 auto;")
-        if isinstance(block, blocks.Figure):
-            out.figures.append(_figure(block.svg))
-            document.addResource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"),
-                                 out.figures[-1])
-            text = _SVG.sub(f'<img src="figure:0" width="{FIGURE_WIDTH}">', text)
-        document.setHtml(text)
-        document.setTextWidth(width)
-        out.texts.append(document.toPlainText())
-        out.tiles += paint_tiles(document, width)
-    return out
+        parts.append((text, _figure(block.svg) if isinstance(block, blocks.Figure) else None))
+    return parts
+
+
+def paint_block(out: Preview, text: str, figure: QImage | None, width: int) -> None:
+    """On the GUI thread: one block laid out ``width`` px wide and painted into ``out``'s tiles
+    (a table is cut to ``PREVIEW_ROWS``: tens of milliseconds a block)."""
+    document = QTextDocument()
+    if figure is not None:
+        out.figures.append(figure)
+        document.addResource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"), figure)
+        text = _SVG.sub(f'<img src="figure:0" width="{FIGURE_WIDTH}">', text)
+    document.setHtml(text)
+    document.setTextWidth(width)
+    out.texts.append(document.toPlainText())
+    out.tiles += paint_tiles(document, width)
 
 
 _PAGE_MARGIN = "margin: 2em auto;"  # the HTML page's; between blocks it would be gaps
@@ -155,6 +165,11 @@ class ReportPage(QWidget):
         self.stale = True
         self.generation = 0
         self._tasks: dict[Any, tuple[int, Any]] = {}  # a task's signals → (generation, task)
+        # the newest preview's blocks, painted one per turn of the event loop on this thread
+        self._painting: tuple[int, list, Preview, int] | None = None
+        self._paint_timer = QTimer(self)
+        self._paint_timer.setInterval(0)
+        self._paint_timer.timeout.connect(self._paint_next)
         row = QHBoxLayout()
         row.addWidget(self.export_button)
         row.addWidget(self.note, 1)
@@ -219,25 +234,41 @@ class ReportPage(QWidget):
         from PySide6.QtWidgets import QApplication
 
         end = time.monotonic() + seconds
-        while self._tasks and time.monotonic() < end:
+        while (self._tasks or self._painting) and time.monotonic() < end:
             QApplication.processEvents()
             time.sleep(0.01)
-        return not self._tasks
+        return not (self._tasks or self._painting)
 
-    def _finished(self) -> bool:
-        """Forget the task whose signal this is; True when its preview is the newest."""
-        generation, _task = self._tasks.pop(self.sender(), (None, None))
-        return generation == self.generation
+    def _finished(self) -> Any:
+        """Forget the task whose signal this is; the task when its preview is the newest."""
+        generation, task = self._tasks.pop(self.sender(), (None, None))
+        return task if generation == self.generation else None
 
-    def _done(self, result) -> None:
-        if not self._finished():
+    def _done(self, parts) -> None:
+        task = self._finished()
+        if task is None:
             return  # a newer solution's preview is on its way
-        self.preview = result
-        self.tiles.set_tiles(result.tiles)
+        self._painting = (self.generation, list(parts), Preview(), task.args[3])
+        self._paint_timer.start()
+
+    def _paint_next(self) -> None:
+        generation, parts, out, width = self._painting or (None, [], None, 0)
+        if generation != self.generation or out is None:  # a newer preview was asked for
+            self._paint_timer.stop()
+            self._painting = None
+            return
+        if parts:
+            text, figure = parts.pop(0)
+            paint_block(out, text, figure, width)
+            return
+        self._paint_timer.stop()
+        self._painting = None
+        self.preview = out
+        self.tiles.set_tiles(out.tiles)
         self.note.setText(translate("Stages", "The report of the book as it is now"))
 
     def _failed(self, exc: BaseException) -> None:
-        if self._finished():
+        if self._finished() is not None:
             from core.base.messages import message_of, render
 
             self.note.setText(render(message_of(exc), self.window_.language))
