@@ -69,9 +69,11 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
                 return 2
             return save_screenshot(window, screenshot, view, size)
         finally:
+            from app.gui.background import wait_all
             from app.gui.plates.plate_panel import stop_loaders
 
             stop_loaders()  # a loader still reading a scan at exit aborts the process
+            wait_all(10_000)  # and a preview still being made may crash it
             set_interactive(True)  # the next window in this process has a person again
     if file:
         window.files.open_file(file)
@@ -84,6 +86,9 @@ def run(file: str | None = None, screenshot: str | None = None, lang: str | None
     try:
         return app.exec()
     finally:
+        from app.gui.background import wait_all
+
+        wait_all(10_000)
         hook.uninstall()
 
 

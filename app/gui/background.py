@@ -62,6 +62,16 @@ def pool(name: str = "work") -> QThreadPool:
     return _POOLS[name]
 
 
+def wait_all(msecs: int) -> bool:
+    """Drop the work not begun in every pool and wait for the work under way (at exit, and
+    between tests): a worker still running when the interpreter ends may crash it."""
+    done = True
+    for p in _POOLS.values():
+        p.clear()
+        done = p.waitForDone(msecs) and done
+    return done
+
+
 def run_long(parent: QWidget | None, fn: Callable[..., Any], *args: Any, label: str = "",
              discard: Callable[[Any], object] | None = None, delay_ms: int = 400) -> Any:
     task = _Task(fn, args)

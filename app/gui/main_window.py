@@ -176,6 +176,7 @@ class MainWindow(DropOpen):
             self.settings.setValue(f"splitter/{name}", split.saveState())
         self.settings.setValue("angle_unit", self.document.fieldbook.settings.angle_unit)
         self.files.closing()
+        self.surface_page.cancel()  # a surface being matched stops at its next strip
         self.runner.timer.stop()
         self.runner.wait(5000)
         event.accept()

@@ -71,3 +71,35 @@ def test_only_the_newest_preview_waits_to_be_made(make_window, qtbot, monkeypatc
     assert page.wait_ready(30)
     assert len(calls) == 2 and calls[-1][2] == "en"
     assert "Orientation report" in "\n".join(page.preview.texts)
+
+
+def test_closing_the_window_stops_the_surface_being_matched(make_window, qtbot, monkeypatch):
+    from app.gui.surface import stage as surface_stage
+
+    seen = {}
+
+    def compute(fb, paths, cell, interval, stop, *rest):
+        seen["stop"] = stop
+        stop.wait(20)
+        raise RuntimeError("stopped")
+
+    monkeypatch.setattr(surface_stage, "compute", compute)
+    window = make_window()
+    window.show()
+    window.surface_page.compute()
+    qtbot.waitUntil(lambda: "stop" in seen, timeout=10_000)
+    assert window.close()
+    assert seen["stop"].is_set()
+
+
+def test_wait_all_drops_the_work_not_begun_and_waits_for_the_rest():
+    from app.gui.background import _Task, pool, wait_all
+
+    gate, ran = threading.Event(), []
+    first = _Task(lambda: (gate.wait(20), ran.append("first")), ())
+    second = _Task(lambda: ran.append("second"), ())
+    pool("preview").start(first)  # one thread: the second waits behind the first
+    pool("preview").start(second)
+    threading.Timer(0.2, gate.set).start()
+    assert wait_all(10_000)
+    assert ran == ["first"]
