@@ -27,6 +27,26 @@ def _isolated(tmp_path, monkeypatch, qapp):
     from app import i18n
 
     i18n.set_language("en")
+    _settle()
+
+
+def _settle() -> None:
+    """The test's workers ended and its closed windows deleted, before the next test begins.
+
+    pytest-qt closes a test's widgets and asks for their deletion, which Qt carries out in the
+    next event loop that runs: another test's, with that test's workers under way. A window
+    deleted while a worker held Python's lock in a call of Qt that takes a signal-slot mutex
+    waited for ever (the GUI thread holds such a mutex in ~QObject and asks for Python's lock);
+    so each test's deletions happen here, with no worker left."""
+    from PySide6.QtCore import QEvent
+    from PySide6.QtWidgets import QApplication
+
+    from app.gui import background
+    from app.gui.plates.plate_panel import stop_loaders
+
+    stop_loaders()
+    background.wait_all(60_000)
+    QApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
 
 
 @pytest.fixture
