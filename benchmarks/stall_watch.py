@@ -166,7 +166,7 @@ def drive_big_book(window, path: str, watch: StallWatch) -> None:
         act()
         wait_until(lambda: solutions[0] >= before + solves and not window.runner.running
                    and not window.runner.timer.isActive())
-        wait_until(lambda: not window.report_page._tasks)
+        wait_until(lambda: not window.report_page.busy())
         QApplication.processEvents()
 
     settle("open", lambda: window.files.open_file(path), solves=1)

@@ -3,15 +3,15 @@
 The preview is the report's own content (``app.report.content.build``, the one the PDF, HTML
 and workbook are made of), built off the GUI thread whenever the stage is shown after a new
 solution; its figures are the report's SVG drawn into images of the preview's width, there
-too. The text is laid out and painted on the GUI thread, a block per turn of its event loop
-(tables are cut to ``PREVIEW_ROWS``: a block of a 100 000-row book took at most 73 ms): a
-QTextDocument laid out on a worker deadlocked against the GUI thread destroying a widget
-(``build_preview``).
+too. The text is laid out and painted on the GUI thread in short steps, one per turn of its
+event loop (``paint_steps``: at most 43 ms a step for a 100 000-row book): a QTextDocument laid
+out on a worker deadlocked against the GUI thread destroying a widget (``build_preview``).
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -61,18 +61,27 @@ def build_preview(fieldbook, solution, lang: str, width: int = FIGURE_WIDTH + 40
     return parts
 
 
-def paint_block(out: Preview, text: str, figure: QImage | None, width: int) -> None:
-    """On the GUI thread: one block laid out ``width`` px wide and painted into ``out``'s tiles
-    (a table is cut to ``PREVIEW_ROWS``: tens of milliseconds a block)."""
-    document = QTextDocument()
-    if figure is not None:
-        out.figures.append(figure)
-        document.addResource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"), figure)
-        text = _SVG.sub(f'<img src="figure:0" width="{FIGURE_WIDTH}">', text)
-    document.setHtml(text)
-    document.setTextWidth(width)
-    out.texts.append(document.toPlainText())
-    out.tiles += paint_tiles(document, width)
+def paint_steps(out: Preview, parts: list[tuple[str, QImage | None]], width: int
+                ) -> Iterator[None]:
+    """On the GUI thread, a step per turn of its event loop: each block's HTML read, then laid
+    out ``width`` px wide, then painted into ``out``'s tiles one tile at a time (a table is cut
+    to ``PREVIEW_ROWS``; for a 100 000-row book a whole block took up to 110 ms, a step 43)."""
+    for text, figure in parts:
+        document = QTextDocument()
+        if figure is not None:
+            out.figures.append(figure)
+            document.addResource(QTextDocument.ResourceType.ImageResource, QUrl("figure:0"),
+                                 figure)
+            text = _SVG.sub(f'<img src="figure:0" width="{FIGURE_WIDTH}">', text)
+        document.setHtml(text)
+        yield
+        document.setTextWidth(width)
+        out.texts.append(document.toPlainText())
+        height = max(1, int(document.size().height() + 0.5))  # laid out here
+        yield
+        for top in range(0, height, TILE):
+            out.tiles.append(paint_tile(document, width, top, min(TILE, height - top)))
+            yield
 
 
 _PAGE_MARGIN = "margin: 2em auto;"  # the HTML page's; between blocks it would be gaps
@@ -90,19 +99,15 @@ def _figure(svg: bytes) -> QImage:
     return image
 
 
-def paint_tiles(document: QTextDocument, width: int) -> list[QImage]:
-    """The laid-out document painted into white images ``TILE`` px high, top to bottom."""
-    height = max(1, int(document.size().height() + 0.5))
-    tiles = []
-    for top in range(0, height, TILE):
-        tile = QImage(width, min(TILE, height - top), QImage.Format.Format_RGB32)
-        tile.fill(Qt.GlobalColor.white)
-        painter = QPainter(tile)
-        painter.translate(0, -top)
-        document.drawContents(painter, QRectF(0, top, width, tile.height()))
-        painter.end()
-        tiles.append(tile)
-    return tiles
+def paint_tile(document: QTextDocument, width: int, top: int, height: int) -> QImage:
+    """The laid-out document from ``top`` down, ``height`` px of it, painted into a white image."""
+    tile = QImage(width, height, QImage.Format.Format_RGB32)
+    tile.fill(Qt.GlobalColor.white)
+    painter = QPainter(tile)
+    painter.translate(0, -top)
+    document.drawContents(painter, QRectF(0, top, width, height))
+    painter.end()
+    return tile
 
 
 def bounded(blocks: list, lang: str) -> list:
@@ -166,7 +171,7 @@ class ReportPage(QWidget):
         self.generation = 0
         self._tasks: dict[Any, tuple[int, Any]] = {}  # a task's signals → (generation, task)
         # the newest preview's blocks, painted one per turn of the event loop on this thread
-        self._painting: tuple[int, list, Preview, int] | None = None
+        self._painting: tuple[int, Iterator[None], Preview] | None = None
         self._paint_timer = QTimer(self)
         self._paint_timer.setInterval(0)
         self._paint_timer.timeout.connect(self._paint_next)
@@ -234,10 +239,14 @@ class ReportPage(QWidget):
         from PySide6.QtWidgets import QApplication
 
         end = time.monotonic() + seconds
-        while (self._tasks or self._painting) and time.monotonic() < end:
+        while self.busy() and time.monotonic() < end:
             QApplication.processEvents()
             time.sleep(0.01)
-        return not (self._tasks or self._painting)
+        return not self.busy()
+
+    def busy(self) -> bool:
+        """A preview is being made on the worker or painted here."""
+        return bool(self._tasks or self._painting)
 
     def _finished(self) -> Any:
         """Forget the task whose signal this is; the task when its preview is the newest."""
@@ -248,19 +257,18 @@ class ReportPage(QWidget):
         task = self._finished()
         if task is None:
             return  # a newer solution's preview is on its way
-        self._painting = (self.generation, list(parts), Preview(), task.args[3])
+        out = Preview()
+        self._painting = (self.generation, paint_steps(out, list(parts), task.args[3]), out)
         self._paint_timer.start()
 
     def _paint_next(self) -> None:
-        generation, parts, out, width = self._painting or (None, [], None, 0)
-        if generation != self.generation or out is None:  # a newer preview was asked for
+        generation, steps, out = self._painting or (None, None, Preview())
+        if generation != self.generation or steps is None:  # a newer preview was asked for
             self._paint_timer.stop()
             self._painting = None
             return
-        if parts:
-            text, figure = parts.pop(0)
-            paint_block(out, text, figure, width)
-            return
+        if next(steps, False) is None:
+            return  # more to paint at the next turn
         self._paint_timer.stop()
         self._painting = None
         self.preview = out
