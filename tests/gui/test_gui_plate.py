@@ -357,3 +357,16 @@ def test_names_of_marks_at_the_scan_s_edges_stay_in_view(panel):
         where = item.deviceTransform(view.viewportTransform()).mapRect(
             label_rect(item, item.name))
         assert shown.left() <= where.left() and where.right() <= shown.right(), item.name
+
+
+def test_a_scans_late_signals_after_its_panel_is_deleted_are_dropped(qtbot, tmp_path, scan):
+    """A window closed while its scan is read: the loader's queued signals find the panel
+    deleted and are dropped, not an error dialog (pytest-qt fails on any exception in a slot)."""
+    p = PlatePanel("L", cache_root=tmp_path / "cache")
+    p.open(str(scan))
+    loader = p.loader
+    loader.wait()  # its signals are queued now, for a panel about to go
+    p.deleteLater()
+    QApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+    QApplication.processEvents()  # the signals delivered: nothing raised
+    assert loader.isFinished()

@@ -23,6 +23,7 @@ from PySide6.QtWidgets import (
     QVBoxLayout,
     QWidget,
 )
+from shiboken6 import isValid
 
 from app.gui.plates.plate_view import PlateView
 from app.i18n import current_language
@@ -226,8 +227,10 @@ class PlatePanel(QWidget):
         self.message.show()
         loader = ScanLoader(path, self.cache_root)  # no parent: it may outlive the panel
         _keep(loader)
-        def mine(slot):  # a replaced loader's late signals are dropped, not shown
-            return lambda *args: slot(*args) if self.loader is loader else None
+        def mine(slot):  # a replaced loader's late signals are dropped, not shown, and so
+            # are those that come after the panel was deleted (its window closed)
+            return lambda *args: slot(*args) if isValid(self) and self.loader is loader \
+                else None
 
         loader.info.connect(mine(self.view.set_info))
         loader.preview.connect(mine(self.view.set_preview))
