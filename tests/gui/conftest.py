@@ -46,6 +46,7 @@ def _settle() -> None:
 
     stop_loaders()
     background.wait_all(60_000)
+    QApplication.processEvents()  # the workers' last signals, while their windows still exist
     QApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
 
 
