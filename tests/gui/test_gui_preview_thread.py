@@ -1,6 +1,6 @@
 """The report's preview lays out no QTextDocument on a worker: one laid out there holds Python's
 lock while it takes one of Qt's signal-slot locks, and the GUI thread destroying a widget holds
-such a lock and waits for Python's lock (the CI run that hung in the stage tests)."""
+such a lock and waits for Python's lock: both wait for ever (docs/dev/threads.md)."""
 
 from __future__ import annotations
 

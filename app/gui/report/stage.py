@@ -47,8 +47,8 @@ def build_preview(fieldbook, solution, lang: str, width: int = FIGURE_WIDTH + 40
     with its SVG drawn into an image. No QTextDocument here: one made on a worker lays itself out
     holding Python's lock, and its ``documentLayout()`` connects its handlers, taking one of Qt's
     signal-slot locks, while the GUI thread destroying a widget holds such a lock and asks for
-    Python's lock in it: both waited for ever (the CI run that hung in the stage tests). Drawing
-    a static SVG into a QImage connects nothing, and a big book's figure takes 0.2 s."""
+    Python's lock in it: both wait for ever (docs/dev/threads.md). Drawing a static SVG into
+    a QImage connects nothing, and a big book's figure takes 0.2 s."""
     from dataclasses import replace
 
     from app.report import blocks, content, html
