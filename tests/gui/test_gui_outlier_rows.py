@@ -84,3 +84,34 @@ def test_rows_of_another_book_are_not_trusted(window):
     model.set_findings({}, {}, {"3": [2]})  # 7 is not among the names found: looked for here
     assert (6, 3) in said
     assert model.data(model.index(6, 3), BG) != OUTLIER
+
+
+def test_many_changed_runs_are_one_range_that_leaves_the_open_editor_alone(window):
+    """Thousands of outliers changing at once are said in a range per column, not a call per
+    run, and the range leaves out the cell being typed in: its text stays as typed."""
+    from PySide6.QtWidgets import QApplication
+
+    from app.gui.book.fieldbook_columns import MODEL_COLUMNS
+    from tests.synthetic.synth import synthetic_pair
+
+    window.document.replace(synthetic_pair(3, 400)[0], None, ready=True)
+    window.show()
+    model, view = window.table_models["L"], window.table_views["L"]
+    x = MODEL_COLUMNS.index("x")
+    index = model.index(201, x)
+    view.setCurrentIndex(index)
+    view.edit(index)
+    editor = view.indexWidget(index)
+    editor.setText("12.5")  # typed, not committed
+    said = _watch(model)
+    calls = []
+    model.dataChanged.connect(lambda *a: calls.append(1))
+    names = [str(n).strip() for n in model.table.cells("point")]
+    flagged = list(range(0, len(names), 2))  # every other row: about 200 runs per column
+    model.set_findings({}, {names[r]: {"x": 9.0} for r in flagged})
+    assert len(calls) <= 4  # point, x, z: a range each, the x column's in two
+    assert (201, x) not in said
+    assert {(flagged[0], x), (200, x), (202, x), (flagged[-1], x)} <= set(said)
+    QApplication.processEvents()
+    assert editor.text() == "12.5"
+    assert model.data(model.index(0, x), BG) == OUTLIER

@@ -54,6 +54,16 @@ class ExtraColumns(_Model):
         @property
         def table(self) -> BookRows: ...
 
+    #: runs of changed rows in a column past which one range says them all: a dataChanged is a
+    #: call through Qt each, and thousands of outliers changing at once took 0.1-0.3 s of the
+    #: GUI thread at 1 000 000 rows; a view repaints what it shows of a range either way
+    MANY_RUNS = 32
+
+    def open_editor(self) -> tuple[int, int] | None:
+        """The (row, column) of the cell being typed in, which no range may cover (a range
+        rewrites the editors in it); the view answers it (FieldBookView.setModel)."""
+        return None
+
     def init_extra(self) -> None:
         #: row → (x, z) mm derived from its u, v through the plate's interior orientation
         self.derived: dict[int, tuple[float, float]] = {}
@@ -69,17 +79,25 @@ class ExtraColumns(_Model):
         for row, col in cells:
             if 0 <= row < n:
                 by_col.setdefault(MODEL_COLUMNS.index(col), []).append(row)
+        editing = self.open_editor()
         for c, rows in by_col.items():
             rows.sort()
-            start = prev = rows[0]
+            runs, start, prev = [], rows[0], rows[0]
             for r in (*rows[1:], None):
                 if r is not None and r <= prev + 1:
                     prev = r
                     continue
-                args = (self.index(start, c), self.index(prev, c))
-                self.dataChanged.emit(*args, roles) if roles else self.dataChanged.emit(*args)
+                runs.append((start, prev))
                 if r is not None:
                     start = prev = r
+            if len(runs) > self.MANY_RUNS:  # one range, less the cell being typed in
+                first, last = runs[0][0], runs[-1][1]
+                e = editing[0] if editing is not None and editing[1] == c else None
+                runs = [(first, last)] if e is None or not first <= e <= last else \
+                    [r for r in ((first, e - 1), (e + 1, last)) if r[0] <= r[1]]
+            for top, bottom in runs:
+                args = (self.index(top, c), self.index(bottom, c))
+                self.dataChanged.emit(*args, roles) if roles else self.dataChanged.emit(*args)
 
     def emit_columns(self, cols: Iterable[str]) -> None:
         """``dataChanged`` for whole columns (a setting changed how every cell of them reads)."""

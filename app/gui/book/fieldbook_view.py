@@ -58,7 +58,16 @@ class FieldBookView(QTableView):
         super().setModel(model)
         if isinstance(model, FieldBookTableModel):
             model.columns_changed.connect(self.update_columns)
+            model.open_editor = self._open_editor  # type: ignore[method-assign]
             self.update_columns()
+
+    def _open_editor(self) -> tuple[int, int] | None:
+        from shiboken6 import isValid
+
+        if not isValid(self) or self.state() != QAbstractItemView.State.EditingState:
+            return None  # a view deleted before its model, or nothing being typed
+        index = self.currentIndex()
+        return (index.row(), index.column()) if index.isValid() else None
 
     def update_columns(self) -> None:
         model = self.model()
