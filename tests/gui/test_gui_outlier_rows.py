@@ -55,7 +55,7 @@ def test_an_outlier_solved_on_the_worker_is_tinted_without_a_pass_on_the_gui_thr
     flagged = window.solution.images["L"].outliers
     assert "7" in flagged
     names = [str(n).strip() for n in window.document.fieldbook.stations["L"].cells("point")]
-    rows = outlier_rows.rows_of(window.solution, "L")
+    _flags, rows = outlier_rows.findings_of(window.solution, "L")
     assert rows == {p: [r for r, n in enumerate(names) if n == p] for p in flagged}
     assert model.data(model.index(6, 3), BG) == OUTLIER
     assert {(r, c) for p in flagged for r in rows[p] for c in (0, 3, 4)} <= set(said)

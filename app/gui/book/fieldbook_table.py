@@ -246,18 +246,16 @@ class FieldBookTableModel(ExtraColumns, QAbstractTableModel):
             self.refresh_pixels()
 
     def _solution_changed(self, event) -> None:
-        from app.gui.book.outlier_rows import rows_of
+        from app.gui.book.outlier_rows import findings_of
         from app.gui.book.solution_text import cell_problems
-        from app.gui.solve_runner import outlier_flags
         from core.solve.objects import ObjectResult
 
         solution = event.solution
         objects = solution.objects if isinstance(solution.objects, ObjectResult) else None
         self.set_computed(objects.computed.get(self.station, {}) if objects else {},
                           objects.new_rows.get(self.station, ()) if objects else ())
-        self.set_findings(cell_problems(solution, self.station),
-                          outlier_flags(solution.images.get(self.station)),
-                          rows_of(solution, self.station))
+        flags, rows = findings_of(solution, self.station)  # made on the solve's worker
+        self.set_findings(cell_problems(solution, self.station), flags, rows)
 
     def reset(self) -> None:
         self.beginResetModel()

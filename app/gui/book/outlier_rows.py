@@ -15,7 +15,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from app.gui.solve_runner import outlier_flags
 from core.base.vocab import STATIONS
 
-_LAST: list = [None, {}]  # the solution last prepared; per station {name: its rows}
+_LAST: list = [None, {}]  # the solution last prepared; per station (its flags, {name: rows})
 
 
 def find_rows(names: Sequence[object], wanted: Iterable[str]) -> dict[str, list[int]]:
@@ -31,17 +31,21 @@ def find_rows(names: Sequence[object], wanted: Iterable[str]) -> dict[str, list[
 
 def prepare(solution, fieldbook, flagged: Mapping[str, Iterable[str]] | None) -> None:
     """On the solve's worker: the rows of the outliers of ``solution`` and of ``flagged``."""
-    rows = {}
+    found = {}
     for st in STATIONS:
         table = fieldbook.stations.get(st)
         if table is None or not len(table):
             continue
-        wanted = set(outlier_flags(solution.images.get(st))) | set((flagged or {}).get(st, ()))
-        rows[st] = find_rows(table.cells("point"), wanted)
-    _LAST[:] = [solution, rows]
+        flags = outlier_flags(solution.images.get(st))
+        wanted = set(flags) | set((flagged or {}).get(st, ()))
+        found[st] = (flags, find_rows(table.cells("point"), wanted))
+    _LAST[:] = [solution, found]
 
 
-def rows_of(solution, station: str) -> dict[str, list[int]] | None:
-    """The rows ``prepare`` found for this solution's station, or None (solved on this
-    thread, or another solution prepared since)."""
-    return _LAST[1].get(station) if _LAST[0] is solution else None
+def findings_of(solution, station: str) -> tuple[dict, dict[str, list[int]] | None]:
+    """The station's outlier flags (``outlier_flags``) and the rows ``prepare`` found for them;
+    the rows are None, and the flags found here, for a solution not prepared on the worker
+    (solved on this thread, or another solution prepared since)."""
+    if _LAST[0] is solution and station in _LAST[1]:
+        return _LAST[1][station]
+    return outlier_flags(solution.images.get(station)), None
