@@ -50,6 +50,14 @@ def form_label(form: QFormLayout, field: QWidget) -> QLabel:
 
 
 FIELD_MIN_WIDTH = 110  # px
+
+
+def panel_form(owner: QWidget) -> QFormLayout:
+    """The form of a panel of fields: narrow margins, and a long label on a row of its own."""
+    form = QFormLayout(owner)
+    form.setContentsMargins(4, 4, 4, 4)
+    form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
+    return form
 COMBO_ROOM = 34  # px beside a combo's text: its frame and arrow
 
 
@@ -66,9 +74,7 @@ class ProjectPanel(QWidget):
         super().__init__(parent)
         self.fieldbook = None
         self._loading = False
-        self.form = QFormLayout(self)
-        self.form.setContentsMargins(4, 4, 4, 4)
-        self.form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
+        self.form = panel_form(self)
         self.widgets: dict[str, QWidget] = {}
         for key in ("meta.name", "meta.operator", "meta.date", "meta.camera"):
             self._line(key)

@@ -7,9 +7,9 @@ the problem); ``changed(key, old, new)`` goes on the window's undo stack like th
 from __future__ import annotations
 
 from PySide6.QtCore import Signal
-from PySide6.QtWidgets import QCheckBox, QFormLayout, QGroupBox, QLineEdit
+from PySide6.QtWidgets import QCheckBox, QGroupBox, QLineEdit
 
-from app.gui.book.project_panel import FIELD_MIN_WIDTH, form_label
+from app.gui.book.project_panel import FIELD_MIN_WIDTH, form_label, panel_form
 from app.model import project_value
 
 FIELDS = ("station_L", "station_R", "base_length", "base_dh", "refraction_k")
@@ -22,9 +22,7 @@ class StationsPanel(QGroupBox):
         super().__init__(parent)
         self.fieldbook = None
         self._loading = False
-        self.form = QFormLayout(self)
-        self.form.setContentsMargins(4, 4, 4, 4)
-        self.form.setRowWrapPolicy(QFormLayout.RowWrapPolicy.WrapLongRows)
+        self.form = panel_form(self)
         self.edits: dict[str, QLineEdit] = {}
         for key in FIELDS:
             edit = QLineEdit()
